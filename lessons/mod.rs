@@ -1,0 +1,28 @@
+//! The lessons, in order. Each is one module (a file or a folder) behind the [`Lesson`] trait,
+//! and this registry is the one list of them.
+
+use crate::lesson::Lesson;
+
+pub mod lesson1_transforms;
+pub mod lesson2_coverage;
+pub mod lesson3_interpolation;
+
+/// Every lesson, in teaching order.
+pub fn all() -> Vec<&'static dyn Lesson> {
+    vec![&lesson1_transforms::Transforms, &lesson2_coverage::Coverage, &lesson3_interpolation::InterpolationLesson]
+}
+
+/// Finds a lesson by id (`lesson3`), number (`3`) or name (`interpolation`).
+pub fn find(key: &str) -> Option<&'static dyn Lesson> {
+    let key = key.trim().to_ascii_lowercase();
+    all().into_iter().find(|l| l.id() == key || l.name() == key || l.number().to_string() == key)
+}
+
+/// The message for an unknown lesson: the list of lessons and what to type.
+pub fn unknown_lesson_message(key: &str) -> String {
+    let list: Vec<String> = all().iter().map(|l| format!("  {}  {:<14} {}", l.id(), l.name(), l.title())).collect();
+    format!(
+        "no lesson '{key}'; the lessons are:\n{}\nname one by id, number or name, e.g. `tutor run lesson3`, `tutor run 3` or `tutor run interpolation`",
+        list.join("\n")
+    )
+}

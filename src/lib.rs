@@ -1,0 +1,35 @@
+//! tutor: the software rasterization pipeline, taught stage by stage on one shared rasterizer.
+//!
+//! `src/` holds the rasterizer, split by pipeline stage; `lessons/` holds one module per
+//! lesson, listed in order by [`lessons::all`].
+
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod figure;
+pub mod framebuffer;
+pub mod lesson;
+pub mod mesh;
+pub mod overlay;
+pub mod pipeline;
+pub mod raster;
+pub mod raster_cmd;
+pub mod report;
+pub mod scene_file;
+pub mod text;
+pub mod texture;
+pub mod transform;
+pub mod varyings;
+pub mod viewport;
+
+#[path = "../lessons/mod.rs"]
+pub mod lessons;
+
+pub use error::{Result, TutorError};
+pub use framebuffer::Framebuffer;
+pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
+pub use mesh::Mesh;
+pub use raster::{draw, ClipVertex, Cull, DrawStats, Fragment, RasterSettings, ScreenTriangle};
+pub use texture::{Filter, Texture};
+pub use varyings::{Interpolation, Varyings};
+pub use viewport::{image_row, image_row_of_pixel, screen_from_ndc, viewport};

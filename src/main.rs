@@ -1,0 +1,161 @@
+//! The `tutor` command line: list, run, explain and check lessons, and rasterize your own
+//! clip-space triangles.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+
+use tutor::lesson::{check_size, Lesson, RunContext};
+use tutor::{lessons, report};
+
+/// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
+#[derive(Parser)]
+#[command(name = "tutor", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the lessons with their titles.
+    List,
+    /// Run a lesson (or `all`): print it and write its images and index.html.
+    Run {
+        /// A lesson by id, number or name (`lesson3`, `3`, `interpolation`), or `all`.
+        lesson: String,
+        /// Output folder [default: out/<lesson>]; with `all`, each lesson gets DIR/<lesson>.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Your own model (OBJ) instead of the lesson's.
+        #[arg(long, value_name = "OBJ")]
+        model: Option<PathBuf>,
+        /// Your own texture (PNG, JPEG) instead of the lesson's.
+        #[arg(long, value_name = "IMG")]
+        texture: Option<PathBuf>,
+        /// Your own clip-space triangles (lesson 2; the format is in CONVENTIONS.md).
+        #[arg(long, value_name = "FILE")]
+        scene: Option<PathBuf>,
+        /// Image size of the renders, e.g. 640x480 (each side 1 to 8192).
+        #[arg(long, value_name = "WxH", value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+    },
+    /// Print a lesson's explanation: summary, formulas, steps and what to look at.
+    Explain {
+        /// A lesson by id, number or name.
+        lesson: String,
+    },
+    /// Run a lesson's checkpoints (or `all`), each pass or fail with expected and actual values.
+    Check {
+        /// A lesson by id, number or name, or `all`.
+        lesson: String,
+    },
+    /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
+    /// annotated images.
+    Raster {
+        /// The scene file.
+        scene: PathBuf,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
+    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
+    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
+}
+
+fn lesson(key: &str) -> anyhow::Result<&'static dyn Lesson> {
+    lessons::find(key).ok_or_else(|| anyhow::anyhow!(lessons::unknown_lesson_message(key)))
+}
+
+fn selection(key: &str) -> anyhow::Result<Vec<&'static dyn Lesson>> {
+    if key == "all" {
+        Ok(lessons::all())
+    } else {
+        Ok(vec![lesson(key)?])
+    }
+}
+
+fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
+    let chosen = selection(key)?;
+    let many = chosen.len() > 1;
+    for l in chosen {
+        let dir = match &out {
+            Some(d) if many => d.join(l.id()),
+            Some(d) => d.clone(),
+            None => PathBuf::from("out").join(l.id()),
+        };
+        println!("{}", report::explanation_text(l));
+        let started = std::time::Instant::now();
+        let result = l.run(&ctx).with_context(|| format!("{} could not run", l.id()))?;
+        let written = report::write_lesson(&dir, l, &result)?;
+        println!("{}", report::run_text(&result, &written));
+        println!("{} done in {:.2} s; open {}\n", l.id(), started.elapsed().as_secs_f64(), dir.join("index.html").display());
+    }
+    Ok(())
+}
+
+fn check(key: &str) -> anyhow::Result<bool> {
+    let (mut passed, mut failed) = (0, 0);
+    for l in selection(key)? {
+        println!("{}  {}", l.id(), l.title());
+        for c in l.checkpoints() {
+            let o = (c.check)();
+            if o.passed {
+                passed += 1;
+                println!("  PASS  {}  ({}: {})", c.name, o.actual, c.about);
+            } else {
+                failed += 1;
+                println!("  FAIL  {}  — {}", c.name, c.about);
+                println!("        input:    {}", o.input);
+                println!("        expected: {}", o.expected);
+                println!("        actual:   {}", o.actual);
+                println!("        hint:     {}", o.hint);
+            }
+        }
+    }
+    println!("{passed} passed, {failed} failed");
+    Ok(failed == 0)
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::List => {
+            for l in lessons::all() {
+                println!("{}  {:<14} {}", l.id(), l.name(), l.title());
+            }
+            Ok(true)
+        }
+        Command::Run { lesson, out, model, texture, scene, size } => {
+            let ctx = RunContext { model, texture, scene, size, ..RunContext::default() };
+            run(&lesson, out, ctx).map(|_| true)
+        }
+        Command::Explain { lesson: key } => lesson(&key).map(|l| {
+            println!("{}", report::explanation_text(l));
+            true
+        }),
+        Command::Check { lesson } => check(&lesson),
+        Command::Raster { scene, out } => tutor::raster_cmd::run(&scene, &out).map(|written| {
+            for p in written {
+                println!("wrote {}", p.display());
+            }
+            true
+        }),
+    };
+    match result {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

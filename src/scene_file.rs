@@ -1,0 +1,95 @@
+//! Clip-space scene files (CONVENTIONS.md): triangles given directly in clip space, read by
+//! `tutor raster` and lesson 2's `--scene`.
+
+use std::path::{Path, PathBuf};
+
+use glam::Vec4;
+use serde::Deserialize;
+
+use crate::error::{Result, TutorError};
+use crate::raster::ClipVertex;
+use crate::varyings::Varyings;
+
+/// A loaded scene.
+#[derive(Clone, Debug)]
+pub struct SceneFile {
+    /// Where it came from.
+    pub path: PathBuf,
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+    /// Triangles in clip space; `attr` in `varyings.attr` (and u, v = attr[0], attr[1] in `varyings.uv`).
+    pub triangles: Vec<[ClipVertex; 3]>,
+    /// The texture's path, resolved against the scene file's folder.
+    pub texture: Option<PathBuf>,
+}
+
+#[derive(Deserialize)]
+struct RawVertex {
+    clip: Vec<f64>,
+    #[serde(default)]
+    attr: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct RawScene {
+    width: Option<u64>,
+    height: Option<u64>,
+    triangles: Option<Vec<Vec<RawVertex>>>,
+    texture: Option<String>,
+}
+
+impl SceneFile {
+    /// Reads and checks a scene file; errors name the file, the triangle and what is wrong.
+    pub fn load(path: &Path) -> Result<SceneFile> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| TutorError::Read { path: path.to_path_buf(), source })?;
+        SceneFile::parse(path, &text)
+    }
+
+    /// Parses scene JSON `text` (as if read from `path`).
+    pub fn parse(path: &Path, text: &str) -> Result<SceneFile> {
+        let err = |what: String| TutorError::Scene { path: path.to_path_buf(), what };
+        let raw: RawScene = serde_json::from_str(text)
+            .map_err(|e| err(format!("not valid scene JSON: {e}")))?;
+        let side = |v: Option<u64>, name: &str| -> Result<u32> {
+            let v = v.ok_or_else(|| err(format!("missing \"{name}\" (a whole number of pixels)")))?;
+            if v == 0 || v > 8192 {
+                return Err(err(format!("\"{name}\" is {v}; it must be 1 to 8192 pixels")));
+            }
+            Ok(v as u32)
+        };
+        let width = side(raw.width, "width")?;
+        let height = side(raw.height, "height")?;
+        let raw_tris = raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
+        let mut triangles = Vec::with_capacity(raw_tris.len());
+        for (t, tri) in raw_tris.iter().enumerate() {
+            if tri.len() != 3 {
+                return Err(err(format!("triangle {t} has {} vertices; it needs exactly 3", tri.len())));
+            }
+            let mut verts = [ClipVertex::default(); 3];
+            for (k, v) in tri.iter().enumerate() {
+                if v.clip.len() != 4 {
+                    return Err(err(format!("triangle {t}, vertex {k}: \"clip\" needs 4 numbers [x, y, z, w], found {}", v.clip.len())));
+                }
+                if v.attr.len() > 4 {
+                    return Err(err(format!("triangle {t}, vertex {k}: \"attr\" holds at most 4 numbers, found {}", v.attr.len())));
+                }
+                let mut attr = [0f32; 4];
+                for (a, x) in attr.iter_mut().zip(&v.attr) {
+                    *a = *x as f32;
+                }
+                let clip = Vec4::new(v.clip[0] as f32, v.clip[1] as f32, v.clip[2] as f32, v.clip[3] as f32);
+                let attr = Vec4::from(attr);
+                verts[k] = ClipVertex {
+                    p_clip: clip,
+                    varyings: Varyings { uv: attr.truncate().truncate(), attr, ..Default::default() },
+                };
+            }
+            triangles.push(verts);
+        }
+        let texture = raw.texture.map(|t| path.parent().unwrap_or(Path::new(".")).join(t));
+        Ok(SceneFile { path: path.to_path_buf(), width, height, triangles, texture })
+    }
+}

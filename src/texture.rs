@@ -1,0 +1,97 @@
+//! Texture lookup: u left to right, v bottom to top; out-of-range uv is clamped. Nearest and
+//! bilinear (texel centres at +0.5, clamp to edge).
+
+use std::path::Path;
+
+use glam::{Vec2, Vec4};
+
+use crate::error::{Result, TutorError};
+
+/// An RGBA texture of linear floats in [0, 1], rows top-down as the image stores them.
+#[derive(Clone, Debug)]
+pub struct Texture {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Texels, row 0 at the top.
+    pub texels: Vec<Vec4>,
+}
+
+/// How a texture is filtered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Filter {
+    /// The texel the point falls in.
+    Nearest,
+    /// The four nearest texel centres, weighted.
+    Bilinear,
+}
+
+impl Texture {
+    /// Loads an image file (PNG, JPEG, …).
+    pub fn load(path: &Path) -> Result<Texture> {
+        let bytes = std::fs::read(path).map_err(|source| TutorError::Read { path: path.to_path_buf(), source })?;
+        let img = image::load_from_memory(&bytes)
+            .map_err(|e| TutorError::Image { path: path.to_path_buf(), what: e.to_string() })?;
+        Ok(Texture::from_image(&img.to_rgba8()))
+    }
+
+    /// Converts an 8-bit RGBA image.
+    pub fn from_image(img: &image::RgbaImage) -> Texture {
+        let texels = img.pixels().map(|p| Vec4::from_array(p.0.map(|c| c as f32 / 255.0))).collect();
+        Texture { width: img.width(), height: img.height(), texels }
+    }
+
+    /// The texel at column `i`, row `j` (row 0 at the top), clamped to the image.
+    #[inline]
+    pub fn texel(&self, i: i64, j: i64) -> Vec4 {
+        let i = i.clamp(0, self.width as i64 - 1) as usize;
+        let j = j.clamp(0, self.height as i64 - 1) as usize;
+        self.texels[j * self.width as usize + i]
+    }
+
+    /// (5.1) The texel that holds (u, v): column `floor(u·W)`, row `floor((1 − v)·H)`, with u
+    /// and v clamped to [0, 1] and the index clamped to the image.
+    pub fn texel_index(&self, uv: Vec2) -> (i64, i64) {
+        let u = uv.x.clamp(0.0, 1.0);
+        let v = uv.y.clamp(0.0, 1.0);
+        // (5.2) v runs bottom to top, image rows top to bottom.
+        let col = (u * self.width as f32).floor() as i64;
+        let row = ((1.0 - v) * self.height as f32).floor() as i64;
+        (col.min(self.width as i64 - 1), row.min(self.height as i64 - 1))
+    }
+
+    /// Nearest-texel lookup.
+    pub fn nearest(&self, uv: Vec2) -> Vec4 {
+        let (i, j) = self.texel_index(uv);
+        self.texel(i, j)
+    }
+
+    /// (5.3) Bilinear lookup: texel centres at +0.5, clamped to the edge.
+    pub fn bilinear(&self, uv: Vec2) -> Vec4 {
+        let (w, s, t) = self.bilinear_weights(uv);
+        let (i, j) = (w.0, w.1);
+        let a = self.texel(i, j).lerp(self.texel(i + 1, j), s);
+        let b = self.texel(i, j + 1).lerp(self.texel(i + 1, j + 1), s);
+        a.lerp(b, t)
+    }
+
+    /// The top-left texel (column, row) of the 2×2 block a bilinear lookup reads, and the
+    /// weights `s` (toward column + 1) and `t` (toward row + 1).
+    pub fn bilinear_weights(&self, uv: Vec2) -> ((i64, i64), f32, f32) {
+        let u = uv.x.clamp(0.0, 1.0);
+        let v = uv.y.clamp(0.0, 1.0);
+        let x = u * self.width as f32 - 0.5;
+        let y = (1.0 - v) * self.height as f32 - 0.5;
+        let (x0, y0) = (x.floor(), y.floor());
+        ((x0 as i64, y0 as i64), x - x0, y - y0)
+    }
+
+    /// Looks up with `filter`.
+    pub fn sample(&self, uv: Vec2, filter: Filter) -> Vec4 {
+        match filter {
+            Filter::Nearest => self.nearest(uv),
+            Filter::Bilinear => self.bilinear(uv),
+        }
+    }
+}
