@@ -5,17 +5,22 @@
 
 #![warn(missing_docs)]
 
+pub mod compare;
 pub mod error;
 pub mod figure;
 pub mod framebuffer;
+pub mod games101;
 pub mod lesson;
 pub mod mesh;
 pub mod overlay;
 pub mod pipeline;
 pub mod raster;
 pub mod raster_cmd;
+pub mod render_cmd;
 pub mod report;
 pub mod scene_file;
+pub mod shading;
+pub mod tangent;
 pub mod text;
 pub mod texture;
 pub mod transform;

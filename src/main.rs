@@ -8,7 +8,9 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 
 use tutor::lesson::{check_size, Lesson, RunContext};
-use tutor::{lessons, report};
+use tutor::games101::{Frame, Shader};
+use tutor::render_cmd::{self, RenderArgs};
+use tutor::{lessons, report, Interpolation};
 
 /// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
 #[derive(Parser)]
@@ -52,6 +54,39 @@ enum Command {
         /// A lesson by id, number or name, or `all`.
         lesson: String,
     },
+    /// Render one whole frame of the GAMES101 Assignment 3 scene with one shader.
+    Render {
+        /// The fragment shader.
+        #[arg(long, value_enum)]
+        shader: Shader,
+        /// The scene and constants (the assignment's is the one there is).
+        #[arg(long, value_enum, default_value = "games101")]
+        preset: Preset,
+        /// The model [default: DATA/spot_triangulated_good.obj, else assets/sphere.obj].
+        #[arg(long, value_name = "OBJ")]
+        model: Option<PathBuf>,
+        /// The colour texture of the texture shader [default: DATA/spot_texture.png].
+        #[arg(long, value_name = "IMG")]
+        texture: Option<PathBuf>,
+        /// The height map of bump and displacement [default: DATA/hmap.jpg].
+        #[arg(long, value_name = "IMG")]
+        height_map: Option<PathBuf>,
+        /// A folder with the assignment's files [default: $TUTOR_GAMES101_DIR].
+        #[arg(long, value_name = "DIR")]
+        data: Option<PathBuf>,
+        /// The model's rotation about y, in degrees.
+        #[arg(long, default_value_t = 140.0, allow_negative_numbers = true)]
+        angle: f32,
+        /// How attributes are interpolated; the course's reference images are naive.
+        #[arg(long, value_enum, default_value = "correct")]
+        interp: Interp,
+        /// Image size.
+        #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
+        size: (u32, u32),
+        /// The PNG to write.
+        #[arg(short, long, value_name = "OUT.png")]
+        out: PathBuf,
+    },
     /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
     /// annotated images.
     Raster {
@@ -61,6 +96,22 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
+}
+
+/// The scene presets of `tutor render`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Preset {
+    /// GAMES101 Assignment 3: Spot, its camera, lights and constants.
+    Games101,
+}
+
+/// `--interp`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Interp {
+    /// Perspective-correct (divide by w).
+    Correct,
+    /// Screen-space weights, as the course's framework does.
+    Naive,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -143,6 +194,26 @@ fn main() -> ExitCode {
             true
         }),
         Command::Check { lesson } => check(&lesson),
+        Command::Render { shader, preset: Preset::Games101, model, texture, height_map, data, angle, interp, size, out } => {
+            let frame = Frame {
+                width: size.0,
+                height: size.1,
+                angle,
+                interpolation: match interp {
+                    Interp::Correct => Interpolation::PerspectiveCorrect,
+                    Interp::Naive => Interpolation::Naive,
+                },
+            };
+            let data = data.or_else(render_cmd::data_from_env);
+            let args = RenderArgs { shader, model, texture, height_map, data, frame, out };
+            render_cmd::run(&args).map(|summary| {
+                for line in &summary.lines {
+                    println!("{line}");
+                }
+                println!("wrote         {}", summary.out.display());
+                true
+            })
+        }
         Command::Raster { scene, out } => tutor::raster_cmd::run(&scene, &out).map(|written| {
             for p in written {
                 println!("wrote {}", p.display());

@@ -25,7 +25,18 @@ struct Entry {
 }
 
 /// Writes every asset, then the README that lists them; stops at the first file it cannot write.
-fn main() -> Res<()> {
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// Writes every asset and the folder's README.
+fn run() -> Res<()> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets");
     std::fs::create_dir_all(&dir).map_err(|e| format!("could not create {}: {e}", dir.display()))?;
     let entries = vec![

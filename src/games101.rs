@@ -1,0 +1,201 @@
+//! The GAMES101 Assignment 3 scene and its five shaders, with the course's constants exactly as
+//! `games101/README.md` gives them, so `tutor render --preset games101` reproduces the
+//! assignment's images.
+
+use glam::{Vec2, Vec3};
+
+use crate::error::{Result, TutorError};
+use crate::framebuffer::Framebuffer;
+use crate::mesh::Mesh;
+use crate::pipeline::{triangles, vertex_stage, Matrices};
+use crate::raster::{draw, DrawStats, Fragment, RasterSettings};
+use crate::shading::{blinn_phong, Light, Material};
+use crate::tangent::{course_tbn, perturbed_normal};
+use crate::texture::Texture;
+use crate::transform::{perspective, rotate_y, scale, translate, Frustum};
+use crate::varyings::Interpolation;
+
+/// The assignment's five fragment shaders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum Shader {
+    /// `(n + 1) / 2` as colour.
+    Normal,
+    /// Blinn-Phong with the vertex colour as kd.
+    Phong,
+    /// Blinn-Phong with kd from the texture.
+    Texture,
+    /// The bumped normal as colour.
+    Bump,
+    /// Blinn-Phong at the displaced point with the bumped normal.
+    Displacement,
+}
+
+impl Shader {
+    /// All five, in the assignment's order.
+    pub const ALL: [Shader; 5] = [Shader::Normal, Shader::Phong, Shader::Texture, Shader::Bump, Shader::Displacement];
+
+    /// The name used on the command line and for the reference images.
+    pub fn name(self) -> &'static str {
+        match self {
+            Shader::Normal => "normal",
+            Shader::Phong => "phong",
+            Shader::Texture => "texture",
+            Shader::Bump => "bump",
+            Shader::Displacement => "displacement",
+        }
+    }
+
+    /// Whether the shader reads texture coordinates.
+    pub fn needs_uvs(self) -> bool {
+        matches!(self, Shader::Texture | Shader::Bump | Shader::Displacement)
+    }
+}
+
+/// The eye, at (0, 0, 10) looking down −z.
+pub const EYE: Vec3 = Vec3::new(0.0, 0.0, 10.0);
+/// The two lights, used as given against view-space points (the framework's quirk).
+pub const LIGHTS: [Light; 2] = [
+    Light { position: Vec3::new(20.0, 20.0, 20.0), intensity: Vec3::splat(500.0) },
+    Light { position: Vec3::new(-20.0, 20.0, 0.0), intensity: Vec3::splat(500.0) },
+];
+/// Ambient intensity.
+pub const AMBIENT: Vec3 = Vec3::splat(10.0);
+/// Every vertex's colour, kd of phong, bump and displacement: (148, 121, 92)/255.
+pub const VERTEX_COLOR: Vec3 = Vec3::new(148.0 / 255.0, 121.0 / 255.0, 92.0 / 255.0);
+/// ka.
+pub const KA: f32 = 0.005;
+/// ks.
+pub const KS: f32 = 0.7937;
+/// The specular exponent.
+pub const EXPONENT: f32 = 150.0;
+/// Bump scale kh.
+pub const KH: f32 = 0.2;
+/// Normal / displacement scale kn.
+pub const KN: f32 = 0.1;
+
+/// The frame to render.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    /// Width in pixels (700 in the assignment).
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The model's rotation about y in degrees (140 in the assignment).
+    pub angle: f32,
+    /// How attributes are interpolated (the reference interpolates naively).
+    pub interpolation: Interpolation,
+}
+
+impl Default for Frame {
+    fn default() -> Self {
+        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive }
+    }
+}
+
+/// The model, view and projection of the assignment.
+pub fn matrices(frame: &Frame) -> Matrices {
+    let aspect = frame.width as f32 / frame.height as f32;
+    Matrices {
+        world_from_model: rotate_y(frame.angle) * scale(Vec3::splat(2.5)),
+        view_from_world: translate(-EYE),
+        clip_from_view: perspective(&Frustum::from_fov(45.0, aspect, 0.1, 50.0)),
+    }
+}
+
+/// What a render reads: the model and, for the shaders that need them, the two textures.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    /// The model.
+    pub mesh: &'a Mesh,
+    /// The colour texture (texture shader).
+    pub texture: Option<&'a Texture>,
+    /// The height map (bump and displacement shaders).
+    pub height_map: Option<&'a Texture>,
+}
+
+/// A finished render and what happened on the way.
+pub struct Rendered {
+    /// The frame.
+    pub framebuffer: Framebuffer,
+    /// Triangle and fragment counts.
+    pub stats: DrawStats,
+    /// Fragments whose interpolated normal was zero or not finite (shaded black).
+    pub bad_normals: usize,
+}
+
+/// The material of the assignment with diffuse colour `kd`.
+fn material(kd: Vec3) -> Material {
+    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
+}
+
+/// `h(u, v) = |RGB|` of the nearest height-map texel on the raw 0–255 scale.
+#[inline]
+fn height(map: &Texture, uv: Vec2) -> f32 {
+    map.nearest(uv).truncate().length() * 255.0
+}
+
+/// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`.
+#[inline]
+fn bumped(map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
+    let (w, h) = (map.width as f32, map.height as f32);
+    let h0 = height(map, uv);
+    // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
+    let d_u = KH * KN * (height(map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
+    let d_v = KH * KN * (height(map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
+    (perturbed_normal(course_tbn(n), d_u, d_v), h0)
+}
+
+/// Renders one frame with one shader.
+pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered> {
+    if shader.needs_uvs() {
+        inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
+    }
+    let texture = match shader {
+        Shader::Texture => Some(inputs.texture.ok_or_else(|| missing("texture", "--texture IMG"))?),
+        _ => None,
+    };
+    let height_map = match shader {
+        Shader::Bump | Shader::Displacement => {
+            Some(inputs.height_map.ok_or_else(|| missing("height map", "--height-map IMG"))?)
+        }
+        _ => None,
+    };
+    let m = matrices(frame);
+    let mut vertices = vertex_stage(inputs.mesh, &m);
+    for v in &mut vertices {
+        v.varyings.color = VERTEX_COLOR;
+    }
+    let mut fb = Framebuffer::new(frame.width, frame.height);
+    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
+    let mut bad_normals = 0;
+    let stats = draw(&mut fb, triangles(inputs.mesh, &vertices), &settings, |frag: &Fragment| {
+        let n = frag.varyings.normal.normalize();
+        if !n.is_finite() {
+            bad_normals += 1;
+            return Vec3::ZERO;
+        }
+        let p = frag.varyings.p_view;
+        let uv = frag.varyings.uv;
+        match shader {
+            Shader::Normal => (n + Vec3::ONE) / 2.0,
+            Shader::Phong => blinn_phong(p, n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color)),
+            Shader::Texture => {
+                let kd = texture.map_or(Vec3::ZERO, |t| t.nearest(uv).truncate());
+                blinn_phong(p, n, EYE, &LIGHTS, AMBIENT, &material(kd))
+            }
+            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| bumped(map, n, uv).0),
+            Shader::Displacement => {
+                let Some(map) = height_map else { return Vec3::ZERO };
+                let (n_bumped, h) = bumped(map, n, uv);
+                // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
+                let p = p + KN * n * h;
+                blinn_phong(p, n_bumped, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
+            }
+        }
+    });
+    Ok(Rendered { framebuffer: fb, stats, bad_normals })
+}
+
+fn missing(what: &str, flag: &str) -> TutorError {
+    TutorError::Invalid(format!("this shader needs a {what}; give one with {flag}"))
+}

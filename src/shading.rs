@@ -1,0 +1,97 @@
+//! Blinn-Phong shading, term by term, so a lesson can show each one.
+
+use glam::Vec3;
+
+/// A point light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Position, in the space the shading point is in.
+    pub position: Vec3,
+    /// Intensity I (per channel).
+    pub intensity: Vec3,
+}
+
+/// Blinn-Phong material coefficients.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Ambient coefficient ka.
+    pub ka: Vec3,
+    /// Diffuse coefficient kd (the surface colour).
+    pub kd: Vec3,
+    /// Specular coefficient ks.
+    pub ks: Vec3,
+    /// Specular exponent p.
+    pub p: f32,
+}
+
+/// The three terms of one light at one point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Terms {
+    /// `ka·Ia`.
+    pub ambient: Vec3,
+    /// `kd·(I/r²)·max(0, n·l)`.
+    pub diffuse: Vec3,
+    /// `ks·(I/r²)·max(0, n·h)^p`.
+    pub specular: Vec3,
+}
+
+impl Terms {
+    /// ambient + diffuse + specular.
+    pub fn sum(&self) -> Vec3 {
+        self.ambient + self.diffuse + self.specular
+    }
+}
+
+/// The vectors of Blinn-Phong at a point: unit `l` (to the light), `v` (to the eye), `h`
+/// (half vector), and `r²`, the squared distance to the light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadingVectors {
+    /// Unit vector to the light.
+    pub l: Vec3,
+    /// Unit vector to the eye.
+    pub v: Vec3,
+    /// Unit half vector between l and v.
+    pub h: Vec3,
+    /// Squared distance to the light.
+    pub r2: f32,
+}
+
+/// l, v, h and r² at point `p` for a light at `light` and an eye at `eye`.
+#[inline]
+pub fn shading_vectors(p: Vec3, light: Vec3, eye: Vec3) -> ShadingVectors {
+    let to_light = light - p;
+    let r2 = to_light.length_squared();
+    let l = to_light / r2.sqrt();
+    let v = (eye - p).normalize();
+    // (4.4) The half vector: halfway between the light and view directions.
+    let h = (l + v).normalize();
+    ShadingVectors { l, v, h, r2 }
+}
+
+/// The three Blinn-Phong terms of one light at point `p` with unit normal `n`.
+#[inline]
+pub fn blinn_phong_terms(
+    p: Vec3,
+    n: Vec3,
+    eye: Vec3,
+    light: &Light,
+    ambient_intensity: Vec3,
+    m: &Material,
+) -> Terms {
+    let ShadingVectors { l, h, r2, .. } = shading_vectors(p, light.position, eye);
+    let falloff = light.intensity / r2;
+    Terms {
+        // (4.1) La = ka·Ia
+        ambient: m.ka * ambient_intensity,
+        // (4.2) Ld = kd·(I/r²)·max(0, n·l)
+        diffuse: m.kd * falloff * n.dot(l).max(0.0),
+        // (4.3) Ls = ks·(I/r²)·max(0, n·h)^p
+        specular: m.ks * falloff * n.dot(h).max(0.0).powf(m.p),
+    }
+}
+
+/// Blinn-Phong summed over `lights`, the ambient term counted once per light (as the course's
+/// framework does).
+pub fn blinn_phong(p: Vec3, n: Vec3, eye: Vec3, lights: &[Light], ambient_intensity: Vec3, m: &Material) -> Vec3 {
+    lights.iter().map(|light| blinn_phong_terms(p, n, eye, light, ambient_intensity, m).sum()).sum()
+}
