@@ -1,0 +1,95 @@
+//! The shared rasterizer's own rules, below the lessons: near-plane clipping, the depth test,
+//! skipped triangles, culling and the one row flip.
+
+use glam::{Vec3, Vec4};
+use tutor::raster::{prepare, Skip};
+use tutor::*;
+
+fn vertex(p: Vec4) -> ClipVertex {
+    ClipVertex { p_clip: p, varyings: Varyings::default() }
+}
+
+fn ndc_triangle(a: (f32, f32), b: (f32, f32), c: (f32, f32), z: f32) -> [ClipVertex; 3] {
+    [a, b, c].map(|(x, y)| vertex(Vec4::new(x, y, z, 1.0)))
+}
+
+#[test]
+fn a_triangle_crossing_the_near_plane_is_clipped_not_wrapped() {
+    // One vertex behind the camera (w < 0): without clipping it would project to the far
+    // side of the image. Clipped, the triangle keeps to the side of its visible vertices.
+    let near = 0.1;
+    let frustum = transform::Frustum::from_fov(90.0, 1.0, near, 10.0);
+    let clip_from_view = transform::perspective(&frustum);
+    let view = [Vec3::new(-1.0, -0.5, -2.0), Vec3::new(1.0, -0.5, -2.0), Vec3::new(0.0, -0.5, 1.0)];
+    let tri = view.map(|p| vertex(clip_from_view * p.extend(1.0)));
+    let (pieces, clipped) = prepare(&tri, 64, 64, Cull::None).expect("visible part");
+    assert!(clipped);
+    assert_eq!(pieces.len(), 2, "a triangle with one vertex behind the near plane becomes a quad");
+    let mut fb = Framebuffer::new(64, 64);
+    let stats = draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!(stats.clipped, 1);
+    // The floor is below the eye (y = −0.5), so every covered pixel is in the bottom half.
+    let covered: Vec<(u32, u32)> =
+        (0..64).flat_map(|y| (0..64).map(move |x| (x, y))).filter(|&(x, y)| fb.covered(x, y)).collect();
+    assert!(covered.len() > 300, "only {} pixels", covered.len());
+    assert!(covered.iter().all(|&(_, y)| y < 32), "a covered pixel above the horizon: wrap-around");
+    // The clipped edge lies on the near plane: z_ndc ≥ −1 everywhere.
+    assert!(fb.depth.iter().filter(|d| d.is_finite()).all(|&d| d >= -1.0 - 1e-5));
+}
+
+#[test]
+fn a_triangle_entirely_behind_the_near_plane_is_skipped_and_counted() {
+    let tri = [Vec4::new(0.0, 0.0, -2.0, 1.0), Vec4::new(1.0, 0.0, -2.0, 1.0), Vec4::new(0.0, 1.0, -2.0, 1.0)]
+        .map(vertex);
+    assert_eq!(prepare(&tri, 8, 8, Cull::None).err(), Some(Skip::BehindNear));
+    let mut fb = Framebuffer::new(8, 8);
+    let stats = draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.behind_near, fb.covered_count()), (1, 0));
+}
+
+#[test]
+fn nan_and_degenerate_triangles_are_skipped_and_counted() {
+    let nan = ndc_triangle((f32::NAN, 0.0), (1.0, 0.0), (0.0, 1.0), 0.0);
+    let flat = ndc_triangle((-1.0, -1.0), (0.0, 0.0), (1.0, 1.0), 0.0);
+    let mut fb = Framebuffer::new(8, 8);
+    let stats = draw(&mut fb, [nan, flat], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.non_finite, stats.degenerate, stats.skipped()), (1, 1, 2));
+    assert_eq!(fb.covered_count(), 0);
+}
+
+#[test]
+fn the_nearer_fragment_wins_and_ties_keep_the_earlier_triangle() {
+    let far = ndc_triangle((-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0), 0.5);
+    let near = ndc_triangle((-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0), -0.5);
+    let tie = ndc_triangle((-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0), -0.5);
+    let mut fb = Framebuffer::new(4, 4);
+    let ids = [Vec3::X, Vec3::Y, Vec3::Z];
+    draw(&mut fb, [far, near, tie], &RasterSettings::default(), |f| ids[f.triangle]);
+    assert!(fb.id.iter().all(|&i| i == 1), "{:?}", fb.id);
+    assert!(fb.depth.iter().all(|&d| (d + 0.5).abs() < 1e-6));
+}
+
+#[test]
+fn back_face_culling_drops_clockwise_triangles_only() {
+    let ccw = ndc_triangle((-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), 0.0);
+    let cw = ndc_triangle((1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), 0.0);
+    let settings = RasterSettings { cull: Cull::Back, ..Default::default() };
+    let mut fb = Framebuffer::new(8, 8);
+    let stats = draw(&mut fb, [ccw, cw], &settings, |_| Vec3::ONE);
+    // The lower-left half of 8×8: 28 centres strictly inside; the 8 on the hypotenuse belong
+    // to it only if it were a top or left edge, and a right edge is neither.
+    assert_eq!((stats.culled, fb.covered_count()), (1, 28));
+}
+
+#[test]
+fn screen_row_zero_is_the_bottom_row_of_the_written_image() {
+    // A triangle covering only the bottom screen row's first pixel.
+    let tri = ndc_triangle((-1.0, -1.0), (-0.5, -1.0), (-1.0, -0.5), 0.0);
+    let mut fb = Framebuffer::new(8, 8);
+    draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    let img = fb.to_image();
+    assert_eq!(img.get_pixel(0, 7).0, [255, 255, 255], "screen (0, 0) is image row H − 1");
+    assert_eq!(img.get_pixel(0, 0).0, [0, 0, 0]);
+    assert_eq!(image_row(0.5, 8), 7);
+    assert_eq!(image_row(7.5, 8), 0);
+}
