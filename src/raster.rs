@@ -145,13 +145,36 @@ impl ScreenTriangle {
     /// `width`×`height` image, bottom row first, left to right.
     pub fn for_each_covered(&self, width: u32, height: u32, mut f: impl FnMut(u32, u32, Vec3)) {
         let Some(rect) = self.bounding_box(width, height) else { return };
-        let orientation = self.area2.signum();
+        // The edge functions of (2.1) split into a part constant along a row and a part that
+        // varies with x, each already multiplied by the orientation, so that interior values
+        // are positive. Multiplying by ±1 is exact: the values are bit for bit those of
+        // `edge_values`, and shared edges stay watertight.
+        let o = self.area2.signum();
+        let kx = self.edges.map(|e| (e.sign * o * e.d.y, e.origin.x));
+        let ky = self.edges.map(|e| (e.sign * o * e.d.x, e.origin.y));
+        let own = self.edges.map(|e| e.owns_boundary);
+        let inv_area = 1.0 / self.area2.abs();
         for y in rect.y0..=rect.y1 {
+            let py = y as f32 + 0.5;
+            let row = [0, 1, 2].map(|i| ky[i].0 * (py - ky[i].1));
+            let mut entered = false;
             for x in rect.x0..=rect.x1 {
-                let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let e = self.edge_values(centre);
-                if self.inside(e * orientation) {
-                    f(x, y, e / self.area2);
+                let px = x as f32 + 0.5;
+                let e = Vec3::new(
+                    row[0] - kx[0].0 * (px - kx[0].1),
+                    row[1] - kx[1].0 * (px - kx[1].1),
+                    row[2] - kx[2].0 * (px - kx[2].1),
+                );
+                // (2.3) Inside every edge, or exactly on one that is top or left.
+                let inside = (e.x > 0.0 || (own[0] && e.x >= 0.0))
+                    && (e.y > 0.0 || (own[1] && e.y >= 0.0))
+                    && (e.z > 0.0 || (own[2] && e.z >= 0.0));
+                if inside {
+                    entered = true;
+                    f(x, y, e * inv_area);
+                } else if entered {
+                    // A triangle is convex: its pixels in a row are contiguous.
+                    break;
                 }
             }
         }
