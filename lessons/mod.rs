@@ -6,10 +6,22 @@ use crate::lesson::Lesson;
 pub mod lesson1_transforms;
 pub mod lesson2_coverage;
 pub mod lesson3_interpolation;
+pub mod lesson4_blinn_phong;
+pub mod lesson5_texture;
+pub mod lesson6_bump;
+pub mod lesson7_displacement;
 
 /// Every lesson, in teaching order.
 pub fn all() -> Vec<&'static dyn Lesson> {
-    vec![&lesson1_transforms::Transforms, &lesson2_coverage::Coverage, &lesson3_interpolation::InterpolationLesson]
+    vec![
+        &lesson1_transforms::Transforms,
+        &lesson2_coverage::Coverage,
+        &lesson3_interpolation::InterpolationLesson,
+        &lesson4_blinn_phong::BlinnPhong,
+        &lesson5_texture::TextureMapping,
+        &lesson6_bump::BumpMapping,
+        &lesson7_displacement::Displacement,
+    ]
 }
 
 /// Finds a lesson by id (`lesson3`), number (`3`) or name (`interpolation`).

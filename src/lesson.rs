@@ -103,6 +103,8 @@ pub struct RunContext {
     pub model: Option<PathBuf>,
     /// `--texture`.
     pub texture: Option<PathBuf>,
+    /// `--height-map` (lessons 6 and 7).
+    pub height_map: Option<PathBuf>,
     /// `--scene` (lesson 2).
     pub scene: Option<PathBuf>,
     /// `--size`.
@@ -113,7 +115,7 @@ pub struct RunContext {
 
 impl Default for RunContext {
     fn default() -> Self {
-        RunContext { model: None, texture: None, scene: None, size: None, assets: assets_dir() }
+        RunContext { model: None, texture: None, height_map: None, scene: None, size: None, assets: assets_dir() }
     }
 }
 
@@ -126,6 +128,11 @@ impl RunContext {
     /// Loads `--model`, or the asset `default` (e.g. "sphere.obj").
     pub fn load_model(&self, default: &str) -> Result<Mesh> {
         Mesh::load(&self.model.clone().unwrap_or_else(|| self.assets.join(default)))
+    }
+
+    /// Loads `--height-map`, or the asset `default`.
+    pub fn load_height_map(&self, default: &str) -> Result<Texture> {
+        Texture::load(&self.height_map.clone().unwrap_or_else(|| self.assets.join(default)))
     }
 
     /// Loads `--texture`, or the asset `default`.

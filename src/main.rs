@@ -37,6 +37,9 @@ enum Command {
         /// Your own texture (PNG, JPEG) instead of the lesson's.
         #[arg(long, value_name = "IMG")]
         texture: Option<PathBuf>,
+        /// Your own height map (lessons 6 and 7) instead of the lesson's.
+        #[arg(long, value_name = "IMG")]
+        height_map: Option<PathBuf>,
         /// Your own clip-space triangles (lesson 2; the format is in CONVENTIONS.md).
         #[arg(long, value_name = "FILE")]
         scene: Option<PathBuf>,
@@ -185,8 +188,8 @@ fn main() -> ExitCode {
             }
             Ok(true)
         }
-        Command::Run { lesson, out, model, texture, scene, size } => {
-            let ctx = RunContext { model, texture, scene, size, ..RunContext::default() };
+        Command::Run { lesson, out, model, texture, height_map, scene, size } => {
+            let ctx = RunContext { model, texture, height_map, scene, size, ..RunContext::default() };
             run(&lesson, out, ctx).map(|_| true)
         }
         Command::Explain { lesson: key } => lesson(&key).map(|l| {
