@@ -15,7 +15,7 @@ pub enum TutorError {
         source: std::io::Error,
     },
     /// A file or folder could not be written.
-    #[error("cannot write {path}: {source} (choose another folder with --out)")]
+    #[error("cannot write {path}: {source} (check that the folder exists and can be written, or choose another)")]
     Write {
         /// The file or folder.
         path: PathBuf,

@@ -1,0 +1,90 @@
+//! `tutor render` on the tutor's own assets (the GAMES101 parity is in games101_parity.rs):
+//! every shader draws a frame, and bad input gets a clear error and writes nothing.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn tutor(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tutor")).args(args).output().expect("tutor runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("render").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn assert_fails_naming(o: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "expected failure");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.starts_with("error: ") && err.contains(needle), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+}
+
+#[test]
+fn every_shader_draws_the_sphere_centred_on_the_image() {
+    let dir = scratch("shaders");
+    for shader in ["normal", "phong", "texture", "bump", "displacement"] {
+        let out = dir.join(format!("{shader}.png"));
+        let o = tutor(&["render", "--shader", shader, "--size", "200x200", "-o", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{shader}: {}", String::from_utf8_lossy(&o.stderr));
+        let img = image::open(&out).unwrap().to_rgb8();
+        let covered: Vec<(u32, u32)> =
+            img.enumerate_pixels().filter(|(_, _, p)| p.0 != [0, 0, 0]).map(|(x, y, _)| (x, y)).collect();
+        // The unit sphere scaled by 2.5 at distance 10 with a 45° field of view: radius
+        // 2.5/√(10² − 2.5²)·cot(22.5°)·100 ≈ 62 px, so about π·62² ≈ 12 000 pixels.
+        assert!((10_500..13_500).contains(&covered.len()), "{shader}: {} pixels", covered.len());
+        let cx = covered.iter().map(|p| p.0 as f64).sum::<f64>() / covered.len() as f64;
+        let cy = covered.iter().map(|p| p.1 as f64).sum::<f64>() / covered.len() as f64;
+        assert!((cx - 100.0).abs() < 1.5 && (cy - 100.0).abs() < 1.5, "{shader}: centroid ({cx}, {cy})");
+    }
+}
+
+#[test]
+fn a_model_without_uvs_is_refused_by_the_shaders_that_need_them() {
+    let dir = scratch("no_uvs");
+    let obj = dir.join("flat.obj");
+    std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let out = dir.join("x.png");
+    let o = tutor(&["render", "--shader", "texture", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_fails_naming(&o, "no texture coordinates");
+    assert!(!out.exists());
+    let o = tutor(&["render", "--shader", "phong", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "phong needs no uvs");
+}
+
+#[test]
+fn a_missing_or_unreadable_texture_is_named_and_nothing_is_written() {
+    let dir = scratch("bad_texture");
+    let not_image = dir.join("notes.png");
+    std::fs::write(&not_image, "not an image").unwrap();
+    let out = dir.join("x.png");
+    let o = tutor(&["render", "--shader", "texture", "--texture", not_image.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_fails_naming(&o, "notes.png is not a readable image");
+    let o = tutor(&["render", "--shader", "bump", "--height-map", "nowhere/h.jpg", "-o", out.to_str().unwrap()]);
+    assert_fails_naming(&o, "nowhere/h.jpg");
+    assert!(!out.exists());
+}
+
+#[test]
+fn zero_normals_are_counted_and_said_not_drawn_black_silently() {
+    let dir = scratch("zero_normals");
+    let obj = dir.join("zero.obj");
+    std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n").unwrap();
+    let out = dir.join("x.png");
+    let o = tutor(&["render", "--shader", "phong", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("zero or non-finite normal"), "{text}");
+}
+
+#[test]
+fn an_unwritable_output_is_reported() {
+    let dir = scratch("unwritable");
+    let file = dir.join("file");
+    std::fs::write(&file, "keep").unwrap();
+    let o = tutor(&["render", "--shader", "normal", "-o", file.join("x.png").to_str().unwrap()]);
+    assert_fails_naming(&o, "cannot write");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
+}
