@@ -113,16 +113,7 @@ impl ScreenTriangle {
     /// edge that is a top or left edge.
     #[inline]
     pub fn covers(&self, p: Vec2) -> bool {
-        let e = self.edge_values(p) * self.area2.signum();
-        self.inside(e)
-    }
-
-    #[inline]
-    fn inside(&self, oriented: Vec3) -> bool {
-        let test = |e: f32, edge: &Edge| e > 0.0 || (e == 0.0 && edge.owns_boundary);
-        test(oriented.x, &self.edges[0])
-            && test(oriented.y, &self.edges[1])
-            && test(oriented.z, &self.edges[2])
+        Scan::new(self).inside(self.edge_values(p) * self.area2.signum())
     }
 
     /// The pixels whose centres can lie in the triangle, clamped to a `width`×`height` image;
@@ -145,39 +136,74 @@ impl ScreenTriangle {
     /// `width`×`height` image, bottom row first, left to right.
     pub fn for_each_covered(&self, width: u32, height: u32, mut f: impl FnMut(u32, u32, Vec3)) {
         let Some(rect) = self.bounding_box(width, height) else { return };
-        // The edge functions of (2.1) split into a part constant along a row and a part that
-        // varies with x, each already multiplied by the orientation, so that interior values
-        // are positive. Multiplying by ±1 is exact: the values are bit for bit those of
-        // `edge_values`, and shared edges stay watertight.
-        let o = self.area2.signum();
-        let kx = self.edges.map(|e| (e.sign * o * e.d.y, e.origin.x));
-        let ky = self.edges.map(|e| (e.sign * o * e.d.x, e.origin.y));
-        let own = self.edges.map(|e| e.owns_boundary);
-        let inv_area = 1.0 / self.area2.abs();
+        let scan = Scan::new(self);
         for y in rect.y0..=rect.y1 {
-            let py = y as f32 + 0.5;
-            let row = [0, 1, 2].map(|i| ky[i].0 * (py - ky[i].1));
+            let row = scan.row(y);
             let mut entered = false;
             for x in rect.x0..=rect.x1 {
-                let px = x as f32 + 0.5;
-                let e = Vec3::new(
-                    row[0] - kx[0].0 * (px - kx[0].1),
-                    row[1] - kx[1].0 * (px - kx[1].1),
-                    row[2] - kx[2].0 * (px - kx[2].1),
-                );
-                // (2.3) Inside every edge, or exactly on one that is top or left.
-                let inside = (e.x > 0.0 || (own[0] && e.x >= 0.0))
-                    && (e.y > 0.0 || (own[1] && e.y >= 0.0))
-                    && (e.z > 0.0 || (own[2] && e.z >= 0.0));
-                if inside {
+                let e = scan.at(&row, x);
+                if scan.inside(e) {
                     entered = true;
-                    f(x, y, e * inv_area);
+                    f(x, y, e * scan.inv_area);
                 } else if entered {
                     // A triangle is convex: its pixels in a row are contiguous.
                     break;
                 }
             }
         }
+    }
+
+    /// The barycentrics at the centre of pixel (x, y), the same bits `for_each_covered` gives.
+    pub fn barycentric_at_pixel(&self, x: u32, y: u32) -> Vec3 {
+        let scan = Scan::new(self);
+        scan.at(&scan.row(y), x) * scan.inv_area
+    }
+}
+
+/// The edge functions of (2.1) split into a part constant along a row and a part that varies
+/// with x, each already multiplied by the orientation so that interior values are positive.
+/// Multiplying by ±1 is exact: the values are bit for bit those of `edge_values` times the
+/// orientation, so shared edges stay watertight.
+struct Scan {
+    kx: [(f32, f32); 3],
+    ky: [(f32, f32); 3],
+    own: [bool; 3],
+    inv_area: f32,
+}
+
+impl Scan {
+    fn new(t: &ScreenTriangle) -> Scan {
+        let o = t.area2.signum();
+        Scan {
+            kx: t.edges.map(|e| (e.sign * o * e.d.y, e.origin.x)),
+            ky: t.edges.map(|e| (e.sign * o * e.d.x, e.origin.y)),
+            own: t.edges.map(|e| e.owns_boundary),
+            inv_area: 1.0 / t.area2.abs(),
+        }
+    }
+
+    #[inline]
+    fn row(&self, y: u32) -> [f32; 3] {
+        let py = y as f32 + 0.5;
+        [0, 1, 2].map(|i| self.ky[i].0 * (py - self.ky[i].1))
+    }
+
+    #[inline]
+    fn at(&self, row: &[f32; 3], x: u32) -> Vec3 {
+        let px = x as f32 + 0.5;
+        Vec3::new(
+            row[0] - self.kx[0].0 * (px - self.kx[0].1),
+            row[1] - self.kx[1].0 * (px - self.kx[1].1),
+            row[2] - self.kx[2].0 * (px - self.kx[2].1),
+        )
+    }
+
+    /// (2.3) Inside every edge, or exactly on one that is a top or left edge.
+    #[inline]
+    fn inside(&self, e: Vec3) -> bool {
+        (e.x > 0.0 || (self.own[0] && e.x >= 0.0))
+            && (e.y > 0.0 || (self.own[1] && e.y >= 0.0))
+            && (e.z > 0.0 || (self.own[2] && e.z >= 0.0))
     }
 }
 
@@ -376,8 +402,15 @@ pub fn weights(bary_screen: Vec3, inv_w: Vec3, mode: Interpolation) -> Vec3 {
 }
 
 /// Draws triangles into `fb`: coverage, the depth test (smaller NDC z wins, ties keep the
-/// earlier triangle), then `shade` for each fragment that passes. Triangle ids are their index
-/// in `triangles`. Non-finite, degenerate and fully clipped triangles are skipped and counted.
+/// earlier triangle), then `shade` once for each pixel's visible fragment. Triangle ids are
+/// their index in `triangles`. Non-finite, degenerate and fully clipped triangles are skipped
+/// and counted.
+///
+/// It runs in two passes. Pass 1, visibility: every triangle's covered pixels go through the
+/// depth test, and each pixel remembers the triangle piece that won it. Pass 2, shading: each
+/// covered pixel is shaded once, with its winner's attributes. The image is the same as
+/// shading every fragment that passes the depth test as it arrives, but a pixel that several
+/// triangles cover is shaded once, not once per triangle.
 pub fn draw<I>(
     fb: &mut Framebuffer,
     triangles: I,
@@ -388,63 +421,62 @@ where
     I: IntoIterator<Item = [ClipVertex; 3]>,
 {
     let mut stats = DrawStats::default();
+    let (width, height) = (fb.width, fb.height);
+    // Pass 1: visibility.
+    let mut pieces: Vec<(Prepared, Scan, usize)> = Vec::new();
+    let mut winner = vec![u32::MAX; fb.depth.len()];
     for (id, tri) in triangles.into_iter().enumerate() {
         stats.triangles += 1;
-        let pieces = match prepare(&tri, fb.width, fb.height, settings.cull) {
-            Ok((pieces, clipped)) => {
+        match prepare(&tri, width, height, settings.cull) {
+            Ok((prepared, clipped)) => {
                 stats.clipped += clipped as usize;
-                pieces
+                for piece in prepared {
+                    let k = pieces.len() as u32;
+                    let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
+                    piece.screen.for_each_covered(width, height, |x, y, bary_screen| {
+                        stats.fragments += 1;
+                        // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
+                        let z_ndc = bary_screen.dot(z);
+                        let i = fb.index(x, y);
+                        if z_ndc < fb.depth[i] {
+                            fb.depth[i] = z_ndc;
+                            fb.id[i] = id as i32;
+                            winner[i] = k;
+                        }
+                    });
+                    pieces.push((piece, Scan::new(&piece.screen), id));
+                }
             }
-            Err(skip) => {
-                stats.count(skip);
-                continue;
-            }
-        };
-        for piece in &pieces {
-            draw_piece(fb, piece, id, settings.interpolation, &mut stats, &mut shade);
+            Err(skip) => stats.count(skip),
+        }
+    }
+    // Pass 2: shading, once per covered pixel.
+    for y in 0..height {
+        for x in 0..width {
+            let i = fb.index(x, y);
+            let Some((piece, scan, id)) = pieces.get(winner[i] as usize) else { continue };
+            // The same bits as pass 1 computed for this pixel.
+            let bary_screen = scan.at(&scan.row(y), x) * scan.inv_area;
+            let (corrected, view_depth) = perspective_weights(bary_screen, piece.inv_w);
+            let bary = match settings.interpolation {
+                Interpolation::Naive => bary_screen,
+                Interpolation::PerspectiveCorrect => corrected,
+            };
+            let fragment = Fragment {
+                x,
+                y,
+                z_ndc: fb.depth[i],
+                bary_screen,
+                bary,
+                view_depth,
+                varyings: Varyings::weighted(&piece.varyings, bary),
+                triangle: *id,
+                vertices: &piece.varyings,
+                inv_w: piece.inv_w,
+            };
+            fb.color[i] = shade(&fragment);
+            stats.shaded += 1;
         }
     }
     stats
-}
-
-fn draw_piece(
-    fb: &mut Framebuffer,
-    piece: &Prepared,
-    id: usize,
-    mode: Interpolation,
-    stats: &mut DrawStats,
-    shade: &mut impl FnMut(&Fragment) -> Vec3,
-) {
-    let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
-    let (width, height) = (fb.width, fb.height);
-    piece.screen.for_each_covered(width, height, |x, y, bary_screen| {
-        stats.fragments += 1;
-        // (3.4) NDC z is affine in screen space, so screen weights interpolate it exactly.
-        let z_ndc = bary_screen.dot(z);
-        let i = fb.index(x, y);
-        if !(z_ndc < fb.depth[i]) {
-            return;
-        }
-        let (corrected, view_depth) = perspective_weights(bary_screen, piece.inv_w);
-        let bary = match mode {
-            Interpolation::Naive => bary_screen,
-            Interpolation::PerspectiveCorrect => corrected,
-        };
-        let fragment = Fragment {
-            x,
-            y,
-            z_ndc,
-            bary_screen,
-            bary,
-            view_depth,
-            varyings: Varyings::weighted(&piece.varyings, bary),
-            triangle: id,
-            vertices: &piece.varyings,
-            inv_w: piece.inv_w,
-        };
-        fb.depth[i] = z_ndc;
-        fb.id[i] = id as i32;
-        fb.color[i] = shade(&fragment);
-        stats.shaded += 1;
-    });
 }
