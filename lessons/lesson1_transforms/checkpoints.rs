@@ -1,0 +1,430 @@
+//! The lesson's checkpoints: each a plain `fn() -> Outcome` with real numbers and a hint that
+//! names the likely mistake. `tutor check lesson1` and `tests/lesson1.rs` run these same ones.
+
+use glam::{Mat4, Vec3};
+
+use super::scene::{follow, frustum_corners, render_normals, v3, Projection, BACKGROUND};
+use crate::framebuffer::to_rgb8;
+use crate::lesson::{Checkpoint, Outcome};
+use crate::mesh::Mesh;
+use crate::pipeline::{triangles, vertex_stage, Matrices};
+use crate::raster::{prepare, Cull};
+use crate::transform::{
+    look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form, rotate_z, scale,
+    Frustum,
+};
+use crate::viewport::{image_row, screen_from_ndc, viewport};
+
+/// Every checkpoint of lesson 1, in teaching order.
+pub fn all() -> Vec<Checkpoint> {
+    vec![
+        Checkpoint {
+            name: "look_at_puts_the_eye_at_the_origin_looking_down_minus_z",
+            about: "(1.2) V·eye = 0, V·target on −z, up stays up",
+            check: look_at_puts_the_eye_at_the_origin_looking_down_minus_z,
+        },
+        Checkpoint {
+            name: "normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale",
+            about: "normals go through the inverse transpose",
+            check: normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale,
+        },
+        Checkpoint {
+            name: "orthographic_maps_the_box_corners_onto_the_cube",
+            about: "(1.3) box corners → (±1, ±1, ±1), near → −1",
+            check: orthographic_maps_the_box_corners_onto_the_cube,
+        },
+        Checkpoint {
+            name: "squish_keeps_near_and_far_planes_and_pushes_the_middle_back",
+            about: "(1.4) near and far stay, the middle moves toward far",
+            check: squish_keeps_near_and_far_planes_and_pushes_the_middle_back,
+        },
+        Checkpoint {
+            name: "persp_to_ortho_then_ortho_equals_the_closed_form",
+            about: "(1.5) M_ortho · M_persp→ortho = glFrustum",
+            check: persp_to_ortho_then_ortho_equals_the_closed_form,
+        },
+        Checkpoint {
+            name: "perspective_maps_near_and_far_corners_onto_the_cube",
+            about: "(1.5) the 8 frustum corners → (±1, ±1, ±1)",
+            check: perspective_maps_near_and_far_corners_onto_the_cube,
+        },
+        Checkpoint {
+            name: "points_inside_the_frustum_land_inside_the_cube",
+            about: "(1.5, 1.7) inside stays inside, outside stays outside",
+            check: points_inside_the_frustum_land_inside_the_cube,
+        },
+        Checkpoint {
+            name: "viewport_matrix_is_the_seeds",
+            about: "(1.6) the seed's matrix, (−1,−1) → (0,0), (1,1) → (W,H)",
+            check: viewport_matrix_is_the_seeds,
+        },
+        Checkpoint {
+            name: "lessons_chain_agrees_with_the_rasterizers_vertex_stage",
+            about: "(1.1) the hand-followed chain = vertex_stage + prepare",
+            check: lessons_chain_agrees_with_the_rasterizers_vertex_stage,
+        },
+        Checkpoint {
+            name: "model_up_is_up_in_the_image",
+            about: "+y in the model is up in the PNG (no upside-down cow)",
+            check: model_up_is_up_in_the_image,
+        },
+    ]
+}
+
+/// A matrix on one line, row by row: `[[a, b, c, d], …]`.
+fn inline_rows(m: &Mat4) -> String {
+    let rows: Vec<String> = (0..4)
+        .map(|i| {
+            let r = m.row(i);
+            format!("[{}, {}, {}, {}]", short(r.x), short(r.y), short(r.z), short(r.w))
+        })
+        .collect();
+    format!("[{}]", rows.join(", "))
+}
+
+fn short(v: f32) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
+/// The largest entry-wise difference of two matrices.
+fn max_diff(a: &Mat4, b: &Mat4) -> f32 {
+    (a.to_cols_array().iter().zip(b.to_cols_array().iter())).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+}
+
+/// The frusta the projection checks run on: a symmetric one (4:3) and an off-centre one,
+/// which catches a missing (r + l) or (t + b) term.
+fn test_frusta() -> [Frustum; 2] {
+    [Frustum::from_fov(60.0, 4.0 / 3.0, 0.5, 20.0), Frustum { l: -0.3, r: 0.5, b: -0.2, t: 0.4, near: 0.5, far: 10.0 }]
+}
+
+fn describe(f: &Frustum) -> String {
+    format!("l={} r={} b={} t={} near={} far={}", f.l, f.r, f.b, f.t, f.near, f.far)
+}
+
+/// The NDC point of a view-space point under `clip_from_view`.
+fn to_ndc(clip_from_view: &Mat4, p_view: Vec3) -> Vec3 {
+    let p_clip = *clip_from_view * p_view.extend(1.0);
+    // (1.7)
+    p_clip.truncate() / p_clip.w
+}
+
+/// The 8 cube corners in [`frustum_corners`]' order: near face (z = −1) first.
+fn cube_corners() -> [Vec3; 8] {
+    let xy = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+    std::array::from_fn(|k| Vec3::new(xy[k % 4].0, xy[k % 4].1, if k < 4 { -1.0 } else { 1.0 }))
+}
+
+/// The worst corner of a projection: (error, corner index, NDC).
+fn worst_corner(clip_from_view: &Mat4, f: &Frustum, kind: Projection) -> (f32, usize, Vec3) {
+    let want = cube_corners();
+    frustum_corners(f, kind)
+        .iter()
+        .enumerate()
+        .map(|(k, &p)| {
+            let got = to_ndc(clip_from_view, p);
+            ((got - want[k]).abs().max_element(), k, got)
+        })
+        .fold((0.0, 0, Vec3::ZERO), |a, b| if b.0 > a.0 || b.0.is_nan() { b } else { a })
+}
+
+fn look_at_puts_the_eye_at_the_origin_looking_down_minus_z() -> Outcome {
+    let (eye, target, up) = (Vec3::new(3.0, 2.0, 5.0), Vec3::new(-1.0, 0.5, 0.0), Vec3::Y);
+    let v = look_at(eye, target, up);
+    let e = v.transform_point3(eye);
+    let t = v.transform_point3(target);
+    let dist = (target - eye).length();
+    let u = v.transform_vector3(up);
+    let det = Mat4::from_mat3(glam::Mat3::from_mat4(v)).determinant();
+    let err = e.length().max((t - Vec3::new(0.0, 0.0, -dist)).length()).max(u.x.abs()).max((det - 1.0).abs());
+    Outcome::check(
+        err < 1e-4 && u.y > 0.0,
+        format!("look_at(eye {}, target {}, up +y)", v3(eye, 1), v3(target, 1)),
+        format!("V·eye = (0, 0, 0); V·target = (0, 0, −{dist:.4}); V·up has x = 0, y > 0; det R = 1"),
+        format!("V·eye = {}; V·target = {}; V·up = {}; det R = {det:.5}", v3(e, 4), v3(t, 4), v3(u, 4)),
+        "(1.2) look_at must translate by −eye FIRST and then rotate (R · T(−eye), in that order); the rows of R \
+         are the camera's right, up and −gaze. With +gaze as the third row the camera looks down +z and the model \
+         lands behind it; a left-handed cross product (up × gaze) mirrors x.",
+    )
+}
+
+fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() -> Outcome {
+    // The plane x + y = 0: normal (1, 1, 0)/√2, tangents (1, −1, 0) and (0, 0, 1).
+    let m = scale(Vec3::new(4.0, 1.0, 0.5)) * rotate_z(30.0);
+    let n = Vec3::new(1.0, 1.0, 0.0).normalize();
+    let tangents = [Vec3::new(1.0, -1.0, 0.0).normalize(), Vec3::Z];
+    let cos = |n2: Vec3| {
+        tangents.iter().map(|&t| m.transform_vector3(t).normalize().dot(n2.normalize()).abs()).fold(0.0, f32::max)
+    };
+    let good = cos(normal_matrix(m) * n);
+    let naive = cos(m.transform_vector3(n));
+    Outcome::check(
+        good < 1e-5,
+        "M = S(4, 1, 0.5)·R_z(30°); the plane x + y = 0 with normal (1, 1, 0)/√2",
+        "|cos(transformed normal, transformed tangent)| = 0 for both tangents",
+        format!("{good:.2e} with the inverse transpose (M·n would give {naive:.3})"),
+        "Normals are not points: under a non-uniform scale M·n tilts off the surface. Transform them with \
+         normal_matrix = (M⁻¹)ᵀ of the model-view matrix (its upper 3×3), then re-normalize.",
+    )
+}
+
+fn orthographic_maps_the_box_corners_onto_the_cube() -> Outcome {
+    let f = Frustum { l: -3.0, r: 1.0, b: -0.5, t: 2.5, near: 2.0, far: 7.0 };
+    let (err, k, got) = worst_corner(&orthographic(&f), &f, Projection::Orthographic);
+    let centre = to_ndc(&orthographic(&f), Vec3::new(-1.0, 1.0, -4.5));
+    let err = err.max(centre.length());
+    Outcome::check(
+        err < 1e-5,
+        format!("orthographic box {}", describe(&f)),
+        "corners → (±1, ±1, ±1) with the near face at z = −1; the box centre (−1, 1, −4.5) → (0, 0, 0)",
+        format!("worst corner #{k} → {}; centre → {}; error {err:.2e}", v3(got, 5), v3(centre, 5)),
+        "(1.3) Translate the box centre to the origin FIRST, then scale by 2/(r−l), 2/(t−b), −2/(far−near). \
+         A z scale of +2/(far−near) sends near to +1 (GAMES101's sign); scaling before translating moves the \
+         centre by the scaled amount.",
+    )
+}
+
+fn squish_keeps_near_and_far_planes_and_pushes_the_middle_back() -> Outcome {
+    let (n, f) = (1.0, 10.0);
+    let squish = |p: Vec3| {
+        // (1.4) then the divide.
+        let q = persp_to_ortho(n, f) * p.extend(1.0);
+        q.truncate() / q.w
+    };
+    let near_p = squish(Vec3::new(0.3, -0.2, -n));
+    let far_p = squish(Vec3::new(4.0, 2.0, -f));
+    let mid = squish(Vec3::new(0.0, 0.0, -(n + f) / 2.0));
+    let err = (near_p - Vec3::new(0.3, -0.2, -n)).length().max((far_p - Vec3::new(0.4, 0.2, -f)).length());
+    let expected_mid = -(n + f) + 2.0 * n * f / (n + f);
+    let passed = err < 1e-4 && (mid.z - expected_mid).abs() < 1e-4 && mid.z < -(n + f) / 2.0;
+    Outcome::check(
+        passed,
+        "M_persp→ortho(near 1, far 10), then ÷w, on (0.3, −0.2, −1), (4, 2, −10) and (0, 0, −5.5)",
+        format!("(0.3, −0.2, −1) unchanged; (4, 2, −10) → (0.4, 0.2, −10); z = −5.5 → {expected_mid:.4} (toward far)"),
+        format!("{}; {}; {}", v3(near_p, 4), v3(far_p, 4), v3(mid, 4)),
+        "(1.4) The squish is [[n,0,0,0],[0,n,0,0],[0,0,n+f,n·f],[0,0,−1,0]] (rows): x and y get n·x and n·y, \
+         w = −z, and the third row must keep z = −n and z = −f fixed after the divide. A sign slip in n·f or \
+         n+f moves the planes; forgetting w = −z skips the shrink of far things.",
+    )
+}
+
+fn persp_to_ortho_then_ortho_equals_the_closed_form() -> Outcome {
+    let results: Vec<(Frustum, f32, Mat4)> = test_frusta()
+        .into_iter()
+        .map(|f| (f, max_diff(&perspective(&f), &perspective_closed_form(&f)), perspective(&f)))
+        .collect();
+    let (f, err, m) = results.iter().copied().fold(results[0], |a, b| if b.1 > a.1 || b.1.is_nan() { b } else { a });
+    Outcome::check(
+        err < 1e-5,
+        format!("the frusta {} and {}", describe(&test_frusta()[0]), describe(&test_frusta()[1])),
+        "M_ortho · M_persp→ortho equal to the closed form entry by entry (|diff| < 1e-5)",
+        format!("largest |diff| {err:.2e} for {}; M_ortho · M_persp→ortho rows {}", describe(&f), inline_rows(&m)),
+        "(1.5) The product must be ortho · persp→ortho (squish first, it is on the right). The reverse order, a \
+         z scale sign flip in the orthographic step, or n·f / n+f swapped in the squish all show up here; the \
+         closed form's third row is (0, 0, −(f+n)/(f−n), −2fn/(f−n)) and its last row (0, 0, −1, 0).",
+    )
+}
+
+fn perspective_maps_near_and_far_corners_onto_the_cube() -> Outcome {
+    let worst = test_frusta().map(|f| (f, worst_corner(&perspective(&f), &f, Projection::Perspective)));
+    let (f, (err, k, got)) = if worst[1].1 .0 > worst[0].1 .0 || worst[1].1 .0.is_nan() { worst[1] } else { worst[0] };
+    let want = cube_corners()[k];
+    Outcome::check(
+        err < 1e-4,
+        format!("the 8 corners of the frusta {} and {}", describe(&test_frusta()[0]), describe(&test_frusta()[1])),
+        format!("each corner → (±1, ±1, ±1), near → z = −1, far → +1; e.g. corner #{k} → {}", v3(want, 0)),
+        format!("worst: corner #{k} of {} → {} (error {err:.2e})", describe(&f), v3(got, 5)),
+        "Near must land on z = −1 and far on +1 (OpenGL's convention, used by the rasterizer's depth test). \
+         Near and far swapped means the orthographic z scale has the wrong sign; x or y off only for the off-centre \
+         frustum means the (r+l)/2 or (t+b)/2 translation is missing; all coordinates scaled means the divide by w \
+         (1.7) was skipped.",
+    )
+}
+
+fn points_inside_the_frustum_land_inside_the_cube() -> Outcome {
+    let mut seed = 0x2545_f491_u32;
+    let mut next = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let (mut inside, mut outside, mut total_in, mut total_out) = (0, 0, 0, 0);
+    let mut first_bad: Option<(Vec3, Vec3, bool)> = None;
+    for f in test_frusta() {
+        let p = perspective(&f);
+        for _ in 0..500 {
+            // A point at distance d, at fractions (u, v) of the frustum's cross-section there; |u|, |v|
+            // and d within the frustum for the "inside" points, one of them beyond it for the others.
+            let d = f.near + (f.far - f.near) * (0.01 + 0.98 * next());
+            let (u, v) = (next() * 1.98 - 0.99, next() * 1.98 - 0.99);
+            let at = |u: f32, v: f32, d: f32| {
+                let k = d / f.near;
+                let (cx, cy) = ((f.l + f.r) / 2.0, (f.b + f.t) / 2.0);
+                Vec3::new((cx + u * (f.r - f.l) / 2.0) * k, (cy + v * (f.t - f.b) / 2.0) * k, -d)
+            };
+            let p_in = at(u, v, d);
+            let out_kind = (next() * 4.0) as u32;
+            let p_out = match out_kind {
+                0 => at(1.03 + next(), v, d),
+                1 => at(u, -1.03 - next(), d),
+                2 => at(u, v, f.near * (0.2 + 0.75 * next())),
+                _ => at(u, v, f.far * (1.05 + next())),
+            };
+            for (q, want_inside) in [(p_in, true), (p_out, false)] {
+                let ndc = to_ndc(&p, q);
+                let is_inside = ndc.abs().max_element() <= 1.0;
+                if want_inside {
+                    total_in += 1;
+                    inside += is_inside as usize;
+                } else {
+                    total_out += 1;
+                    outside += !is_inside as usize;
+                }
+                if is_inside != want_inside && first_bad.is_none() {
+                    first_bad = Some((q, ndc, want_inside));
+                }
+            }
+        }
+    }
+    let actual = match first_bad {
+        None => {
+            format!("{inside}/{total_in} inside points in the cube, {outside}/{total_out} outside points out of it")
+        }
+        Some((q, ndc, want)) => format!(
+            "{inside}/{total_in} inside, {outside}/{total_out} outside; first wrong: view {} → NDC {} (should be {})",
+            v3(q, 3),
+            v3(ndc, 3),
+            if want { "inside" } else { "outside" }
+        ),
+    };
+    Outcome::check(
+        first_bad.is_none(),
+        "1000 deterministic points inside and 1000 just outside the two test frusta",
+        format!("{total_in}/{total_in} inside points in [−1, 1]³, {total_out}/{total_out} outside points out of it"),
+        actual,
+        "After P and the divide (1.7) the frustum must be exactly the cube. Points too deep or too shallow in z: \
+         near/far swapped or w ≠ −z; too wide in x only: the aspect ratio went to y instead of x; everything \
+         inside: the divide by w was skipped or done twice.",
+    )
+}
+
+fn viewport_matrix_is_the_seeds() -> Outcome {
+    let (w, h) = (640u32, 480u32);
+    let (wf, hf) = (w as f32, h as f32);
+    let seed = Mat4::from_cols_array_2d(&[
+        [wf / 2.0, 0.0, 0.0, 0.0],
+        [0.0, hf / 2.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [wf / 2.0, hf / 2.0, 0.0, 1.0],
+    ]);
+    let m = viewport(w, h);
+    let bl = m.transform_point3(Vec3::new(-1.0, -1.0, 0.3));
+    let tr = m.transform_point3(Vec3::new(1.0, 1.0, -0.2));
+    let via_fn = screen_from_ndc(Vec3::new(0.5, -0.25, 0.7), w, h);
+    let via_m = m.transform_point3(Vec3::new(0.5, -0.25, 0.7));
+    let err = max_diff(&m, &seed)
+        .max((bl - Vec3::new(0.0, 0.0, 0.3)).length())
+        .max((tr - Vec3::new(wf, hf, -0.2)).length())
+        .max((via_fn - via_m).length());
+    Outcome::check(
+        err < 1e-4,
+        "viewport(640, 480); NDC (−1, −1, 0.3), (1, 1, −0.2), (0.5, −0.25, 0.7)",
+        format!("rows [[320,0,0,320],[0,240,0,240],[0,0,1,0],[0,0,0,1]]; (−1,−1) → (0, 0), (1,1) → ({w}, {h}), z kept; screen_from_ndc = the matrix"),
+        format!("rows {}; (−1,−1,0.3) → {}; (1,1,−0.2) → {}; screen_from_ndc {} vs matrix {}", inline_rows(&m), v3(bl, 2), v3(tr, 2), v3(via_fn, 2), v3(via_m, 2)),
+        "(1.6) The seed's matrix has W/2 and H/2 on the diagonal and W/2, H/2 in the LAST COLUMN (a translation; \
+         glam's from_cols takes columns, so it is the fourth array). (−1,−1) not at (0,0): the translation is \
+         missing or has the wrong sign; W and H swapped shows on this non-square image; −H/2 flips y here, which \
+         is the image's job, not the viewport's.",
+    )
+}
+
+/// A one-triangle mesh, apex up (+y), facing +z.
+fn upright_triangle() -> Mesh {
+    Mesh {
+        positions: vec![Vec3::new(-0.5, -0.5, 0.0), Vec3::new(0.5, -0.5, 0.0), Vec3::new(0.0, 0.7, 0.0)],
+        normals: vec![Vec3::Z; 3],
+        triangles: vec![[0, 1, 2]],
+        ..Mesh::default()
+    }
+}
+
+/// The matrices of the small checks: identity model, camera at (0, 0, 3), fov 45°, W/H aspect.
+fn small_camera(aspect: f32) -> Matrices {
+    Matrices {
+        world_from_model: Mat4::IDENTITY,
+        view_from_world: look_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y),
+        clip_from_view: perspective(&Frustum::from_fov(45.0, aspect, 0.5, 10.0)),
+    }
+}
+
+fn lessons_chain_agrees_with_the_rasterizers_vertex_stage() -> Outcome {
+    let (w, h) = (96, 64);
+    let mesh = upright_triangle();
+    let m = Matrices { world_from_model: rotate_z(20.0) * scale(Vec3::new(1.5, 1.0, 1.0)), ..small_camera(1.5) };
+    let verts = vertex_stage(&mesh, &m);
+    let tri = triangles(&mesh, &verts).next().expect("one triangle");
+    let mine: Vec<_> = mesh.positions.iter().map(|&p| follow(p, &m, w, h)).collect();
+    let clip_err = (0..3).map(|i| (verts[i].p_clip - mine[i].p_clip).abs().max_element()).fold(0.0, f32::max);
+    let (screen_err, theirs) = match prepare(&tri, w, h, Cull::None) {
+        Ok((pieces, _)) => {
+            let v = pieces[0].screen.v;
+            ((0..3).map(|i| (v[i] - mine[i].p_screen).abs().max_element()).fold(0.0, f32::max), v3(v[2], 3))
+        }
+        Err(skip) => (f32::INFINITY, format!("skipped: {skip:?}")),
+    };
+    Outcome::check(
+        clip_err < 1e-4 && screen_err < 1e-3,
+        format!("a triangle with M = R_z(20°)·S(1.5, 1, 1), camera at (0, 0, 3), {w}×{h}"),
+        format!("p_clip and p_screen equal; apex at {}", v3(mine[2].p_screen, 3)),
+        format!("max |Δ p_clip| {clip_err:.2e}, max |Δ p_screen| {screen_err:.2e}; rasterizer's apex at {theirs}"),
+        "(1.1) The chain is P · V · M · p, right to left: clip_from_view * view_from_world * world_from_model. \
+         Multiplying left to right (M · V · P) or dividing by w before the projection gives other numbers; the \
+         divide (1.7) comes after P and before the viewport (1.6).",
+    )
+}
+
+fn model_up_is_up_in_the_image() -> Outcome {
+    let (w, h) = (64u32, 48u32);
+    let mesh = upright_triangle();
+    let m = small_camera(w as f32 / h as f32);
+    let img = render_normals(&mesh, &m, w, h).to_image();
+    let bg = to_rgb8(BACKGROUND);
+    // Each covered image row with its number of covered pixels, top row first.
+    let rows: Vec<(u32, u32)> = (0..h)
+        .map(|r| (r, (0..w).filter(|&c| img.get_pixel(c, r).0 != bg).count() as u32))
+        .filter(|&(_, n)| n > 0)
+        .collect();
+    // Where a correct chain puts the apex and the base, worked out by hand: the triangle lies
+    // in the plane 3 units in front of the camera, so y_ndc = y / (3·tan 22.5°), then (1.6).
+    let screen_y = |y: f32| (y / (3.0 * 22.5f32.to_radians().tan()) + 1.0) * h as f32 / 2.0;
+    let (apex_y, base_y) = (screen_y(mesh.positions[2].y), screen_y(mesh.positions[0].y));
+    let (apex_row, base_row) = (image_row(apex_y, h), image_row(base_y, h));
+    let (passed, actual) = match (rows.first(), rows.last()) {
+        (Some(&(top, top_n)), Some(&(bottom, bottom_n))) => (
+            top < bottom
+                && top_n < bottom_n
+                && (0..=3).contains(&(top as i64 - apex_row))
+                && (bottom as i64 - base_row).abs() <= 1,
+            format!("covered rows {top}..{bottom}; {top_n} px wide at row {top}, {bottom_n} px wide at row {bottom}"),
+        ),
+        _ => (false, "no covered pixel in the image".to_string()),
+    };
+    Outcome::check(
+        passed,
+        format!("an upright triangle (apex at model +y) rendered {w}×{h}, camera at (0, 0, 3)"),
+        format!(
+            "the apex (screen y {:.2}) at the top, first covered row {apex_row}..{}; the base (y {:.2}) at row {base_row} ± 1; narrow at the top",
+            apex_y,
+            apex_row + 3,
+            base_y
+        ),
+        actual,
+        "This is the \"upside-down cow\" mistake: screen y is up (the viewport puts NDC y = +1 at y = H) but PNG \
+         rows go down, so the flip row = H − 1 − y must happen exactly once, when the image is written. Here it \
+         was forgotten, or done twice (e.g. a −H/2 in the viewport AND the flip in to_image).",
+    )
+}

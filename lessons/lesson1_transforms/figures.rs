@@ -1,0 +1,290 @@
+//! Figures 1 and 2: the model's wireframe in world, view, NDC and screen space, and the
+//! rasterized frame under the orthographic and the perspective projection.
+
+use glam::{Vec2, Vec3};
+
+use super::plot::{observe, observed_bounds, thin_line, wire_style, Plot, FRAME, FRUSTUM};
+use super::scene::{frustum_corners, unique_edges, v3, Projection, Scene, Stages, BOX_EDGES};
+use crate::figure::{panels, Panel};
+use crate::framebuffer::Framebuffer;
+use crate::lesson::{Figure, Number, Picture};
+use crate::overlay::{Anchor, Overlay, Style};
+
+/// Side of each panel of figure 1, in pixels.
+const PANEL: u32 = 430;
+
+/// Figure 1: four panels, one per space.
+pub fn spaces_figure(scene: &Scene) -> Figure {
+    let stages = scene.follow_all(&scene.matrices);
+    let edges = unique_edges(&scene.mesh);
+    let panels_ = [
+        Panel::new(world_panel(scene, &stages, &edges), "world: after M (the camera drawn)"),
+        Panel::new(view_panel(scene, &stages, &edges), "view: after V, camera at the origin"),
+        Panel::new(ndc_panel(&stages, &edges), "NDC: after P and ÷w, the cube [−1, 1]³"),
+        Panel::new(screen_panel(scene, &stages, &edges), "screen: after the viewport, pixels"),
+    ];
+    let (lo, hi) = super::scene::ranges(stages.iter().map(|s| s.p_ndc));
+    Figure {
+        file: "lesson1_spaces.png".into(),
+        title: "One model, four spaces".into(),
+        caption: format!(
+            "The same wireframe after each matrix of the chain (1.1). The three 3-D panels are seen by a fixed \
+             outside observer through an oblique (cabinet) projection: x to the right, y up, z drawn toward the \
+             lower left at half length; it is not the camera's projection, only a way to look at each space. \
+             World: the model placed by M, the camera at {eye} with its own small axes and its frustum (orange, \
+             near {n}, far {f}). View: V (1.2) moved the camera to the origin and turned it to look down −z; the \
+             frustum now lies along −z. NDC: P (1.3–1.5) and the divide (1.7) squeezed the frustum into the cube; \
+             the part of the model nearer the camera grew. NDC z points away from the camera (near → −1, far → +1), \
+             so the near face is drawn up-right. Screen: the viewport (1.6) stretched x and y to {w}×{h} pixels, y up; \
+             z is kept for the depth test. Axes: x red, y green, z blue.",
+            eye = v3(scene.camera.eye, 1),
+            n = scene.camera.near,
+            f = scene.camera.far,
+            w = scene.width,
+            h = scene.height
+        ),
+        tags: vec!["1.1", "1.2", "1.3", "1.5", "1.6", "1.7"],
+        numbers: vec![
+            Number::new("NDC x range of the mesh", format!("[{:.3}, {:.3}]", lo.x, hi.x)),
+            Number::new("NDC y range of the mesh", format!("[{:.3}, {:.3}]", lo.y, hi.y)),
+            Number::new("NDC z range of the mesh", format!("[{:.3}, {:.3}]", lo.z, hi.z)),
+            Number::new("edges drawn", edges.len()),
+        ],
+        picture: Picture::Png(panels(&panels_, 2)),
+    }
+}
+
+fn wireframe(plot: &mut Plot, points: &[Vec3], edges: &[[u32; 2]]) {
+    let style = wire_style(edges.len());
+    for &[a, b] in edges {
+        let (a, b) = (points[a as usize], points[b as usize]);
+        if a.is_finite() && b.is_finite() {
+            plot.wire3(a, b, style);
+        }
+    }
+}
+
+fn frustum_lines(plot: &mut Plot, corners: &[Vec3; 8], apex: Option<Vec3>) {
+    for [a, b] in BOX_EDGES {
+        if apex.is_some() && a < 4 && b >= 4 {
+            continue;
+        }
+        plot.segment3(corners[a], corners[b], FRUSTUM);
+    }
+    if let Some(eye) = apex {
+        for far in &corners[4..] {
+            plot.segment3(eye, *far, FRUSTUM.with_width(1.0));
+        }
+    }
+}
+
+fn world_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
+    let world_from_view = scene.matrices.view_from_world.inverse();
+    let corners =
+        frustum_corners(&scene.frustum(), Projection::Perspective).map(|p| world_from_view.transform_point3(p));
+    let eye = scene.camera.eye;
+    let points: Vec<Vec3> = stages.iter().map(|s| s.p_world).collect();
+    let extra = [eye, Vec3::X * 1.6, Vec3::Y * 1.6, Vec3::Z * 1.6];
+    let (lo, hi) = observed_bounds(points.iter().chain(&corners).chain(&extra).copied());
+    let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
+    wireframe(&mut plot, &points, edges);
+    frustum_lines(&mut plot, &corners, Some(eye));
+    plot.axes3(Vec3::ZERO, 1.6, ["x", "y", "z"]);
+    // The camera's own axes (right, up, back): the rotation of (1.2) turns them onto x, y, z.
+    let styles = [Style::AXIS_X, Style::AXIS_Y, Style::AXIS_Z];
+    for (k, style) in styles.into_iter().enumerate() {
+        let dir = world_from_view.transform_vector3(Vec3::AXES[k]) * 0.7;
+        plot.arrow(observe(eye), observe(eye + dir), style.with_width(1.5));
+    }
+    plot.point(observe(eye), 4.0, Style::MARK);
+    plot.colored(observe(eye), (-85.0, 44.0), &format!("eye {}", v3(eye, 1)), [255, 255, 255, 255]);
+    plot.overlay().legend(&["world space", "orange: the camera's frustum"]);
+    plot.into_image()
+}
+
+fn view_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
+    let f = scene.frustum();
+    let corners = frustum_corners(&f, Projection::Perspective);
+    let points: Vec<Vec3> = stages.iter().map(|s| s.p_view).collect();
+    let extra = [Vec3::ZERO, Vec3::Z * 1.2];
+    let (lo, hi) = observed_bounds(points.iter().chain(&corners).chain(&extra).copied());
+    let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
+    wireframe(&mut plot, &points, edges);
+    frustum_lines(&mut plot, &corners, Some(Vec3::ZERO));
+    plot.axes3(Vec3::ZERO, 0.5, ["x", "y", "z"]);
+    plot.point(Vec2::ZERO, 4.0, Style::MARK);
+    plot.label(observe(corners[1]), &format!("near z = −{}", f.near), Anchor::BelowRight);
+    plot.label(observe(corners[5]), &format!("far z = −{}", f.far), Anchor::BelowRight);
+    plot.overlay().legend(&["view space: the camera (red dot) at the origin,", "looking down −z"]);
+    plot.into_image()
+}
+
+fn ndc_panel(stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
+    let cube = frustum_corners(
+        &crate::transform::Frustum { l: -1.0, r: 1.0, b: -1.0, t: 1.0, near: 1.0, far: -1.0 },
+        Projection::Orthographic,
+    );
+    let points: Vec<Vec3> = stages.iter().map(|s| s.p_ndc).collect();
+    let extra = [Vec3::X * 1.5, Vec3::Y * 1.5, Vec3::Z * 1.5];
+    let (lo, hi) = observed_bounds(points.iter().chain(&cube).chain(&extra).copied());
+    let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
+    wireframe(&mut plot, &points, edges);
+    for [a, b] in BOX_EDGES {
+        plot.segment3(cube[a], cube[b], FRAME.with_width(1.0));
+    }
+    plot.axes3(Vec3::ZERO, 1.5, ["x", "y", "z"]);
+    plot.label(observe(cube[2]), "near face z = −1", Anchor::AboveLeft);
+    plot.label(observe(cube[4]), "far face z = +1", Anchor::BelowRight);
+    plot.label(observe(cube[0]), "(−1, −1, −1)", Anchor::BelowRight);
+    plot.overlay().legend(&["NDC: the cube [−1, 1]³"]);
+    plot.into_image()
+}
+
+fn screen_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
+    let (w, h) = (scene.width as f32, scene.height as f32);
+    let mut plot = Plot::with_margins(PANEL, PANEL, Vec2::ZERO, Vec2::new(w, h) * 1.1, [40.0, 16.0, 36.0, 34.0]);
+    let style = wire_style(edges.len());
+    for &[a, b] in edges {
+        let (a, b) = (stages[a as usize].p_screen, stages[b as usize].p_screen);
+        plot.wire(a.truncate(), b.truncate(), style);
+    }
+    let rect = [Vec2::ZERO, Vec2::new(w, 0.0), Vec2::new(w, h), Vec2::new(0.0, h)];
+    for k in 0..4 {
+        plot.segment(rect[k], rect[(k + 1) % 4], FRAME.with_width(1.0));
+    }
+    plot.arrow(Vec2::ZERO, Vec2::new(w * 1.1, 0.0), Style::AXIS_X);
+    plot.arrow(Vec2::ZERO, Vec2::new(0.0, h * 1.1), Style::AXIS_Y);
+    plot.colored(Vec2::new(w * 1.1, 0.0), (-50.0, -26.0), "x (px)", Style::AXIS_X.rgba);
+    plot.colored(Vec2::new(0.0, h * 1.1), (4.0, -4.0), "y (px), up", Style::AXIS_Y.rgba);
+    plot.colored(Vec2::ZERO, (-30.0, 4.0), "(0, 0)", [255, 255, 255, 255]);
+    plot.colored(Vec2::new(w, 0.0), (-20.0, 4.0), &format!("W = {}", scene.width), [255, 255, 255, 255]);
+    plot.colored(Vec2::new(0.0, h), (-38.0, -8.0), &format!("H = {}", scene.height), [255, 255, 255, 255]);
+    plot.overlay().legend(&["screen: z (NDC) kept for depth"]);
+    plot.into_image()
+}
+
+/// The edges whose midpoint passes the frame's depth test (a hidden-line wireframe).
+fn visible_edges(fb: &Framebuffer, stages: &[Stages], edges: &[[u32; 2]]) -> Vec<(Vec2, Vec2)> {
+    let (lo, hi) = fb
+        .depth
+        .iter()
+        .filter(|d| d.is_finite())
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &d| (l.min(d), h.max(d)));
+    let eps = ((hi - lo) * 0.02).max(1e-4);
+    edges
+        .iter()
+        .filter_map(|&[a, b]| {
+            let (a, b) = (stages[a as usize].p_screen, stages[b as usize].p_screen);
+            let m = (a + b) / 2.0;
+            let (x, y) = (m.x.floor(), m.y.floor());
+            if !(m.is_finite() && x >= 0.0 && y >= 0.0 && x < fb.width as f32 && y < fb.height as f32) {
+                return None;
+            }
+            let depth = fb.depth[fb.index(x as u32, y as u32)];
+            (m.z <= depth + eps).then_some((a.truncate(), b.truncate()))
+        })
+        .collect()
+}
+
+/// The model-space bounding box's 8 corners (in [`frustum_corners`]' order).
+pub fn model_box(scene: &Scene) -> [Vec3; 8] {
+    let (lo, hi) = super::scene::ranges(scene.mesh.positions.iter().copied());
+    let f = crate::transform::Frustum { l: lo.x, r: hi.x, b: lo.y, t: hi.y, near: -hi.z, far: -lo.z };
+    frustum_corners(&f, Projection::Orthographic)
+}
+
+/// One frame with its hidden-line wireframe and the model's bounding box drawn over it.
+fn annotated_render(scene: &Scene, projection: Projection, fb: &Framebuffer, name: &str) -> image::RgbaImage {
+    let m = scene.matrices_for(projection);
+    let stages = scene.follow_all(&m);
+    let edges = unique_edges(&scene.mesh);
+    let mut img = fb.to_image();
+    let style = wire_style(edges.len() / 2);
+    let h = fb.height as f32;
+    for (a, b) in visible_edges(fb, &stages, &edges) {
+        thin_line(&mut img, Vec2::new(a.x, h - a.y), Vec2::new(b.x, h - b.y), style.rgba);
+    }
+    let mut overlay = Overlay::from_image(&img, 1);
+    let box_stages = model_box(scene).map(|p| scene.follow(p, &m));
+    let corners = box_stages.map(|s| s.p_screen.truncate());
+    for [a, b] in BOX_EDGES {
+        overlay.segment(corners[a], corners[b], Style::EDGE.with_width(1.5));
+    }
+    // The box's vertical edges nearest to and farthest from the camera, with their lengths.
+    let vertical = [[0, 3], [1, 2], [4, 7], [5, 6]];
+    let depth = |[a, b]: [usize; 2]| box_stages[a].p_view.z + box_stages[b].p_view.z;
+    let near = vertical.iter().copied().fold(vertical[0], |x, e| if depth(e) > depth(x) { e } else { x });
+    let far = vertical.iter().copied().fold(vertical[0], |x, e| if depth(e) < depth(x) { e } else { x });
+    for (e, what) in [(near, "near edge"), (far, "far edge")] {
+        let (a, b) = (corners[e[0]], corners[e[1]]);
+        overlay.segment(a, b, Style::MARK.with_width(2.5));
+        overlay.label((a + b) / 2.0, &format!("{what} {:.0} px", (a - b).length()), Anchor::AboveRight);
+    }
+    overlay.legend(&[name, "yellow: the model's bounding box", "red: its nearest and farthest vertical edges"]);
+    overlay.into_image()
+}
+
+/// Pixels per world unit of a short vertical segment at `p_view`, under `projection`.
+pub fn pixels_per_unit(scene: &Scene, projection: Projection, p_view: Vec3) -> f32 {
+    let m = scene.matrices_for(projection);
+    let screen = |p: Vec3| {
+        let p_clip = m.clip_from_view * p.extend(1.0);
+        scene.screen_from_ndc().transform_point3(p_clip.truncate() / p_clip.w)
+    };
+    let d = 0.01;
+    (screen(p_view + Vec3::Y * d) - screen(p_view)).length() / d
+}
+
+/// Figure 2: the same camera through both projections.
+pub fn projections_figure(scene: &Scene, persp: &Framebuffer, ortho: &Framebuffer) -> Figure {
+    let ortho_box = scene.ortho_box();
+    let views: Vec<Vec3> = scene.follow_all(&scene.matrices).iter().map(|s| s.p_view).collect();
+    let nearest = views.iter().copied().fold(Vec3::splat(f32::NEG_INFINITY), |a, p| if p.z > a.z { p } else { a });
+    let farthest = views.iter().copied().fold(Vec3::splat(f32::INFINITY), |a, p| if p.z < a.z { p } else { a });
+    let ppu = |proj, p| pixels_per_unit(scene, proj, p);
+    let (pn, pf) = (ppu(Projection::Perspective, nearest), ppu(Projection::Perspective, farthest));
+    let (on, of) = (ppu(Projection::Orthographic, nearest), ppu(Projection::Orthographic, farthest));
+    let picture = panels(
+        &[
+            Panel::new(
+                annotated_render(scene, Projection::Orthographic, ortho, "orthographic (1.3)"),
+                "orthographic: M_ortho only",
+            ),
+            Panel::new(
+                annotated_render(scene, Projection::Perspective, persp, "perspective (1.5)"),
+                "perspective: M_ortho · M_persp→ortho",
+            ),
+        ],
+        2,
+    );
+    Figure {
+        file: "lesson1_ortho_vs_persp.png".into(),
+        title: "Orthographic versus perspective".into(),
+        caption: format!(
+            "The rasterizer's frame of the same model from the same camera, shaded by the view-space normal \
+             ((n + 1)/2 as RGB), with the visible edges drawn over it. Left, the orthographic box \
+             [{:.2}, {:.2}]×[{:.2}, {:.2}] (the frustum's cross-section at the target, so the sizes match): \
+             the bounding box's parallel edges stay parallel and its nearest and farthest vertical edges (red) have \
+             the same length in pixels. Right, perspective: the squish (1.4) shrinks x and y by near/(−z), so the \
+             parallel edges converge and the nearer edge is drawn longer, by the ratio of the two distances.",
+            ortho_box.l, ortho_box.r, ortho_box.b, ortho_box.t
+        ),
+        tags: vec!["1.3", "1.4", "1.5"],
+        numbers: vec![
+            Number::new(
+                format!("perspective: px per unit at the nearest vertex (depth {:.2})", -nearest.z),
+                format!("{pn:.1}"),
+            ),
+            Number::new(
+                format!("perspective: px per unit at the farthest vertex (depth {:.2})", -farthest.z),
+                format!("{pf:.1}"),
+            ),
+            Number::new(
+                "perspective: near/far size ratio (= far depth / near depth)",
+                format!("{:.3} (depths: {:.3})", pn / pf, farthest.z / nearest.z),
+            ),
+            Number::new("orthographic: px per unit, nearest / farthest", format!("{on:.1} / {of:.1}")),
+        ],
+        picture: Picture::Png(picture),
+    }
+}

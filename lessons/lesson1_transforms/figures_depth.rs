@@ -1,0 +1,255 @@
+//! Figures 4 and 5: the squish persp→ortho seen from the side, and where depth goes — near
+//! → −1, far → +1, and how unevenly the distances in between are spread.
+
+use glam::{Vec2, Vec3, Vec4};
+
+use super::plot::{Plot, FRAME, FRUSTUM};
+use super::scene::{unique_edges, Scene};
+use crate::figure::{colormap, panels, Panel};
+use crate::framebuffer::to_rgb8;
+use crate::lesson::{Figure, Number, Picture};
+use crate::overlay::{Anchor, Style};
+use crate::transform::{orthographic, persp_to_ortho, Frustum};
+
+/// Number of depth slices drawn in the side views.
+const SLICES: usize = 5;
+/// The rays through the eye, as fractions of the frustum's half-height.
+const RAYS: [f32; 5] = [-1.0, -0.5, 0.0, 0.5, 1.0];
+
+/// Where a view-space point goes at each step: the box after the squish (÷w) and the cube.
+fn squish_steps(f: &Frustum, p_view: Vec3) -> (Vec3, Vec3) {
+    // (1.4) The squish, then the divide: the frustum becomes the box [l, r]×[b, t]×[−far, −near].
+    let p = persp_to_ortho(f.near, f.far) * p_view.extend(1.0);
+    let p_box = p.truncate() / p.w;
+    // (1.3) The box onto the cube.
+    let p_ndc = orthographic(f).transform_point3(p_box);
+    (p_box, p_ndc)
+}
+
+/// The three coordinates of a side view: (depth to the right, y up).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Side {
+    View,
+    Box,
+    Ndc,
+}
+
+fn side(p_view: Vec3, f: &Frustum, which: Side) -> Vec2 {
+    let (b, n) = squish_steps(f, p_view);
+    match which {
+        Side::View => Vec2::new(-p_view.z, p_view.y),
+        Side::Box => Vec2::new(-b.z, b.y),
+        Side::Ndc => Vec2::new(n.z, n.y),
+    }
+}
+
+fn slice_depth(f: &Frustum, k: usize) -> f32 {
+    f.near + (f.far - f.near) * k as f32 / (SLICES - 1) as f32
+}
+
+fn rgba(c: Vec3) -> [u8; 4] {
+    let [r, g, b] = to_rgb8(c);
+    [r, g, b, 255]
+}
+
+fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) -> image::RgbaImage {
+    let f = scene.frustum();
+    let tf = f.t * f.far / f.near;
+    let (lo, hi) = match which {
+        Side::View | Side::Box => (Vec2::new(0.0, -tf), Vec2::new(f.far, tf)),
+        Side::Ndc => (Vec2::new(-1.0, -1.0), Vec2::new(1.0, 1.0)),
+    };
+    let margins = [24.0, 24.0, 58.0, 80.0];
+    // The box is thin (the near plane's height); it is stretched vertically to be readable.
+    let mut plot = match which {
+        Side::Box => Plot::stretched(380, 340, Vec2::new(0.0, -f.t * 1.2), Vec2::new(f.far, f.t * 1.2), margins),
+        _ => Plot::with_margins(380, 340, lo, hi, margins),
+    };
+    // The mesh, seen from the side, faintly.
+    let pts: Vec<Vec2> = views.iter().map(|&p| side(p, &f, which)).collect();
+    let wire = Style::solid([200, 200, 210, 40], 0.6);
+    for &[a, b] in edges {
+        plot.wire(pts[a as usize], pts[b as usize], wire);
+    }
+    // The rays through the eye: straight lines that the squish makes parallel.
+    for &r in &RAYS {
+        let a = Vec3::new(0.0, r * f.t, -f.near);
+        let b = a * (f.far / f.near);
+        let style = if r.abs() == 1.0 { FRUSTUM } else { Style::solid([255, 190, 70, 120], 1.0) };
+        if which == Side::View {
+            plot.segment(Vec2::ZERO, side(b, &f, which), style.with_width(1.0));
+        }
+        plot.segment(side(a, &f, which), side(b, &f, which), style);
+    }
+    // Depth slices, coloured by their distance so they can be followed across the panels.
+    for k in 0..SLICES {
+        let d = slice_depth(&f, k);
+        let h = f.t * d / f.near;
+        let c = rgba(colormap(0.4 + 0.6 * k as f32 / (SLICES - 1) as f32));
+        let (a, b) = (side(Vec3::new(0.0, -h, -d), &f, which), side(Vec3::new(0.0, h, -d), &f, which));
+        plot.segment(a, b, Style::solid(c, 2.0));
+        let text = match which {
+            Side::View => format!("{d:.2}"),
+            Side::Box => format!("{:.2}", a.x),
+            Side::Ndc => format!("{:.2}", a.x),
+        };
+        // Even slices labelled below, odd ones above, so neighbours do not collide.
+        if k % 2 == 0 {
+            plot.colored(a, (-14.0, 6.0), &text, c);
+        } else {
+            plot.colored(b, (-14.0, -26.0), &text, c);
+        }
+    }
+    let (title, xlabel, ylabel) = match which {
+        Side::View => ("view space: the frustum", "distance −z →, y ↑", ""),
+        Side::Box => ("(1.4) squished and ÷w: a box", "−z′ →, y′ ↑ (y stretched ×", ")"),
+        Side::Ndc => ("(1.3) then the cube", "z_ndc →, y_ndc ↑", ""),
+    };
+    if which == Side::View {
+        plot.point(Vec2::ZERO, 4.0, Style::MARK);
+        plot.label(Vec2::ZERO, "eye", Anchor::AboveRight);
+    }
+    if which == Side::Ndc {
+        let sq = [Vec2::new(-1.0, -1.0), Vec2::new(1.0, -1.0), Vec2::new(1.0, 1.0), Vec2::new(-1.0, 1.0)];
+        plot.polygon(&sq, FRAME.with_width(1.0), None);
+    }
+    let axes = if which == Side::Box {
+        let stretch = plot.y_scale() / plot.x_scale();
+        format!("{xlabel}{stretch:.1}{ylabel}")
+    } else {
+        xlabel.to_string()
+    };
+    plot.overlay().legend(&[title, &axes]);
+    plot.into_image()
+}
+
+/// Figure 4: the frustum, the box and the cube, seen from the side (x = 0 plane).
+pub fn squish_figure(scene: &Scene) -> Figure {
+    let f = scene.frustum();
+    let views: Vec<Vec3> = scene.follow_all(&scene.matrices).iter().map(|s| s.p_view).collect();
+    let edges = unique_edges(&scene.mesh);
+    let mid = (f.near + f.far) / 2.0;
+    let (b, n) = squish_steps(&f, Vec3::new(0.0, 0.0, -mid));
+    let picture = panels(
+        &[
+            Panel::new(side_panel(scene, Side::View, &views, &edges), "view space (side)"),
+            Panel::new(side_panel(scene, Side::Box, &views, &edges), "after M_persp→ortho and ÷w"),
+            Panel::new(side_panel(scene, Side::Ndc, &views, &edges), "after M_ortho: NDC"),
+        ],
+        3,
+    );
+    Figure {
+        file: "lesson1_squish.png".into(),
+        title: "Perspective the course's way: squish the frustum, then the box to the cube".into(),
+        caption: format!(
+            "Side views (the y–z plane; depth to the right, y up) of the frustum, the model (faint) and sample \
+             lines. Left: orange rays through the eye bound the frustum; coloured slices at equal distances from \
+             near {n} to far {fa}, labelled with their distance. Middle: M_persp→ortho (1.4) followed by the divide \
+             makes the rays parallel and the frustum a box; the near and far slices stay where they were, but the \
+             ones between are pushed toward the far plane (labels: their new −z′). Right: M_ortho (1.3) maps the \
+             box onto the square [−1, 1]²: near → −1, far → +1. The two steps together are M_persp (1.5).",
+            n = f.near,
+            fa = f.far
+        ),
+        tags: vec!["1.3", "1.4", "1.5", "1.7"],
+        numbers: vec![
+            Number::new("middle slice: distance", format!("{mid:.3}")),
+            Number::new("middle slice after the squish: −z′", format!("{:.3} (pushed toward far {})", -b.z, f.far)),
+            Number::new("middle slice in NDC: z", format!("{:.3} (not 0)", n.z)),
+        ],
+        picture: Picture::Png(picture),
+    }
+}
+
+/// NDC z of a point at distance `d` in front of a perspective camera with `near`, `far`.
+pub fn ndc_depth(near: f32, far: f32, d: f32) -> f32 {
+    let p = crate::transform::perspective(&Frustum { l: -1.0, r: 1.0, b: -1.0, t: 1.0, near, far })
+        * Vec4::new(0.0, 0.0, -d, 1.0);
+    // (1.7)
+    p.z / p.w
+}
+
+fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::RgbaImage {
+    let lo = Vec2::new(0.0, -1.0);
+    let hi = Vec2::new(far, 1.0);
+    let mut plot = Plot::stretched(520, 340, lo, hi, [56.0, 24.0, 46.0, 64.0]);
+    // Axes and the grid lines z = −1, 0, +1.
+    for (y, t) in [(-1.0f32, "−1"), (0.0, "0"), (1.0, "+1")] {
+        plot.segment(Vec2::new(0.0, y), Vec2::new(far, y), Style::GRID);
+        plot.colored(Vec2::new(0.0, y), (-36.0, -9.0), t, [220, 220, 220, 255]);
+    }
+    plot.arrow(Vec2::new(0.0, -1.0), Vec2::new(far, -1.0), Style::AXIS_Z.with_width(1.5));
+    plot.colored(Vec2::new(far, -1.0), (-150.0, 8.0), "distance d = −z_view →", Style::AXIS_Z.rgba);
+    plot.colored(Vec2::new(0.0, -1.0), (-4.0, 8.0), "0", [220, 220, 220, 255]);
+    // The model's depth range, as a band.
+    let band = [Vec2::new(model.0, -1.0), Vec2::new(model.1, -1.0), Vec2::new(model.1, 1.0), Vec2::new(model.0, 1.0)];
+    plot.polygon(&band, Style::solid([255, 220, 60, 90], 1.0), Some([255, 220, 60, 40]));
+    let (z0, z1) = (ndc_depth(near, far, model.0), ndc_depth(near, far, model.1));
+    plot.colored(Vec2::new(model.1, -0.35), (6.0, -9.0), &format!("model: z ∈ [{z0:.3}, {z1:.3}]"), Style::EDGE.rgba);
+    // Orthographic: z is linear in d. Perspective: z = (f+n)/(f−n) − 2fn/((f−n)·d).
+    plot.segment(
+        Vec2::new(near, -1.0),
+        Vec2::new(far, 1.0),
+        Style { rgba: [180, 180, 180, 255], width: 1.5, dashed: true },
+    );
+    let curve: Vec<Vec2> = (0..=200)
+        .map(|i| {
+            let d = near * (far / near).powf(i as f32 / 200.0);
+            Vec2::new(d, ndc_depth(near, far, d))
+        })
+        .collect();
+    plot.polyline(&curve, Style::solid([90, 200, 255, 255], 2.5));
+    plot.point(Vec2::new(near, -1.0), 4.0, Style::MARK);
+    plot.point(Vec2::new(far, 1.0), 4.0, Style::MARK);
+    plot.label(Vec2::new(near, -1.0), &format!("near {near} → −1"), Anchor::AboveRight);
+    plot.label(Vec2::new(far, 1.0), &format!("far {far} → +1"), Anchor::BelowRight);
+    plot.overlay().legend(&[title, "NDC z against distance; blue: perspective, dashed: orthographic"]);
+    plot.into_image()
+}
+
+/// Figure 5: NDC z against distance for the lesson's camera and for the course's.
+pub fn depth_figure(scene: &Scene) -> Figure {
+    let views: Vec<Vec3> = scene.follow_all(&scene.matrices).iter().map(|s| s.p_view).collect();
+    let d_min = views.iter().map(|p| -p.z).fold(f32::INFINITY, f32::min);
+    let d_max = views.iter().map(|p| -p.z).fold(f32::NEG_INFINITY, f32::max);
+    let (n, f) = (scene.camera.near, scene.camera.far);
+    let (cn, cf) = (0.1, 50.0);
+    let picture = panels(
+        &[
+            Panel::new(
+                depth_panel(n, f, (d_min, d_max), &format!("this lesson: near {n}, far {f}")),
+                "the lesson's camera",
+            ),
+            Panel::new(depth_panel(cn, cf, (d_min, d_max), "the course's: near 0.1, far 50"), "GAMES101's camera"),
+        ],
+        2,
+    );
+    let share = |near: f32, far: f32| (ndc_depth(near, far, d_max) - ndc_depth(near, far, d_min)) / 2.0 * 100.0;
+    Figure {
+        file: "lesson1_depth.png".into(),
+        title: "Near → −1, far → +1, and the uneven spread in between".into(),
+        caption: format!(
+            "NDC z against the distance in front of the camera. Both projections send the near plane to −1 and the \
+             far plane to +1 (red dots). The orthographic z (dashed) is linear in the distance; the perspective z \
+             (blue) is (f+n)/(f−n) − 2fn/((f−n)·d), a hyperbola in d: most of [−1, 1] is spent just behind the near \
+             plane. The yellow band is the model's distance range [{d_min:.2}, {d_max:.2}]: with this lesson's near and \
+             far it spans {:.0}% of the depth range; with the course's near 0.1 and far 50 it is squeezed into {:.1}% \
+             near +1, which is why a tight near plane matters for depth precision.",
+            share(n, f),
+            share(cn, cf)
+        ),
+        tags: vec!["1.3", "1.5", "1.7"],
+        numbers: vec![
+            Number::new("model distance range", format!("[{d_min:.3}, {d_max:.3}]")),
+            Number::new(
+                format!("NDC z of the model, near {n} far {f}"),
+                format!("[{:.4}, {:.4}]", ndc_depth(n, f, d_min), ndc_depth(n, f, d_max)),
+            ),
+            Number::new(
+                "NDC z of the model, near 0.1 far 50",
+                format!("[{:.4}, {:.4}]", ndc_depth(cn, cf, d_min), ndc_depth(cn, cf, d_max)),
+            ),
+        ],
+        picture: Picture::Png(picture),
+    }
+}
