@@ -1,1 +1,89 @@
-fn main() {}
+//! Rasterizer throughput at 700×700 (the GAMES101 framework's window size): the fill rate of a
+//! full-screen quad in both interpolation modes (pixels per second), and triangles per second
+//! of a dense mesh through the vertex stage and the draw.
+//!
+//! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would.
+
+use std::path::Path;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use glam::{Vec3, Vec4};
+
+use tutor::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use tutor::{draw, ClipVertex, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings};
+
+const SIZE: u32 = 700;
+
+/// Clears what a frame clears: depth to +∞ and ids to −1.
+fn clear(fb: &mut Framebuffer) {
+    fb.depth.fill(f32::INFINITY);
+    fb.id.fill(-1);
+}
+
+/// Two triangles covering the whole image, w = 1, with an attr per corner.
+fn full_screen_quad() -> [[ClipVertex; 3]; 2] {
+    let corner = |x: f32, y: f32| ClipVertex {
+        p_clip: Vec4::new(x, y, 0.0, 1.0),
+        varyings: Varyings { attr: Vec4::new(x, y, 0.0, 1.0), ..Default::default() },
+    };
+    let (a, b, c, d) = (corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0));
+    [[a, b, c], [a, c, d]]
+}
+
+fn fill_rate(c: &mut Criterion) {
+    let quad = full_screen_quad();
+    let mut fb = Framebuffer::new(SIZE, SIZE);
+    let mut group = c.benchmark_group("fill_rate_700x700_quad");
+    group.throughput(Throughput::Elements(SIZE as u64 * SIZE as u64));
+    for mode in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
+        let settings = RasterSettings { interpolation: mode, ..Default::default() };
+        group.bench_with_input(BenchmarkId::new("flat", format!("{mode:?}")), &settings, |bench, settings| {
+            bench.iter(|| {
+                clear(&mut fb);
+                draw(&mut fb, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
+            })
+        });
+    }
+    group.finish();
+}
+
+fn mesh_triangles(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/torus.obj");
+    let mesh = Mesh::load(&path).expect("assets/torus.obj loads");
+    // Radius 1.3 seen from 3.35 away with a 45° field of view fills the 700×700 view.
+    let camera = Camera::looking_at_origin(Vec3::new(0.0, 1.5, 3.0));
+    let m = Matrices::new(fit_to_radius(&mesh, 1.3), &camera, 1.0);
+    let mut fb = Framebuffer::new(SIZE, SIZE);
+    let settings = RasterSettings::default();
+    let shade = |frag: &tutor::Fragment| frag.varyings.normal.normalize_or_zero() * 0.5 + Vec3::splat(0.5);
+    let once = draw(&mut fb, triangles(&mesh, &vertex_stage(&mesh, &m)), &settings, shade);
+    let covered = fb.covered_count() as f64 / (SIZE * SIZE) as f64;
+    eprintln!(
+        "torus: {} triangles, {} drawn fragments, {} shaded, {:.0}% of the pixels covered",
+        once.triangles,
+        once.fragments,
+        once.shaded,
+        covered * 100.0
+    );
+    assert!(covered > 0.3, "the torus should fill the view");
+    let mut group = c.benchmark_group("mesh_700x700");
+    group.throughput(Throughput::Elements(mesh.triangles.len() as u64));
+    group.bench_function(BenchmarkId::new("torus_normal_shader", mesh.triangles.len()), |bench| {
+        bench.iter(|| {
+            clear(&mut fb);
+            let vertices = vertex_stage(&mesh, &m);
+            draw(&mut fb, triangles(&mesh, &vertices), &settings, shade)
+        })
+    });
+    group.finish();
+}
+
+fn config() -> Criterion {
+    Criterion::default()
+        .sample_size(20)
+        .warm_up_time(std::time::Duration::from_secs(1))
+        .measurement_time(std::time::Duration::from_secs(3))
+}
+
+criterion_group! { name = benches; config = config(); targets = fill_rate, mesh_triangles }
+criterion_main!(benches);

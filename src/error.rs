@@ -6,16 +6,17 @@ use std::path::PathBuf;
 /// What can go wrong while loading inputs or writing outputs.
 #[derive(Debug, thiserror::Error)]
 pub enum TutorError {
-    /// A file could not be read.
-    #[error("cannot read {path}: {source}")]
+    /// A file could not be read. The message leaves the I/O error to `source()`, so that
+    /// `{:#}` (anyhow's chain, as the CLI prints) shows it once, not twice.
+    #[error("cannot read {path}")]
     Read {
         /// The file.
         path: PathBuf,
         /// Why.
         source: std::io::Error,
     },
-    /// A file or folder could not be written.
-    #[error("cannot write {path}: {source} (choose another folder with --out)")]
+    /// A file or folder could not be written (the I/O error is the `source()`, as for `Read`).
+    #[error("cannot write {path} (choose another folder with --out)")]
     Write {
         /// The file or folder.
         path: PathBuf,

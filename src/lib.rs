@@ -10,6 +10,7 @@ pub mod figure;
 pub mod framebuffer;
 pub mod lesson;
 pub mod mesh;
+pub mod npy;
 pub mod overlay;
 pub mod pipeline;
 pub mod raster;

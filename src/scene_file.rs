@@ -36,7 +36,8 @@ struct RawVertex {
 struct RawScene {
     width: Option<u64>,
     height: Option<u64>,
-    triangles: Option<Vec<Vec<RawVertex>>>,
+    /// Kept as JSON values so that a malformed vertex is reported with its triangle's index.
+    triangles: Option<Vec<serde_json::Value>>,
     texture: Option<String>,
 }
 
@@ -64,7 +65,9 @@ impl SceneFile {
         let height = side(raw.height, "height")?;
         let raw_tris = raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
         let mut triangles = Vec::with_capacity(raw_tris.len());
-        for (t, tri) in raw_tris.iter().enumerate() {
+        for (t, tri) in raw_tris.into_iter().enumerate() {
+            let tri: Vec<RawVertex> = serde_json::from_value(tri)
+                .map_err(|e| err(format!("triangle {t}: {e} (write [{{\"clip\": [x, y, z, w], \"attr\": [..]}}, {{..}}, {{..}}])")))?;
             if tri.len() != 3 {
                 return Err(err(format!("triangle {t} has {} vertices; it needs exactly 3", tri.len())));
             }
@@ -76,11 +79,23 @@ impl SceneFile {
                 if v.attr.len() > 4 {
                     return Err(err(format!("triangle {t}, vertex {k}: \"attr\" holds at most 4 numbers, found {}", v.attr.len())));
                 }
+                // JSON numbers are f64; one beyond f32's range (say 1e39) would silently become ∞.
+                let to_f32 = |x: f64, what: &str, i: usize| -> Result<f32> {
+                    let y = x as f32;
+                    if y.is_finite() {
+                        Ok(y)
+                    } else {
+                        Err(err(format!(
+                            "triangle {t}, vertex {k}: \"{what}\"[{i}] = {x:e} is not a finite 32-bit float (|x| must be below 3.4e38)"
+                        )))
+                    }
+                };
                 let mut attr = [0f32; 4];
-                for (a, x) in attr.iter_mut().zip(&v.attr) {
-                    *a = *x as f32;
+                for (i, (a, x)) in attr.iter_mut().zip(&v.attr).enumerate() {
+                    *a = to_f32(*x, "attr", i)?;
                 }
-                let clip = Vec4::new(v.clip[0] as f32, v.clip[1] as f32, v.clip[2] as f32, v.clip[3] as f32);
+                let c = |i: usize| to_f32(v.clip[i], "clip", i);
+                let clip = Vec4::new(c(0)?, c(1)?, c(2)?, c(3)?);
                 let attr = Vec4::from(attr);
                 verts[k] = ClipVertex {
                     p_clip: clip,
