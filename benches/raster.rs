@@ -1,6 +1,6 @@
 //! Rasterizer throughput at 700×700 (the GAMES101 framework's window size): the fill rate of a
 //! full-screen quad in both interpolation modes (pixels per second), and triangles per second
-//! of a dense mesh through the vertex stage and the draw.
+//! of a dense mesh (the UV sphere, 2208 triangles) through the vertex stage and the draw.
 //!
 //! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would.
 
@@ -48,27 +48,31 @@ fn fill_rate(c: &mut Criterion) {
 }
 
 fn mesh_triangles(c: &mut Criterion) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/torus.obj");
-    let mesh = Mesh::load(&path).expect("assets/torus.obj loads");
-    // Radius 1.3 seen from 3.35 away with a 45° field of view fills the 700×700 view.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/sphere.obj");
+    let mesh = Mesh::load(&path).expect("assets/sphere.obj loads");
+    // `fit_to_radius` sizes the sphere around the mesh's bounding box, √3 times the unit
+    // sphere's radius: 2.2 gives a sphere of radius 1.27, which seen from 3.35 away with a 45°
+    // field of view (half-height 1.39) fills most of the 700×700 view.
     let camera = Camera::looking_at_origin(Vec3::new(0.0, 1.5, 3.0));
-    let m = Matrices::new(fit_to_radius(&mesh, 1.3), &camera, 1.0);
+    let m = Matrices::new(fit_to_radius(&mesh, 2.2), &camera, 1.0);
     let mut fb = Framebuffer::new(SIZE, SIZE);
     let settings = RasterSettings::default();
     let shade = |frag: &tutor::Fragment| frag.varyings.normal.normalize_or_zero() * 0.5 + Vec3::splat(0.5);
     let once = draw(&mut fb, triangles(&mesh, &vertex_stage(&mesh, &m)), &settings, shade);
     let covered = fb.covered_count() as f64 / (SIZE * SIZE) as f64;
     eprintln!(
-        "torus: {} triangles, {} drawn fragments, {} shaded, {:.0}% of the pixels covered",
+        "sphere: {} triangles, {} drawn fragments, {} shaded, {:.0}% of the pixels covered",
         once.triangles,
         once.fragments,
         once.shaded,
         covered * 100.0
     );
-    assert!(covered > 0.3, "the torus should fill the view");
+    assert!(covered > 0.5, "the sphere should fill the view");
     let mut group = c.benchmark_group("mesh_700x700");
+    // A frame takes tens of milliseconds: 20 samples need more than the default 3 s.
+    group.measurement_time(std::time::Duration::from_secs(8));
     group.throughput(Throughput::Elements(mesh.triangles.len() as u64));
-    group.bench_function(BenchmarkId::new("torus_normal_shader", mesh.triangles.len()), |bench| {
+    group.bench_function(BenchmarkId::new("sphere_normal_shader", mesh.triangles.len()), |bench| {
         bench.iter(|| {
             clear(&mut fb);
             let vertices = vertex_stage(&mesh, &m);
