@@ -6,7 +6,8 @@ use std::path::PathBuf;
 /// What can go wrong while loading inputs or writing outputs.
 #[derive(Debug, thiserror::Error)]
 pub enum TutorError {
-    /// A file could not be read.
+    /// A file could not be read. The message quotes the I/O error, which is also `source()`;
+    /// the CLI prints a chain without repeating a cause the message already quotes.
     #[error("cannot read {path}: {source}")]
     Read {
         /// The file.
