@@ -1,0 +1,295 @@
+//! The figures that follow one line of pixels: u along a row and a column (naive, corrected,
+//! exact), and why dividing by w works (1/Z is straight along a column, Z is not).
+
+use glam::{DVec2, Vec2};
+use image::RgbaImage;
+
+use super::chart::{Chart, Mark, Series};
+use super::figures::{figure, PlaneRun};
+use super::measure::{in_texels, Line};
+use super::scene::with_sky;
+use crate::figure::{format_number, panels, Panel};
+use crate::lesson::{Figure, Number};
+use crate::overlay::{Overlay, Style};
+
+/// One covered pixel of a line.
+pub struct LinePoint {
+    /// Its position along the line: pixel-centre x of a row, y of a column.
+    pub t: f32,
+    /// (3.1) naive u.
+    pub naive: f32,
+    /// (3.2) corrected u.
+    pub correct: f32,
+    /// The ray–plane u.
+    pub exact_u: f64,
+    /// The ray–plane view depth.
+    pub exact_z: f64,
+    /// (3.3) The rasterizer's view depth Z.
+    pub z: f32,
+    /// α·w0 + β·w1 + γ·w2, w interpolated naively.
+    pub naive_w: f32,
+    /// The winning triangle.
+    pub triangle: usize,
+}
+
+/// The covered pixels of `line` on the corrected render, with their exact values.
+pub fn line_points(run: &PlaneRun, line: Line) -> Vec<LinePoint> {
+    let r = run.correct;
+    line.pixels(r.fb.width, r.fb.height)
+        .into_iter()
+        .filter_map(|(x, y)| {
+            let s = r.at(x, y)?;
+            let exact = run.scene.exact(x, y)?;
+            let t = match line {
+                Line::Row(_) => x as f32 + 0.5,
+                Line::Column(_) => y as f32 + 0.5,
+            };
+            Some(LinePoint {
+                t,
+                naive: s.uv_naive.x,
+                correct: s.uv_correct.x,
+                exact_u: exact.uv.x,
+                exact_z: exact.view_depth,
+                z: s.view_depth,
+                naive_w: s.naive_depth,
+                triangle: s.triangle,
+            })
+        })
+        .collect()
+}
+
+/// Where along the line the winning triangle changes.
+fn diagonal_crossings(points: &[LinePoint]) -> Vec<f32> {
+    points.windows(2).filter(|p| p[0].triangle != p[1].triangle).map(|p| (p[0].t + p[1].t) / 2.0).collect()
+}
+
+/// Naive curves: orange. Corrected: thick cyan. Exact: white dots on top.
+const NAIVE: Style = Style::solid([255, 140, 50, 255], 2.5);
+const CORRECT: Style = Style::solid([80, 200, 255, 255], 3.5);
+const EXACT: Style = Style::solid([255, 255, 255, 255], 1.8);
+
+fn axis_name(line: Line) -> String {
+    match line {
+        Line::Row(y) => format!("pixel x along row y = {y}"),
+        Line::Column(x) => format!("pixel y along column x = {x}"),
+    }
+}
+
+/// The u chart of one line.
+fn u_chart(points: &[LinePoint], line: Line, size: (u32, u32)) -> RgbaImage {
+    let along = |f: &dyn Fn(&LinePoint) -> f32| points.iter().map(|p| Vec2::new(p.t, f(p))).collect();
+    Chart {
+        size,
+        x_label: axis_name(line),
+        y_label: "u".into(),
+        series: vec![
+            Series { label: "naive (3.1)".into(), points: along(&|p| p.naive), style: NAIVE, mark: Mark::Line },
+            Series {
+                label: "perspective-correct (3.2)".into(),
+                points: along(&|p| p.correct),
+                style: CORRECT,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "exact (ray–plane)".into(),
+                points: along(&|p| p.exact_u as f32),
+                style: EXACT,
+                mark: Mark::Dots(6),
+            },
+        ],
+        x_marks: diagonal_crossings(points).into_iter().map(|t| (t, "diagonal".to_string())).collect(),
+    }
+    .draw()
+}
+
+fn max_error(points: &[LinePoint], f: impl Fn(&LinePoint) -> f32) -> f64 {
+    points.iter().map(|p| (f(p) as f64 - p.exact_u).abs()).fold(0.0, f64::max)
+}
+
+/// Figure 3: u along a row and along a column, beside the two lines on the picture.
+pub fn scanlines(run: &PlaneRun) -> Figure {
+    let (row, column) = (run.row, run.column);
+    let (row_pts, col_pts) = (line_points(run, row), line_points(run, column));
+    let r = run.correct;
+    let mut o = Overlay::from_image(&with_sky(r), 1);
+    o.text_size = 13.0;
+    let on_picture = |o: &mut Overlay, points: &[LinePoint], at: &dyn Fn(f32) -> Vec2| {
+        if let (Some(a), Some(b)) = (points.first(), points.last()) {
+            o.segment(at(a.t), at(b.t), Style::MARK);
+        }
+        for t in diagonal_crossings(points) {
+            o.ring(at(t), 5.0, Style::EDGE);
+        }
+    };
+    if let (Line::Row(y), Line::Column(x)) = (row, column) {
+        on_picture(&mut o, &row_pts, &|t| Vec2::new(t, y as f32 + 0.5));
+        on_picture(&mut o, &col_pts, &|t| Vec2::new(x as f32 + 0.5, t));
+    }
+    let lines_name = match (row, column) {
+        (Line::Row(y), Line::Column(x)) => format!("red: row y = {y}, column x = {x}"),
+        _ => "red: the row and the column".into(),
+    };
+    let size = (r.fb.width.max(300), r.fb.height.max(225));
+    let (row_naive, col_naive) = (max_error(&row_pts, |p| p.naive), max_error(&col_pts, |p| p.naive));
+    let correct = max_error(&row_pts, |p| p.correct).max(max_error(&col_pts, |p| p.correct));
+    let texels = |e: f64| format_number(in_texels(DVec2::new(e, 0.0), run.texels) as f32);
+    let picture = panels(
+        &[
+            Panel::new(o.into_image(), lines_name),
+            Panel::new(u_chart(&row_pts, row, size), "u along the row"),
+            Panel::new(u_chart(&col_pts, column, size), "u along the column"),
+        ],
+        3,
+    );
+    figure(
+        "lesson3_scanlines.png",
+        "u along a row and a column: naive, corrected and exact",
+        format!(
+            "Left: a row and a column of pixels (red) through the quad; yellow rings mark where they \
+             cross the diagonal. Middle and right: u at each pixel centre of the line. The exact value \
+             (white dots) comes from casting the pixel centre's ray back through the inverse \
+             projection and view and intersecting it with the plane. Naive u (3.1) is straight within \
+             each triangle and kinks at the diagonal. Along the row the plane's depth is constant \
+             (the camera does not roll), so the exact u is a straight line there too — the naive one \
+             is still wrong, because its weights come from corners at other depths. Along the column \
+             depth changes and the exact u bends; corrected u (3.2) follows it. Naive is off by up to \
+             {} uv ({} texels) on the row and {} uv ({} texels) on the column; corrected by {} uv.",
+            format_number(row_naive as f32),
+            texels(row_naive),
+            format_number(col_naive as f32),
+            texels(col_naive),
+            format_number(correct as f32)
+        ),
+        &["3.1", "3.2"],
+        vec![
+            Number::new("max naive error on the row", format!("{} uv", format_number(row_naive as f32))),
+            Number::new("max naive error on the column", format!("{} uv", format_number(col_naive as f32))),
+            Number::new("max corrected error on both", format!("{} uv", format_number(correct as f32))),
+        ],
+        picture,
+    )
+}
+
+/// The largest distance of `f` along the line from the straight line through its ends, as a
+/// share of its range: 0 for anything affine in screen position.
+pub fn bend(points: &[(f64, f64)], f: impl Fn(f64, f64) -> f64) -> f64 {
+    let (Some(&a), Some(&b)) = (points.first(), points.last()) else { return 0.0 };
+    let (fa, fb) = (f(a.0, a.1), f(b.0, b.1));
+    points.iter().map(|&(t, v)| ((f(t, v) - fa) / (fb - fa) - (t - a.0) / (b.0 - a.0)).abs()).fold(0.0, f64::max)
+}
+
+const CHORD: Style = Style::solid([150, 150, 150, 255], 1.5);
+
+/// Figure 4: along the column, 1/Z is affine in screen y and Z is not (3.5).
+pub fn why(run: &PlaneRun) -> Figure {
+    let column = run.column;
+    let points = line_points(run, column);
+    let (Some(a), Some(b)) = (points.first(), points.last()) else {
+        return figure(
+            "lesson3_why.png",
+            "Why dividing by w works",
+            "The column has no covered pixels at this size.".into(),
+            &["3.5"],
+            vec![],
+            RgbaImage::new(1, 1),
+        );
+    };
+    let along =
+        |f: &dyn Fn(&LinePoint) -> f64| -> Vec<Vec2> { points.iter().map(|p| Vec2::new(p.t, f(p) as f32)).collect() };
+    let chord = |f: &dyn Fn(&LinePoint) -> f64| vec![Vec2::new(a.t, f(a) as f32), Vec2::new(b.t, f(b) as f32)];
+    let marks: Vec<(f32, String)> =
+        diagonal_crossings(&points).into_iter().map(|t| (t, "diagonal".to_string())).collect();
+    let size = ((run.correct.fb.width.max(300) as f32 * 1.3) as u32, run.correct.fb.height.max(225) + 40);
+    let z_chart = Chart {
+        size,
+        x_label: axis_name(column),
+        y_label: "Z (view units)".into(),
+        series: vec![
+            Series {
+                label: "straight line through the ends".into(),
+                points: chord(&|p| p.exact_z),
+                style: CHORD,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "α·w0 + β·w1 + γ·w2 (naive)".into(),
+                points: along(&|p| p.naive_w as f64),
+                style: NAIVE,
+                mark: Mark::Line,
+            },
+            Series { label: "Z (3.3)".into(), points: along(&|p| p.z as f64), style: CORRECT, mark: Mark::Line },
+            Series {
+                label: "exact (ray–plane)".into(),
+                points: along(&|p| p.exact_z),
+                style: EXACT,
+                mark: Mark::Dots(6),
+            },
+        ],
+        x_marks: marks.clone(),
+    };
+    let inv_chart = Chart {
+        size,
+        x_label: axis_name(column),
+        y_label: "1/Z (1 / view units)".into(),
+        series: vec![
+            Series {
+                label: "straight line through the ends".into(),
+                points: chord(&|p| 1.0 / p.exact_z),
+                style: CHORD,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "α/w0 + β/w1 + γ/w2 (3.5)".into(),
+                points: along(&|p| 1.0 / p.z as f64),
+                style: CORRECT,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "exact (ray–plane)".into(),
+                points: along(&|p| 1.0 / p.exact_z),
+                style: EXACT,
+                mark: Mark::Dots(6),
+            },
+        ],
+        x_marks: marks,
+    };
+    let depths: Vec<(f64, f64)> = points.iter().map(|p| (p.t as f64, p.exact_z)).collect();
+    // (3.5) 1/Z is affine along the column (bend ≈ 0); Z is not.
+    let z_bend = bend(&depths, |_, z| z);
+    let inv_bend = bend(&depths, |_, z| 1.0 / z);
+    let us: Vec<(f64, f64)> = points.iter().map(|p| (p.t as f64, p.exact_u / p.exact_z)).collect();
+    let u_bend = bend(&points.iter().map(|p| (p.t as f64, p.exact_u)).collect::<Vec<_>>(), |_, u| u);
+    let u_over_z_bend = bend(&us, |_, v| v);
+    let picture = panels(
+        &[
+            Panel::new(z_chart.draw(), "Z along the column: curved"),
+            Panel::new(inv_chart.draw(), "1/Z along the column: straight"),
+        ],
+        2,
+    );
+    figure(
+        "lesson3_why.png",
+        "Why dividing by w works: 1/w is affine on screen",
+        format!(
+            "Along the column of figure 3 (where the depth changes). Left: the view depth Z is not \
+             affine in screen y — it sags below the straight line through its ends by up to {} of its \
+             range — so no screen-space weights can interpolate it; interpolating the corners' w \
+             naively (orange) is far off and kinks at the diagonal. Right: 1/Z lies on its straight \
+             line (to {}), and so does u/Z ({}), while u bends ({}). That is (3.5): interpolate 1/w \
+             and u/w with the screen weights and divide, u = (u/w)/(1/w), which is (3.2); Z is the \
+             reciprocal of the first (3.3).",
+            format_number(z_bend as f32),
+            format_number(inv_bend as f32),
+            format_number(u_over_z_bend as f32),
+            format_number(u_bend as f32)
+        ),
+        &["3.5", "3.3", "3.2"],
+        vec![
+            Number::new("bend of Z (share of its range)", format_number(z_bend as f32)),
+            Number::new("bend of 1/Z", format_number(inv_bend as f32)),
+            Number::new("bend of u", format_number(u_bend as f32)),
+            Number::new("bend of u/Z", format_number(u_over_z_bend as f32)),
+        ],
+        picture,
+    )
+}
