@@ -72,7 +72,12 @@ fn checker_plane(mode: Interpolation) -> image::RgbaImage {
 
 #[test]
 fn grazing_checker_plane_with_perspective_correct_uv_matches_its_golden_image() {
-    common::assert_golden("lesson3_checker_plane_correct", &checker_plane(Interpolation::PerspectiveCorrect), 8, 0.005);
+    common::assert_golden(
+        "lesson3_checker_plane_correct",
+        &checker_plane(Interpolation::PerspectiveCorrect),
+        8,
+        0.005,
+    );
 }
 
 #[test]

@@ -68,8 +68,9 @@ fn tick_step(span: f32, count: f32) -> f32 {
 
 /// The data range of all series, widened a little and never empty.
 fn range(values: impl Iterator<Item = f32>, pad: f32) -> (f32, f32) {
-    let (mut lo, mut hi) =
-        values.filter(|v| v.is_finite()).fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (mut lo, mut hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !lo.is_finite() {
         return (0.0, 1.0);
     }

@@ -64,7 +64,8 @@ pub fn checkpoints() -> Vec<Checkpoint> {
         },
         Checkpoint {
             name: "one_over_w_is_affine_on_screen_but_w_is_not",
-            about: "(3.5) along a column, exact 1/Z lies on a straight line (1e-9) and Z bends off it by > 5%",
+            about:
+                "(3.5) along a column, exact 1/Z lies on a straight line (1e-9) and Z bends off it by > 5%",
             check: one_over_w_is_affine_on_screen_but_w_is_not,
         },
         Checkpoint {
@@ -132,7 +133,9 @@ fn uv_hint(scene: &PlaneScene, r: &PlaneRender, at: (u32, u32)) -> String {
     ];
     let best = found.iter().min_by(|a, b| (a.0 - s.uv).length().total_cmp(&(b.0 - s.uv).length()));
     match best {
-        Some((value, hint)) if (*value - s.uv).length() < 1e-3 => format!("at pixel ({}, {}) {hint}", at.0, at.1),
+        Some((value, hint)) if (*value - s.uv).length() < 1e-3 => {
+            format!("at pixel ({}, {}) {hint}", at.0, at.1)
+        }
         _ => general,
     }
 }
@@ -172,7 +175,8 @@ pub fn naive_uv_is_off_on_the_grazing_plane() -> Outcome {
 pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
     let (scene, r, e) = quad(Interpolation::PerspectiveCorrect);
     let passed = e.covered > 0 && e.depth_max_rel <= DEPTH_TOL;
-    let mut hint = "Z must be 1/(α/w0 + β/w1 + γ/w2) (3.3): check perspective_weights (varyings.rs)".to_string();
+    let mut hint =
+        "Z must be 1/(α/w0 + β/w1 + γ/w2) (3.3): check perspective_weights (varyings.rs)".to_string();
     if let (Some(s), Some(exact)) =
         (r.at(e.depth_worst.0, e.depth_worst.1), scene.exact(e.depth_worst.0, e.depth_worst.1))
     {
@@ -186,7 +190,8 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
         } else if near(1.0 / s.bary_screen.dot(Vec3::from_array(tri.map(|v| v.p_clip.w / v.p_clip.z)))) {
             hint = "Z matches 1/(α/z0 + β/z1 + γ/z2) with NDC z: divided by z_ndc instead of w (3.3)".into();
         } else if near(s.bary_screen.dot(Vec3::ONE / w)) {
-            hint = "Z equals α/w0 + β/w1 + γ/w2: forgot the reciprocal, Z = 1/(α/w0 + β/w1 + γ/w2) (3.3)".into();
+            hint =
+                "Z equals α/w0 + β/w1 + γ/w2: forgot the reciprocal, Z = 1/(α/w0 + β/w1 + γ/w2) (3.3)".into();
         }
     }
     Outcome::check(
@@ -228,7 +233,8 @@ pub fn both_modes_agree_under_an_orthographic_camera() -> Outcome {
     let scene = PlaneScene::orthographic(ground_quad(), w, h);
     let r = render(&scene, None, Interpolation::PerspectiveCorrect);
     let e = measure(&scene, &r, (512, 512));
-    let passed = e.covered > 0 && e.naive_vs_correct_max <= 1e-5 && e.drawn_max <= UV_TOL && e.naive_max <= UV_TOL;
+    let passed =
+        e.covered > 0 && e.naive_vs_correct_max <= 1e-5 && e.drawn_max <= UV_TOL && e.naive_max <= UV_TOL;
     Outcome::check(
         passed,
         format!("the quad under an orthographic camera, {w}×{h}, all {} covered pixels", e.covered),
@@ -280,7 +286,9 @@ pub fn at_the_vertices_both_modes_give_the_vertex_values() -> Outcome {
 /// draw's mode switch: the drawn uv is (3.1) for Naive and (3.2) for PerspectiveCorrect.
 pub fn draw_interpolates_with_the_mode_it_is_given() -> Outcome {
     let mut worst = (0.0f32, "");
-    for (mode, name) in [(Interpolation::Naive, "Naive"), (Interpolation::PerspectiveCorrect, "PerspectiveCorrect")] {
+    for (mode, name) in
+        [(Interpolation::Naive, "Naive"), (Interpolation::PerspectiveCorrect, "PerspectiveCorrect")]
+    {
         let (_, r, _) = quad(mode);
         for (_, _, s) in r.covered() {
             let expected = if mode == Interpolation::Naive { s.uv_naive } else { s.uv_correct };
@@ -348,7 +356,8 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
     let r = render_model(&mesh, w, h);
     let correct = r.covered().map(|s| s.correct_offset_px).fold(0.0, f32::max);
     let naive = r.covered().map(|s| s.naive_offset_px).fold(0.0, f32::max);
-    let same = r.covered().map(|s| (s.correct_offset_px - s.naive_offset_px).abs()).fold(0.0, f32::max) < 1e-3;
+    let same =
+        r.covered().map(|s| (s.correct_offset_px - s.naive_offset_px).abs()).fold(0.0, f32::max) < 1e-3;
     let hint = if same && naive > 0.01 {
         "the corrected p_view is the naive one: w was forced to 1 (the course's toVector4() trap) or the screen weights were used (3.1)"
     } else {

@@ -80,7 +80,8 @@ pub fn checkers(run: &PlaneRun) -> Figure {
                         continue;
                     }
                     seen.push(*p);
-                    let anchor = if p.y < scene.height as f32 * 0.3 { Anchor::BelowRight } else { Anchor::AboveRight };
+                    let anchor =
+                        if p.y < scene.height as f32 * 0.3 { Anchor::BelowRight } else { Anchor::AboveRight };
                     o.point(*p, 3.0, Style::EDGE);
                     o.label(*p, &format!("w = {}", format_number(v.p_clip.w)), anchor);
                 }
@@ -142,8 +143,11 @@ pub fn error_map(run: &PlaneRun) -> Figure {
     let (scene, r, e) = (run.scene, run.correct, run.errors);
     let range = (0.0, (e.naive_vs_correct_max as f32).max(1e-6));
     let ws = scene.clip_vertices().iter().map(|v| v.p_clip.w).collect::<Vec<_>>();
-    let (w_min, w_max) = (ws.iter().copied().fold(f32::INFINITY, f32::min), ws.iter().copied().fold(0.0, f32::max));
-    let heat = heatmap(r.fb.width, r.fb.height, range, |x, y| r.at(x, y).map(|s| (s.uv_naive - s.uv_correct).length()));
+    let (w_min, w_max) =
+        (ws.iter().copied().fold(f32::INFINITY, f32::min), ws.iter().copied().fold(0.0, f32::max));
+    let heat = heatmap(r.fb.width, r.fb.height, range, |x, y| {
+        r.at(x, y).map(|s| (s.uv_naive - s.uv_correct).length())
+    });
     let mut o = Overlay::from_image(&heat, 1);
     o.text_size = 13.0;
     draw_edges(&mut o, scene, Style::WIRE.with_width(1.5));
@@ -176,7 +180,10 @@ pub fn error_map(run: &PlaneRun) -> Figure {
         ),
         &["3.1", "3.2"],
         vec![
-            Number::new("max |naive − correct|", format!("{} uv", format_number(e.naive_vs_correct_max as f32))),
+            Number::new(
+                "max |naive − correct|",
+                format!("{} uv", format_number(e.naive_vs_correct_max as f32)),
+            ),
             Number::new(
                 "mean naive error",
                 format!(
@@ -223,7 +230,10 @@ pub fn depth(run: &PlaneRun) -> Figure {
     let picture = panels(
         &[
             Panel::new(with_colorbar(&z, z_range, "Z (view units)"), "Z = 1/(α/w0 + β/w1 + γ/w2)  (3.3)"),
-            Panel::new(with_colorbar(&err, err_range, "relative × 1e-7"), "|Z − Z_exact| / Z_exact (ray–plane)"),
+            Panel::new(
+                with_colorbar(&err, err_range, "relative × 1e-7"),
+                "|Z − Z_exact| / Z_exact (ray–plane)",
+            ),
             Panel::new(with_colorbar(&naive, rel_range, "error (%)"), "α·w0 + β·w1 + γ·w2 as depth: error"),
             Panel::new(with_colorbar(&ndc, ndc_range, "z_ndc"), "z_ndc with screen weights (3.4)"),
         ],
@@ -248,7 +258,10 @@ pub fn depth(run: &PlaneRun) -> Figure {
         ),
         &["3.3", "3.4"],
         vec![
-            Number::new("Z range", format!("{} … {} view units", format_number(z_range.0), format_number(z_range.1))),
+            Number::new(
+                "Z range",
+                format!("{} … {} view units", format_number(z_range.0), format_number(z_range.1)),
+            ),
             Number::new("max relative error of Z", format_number(e.depth_max_rel as f32)),
             Number::new(
                 "max relative error of naive w",
@@ -277,7 +290,10 @@ fn shading_panels(render: &ModelRender, edges: &[[Vec2; 3]]) -> (RgbaImage, [f32
     };
     // Compared as written: clamped to [0, 1], in 1/255.
     let diff = |s: &ModelSample| {
-        255.0 * (s.naive.clamp(Vec3::ZERO, Vec3::ONE) - s.correct.clamp(Vec3::ZERO, Vec3::ONE)).abs().max_element()
+        255.0
+            * (s.naive.clamp(Vec3::ZERO, Vec3::ONE) - s.correct.clamp(Vec3::ZERO, Vec3::ONE))
+                .abs()
+                .max_element()
     };
     let diff_range = value_range(render.covered().map(diff).chain([0.0]));
     let diff_map = heatmap(w, h, diff_range, |x, y| render.at(x, y).map(diff));
@@ -291,8 +307,14 @@ fn shading_panels(render: &ModelRender, edges: &[[Vec2; 3]]) -> (RgbaImage, [f32
         &[
             Panel::new(shade(&|s| s.naive), "naive p_view and normal (3.1)"),
             Panel::new(shade(&|s| s.correct), "perspective-correct (3.2)"),
-            Panel::new(with_colorbar(&diff_map, diff_range, "|Δ colour| (1/255)"), "difference of the two shadings"),
-            Panel::new(with_colorbar(&off_map, off_range, "offset (px)"), "naive p_view: distance off its pixel"),
+            Panel::new(
+                with_colorbar(&diff_map, diff_range, "|Δ colour| (1/255)"),
+                "difference of the two shadings",
+            ),
+            Panel::new(
+                with_colorbar(&off_map, off_range, "offset (px)"),
+                "naive p_view: distance off its pixel",
+            ),
         ],
         2,
     );

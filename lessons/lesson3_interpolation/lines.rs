@@ -83,7 +83,12 @@ fn u_chart(points: &[LinePoint], line: Line, size: (u32, u32)) -> RgbaImage {
         x_label: axis_name(line),
         y_label: "u".into(),
         series: vec![
-            Series { label: "naive (3.1)".into(), points: along(&|p| p.naive), style: NAIVE, mark: Mark::Line },
+            Series {
+                label: "naive (3.1)".into(),
+                points: along(&|p| p.naive),
+                style: NAIVE,
+                mark: Mark::Line,
+            },
             Series {
                 label: "perspective-correct (3.2)".into(),
                 points: along(&|p| p.correct),
@@ -175,7 +180,10 @@ pub fn scanlines(run: &PlaneRun) -> Figure {
 pub fn bend(points: &[(f64, f64)], f: impl Fn(f64, f64) -> f64) -> f64 {
     let (Some(&a), Some(&b)) = (points.first(), points.last()) else { return 0.0 };
     let (fa, fb) = (f(a.0, a.1), f(b.0, b.1));
-    points.iter().map(|&(t, v)| ((f(t, v) - fa) / (fb - fa) - (t - a.0) / (b.0 - a.0)).abs()).fold(0.0, f64::max)
+    points
+        .iter()
+        .map(|&(t, v)| ((f(t, v) - fa) / (fb - fa) - (t - a.0) / (b.0 - a.0)).abs())
+        .fold(0.0, f64::max)
 }
 
 const CHORD: Style = Style::solid([150, 150, 150, 255], 1.5);
@@ -194,9 +202,11 @@ pub fn why(run: &PlaneRun) -> Figure {
             RgbaImage::new(1, 1),
         );
     };
-    let along =
-        |f: &dyn Fn(&LinePoint) -> f64| -> Vec<Vec2> { points.iter().map(|p| Vec2::new(p.t, f(p) as f32)).collect() };
-    let chord = |f: &dyn Fn(&LinePoint) -> f64| vec![Vec2::new(a.t, f(a) as f32), Vec2::new(b.t, f(b) as f32)];
+    let along = |f: &dyn Fn(&LinePoint) -> f64| -> Vec<Vec2> {
+        points.iter().map(|p| Vec2::new(p.t, f(p) as f32)).collect()
+    };
+    let chord =
+        |f: &dyn Fn(&LinePoint) -> f64| vec![Vec2::new(a.t, f(a) as f32), Vec2::new(b.t, f(b) as f32)];
     let marks: Vec<(f32, String)> =
         diagonal_crossings(&points).into_iter().map(|t| (t, "diagonal".to_string())).collect();
     let size = ((run.correct.fb.width.max(300) as f32 * 1.3) as u32, run.correct.fb.height.max(225) + 40);
@@ -217,7 +227,12 @@ pub fn why(run: &PlaneRun) -> Figure {
                 style: NAIVE,
                 mark: Mark::Line,
             },
-            Series { label: "Z (3.3)".into(), points: along(&|p| p.z as f64), style: CORRECT, mark: Mark::Line },
+            Series {
+                label: "Z (3.3)".into(),
+                points: along(&|p| p.z as f64),
+                style: CORRECT,
+                mark: Mark::Line,
+            },
             Series {
                 label: "exact (ray–plane)".into(),
                 points: along(&|p| p.exact_z),

@@ -110,7 +110,8 @@ impl Lesson for InterpolationLesson {
         let tess_errors = measure(&tess_scene, &tess, texels);
         let model = ctx.load_model("torus.obj")?;
         let model_render = model::render_model(&model, width, height);
-        let model_name = model.path.file_name().map_or("the model".into(), |n| n.to_string_lossy().into_owned());
+        let model_name =
+            model.path.file_name().map_or("the model".into(), |n| n.to_string_lossy().into_owned());
 
         let plane = PlaneRun {
             scene: &scene,
@@ -151,7 +152,10 @@ impl Lesson for InterpolationLesson {
                 "naive uv error, mean (3.1)",
                 format!("{} uv = {} texels", f(errors.naive_mean), f(errors.naive_mean_texels)),
             ),
-            Number::new("corrected uv error vs ray–plane, max (3.2)", format!("{} uv", f(errors.correct_max))),
+            Number::new(
+                "corrected uv error vs ray–plane, max (3.2)",
+                format!("{} uv", f(errors.correct_max)),
+            ),
             Number::new("view depth Z vs ray–plane, max relative (3.3)", f(errors.depth_max_rel)),
             Number::new("naive α·w0+β·w1+γ·w2 as depth, max relative", f(errors.naive_depth_max_rel)),
             Number::new("z_ndc vs ray–plane, max (3.4)", f(errors.z_ndc_max)),

@@ -194,7 +194,10 @@ impl PlaneRender {
     /// Every covered pixel with its sample.
     pub fn covered(&self) -> impl Iterator<Item = (u32, u32, &Sample)> + '_ {
         let w = self.fb.width;
-        self.samples.iter().enumerate().filter_map(move |(i, s)| s.as_ref().map(|s| (i as u32 % w, i as u32 / w, s)))
+        self.samples
+            .iter()
+            .enumerate()
+            .filter_map(move |(i, s)| s.as_ref().map(|s| (i as u32 % w, i as u32 / w, s)))
     }
 }
 
@@ -241,5 +244,11 @@ pub const SKY: Vec3 = Vec3::new(0.16, 0.19, 0.25);
 /// Replaces uncovered pixels of a render's image with the sky colour.
 pub fn with_sky(render: &PlaneRender) -> image::RgbImage {
     let fb = &render.fb;
-    crate::framebuffer::buffer_to_image(fb.width, fb.height, |x, y| if fb.covered(x, y) { fb.get(x, y) } else { SKY })
+    crate::framebuffer::buffer_to_image(fb.width, fb.height, |x, y| {
+        if fb.covered(x, y) {
+            fb.get(x, y)
+        } else {
+            SKY
+        }
+    })
 }
