@@ -115,7 +115,10 @@ fn run_writes_the_images_and_a_self_contained_page() {
     assert!(o.status.success(), "{}", stderr(&o));
     let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(page.contains("<math"), "formulas are MathML");
-    assert!(!page.contains("http://") && !page.contains("https://"), "nothing fetched from the network");
+    // The MathML namespace is a name, not a fetch; nothing is loaded from elsewhere.
+    for attr in ["src=\"http", "href=\"http", "@import", "url(http"] {
+        assert!(!page.contains(attr), "the page loads something from the network: {attr}");
+    }
     let images: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(|e| e.ok()?.file_name().into_string().ok())
