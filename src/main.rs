@@ -117,6 +117,17 @@ enum Interp {
     Naive,
 }
 
+/// Prints a line to stdout; when stdout is closed (`tutor list | head`), stops quietly
+/// instead of panicking on the broken pipe.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if writeln!(std::io::stdout(), $($arg)*).is_err() {
+            std::process::exit(0);
+        }
+    }};
+}
+
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s
         .split_once(['x', 'X'])
@@ -146,12 +157,12 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
             Some(d) => d.clone(),
             None => PathBuf::from("out").join(l.id()),
         };
-        println!("{}", report::explanation_text(l));
+        say!("{}", report::explanation_text(l));
         let started = std::time::Instant::now();
         let result = l.run(&ctx).with_context(|| format!("{} could not run", l.id()))?;
         let written = report::write_lesson(&dir, l, &result)?;
-        println!("{}", report::run_text(&result, &written));
-        println!("{} done in {:.2} s; open {}\n", l.id(), started.elapsed().as_secs_f64(), dir.join("index.html").display());
+        say!("{}", report::run_text(&result, &written));
+        say!("{} done in {:.2} s; open {}\n", l.id(), started.elapsed().as_secs_f64(), dir.join("index.html").display());
     }
     Ok(())
 }
@@ -159,23 +170,23 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
 fn check(key: &str) -> anyhow::Result<bool> {
     let (mut passed, mut failed) = (0, 0);
     for l in selection(key)? {
-        println!("{}  {}", l.id(), l.title());
+        say!("{}  {}", l.id(), l.title());
         for c in l.checkpoints() {
             let o = (c.check)();
             if o.passed {
                 passed += 1;
-                println!("  PASS  {}  ({}: {})", c.name, o.actual, c.about);
+                say!("  PASS  {}  ({}: {})", c.name, o.actual, c.about);
             } else {
                 failed += 1;
-                println!("  FAIL  {}  — {}", c.name, c.about);
-                println!("        input:    {}", o.input);
-                println!("        expected: {}", o.expected);
-                println!("        actual:   {}", o.actual);
-                println!("        hint:     {}", o.hint);
+                say!("  FAIL  {}  — {}", c.name, c.about);
+                say!("        input:    {}", o.input);
+                say!("        expected: {}", o.expected);
+                say!("        actual:   {}", o.actual);
+                say!("        hint:     {}", o.hint);
             }
         }
     }
-    println!("{passed} passed, {failed} failed");
+    say!("{passed} passed, {failed} failed");
     Ok(failed == 0)
 }
 
@@ -199,7 +210,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::List => {
             for l in lessons::all() {
-                println!("{}  {:<14} {}", l.id(), l.name(), l.title());
+                say!("{}  {:<14} {}", l.id(), l.name(), l.title());
             }
             Ok(true)
         }
@@ -208,7 +219,7 @@ fn main() -> ExitCode {
             run(&lesson, out, ctx).map(|_| true)
         }
         Command::Explain { lesson: key } => lesson(&key).map(|l| {
-            println!("{}", report::explanation_text(l));
+            say!("{}", report::explanation_text(l));
             true
         }),
         Command::Check { lesson } => check(&lesson),
@@ -226,15 +237,15 @@ fn main() -> ExitCode {
             let args = RenderArgs { shader, model, texture, height_map, data, frame, out };
             render_cmd::run(&args).map(|summary| {
                 for line in &summary.lines {
-                    println!("{line}");
+                    say!("{line}");
                 }
-                println!("wrote         {}", summary.out.display());
+                say!("wrote         {}", summary.out.display());
                 true
             })
         }
         Command::Raster { scene, out } => tutor::raster_cmd::run(&scene, &out).map(|written| {
             for p in written {
-                println!("wrote {}", p.display());
+                say!("wrote {}", p.display());
             }
             true
         }),
