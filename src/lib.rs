@@ -20,6 +20,7 @@ pub mod render_cmd;
 pub mod report;
 pub mod scene_file;
 pub mod shading;
+pub mod subdivide;
 pub mod tangent;
 pub mod text;
 pub mod texture;

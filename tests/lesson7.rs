@@ -1,0 +1,94 @@
+//! Lesson 7, displacement mapping: every checkpoint that `tutor check lesson7` runs, the
+//! formulas' LaTeX and tags, and one golden image of the truly displaced sphere.
+
+mod common;
+
+use tutor::lessons::lesson7_displacement::golden_image;
+use tutor::Lesson;
+
+#[test]
+fn zero_height_map_changes_nothing() {
+    common::assert_checkpoint("lesson7", "zero_height_map_changes_nothing");
+}
+
+#[test]
+fn shading_point_moves_along_n_by_kn_times_h() {
+    common::assert_checkpoint("lesson7", "shading_point_moves_along_n_by_kn_times_h");
+}
+
+#[test]
+fn displacement_uses_the_unperturbed_normal() {
+    common::assert_checkpoint("lesson7", "displacement_uses_the_unperturbed_normal");
+}
+
+#[test]
+fn displaced_vertices_move_by_exactly_kn_h_along_their_normals() {
+    common::assert_checkpoint("lesson7", "displaced_vertices_move_by_exactly_kn_h_along_their_normals");
+}
+
+#[test]
+fn subdivision_keeps_the_mesh_watertight() {
+    common::assert_checkpoint("lesson7", "subdivision_keeps_the_mesh_watertight");
+}
+
+#[test]
+fn midpoints_have_unit_normals_and_averaged_uvs() {
+    common::assert_checkpoint("lesson7", "midpoints_have_unit_normals_and_averaged_uvs");
+}
+
+#[test]
+fn subdivision_alone_keeps_the_silhouette() {
+    common::assert_checkpoint("lesson7", "subdivision_alone_keeps_the_silhouette");
+}
+
+#[test]
+fn shader_keeps_the_silhouette_but_true_displacement_changes_it() {
+    common::assert_checkpoint("lesson7", "shader_keeps_the_silhouette_but_true_displacement_changes_it");
+}
+
+#[test]
+fn seam_copies_move_together_so_no_crack_opens() {
+    common::assert_checkpoint("lesson7", "seam_copies_move_together_so_no_crack_opens");
+}
+
+#[test]
+fn course_constants_reproduce_the_games101_displacement_shader() {
+    common::assert_checkpoint("lesson7", "course_constants_reproduce_the_games101_displacement_shader");
+}
+
+#[test]
+fn bump_normal_matches_the_truly_displaced_surface() {
+    common::assert_checkpoint("lesson7", "bump_normal_matches_the_truly_displaced_surface");
+}
+
+#[test]
+fn every_checkpoint_has_a_test() {
+    common::assert_every_checkpoint_is_tested("lesson7", include_str!("lesson7.rs"));
+}
+
+#[test]
+fn every_formula_converts_to_mathml() {
+    for f in tutor::lessons::lesson7_displacement::Displacement.explanation().formulas {
+        let m = latex2mathml::latex_to_mathml(f.tex, latex2mathml::DisplayStyle::Block);
+        assert!(m.is_ok(), "({}) does not convert: {:?}\n  {}", f.tag, m.err(), f.tex);
+        assert!(!m.unwrap().contains("merror"), "({}) converts with an error element: {}", f.tag, f.tex);
+    }
+}
+
+#[test]
+fn every_formula_tag_sits_above_its_code() {
+    let code = [
+        include_str!("../lessons/lesson7_displacement/shade.rs"),
+        include_str!("../src/subdivide.rs"),
+    ]
+    .concat();
+    for f in tutor::lessons::lesson7_displacement::Displacement.explanation().formulas {
+        assert!(code.contains(&format!("// ({})", f.tag)), "no `// ({})` comment in the lesson's code", f.tag);
+    }
+}
+
+#[test]
+fn truly_displaced_sphere_matches_its_golden_image() {
+    let img = image::DynamicImage::ImageRgb8(golden_image(128).expect("the assets load")).to_rgba8();
+    common::assert_golden("lesson7_displaced_sphere", &img, 8, 0.005);
+}
