@@ -71,19 +71,27 @@ fn every_formula_converts_to_mathml() {
     for f in tutor::lessons::lesson7_displacement::Displacement.explanation().formulas {
         let m = latex2mathml::latex_to_mathml(f.tex, latex2mathml::DisplayStyle::Block);
         assert!(m.is_ok(), "({}) does not convert: {:?}\n  {}", f.tag, m.err(), f.tex);
-        assert!(!m.unwrap().contains("merror"), "({}) converts with an error element: {}", f.tag, f.tex);
+        let m = m.unwrap();
+        assert!(
+            !m.contains("merror") && !m.contains("PARSE ERROR"),
+            "({}) converts with an error: {}\n  {m}",
+            f.tag,
+            f.tex
+        );
     }
 }
 
 #[test]
 fn every_formula_tag_sits_above_its_code() {
-    let code = [
-        include_str!("../lessons/lesson7_displacement/shade.rs"),
-        include_str!("../src/subdivide.rs"),
-    ]
-    .concat();
+    let code =
+        [include_str!("../lessons/lesson7_displacement/shade.rs"), include_str!("../src/subdivide.rs")]
+            .concat();
     for f in tutor::lessons::lesson7_displacement::Displacement.explanation().formulas {
-        assert!(code.contains(&format!("// ({})", f.tag)), "no `// ({})` comment in the lesson's code", f.tag);
+        assert!(
+            code.contains(&format!("// ({})", f.tag)),
+            "no `// ({})` comment in the lesson's code",
+            f.tag
+        );
     }
 }
 

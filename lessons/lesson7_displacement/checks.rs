@@ -10,39 +10,104 @@ use crate::framebuffer::{to_rgb8, Framebuffer};
 use crate::games101::{self, Inputs, Shader};
 use crate::lesson::{assets_dir, Checkpoint, Outcome};
 use crate::mesh::Mesh;
-use crate::subdivide::{displace, edge_sharing, edges_in_order, seam_gap, subdivide, subdivide_levels, weld, Seams};
+use crate::subdivide::{
+    displace, edge_sharing, edges_in_order, seam_gap, subdivide, subdivide_levels, weld, Seams,
+};
 use crate::tangent::triangle_tangents;
 use crate::texture::Texture;
 
 /// The checkpoints, in teaching order.
 pub fn all() -> Vec<Checkpoint> {
     vec![
-        Checkpoint { name: "zero_height_map_changes_nothing", about: "h ≡ 0: the displacement shader's image equals bump's, true displacement moves no vertex", check: zero_height_map_changes_nothing },
-        Checkpoint { name: "shading_point_moves_along_n_by_kn_times_h", about: "(7.1) p' − p = kn·h·n on both height scales (7.5)", check: shading_point_moves_along_n_by_kn_times_h },
-        Checkpoint { name: "displacement_uses_the_unperturbed_normal", about: "(7.1) p moves along n even where the bump normal n' is tilted", check: displacement_uses_the_unperturbed_normal },
-        Checkpoint { name: "displaced_vertices_move_by_exactly_kn_h_along_their_normals", about: "(7.3) v' − v = kn·h(uv)·n for every vertex of a subdivided torus", check: displaced_vertices_move_by_exactly_kn_h_along_their_normals },
-        Checkpoint { name: "subdivision_keeps_the_mesh_watertight", about: "(7.4) every edge shared by two triangles, V' = V + E, T' = 4T", check: subdivision_keeps_the_mesh_watertight },
-        Checkpoint { name: "midpoints_have_unit_normals_and_averaged_uvs", about: "(7.4) n_m = normalize(n_a + n_b), uv_m and m the averages", check: midpoints_have_unit_normals_and_averaged_uvs },
-        Checkpoint { name: "subdivision_alone_keeps_the_silhouette", about: "(7.4) midpoints lie on the flat triangles: coverage unchanged", check: subdivision_alone_keeps_the_silhouette },
-        Checkpoint { name: "shader_keeps_the_silhouette_but_true_displacement_changes_it", about: "(7.1) moves no pixel; (7.3) grows the outline by the expected amount", check: shader_keeps_the_silhouette_but_true_displacement_changes_it },
-        Checkpoint { name: "seam_copies_move_together_so_no_crack_opens", about: "uv seam copies move by one shared vector; split, they crack", check: seam_copies_move_together_so_no_crack_opens },
-        Checkpoint { name: "course_constants_reproduce_the_games101_displacement_shader", about: "the lesson's course-scale shader equals src/games101.rs's", check: course_constants_reproduce_the_games101_displacement_shader },
-        Checkpoint { name: "bump_normal_matches_the_truly_displaced_surface", about: "(7.6) the bump slope equals the slope of the displaced surface", check: bump_normal_matches_the_truly_displaced_surface },
+        Checkpoint {
+            name: "zero_height_map_changes_nothing",
+            about: "h ≡ 0: the displacement shader's image equals bump's, true displacement moves no vertex",
+            check: zero_height_map_changes_nothing,
+        },
+        Checkpoint {
+            name: "shading_point_moves_along_n_by_kn_times_h",
+            about: "(7.1) p' − p = kn·h·n on both height scales (7.5)",
+            check: shading_point_moves_along_n_by_kn_times_h,
+        },
+        Checkpoint {
+            name: "displacement_uses_the_unperturbed_normal",
+            about: "(7.1) p moves along n even where the bump normal n' is tilted",
+            check: displacement_uses_the_unperturbed_normal,
+        },
+        Checkpoint {
+            name: "displaced_vertices_move_by_exactly_kn_h_along_their_normals",
+            about: "(7.3) v' − v = kn·h(uv)·n for every vertex of a subdivided torus",
+            check: displaced_vertices_move_by_exactly_kn_h_along_their_normals,
+        },
+        Checkpoint {
+            name: "subdivision_keeps_the_mesh_watertight",
+            about: "(7.4) every edge shared by two triangles, V' = V + E, T' = 4T",
+            check: subdivision_keeps_the_mesh_watertight,
+        },
+        Checkpoint {
+            name: "midpoints_have_unit_normals_and_averaged_uvs",
+            about: "(7.4) n_m = normalize(n_a + n_b), uv_m and m the averages",
+            check: midpoints_have_unit_normals_and_averaged_uvs,
+        },
+        Checkpoint {
+            name: "subdivision_alone_keeps_the_silhouette",
+            about: "(7.4) midpoints lie on the flat triangles: coverage unchanged",
+            check: subdivision_alone_keeps_the_silhouette,
+        },
+        Checkpoint {
+            name: "shader_keeps_the_silhouette_but_true_displacement_changes_it",
+            about: "(7.1) moves no pixel; (7.3) grows the outline by the expected amount",
+            check: shader_keeps_the_silhouette_but_true_displacement_changes_it,
+        },
+        Checkpoint {
+            name: "seam_copies_move_together_so_no_crack_opens",
+            about: "uv seam copies move by one shared vector; split, they crack",
+            check: seam_copies_move_together_so_no_crack_opens,
+        },
+        Checkpoint {
+            name: "course_constants_reproduce_the_games101_displacement_shader",
+            about: "the lesson's course-scale shader equals src/games101.rs's",
+            check: course_constants_reproduce_the_games101_displacement_shader,
+        },
+        Checkpoint {
+            name: "bump_normal_matches_the_truly_displaced_surface",
+            about: "(7.6) the bump slope equals the slope of the displaced surface",
+            check: bump_normal_matches_the_truly_displaced_surface,
+        },
     ]
 }
 
 fn asset(name: &str) -> Result<Mesh, Outcome> {
-    Mesh::load(&assets_dir().join(name)).map_err(|e| Outcome::check(false, name, "the asset loads", e.to_string(), "run `cargo run --release --bin make-assets`"))
+    Mesh::load(&assets_dir().join(name)).map_err(|e| {
+        Outcome::check(
+            false,
+            name,
+            "the asset loads",
+            e.to_string(),
+            "run `cargo run --release --bin make-assets`",
+        )
+    })
 }
 
 fn bricks() -> Result<Texture, Outcome> {
     let name = "bricks_height.png";
-    Texture::load(&assets_dir().join(name)).map_err(|e| Outcome::check(false, name, "the asset loads", e.to_string(), "run `cargo run --release --bin make-assets`"))
+    Texture::load(&assets_dir().join(name)).map_err(|e| {
+        Outcome::check(
+            false,
+            name,
+            "the asset loads",
+            e.to_string(),
+            "run `cargo run --release --bin make-assets`",
+        )
+    })
 }
 
 /// A grey height map of `w`×`h` texels (row 0 at the top) with value `f(column, row)`.
 fn grey_map(w: u32, h: u32, f: impl Fn(u32, u32) -> f32) -> Texture {
-    let texels = (0..h).flat_map(|j| (0..w).map(move |i| (i, j))).map(|(i, j)| Vec4::new(f(i, j), f(i, j), f(i, j), 1.0)).collect();
+    let texels = (0..h)
+        .flat_map(|j| (0..w).map(move |i| (i, j)))
+        .map(|(i, j)| Vec4::new(f(i, j), f(i, j), f(i, j), 1.0))
+        .collect();
     Texture { width: w, height: h, texels }
 }
 
@@ -81,7 +146,9 @@ fn zero_height_map_changes_nothing() -> Outcome {
     let sub = subdivide(&mesh);
     let moved = match displace(&sub, 0.1, Seams::Shared, |uv| tutor_height(&zero, uv)) {
         Ok(d) => d.mesh.positions.iter().zip(&sub.positions).map(|(a, b)| a.distance(*b)).fold(0.0, f32::max),
-        Err(e) => return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs"),
+        Err(e) => {
+            return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+        }
     };
     Outcome::check(
         colour == 0.0 && shader_move == 0.0 && moved == 0.0,
@@ -99,7 +166,9 @@ fn shading_point_moves_along_n_by_kn_times_h() -> Outcome {
     let s = point(Vec3::new(0.3, -0.2, -9.0), n, Vec2::new(0.4, 0.6), 2.0, 3.0);
     let kn = 0.2;
     let (mut expected_text, mut actual_text, mut worst) = (Vec::new(), Vec::new(), (0.0f32, String::new()));
-    for (scale, h, what) in [(HeightScale::Tutor { kn }, grey, "tutor"), (HeightScale::Course, 128.0 * 3f32.sqrt(), "course")] {
+    for (scale, h, what) in
+        [(HeightScale::Tutor { kn }, grey, "tutor"), (HeightScale::Course, 128.0 * 3f32.sqrt(), "course")]
+    {
         let moved = shading_point(&s, &map, scale, Mode::ShaderDisplacement).p - s.p;
         let expected = scale.kn() * h * n;
         let error = (moved - expected).length() / expected.length();
@@ -175,13 +244,18 @@ fn displaced_vertices_move_by_exactly_kn_h_along_their_normals() -> Outcome {
     }
     let hint = if max_angle > 0.01 {
         "moved the vertex but not along its normal (along the position vector, or a recomputed normal?): v' = v + kn·h(uv)·n with the vertex's own n (7.3)"
+    } else if max_move > kn {
+        "h taken as the raw 0–255 value where the scale expects 0–1: no vertex may move further than kn (7.5)"
     } else {
         "moved along n by the wrong amount: kn·h(uv) with h on the tutor's 0–1 scale, read at the vertex's uv (7.3) (7.5)"
     };
     Outcome::check(
-        max_err <= 1e-6,
-        format!("torus.obj subdivided once ({} vertices), bricks height map, kn = 0.05, seams split", sub.positions.len()),
-        "|v' − v − kn·h(uv)·n| ≤ 1e-6 for every vertex",
+        max_err <= 1e-6 && max_move <= kn,
+        format!(
+            "torus.obj subdivided once ({} vertices), bricks height map, kn = 0.05, seams split",
+            sub.positions.len()
+        ),
+        "|v' − v − kn·h(uv)·n| ≤ 1e-6 for every vertex, and no move beyond kn (h ≤ 1)",
         format!("largest error {max_err:e}, largest angle to n {max_angle:.4}°, largest move {max_move:.4}"),
         hint,
     )
@@ -190,7 +264,8 @@ fn displaced_vertices_move_by_exactly_kn_h_along_their_normals() -> Outcome {
 /// The octahedron: closed, no seams, 6 vertices, 12 edges, 8 triangles.
 fn octahedron() -> Mesh {
     let positions = vec![Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z];
-    let triangles = vec![[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+    let triangles =
+        vec![[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
     Mesh { normals: positions.clone(), positions, triangles, ..Mesh::default() }
 }
 
@@ -300,7 +375,9 @@ fn shader_keeps_the_silhouette_but_true_displacement_changes_it() -> Outcome {
     let sub = subdivide_levels(&sphere, 2);
     let displaced = match displace(&sub, kn, Seams::Shared, |uv| tutor_height(&map, uv)) {
         Ok(d) => render_phong(&d.mesh, &f),
-        Err(e) => return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs"),
+        Err(e) => {
+            return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+        }
     };
     let (gained, lost) = coverage_changes(&bump, &displaced);
     // Every point moves out by at least kn·h_mortar (h ≈ 0.16) and at most kn·0.8: the disc's
@@ -319,7 +396,9 @@ fn shader_keeps_the_silhouette_but_true_displacement_changes_it() -> Outcome {
     Outcome::check(
         ok_shader && ok_true,
         format!("sphere.obj with the bricks height map, kn = 0.08, 96×96 ({area} pixels covered)"),
-        format!("shader: 0 pixels change owner; true (level 2): {low:.0} to {high:.0} pixels gained, ≤ 2 lost"),
+        format!(
+            "shader: 0 pixels change owner; true (level 2): {low:.0} to {high:.0} pixels gained, ≤ 2 lost"
+        ),
         format!("shader: {ids_differ} pixels changed owner; true: {gained} gained, {lost} lost"),
         hint,
     )
@@ -339,7 +418,9 @@ fn seam_copies_move_together_so_no_crack_opens() -> Outcome {
     for seams in [Seams::Split, Seams::Shared] {
         match displace(&sub, kn, seams, |uv| tutor_height(&ramp, uv)) {
             Ok(d) => gaps.push((seam_gap(&d.mesh.positions, &groups), edge_sharing(&d.mesh, Some(&groups)))),
-            Err(e) => return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs"),
+            Err(e) => {
+                return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+            }
         }
     }
     let (split, shared) = (gaps[0].0, gaps[1].0);
@@ -362,7 +443,9 @@ fn course_constants_reproduce_the_games101_displacement_shader() -> Outcome {
     let inputs = Inputs { mesh: &sphere, texture: None, height_map: Some(&map) };
     let theirs = match games101::render(Shader::Displacement, inputs, &f) {
         Ok(r) => r.framebuffer,
-        Err(e) => return Outcome::check(false, "games101::render", "a frame", e.to_string(), "see src/games101.rs"),
+        Err(e) => {
+            return Outcome::check(false, "games101::render", "a frame", e.to_string(), "see src/games101.rs")
+        }
     };
     let differ = (0..ours.color.len())
         .filter(|&i| {
@@ -393,12 +476,17 @@ fn bump_normal_matches_the_truly_displaced_surface() -> Outcome {
     };
     let uvs = plane.uvs.as_deref().unwrap_or(&[]);
     // The vertex nearest the plane's centre, uv (0.5, 0.5).
-    let centre = (0..uvs.len()).min_by(|&a, &b| (uvs[a] - 0.5).length().total_cmp(&(uvs[b] - 0.5).length())).unwrap_or(0);
+    let centre = (0..uvs.len())
+        .min_by(|&a, &b| (uvs[a] - 0.5).length().total_cmp(&(uvs[b] - 0.5).length()))
+        .unwrap_or(0);
     let t = plane.triangles.iter().find(|t| t.contains(&(centre as u32))).copied().unwrap_or([0, 1, 2]);
-    let Some((dp_du, dp_dv)) = triangle_tangents(t.map(|i| plane.positions[i as usize]), t.map(|i| uvs[i as usize])) else {
+    let Some((dp_du, dp_dv)) =
+        triangle_tangents(t.map(|i| plane.positions[i as usize]), t.map(|i| uvs[i as usize]))
+    else {
         return Outcome::check(false, "plane.obj", "uv derivatives", "degenerate uvs", "plane.obj's uvs");
     };
-    let s = SurfacePoint { p: plane.positions[centre], n: plane.normals[centre], uv: uvs[centre], dp_du, dp_dv };
+    let s =
+        SurfacePoint { p: plane.positions[centre], n: plane.normals[centre], uv: uvs[centre], dp_du, dp_dv };
     let bumped = shading_point(&s, &ramp, HeightScale::Tutor { kn }, Mode::Bump).n;
     let truth = d.mesh.normals[centre];
     let angle = angle_deg(bumped, truth);
@@ -411,6 +499,6 @@ fn bump_normal_matches_the_truly_displaced_surface() -> Outcome {
             angle_deg(truth, s.n),
             angle_deg(bumped, s.n)
         ),
-        "the bump slope is rise over run (7.6): kn·Δh divided by the surface length of one texel, |∂p/∂u|/W — not the course's fixed kh = 0.2",
+        "the bump slope is rise over run (7.6): kn·Δh divided by the surface length of one texel, |∂p/∂u|/W — not the course's fixed kh = 0.2 (or the true displacement did not move the plane's vertices along n by kn·h)",
     )
 }

@@ -4,10 +4,11 @@
 //! vertices, and the outline changes.
 //!
 //! `shade.rs` holds the scene and the two fragment shaders, `figures.rs` the pictures,
-//! `checks.rs` the checkpoints. Subdivision and vertex displacement are shared code in
+//! `drawing.rs` their overlays, `checks.rs` the checkpoints. Subdivision and vertex displacement are shared code in
 //! `src/subdivide.rs`.
 
 mod checks;
+mod drawing;
 mod figures;
 pub mod shade;
 
@@ -72,7 +73,7 @@ const FORMULAS: &[Formula] = &[
     Formula {
         tag: "7.5",
         text: "h = |RGB|/√3 ∈ [0, 1], kn = 0.08·R   (course: h = |RGB|₂₅₅ ∈ [0, 441], kn = 0.1)",
-        tex: r"h = \frac{\|\mathrm{RGB}\|}{\sqrt{3}} \in [0, 1], \quad k_n = 0.08 \, R \qquad \left(\text{course: } h = \|\mathrm{RGB}_{255}\| \in [0, 441], \; k_n = 0.1\right)",
+        tex: r"h = \frac{\|\mathrm{RGB}\|}{\sqrt{3}} \in [0, 1], \quad k_n = 0.08 \, R \qquad \left(\mathrm{course}: \quad h = \|\mathrm{RGB}_{255}\| \in [0, 441], \; k_n = 0.1\right)",
         meaning: "The tutor's height scale: a grey texel's value, times 8 % of the model's radius R. The course's raw scale moves points by up to 44 units.",
     },
     Formula {
@@ -84,7 +85,7 @@ const FORMULAS: &[Formula] = &[
 ];
 
 const LOOK_FOR: &[&str] = &[
-    "Figure 1: bump and shader displacement look almost alike. The difference map shows where the moved point changed the lighting — mostly in the highlights, where max(0, n·h)^150 is steep. The outline is identical pixel for pixel.",
+    "Figure 1: bump and shader displacement look almost alike. The difference map is mostly rounding noise (0 or 1 of 255); the largest differences sit on bright bevels, where the steep highlight max(0, n·h)^150 reacts to the moved p. The outline is identical pixel for pixel.",
     "Figure 2: with the course's 0–255 heights the shading point moves by tens of units; the light's 1/r² falloff and the highlight change a lot. The outline still does not move.",
     "Figure 3: only the truly displaced mesh has a bumpy outline: notches at the mortar lines, bricks standing out. Its shading comes from the moved faces themselves.",
     "Figure 4: the coverage that true displacement gained (green) and lost (magenta); cyan is the original outline, yellow the displaced one. Heights are ≥ 0, so the surface only grows.",

@@ -5,7 +5,9 @@
 use glam::{Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
-use crate::games101::{self, Frame, Inputs, Shader, AMBIENT, EXPONENT, EYE, KA, KH, KN, KS, LIGHTS, VERTEX_COLOR};
+use crate::games101::{
+    self, Frame, Inputs, Shader, AMBIENT, EXPONENT, EYE, KA, KH, KN, KS, LIGHTS, VERTEX_COLOR,
+};
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage};
 use crate::raster::{draw, Fragment, RasterSettings};
@@ -137,7 +139,12 @@ pub fn material(kd: Vec3) -> Material {
 
 /// The frame of the lesson: the course's scene at `size`, perspective-correct.
 pub fn frame(size: (u32, u32)) -> Frame {
-    Frame { width: size.0, height: size.1, interpolation: Interpolation::PerspectiveCorrect, ..Frame::default() }
+    Frame {
+        width: size.0,
+        height: size.1,
+        interpolation: Interpolation::PerspectiveCorrect,
+        ..Frame::default()
+    }
 }
 
 /// The model's radius R: the largest distance of a vertex from its box's centre.
