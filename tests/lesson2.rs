@@ -205,7 +205,7 @@ fn bad_scene_files_give_clear_errors_not_panics() {
                     r#"{"clip": [0, 0.5, 0, 1]}"#,
                 ),
             ),
-            "none of its 1 triangles can be drawn (1 non-finite",
+            "is not a finite 32-bit float",
         ),
         (
             scene_file(
