@@ -1,7 +1,11 @@
 //! Tangent frames for bump and displacement mapping: the course's shortcut built from the
-//! normal alone, and the proper frame built from a triangle's uv derivatives.
+//! normal alone, and the proper frame built from a triangle's uv derivatives, summed per vertex;
+//! and the course's height differences that tilt the normal in that frame.
 
-use glam::{Mat3, Vec2, Vec3};
+use glam::{Mat3, Vec2, Vec3, Vec4};
+
+use crate::mesh::Mesh;
+use crate::texture::Texture;
 
 /// (6.4) The course's frame from the normal n = (x, y, z):
 /// `t = (x·y/√(x²+z²), √(x²+z²), z·y/√(x²+z²))`, `b = n × t`, `TBN = [t b n]` (columns),
@@ -43,4 +47,66 @@ pub fn orthonormal_frame(n: Vec3, t: Vec3, b: Vec3) -> Mat3 {
 #[inline]
 pub fn perturbed_normal(tbn: Mat3, d_u: f32, d_v: f32) -> Vec3 {
     (tbn * Vec3::new(-d_u, -d_v, 1.0)).normalize()
+}
+
+/// (6.1) The course's height `h(u, v) = |RGB|` of the nearest texel, on the raw 0–255 scale
+/// (0 to 255·√3 ≈ 441.7), the same lookup as the GAMES101 bump shader.
+#[inline]
+pub fn height(map: &Texture, uv: Vec2) -> f32 {
+    // (6.1) h(u, v) = |(R, G, B)|, each channel 0–255.
+    map.nearest(uv).truncate().length() * 255.0
+}
+
+/// (6.2) The course's height differences `(dU, dV)` at `uv`: one texel further along u and
+/// along v (a step of 1/w and 1/h in uv, not 1), minus the height here, scaled by kh·kn.
+#[inline]
+pub fn height_differences(map: &Texture, uv: Vec2, kh: f32, kn: f32) -> (f32, f32) {
+    let (w, h) = (map.width as f32, map.height as f32);
+    let h0 = height(map, uv);
+    // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
+    let d_u = kh * kn * (height(map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
+    let d_v = kh * kn * (height(map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
+    (d_u, d_v)
+}
+
+/// Per-vertex tangents of a mesh, in model space.
+#[derive(Clone, Debug)]
+pub struct VertexTangents {
+    /// One per vertex: the unit tangent t (xyz, orthogonal to the vertex normal) and the
+    /// handedness w = ±1, so that `b = w·(n × t)`; w = −1 where the uvs are mirrored.
+    pub tangents: Vec<Vec4>,
+    /// Triangles whose uvs are degenerate (zero uv area), which added nothing.
+    pub skipped: usize,
+}
+
+/// (6.6), (6.7) Per-vertex tangent frames from the uv layout (Lengyel's method): each
+/// triangle's t and b from its uv derivatives, summed at its three vertices, then made
+/// orthonormal against the vertex normal. `uvs` are the mesh's (one per vertex). A vertex
+/// whose triangles all have degenerate uvs gets some unit t orthogonal to n.
+pub fn vertex_tangents(mesh: &Mesh, uvs: &[Vec2]) -> VertexTangents {
+    let n = mesh.positions.len();
+    let (mut t_sum, mut b_sum) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    let mut skipped = 0;
+    for tri in &mesh.triangles {
+        let i = tri.map(|k| k as usize);
+        let Some((t, b)) = triangle_tangents(i.map(|k| mesh.positions[k]), i.map(|k| uvs[k])) else {
+            skipped += 1;
+            continue;
+        };
+        // (6.6) summed over the triangles around each vertex (seams have split vertices).
+        for k in i {
+            t_sum[k] += t;
+            b_sum[k] += b;
+        }
+    }
+    let tangents = (0..n)
+        .map(|k| {
+            // (6.7) Gram-Schmidt against the vertex normal; b is kept only as a handedness.
+            let frame = orthonormal_frame(mesh.normals[k], t_sum[k], b_sum[k]);
+            let (t, b, n) = (frame.x_axis, frame.y_axis, frame.z_axis);
+            let w = if n.cross(t).dot(b) < 0.0 { -1.0 } else { 1.0 };
+            t.extend(w)
+        })
+        .collect();
+    VertexTangents { tangents, skipped }
 }
