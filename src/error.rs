@@ -6,7 +6,8 @@ use std::path::PathBuf;
 /// What can go wrong while loading inputs or writing outputs.
 #[derive(Debug, thiserror::Error)]
 pub enum TutorError {
-    /// A file could not be read.
+    /// A file could not be read. The message quotes the I/O error, which is also `source()`;
+    /// the CLI prints a chain without repeating a cause the message already quotes.
     #[error("cannot read {path}: {source}")]
     Read {
         /// The file.
@@ -15,7 +16,7 @@ pub enum TutorError {
         source: std::io::Error,
     },
     /// A file or folder could not be written.
-    #[error("cannot write {path}: {source} (choose another folder with --out)")]
+    #[error("cannot write {path}: {source} (check that the folder exists and can be written, or choose another)")]
     Write {
         /// The file or folder.
         path: PathBuf,

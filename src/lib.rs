@@ -12,6 +12,7 @@ pub mod framebuffer;
 pub mod games101;
 pub mod lesson;
 pub mod mesh;
+pub mod npy;
 pub mod overlay;
 pub mod pipeline;
 pub mod raster;
