@@ -6,22 +6,22 @@ use std::path::PathBuf;
 /// What can go wrong while loading inputs or writing outputs.
 #[derive(Debug, thiserror::Error)]
 pub enum TutorError {
-    /// A file could not be read. The message quotes the I/O error, which is also `source()`;
-    /// the CLI prints a chain without repeating a cause the message already quotes.
-    #[error("cannot read {path}: {source}")]
+    /// A file could not be read. The message quotes the I/O error (it is not also `source()`,
+    /// so an error chain shows it once).
+    #[error("cannot read {path}: {cause}")]
     Read {
         /// The file.
         path: PathBuf,
         /// Why.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// A file or folder could not be written.
-    #[error("cannot write {path}: {source} (check that the folder exists and can be written, or choose another)")]
+    #[error("cannot write {path}: {cause} (check that the folder exists and can be written, or choose another with --out)")]
     Write {
         /// The file or folder.
         path: PathBuf,
         /// Why.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// A model file is malformed; `line` is 1-based when known.
     #[error("{path}{}: {what}", line.map(|l| format!(":{l}")).unwrap_or_default())]

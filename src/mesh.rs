@@ -29,7 +29,7 @@ impl Mesh {
     /// Loads an OBJ file. Faces are triangulated; missing normals are computed.
     pub fn load(path: &Path) -> Result<Mesh> {
         let text = std::fs::read_to_string(path)
-            .map_err(|source| TutorError::Read { path: path.to_path_buf(), source })?;
+            .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
         check_obj_text(path, &text)?;
         let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
         let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {

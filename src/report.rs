@@ -11,7 +11,7 @@ use crate::lesson::{Explanation, Figure, Lesson, LessonRun, Picture};
 /// Writes `bytes` to `path` through a temporary file in the same folder.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = path.with_extension("tmp-tutor");
-    let werr = |source| TutorError::Write { path: path.to_path_buf(), source };
+    let werr = |cause| TutorError::Write { path: path.to_path_buf(), cause };
     std::fs::write(&tmp, bytes).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         werr(e)
@@ -40,7 +40,7 @@ pub fn png_bytes_rgb(img: &image::RgbImage) -> Vec<u8> {
 
 /// Creates `dir` (and parents) and checks that it can be written, before any output exists.
 pub fn prepare_dir(dir: &Path) -> Result<()> {
-    let werr = |source| TutorError::Write { path: dir.to_path_buf(), source };
+    let werr = |cause| TutorError::Write { path: dir.to_path_buf(), cause };
     std::fs::create_dir_all(dir).map_err(werr)?;
     let probe = dir.join(".tutor-write-check");
     std::fs::write(&probe, b"").map_err(werr)?;

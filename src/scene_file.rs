@@ -45,7 +45,7 @@ impl SceneFile {
     /// Reads and checks a scene file; errors name the file, the triangle and what is wrong.
     pub fn load(path: &Path) -> Result<SceneFile> {
         let text = std::fs::read_to_string(path)
-            .map_err(|source| TutorError::Read { path: path.to_path_buf(), source })?;
+            .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
         SceneFile::parse(path, &text)
     }
 
