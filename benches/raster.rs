@@ -1,6 +1,7 @@
 //! Rasterizer throughput at 700×700 (the GAMES101 framework's window size): the fill rate of a
 //! full-screen quad in both interpolation modes (pixels per second), and triangles per second
-//! of a dense mesh (the UV sphere, 2208 triangles) through the vertex stage and the draw.
+//! of a dense mesh (the UV sphere, 2208 triangles) through the vertex stage and the draw, and
+//! the five GAMES101 shaders on Spot (with `TUTOR_GAMES101_DIR`).
 //!
 //! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would.
 
@@ -9,6 +10,7 @@ use std::path::Path;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{Vec3, Vec4};
 
+use tutor::games101::{render, Frame, Inputs, Shader};
 use tutor::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
 use tutor::{draw, ClipVertex, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings};
 
@@ -82,6 +84,25 @@ fn mesh_triangles(c: &mut Criterion) {
     group.finish();
 }
 
+/// The five GAMES101 shaders on Spot at 700×700, milliseconds per frame (render only: the
+/// files are loaded once). Needs `TUTOR_GAMES101_DIR`; skipped without it.
+fn games101_shaders(c: &mut Criterion) {
+    let Some(dir) = std::env::var_os("TUTOR_GAMES101_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("games101: TUTOR_GAMES101_DIR is not set; skipping the Spot benchmarks");
+        return;
+    };
+    let mesh = Mesh::load(&dir.join("spot_triangulated_good.obj")).expect("Spot loads");
+    let texture = tutor::Texture::load(&dir.join("spot_texture.png")).expect("texture loads");
+    let height_map = tutor::Texture::load(&dir.join("hmap.jpg")).expect("height map loads");
+    let inputs = Inputs { mesh: &mesh, texture: Some(&texture), height_map: Some(&height_map) };
+    let frame = Frame::default();
+    let mut group = c.benchmark_group("games101_spot_700x700");
+    for shader in Shader::ALL {
+        group.bench_function(shader.name(), |bench| bench.iter(|| render(shader, inputs, &frame).unwrap()));
+    }
+    group.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .sample_size(20)
@@ -89,5 +110,5 @@ fn config() -> Criterion {
         .measurement_time(std::time::Duration::from_secs(3))
 }
 
-criterion_group! { name = benches; config = config(); targets = fill_rate, mesh_triangles }
+criterion_group! { name = benches; config = config(); targets = fill_rate, mesh_triangles, games101_shaders }
 criterion_main!(benches);

@@ -140,7 +140,7 @@ impl ScreenTriangle {
         for y in rect.y0..=rect.y1 {
             let row = scan.row(y);
             let mut entered = false;
-            for x in rect.x0..=rect.x1 {
+            for x in scan.first_column(&row, rect.x0, rect.x1)..=rect.x1 {
                 let e = scan.at(&row, x);
                 if scan.inside(e) {
                     entered = true;
@@ -196,6 +196,26 @@ impl Scan {
             row[1] - self.kx[1].0 * (px - self.kx[1].1),
             row[2] - self.kx[2].0 * (px - self.kx[2].1),
         )
+    }
+
+    /// A column at or left of the row's first covered pixel, to start the scan there instead
+    /// of at the bounding box's left side. Each edge whose function grows with x is negative
+    /// left of `px = o + row / k`; the span starts right of the largest such bound. The slack
+    /// covers rounding, so the exact test still decides every pixel it could cover.
+    #[inline]
+    fn first_column(&self, row: &[f32; 3], x0: u32, x1: u32) -> u32 {
+        let mut bound = f32::NEG_INFINITY;
+        for i in 0..3 {
+            let (k, o) = self.kx[i];
+            if k < 0.0 {
+                bound = bound.max(o + row[i] / k);
+            }
+        }
+        if !bound.is_finite() {
+            return x0;
+        }
+        let slack = 1.0 + bound.abs() * 1e-5;
+        ((bound - 0.5 - slack).floor().max(x0 as f32) as u32).min(x1)
     }
 
     /// (2.3) Inside every edge, or exactly on one that is a top or left edge.

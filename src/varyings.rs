@@ -21,6 +21,7 @@ pub struct Varyings {
 
 impl Add for Varyings {
     type Output = Varyings;
+    #[inline]
     fn add(self, o: Varyings) -> Varyings {
         Varyings {
             p_view: self.p_view + o.p_view,
@@ -34,6 +35,7 @@ impl Add for Varyings {
 
 impl Mul<f32> for Varyings {
     type Output = Varyings;
+    #[inline]
     fn mul(self, k: f32) -> Varyings {
         Varyings {
             p_view: self.p_view * k,
