@@ -1,0 +1,393 @@
+//! The figures on the model: the three terms and their sum, the vectors at the probe, and the
+//! highlight for several exponents.
+
+use glam::{Vec2, Vec3};
+
+use super::scene::{GBuffer, Probe, Projector, Scene, Surface};
+use crate::figure::{format_number, panels, Panel, BACKGROUND};
+use crate::framebuffer::buffer_to_image;
+use crate::lesson::{Figure, Number, Picture};
+use crate::overlay::{Anchor, Overlay, Style};
+use crate::raster::PixelRect;
+use crate::shading::{shading_vectors, Material};
+use crate::text;
+
+/// The background of pixels the model does not cover.
+fn background() -> Vec3 {
+    Vec3::from(BACKGROUND.map(|c| c as f32 / 255.0))
+}
+
+/// An image of `f(surface)` over the drawn pixels, multiplied by `k`.
+pub fn term_image(g: &GBuffer, k: f32, f: impl Fn(Surface) -> Vec3) -> image::RgbImage {
+    buffer_to_image(g.width, g.height, |x, y| g.at(x, y).map_or(background(), |s| f(s) * k))
+}
+
+/// Min and max over the drawn pixels of the red channel of `f`, and the max over all channels.
+pub fn range(g: &GBuffer, f: impl Fn(Surface) -> Vec3) -> Range {
+    let mut r = Range { min: f32::INFINITY, max: f32::NEG_INFINITY, peak: 0.0 };
+    for (_, _, s) in g.pixels() {
+        let v = f(s);
+        r.min = r.min.min(v.x);
+        r.max = r.max.max(v.x);
+        r.peak = r.peak.max(v.max_element());
+    }
+    r
+}
+
+/// The spread of one term over the model.
+#[derive(Clone, Copy, Debug)]
+pub struct Range {
+    /// Smallest red value.
+    pub min: f32,
+    /// Largest red value.
+    pub max: f32,
+    /// Largest value of any channel (what the display scale divides by).
+    pub peak: f32,
+}
+
+impl Range {
+    /// "0.100 … 0.100".
+    pub fn text(&self) -> String {
+        let show = |v: f32| {
+            if v.is_infinite() {
+                if v > 0.0 { "∞" } else { "−∞" }.to_string()
+            } else {
+                format_number(v)
+            }
+        };
+        format!("{} … {}", show(self.min), show(self.max))
+    }
+
+    /// The display scale that maps the peak to 1.
+    pub fn scale(&self) -> f32 {
+        if self.peak > 0.0 {
+            1.0 / self.peak
+        } else {
+            1.0
+        }
+    }
+}
+
+/// `(0.31, −0.52, 0.79)`.
+pub fn vec_text(v: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+}
+
+/// Figure (a): La, Ld, Ls and their sum over the model, each scaled so its largest channel
+/// shows as full brightness (the sum as it is written: ×1, clamped).
+pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
+    let ambient = range(g, |s| scene.terms(s).ambient);
+    let diffuse = range(g, |s| scene.terms(s).diffuse);
+    let specular = range(g, |s| scene.terms(s).specular);
+    let sum = range(g, |s| scene.terms(s).sum());
+    let clamped = g.pixels().filter(|(_, _, s)| scene.shade(*s).max_element() > 1.0).count();
+    let panel = |tag: &str, name: &str, r: &Range, k: f32, f: &dyn Fn(Surface) -> Vec3| {
+        let k_text = if k == 1.0 { "1".to_string() } else { format_number(k) };
+        let caption = format!("{tag} {name}, shown ×{k_text}: red {}", r.text());
+        Panel::rgb(&term_image(g, k, f), caption)
+    };
+    let list = [
+        panel("(4.1)", "La", &ambient, ambient.scale(), &|s| scene.terms(s).ambient),
+        panel("(4.2)", "Ld", &diffuse, diffuse.scale(), &|s| scene.terms(s).diffuse),
+        panel("(4.3)", "Ls", &specular, specular.scale(), &|s| scene.terms(s).specular),
+        panel("sum", "La+Ld+Ls", &sum, 1.0, &|s| scene.terms(s).sum()),
+    ];
+    let caption = format!(
+        "The three terms of (4.1)–(4.3), each summed over the course's two lights, and their sum, which is the \
+         frame the shader writes. Each term panel is multiplied by the factor written after its name so that its \
+         largest channel shows as full brightness (the ambient, a constant, becomes flat white); the sum is shown as \
+         written, ×1, clamped at 1 ({clamped} pixels clip). The numbers after the colon are the red channel's min and \
+         max over the model. The ambient is 2·ka·Ia = 2·0.005·10 = 0.1 everywhere: the course adds it once per light. \
+         The diffuse is 0 where both lights are behind the surface; the specular is two small spots, one per light."
+    );
+    let numbers = vec![
+        Number::new("La, red min … max", ambient.text()),
+        Number::new("Ld, red min … max", diffuse.text()),
+        Number::new("Ls, red min … max", specular.text()),
+        Number::new("sum, red min … max", sum.text()),
+        Number::new("pixels clamped at 1", clamped),
+        Number::new("pixels drawn", g.pixels().count()),
+    ];
+    let figure = Figure {
+        file: "lesson4_terms.png".into(),
+        title: "Ambient, diffuse and specular, and their sum".into(),
+        caption,
+        tags: vec!["4.1", "4.2", "4.3"],
+        numbers,
+        picture: Picture::Png(panels(&list, 2)),
+    };
+    (figure, [ambient, diffuse, specular, sum])
+}
+
+/// Labels already placed on a canvas (canvas pixels: x, y, width, height), to keep new ones
+/// from covering them.
+#[derive(Default)]
+struct Placed(Vec<[f32; 4]>);
+
+impl Placed {
+    fn free(&self, r: [f32; 4]) -> bool {
+        self.0.iter().all(|q| self.free_of(q, r))
+    }
+
+    fn free_of(&self, q: &[f32; 4], r: [f32; 4]) -> bool {
+        r[0] + r[2] + 3.0 <= q[0]
+            || q[0] + q[2] + 3.0 <= r[0]
+            || r[1] + r[3] + 3.0 <= q[1]
+            || q[1] + q[3] + 3.0 <= r[1]
+    }
+}
+
+/// A label placed just beyond an arrow's tip, in the direction the arrow points, in the
+/// arrow's colour; moved up or down until it covers no earlier label.
+fn tip_label(ov: &mut Overlay, placed: &mut Placed, from: Vec2, to: Vec2, label: &str, style: Style) {
+    let (fx, fy) = ov.to_canvas(from);
+    let (tx, ty) = ov.to_canvas(to);
+    let d = Vec2::new(tx - fx, ty - fy);
+    let dir = if d.length() > 4.0 { d.normalize() } else { Vec2::new(0.7, 0.7) };
+    let (tw, th) = text::measure(label, ov.text_size);
+    let reach = 8.0 + 0.5 * (dir.x.abs() * tw + dir.y.abs() * th);
+    let c = Vec2::new(tx, ty) + dir * reach;
+    let (cw, ch) = ov.size();
+    let (x0, y0) = (c.x - tw / 2.0, c.y - th / 2.0);
+    let step = th + 8.0;
+    // Where it would sit, then just right of a label it would cover (on the same line), then
+    // up or down a line at a time.
+    let mut candidates = vec![(x0, y0)];
+    candidates.extend(
+        placed.0.iter().filter(|q| !placed.free_of(q, [x0, y0, tw, th])).map(|q| (q[0] + q[2] + 10.0, q[1])),
+    );
+    candidates.extend([1.0, -1.0, 2.0, -2.0, 3.0, -3.0, 4.0, -4.0].iter().map(|k| (x0, y0 + k * step)));
+    let fit = |(x, y): (f32, f32)| {
+        (x.clamp(3.0, (cw as f32 - tw - 3.0).max(3.0)), y.clamp(3.0, (ch as f32 - th - 3.0).max(3.0)))
+    };
+    let (x0, y) =
+        candidates.into_iter().map(fit).find(|&(x, y)| placed.free([x, y, tw, th])).unwrap_or(fit((x0, y0)));
+    placed.0.push([x0, y, tw, th]);
+    ov.text_box(x0, y, label, style.rgba);
+}
+
+/// The four vectors at the probe with their styles and labels.
+type Arrows = Vec<(Vec3, Style, String)>;
+
+/// Draws the arrows from `p` (view space) as `proj` puts them on screen, then their labels,
+/// then the probe's ring.
+fn draw_arrows(ov: &mut Overlay, proj: &Projector, p: Vec3, arrows: &Arrows, order: &[usize], length: f32) {
+    let from = proj.screen(p);
+    let mut placed = Placed::default();
+    let (cx, cy) = ov.to_canvas(from);
+    placed.0.push([cx - 8.0, cy - 8.0, 16.0, 16.0]);
+    for &k in order {
+        let (d, style, _) = &arrows[k];
+        ov.arrow(from, proj.screen(p + *d * length), *style);
+    }
+    for (d, style, label) in arrows {
+        tip_label(ov, &mut placed, from, proj.screen(p + *d * length), label, *style);
+    }
+    ov.ring(from, 7.0, Style::MARK);
+    ov.point(from, 2.0, Style::MARK);
+}
+
+/// Figure (b): n, l, v and h at the probe, on the camera's view (whole and zoomed) and on a
+/// side view, with the numbers of each term.
+pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
+    let s = probe.surface;
+    let light = scene.lights[0];
+    let sv = shading_vectors(s.p, light.position, scene.eye);
+    let t = scene.light_terms(s, 0);
+    let (n_dot_l, n_dot_h) = (s.n.dot(sv.l), s.n.dot(sv.h));
+    let arrows: Arrows = vec![
+        (s.n, Style::NORMAL, "n".into()),
+        (sv.l, Style::LIGHT, format!("l   n·l = {n_dot_l:.3}")),
+        (sv.v, Style::VIEW, "v".into()),
+        (sv.h, Style::HALF, format!("h   n·h = {n_dot_h:.4}")),
+    ];
+    // Drawn in this order, so n ends up on top of h where they nearly coincide.
+    let draw_order = [3, 1, 2, 0];
+    let (_, radius) = scene.bounds_view();
+    let length = 0.8 * radius;
+    let (w, h) = scene.size;
+
+    // The whole camera view with the probe and the zoomed region marked.
+    let frame = g.framebuffer.to_image();
+    let zoom = 2;
+    let half = (w.min(h) / (2 * zoom)).max(2);
+    let clampx = |v: i64| v.clamp(0, w as i64 - 1) as u32;
+    let clampy = |v: i64| v.clamp(0, h as i64 - 1) as u32;
+    let (px, py) = (probe.x as i64, probe.y as i64);
+    let (x0, y0) = (
+        clampx((px - half as i64).min(w as i64 - 2 * half as i64)),
+        clampy((py - half as i64).min(h as i64 - 2 * half as i64)),
+    );
+    let region = PixelRect {
+        x0,
+        y0,
+        x1: clampx(x0 as i64 + 2 * half as i64 - 1),
+        y1: clampy(y0 as i64 + 2 * half as i64 - 1),
+    };
+    let mut whole = Overlay::from_image(&frame, 1);
+    whole.pixel_rect(region, Style::BBOX);
+    whole.ring(probe.centre(), 7.0, Style::MARK);
+    whole.label(probe.centre(), &format!("probe ({}, {})", probe.x, probe.y), Anchor::BelowRight);
+    whole.legend(&["the camera's view, shaded (the sum)", "dashed: the region zoomed on the right"]);
+
+    let mut zoomed = Overlay::zoomed(&frame, region, zoom);
+    let camera = scene.camera();
+    draw_arrows(&mut zoomed, &camera, s.p, &arrows, &draw_order, length);
+
+    let side = scene.side_projector(s.p + Vec3::new(0.0, 0.25, 0.35) * length);
+    let side_g = scene.render_side(&side);
+    let dimmed = term_image(&side_g, 0.6, |q| scene.shade(q));
+    let mut side_ov = Overlay::from_image(&dimmed, 1);
+    draw_arrows(&mut side_ov, &side, s.p, &arrows, &draw_order, length);
+    side_ov.legend(&[
+        "side view from −x, orthographic (model dimmed):",
+        "z_view → right, toward the eye; y_view ↑",
+    ]);
+
+    let mut numbers = Overlay::blank(w.max(420), h.max(420), BACKGROUND, 1.0);
+    numbers.text_size = (w.max(420) as f32 / 30.0).clamp(11.0, 15.0);
+    let white = [235, 235, 235, 255];
+    let lines: Vec<(String, [u8; 4])> = vec![
+        (format!("probe pixel ({}, {}); light 1 at (20, 20, 20)", probe.x, probe.y), white),
+        (format!("p = {} (view space)", vec_text(s.p)), white),
+        (format!("n = {}", vec_text(s.n)), Style::NORMAL.rgba),
+        (format!("l = {}", vec_text(sv.l)), Style::LIGHT.rgba),
+        (format!("v = {}", vec_text(sv.v)), Style::VIEW.rgba),
+        (format!("h = {}", vec_text(sv.h)), Style::HALF.rgba),
+        (format!("r² = {:.1},  I/r² = {:.4}", sv.r2, light.intensity.x / sv.r2), white),
+        (format!("n·l = {n_dot_l:.4},  n·h = {n_dot_h:.5}"), white),
+        (
+            format!("(n·h)^p = {:.4}  (p = {})", n_dot_h.max(0.0).powf(scene.material.p), scene.material.p),
+            white,
+        ),
+        (format!("(4.1) La = ka·Ia = {}", format_number(t.ambient.x)), white),
+        (format!("(4.2) Ld = kd·(I/r²)·max(0, n·l) = {}", format_number(t.diffuse.x)), white),
+        (format!("(4.3) Ls = ks·(I/r²)·max(0, n·h)^p = {}", format_number(t.specular.x)), white),
+        (format!("light 1: La + Ld + Ls = {}", format_number(t.sum().x)), white),
+        (format!("both lights: the pixel = {}", format_number(scene.shade(s).x)), white),
+        ("(values: red channel)".into(), [170, 170, 170, 255]),
+    ];
+    let step = ((h.max(420) as f32 - 12.0) / lines.len() as f32).min(numbers.text_size * 1.9);
+    for (k, (line, rgba)) in lines.iter().enumerate() {
+        numbers.text_box(8.0, 8.0 + k as f32 * step, line, *rgba);
+    }
+
+    let list = [
+        Panel::new(whole.into_image(), "the probe on the model"),
+        Panel::new(zoomed.into_image(), format!("n, l, v, h projected like the model, ×{zoom}")),
+        Panel::new(side_ov.into_image(), "the same arrows from the side"),
+        Panel::new(numbers.into_image(), "the numbers at the probe"),
+    ];
+    let angle_to_camera = sv.v.angle_between(-s.p.normalize()).to_degrees();
+    let caption = format!(
+        "At the probe pixel ({}, {}), on the flank of light 1's highlight: the normal n, the direction to light 1 l, \
+         the direction to the eye v and the half vector h, each {length:.2} view units long, drawn from the probe's \
+         interpolated view-space position p. Top right: projected to the screen like the model (zoomed ×{zoom}). \
+         There v is almost a dot and n and h are short because they point nearly at the camera, and h falls along l, \
+         since adding v, which points at the camera, changes mostly the depth. The course's eye \
+         point (0, 0, 10) is used in view space, so v is {angle_to_camera:.1}° off the true direction to the camera \
+         at the view origin. Bottom left: a side view seen from −x with an orthographic projection, which keeps the \
+         y and z parts of each arrow at true length (the x parts are not shown). h lies halfway between l and v; \
+         n·h = {n_dot_h:.4}, about {:.1}° between n and h, gives (n·h)^150 = {:.3}, which is why this pixel is bright \
+         in the specular term.",
+        probe.x,
+        probe.y,
+        n_dot_h.clamp(-1.0, 1.0).acos().to_degrees(),
+        n_dot_h.max(0.0).powf(scene.material.p)
+    );
+    Figure {
+        file: "lesson4_probe.png".into(),
+        title: "n, l, v and h at the probe, and each term's value".into(),
+        caption,
+        tags: vec!["4.1", "4.2", "4.3", "4.4"],
+        numbers: vec![
+            Number::new("probe pixel (x, y from the bottom)", format!("({}, {})", probe.x, probe.y)),
+            Number::new("n·l", format!("{n_dot_l:.4}")),
+            Number::new("n·h", format!("{n_dot_h:.5}")),
+            Number::new("r²", format!("{:.2}", sv.r2)),
+            Number::new(
+                "La, Ld, Ls of light 1 (red)",
+                format!("{:.4}, {:.4}, {:.4}", t.ambient.x, t.diffuse.x, t.specular.x),
+            ),
+            Number::new(
+                "angle between v and the true direction to the camera",
+                format!("{angle_to_camera:.2}°"),
+            ),
+        ],
+        picture: Picture::Png(panels(&list, 2)),
+    }
+}
+
+/// The exponents of figure (c).
+pub const EXPONENTS: [f32; 3] = [10.0, 50.0, 150.0];
+
+/// θ½, the angle between n and h at which `(n·h)^p` falls to one half: `acos(0.5^(1/p))`.
+pub fn half_angle(p: f32) -> f32 {
+    0.5f32.powf(1.0 / p).acos().to_degrees()
+}
+
+/// Figure (c): the sum and the specular term for p = 10, 50 and 150.
+pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
+    let materials: Vec<Material> = EXPONENTS.iter().map(|&p| Material { p, ..scene.material }).collect();
+    let spec = |m: &Material| range(g, |s| scene.terms_with(s, m).specular);
+    let peak = materials.iter().map(|m| spec(m).peak).fold(0.0, f32::max);
+    let k = if peak > 0.0 { 1.0 / peak } else { 1.0 };
+    let light = scene.lights[0];
+    let mut sums = Vec::new();
+    let mut speculars = Vec::new();
+    let mut numbers = Vec::new();
+    let mut areas = Vec::new();
+    for m in &materials {
+        let area = g
+            .pixels()
+            .filter(|(_, _, s)| {
+                let sv = shading_vectors(s.p, light.position, scene.eye);
+                s.n.dot(sv.h).max(0.0).powf(m.p) >= 0.5
+            })
+            .count();
+        areas.push(area);
+        let r = spec(m);
+        sums.push(Panel::rgb(
+            &term_image(g, 1.0, |s| scene.terms_with(s, m).sum()),
+            format!("p = {}: the sum, ×1", m.p),
+        ));
+        speculars.push(Panel::rgb(
+            &term_image(g, k, |s| scene.terms_with(s, m).specular),
+            format!("p = {}: Ls ×{}, max {}", m.p, format_number(k), format_number(r.max)),
+        ));
+        numbers.push(Number::new(
+            format!("p = {}: θ½ = acos(0.5^(1/p)); light 1's highlight (n·h)^p ≥ ½", m.p),
+            format!("{:.2}°; {area} px", half_angle(m.p)),
+        ));
+    }
+    let predicted = (half_angle(EXPONENTS[0]) / half_angle(EXPONENTS[2])).powi(2);
+    let measured = areas[0] as f32 / areas[2].max(1) as f32;
+    numbers.push(Number::new(
+        "highlight area p=10 / p=150: measured, and (θ½ ratio)²",
+        format!("{measured:.1}, {predicted:.1}"),
+    ));
+    sums.extend(speculars);
+    let caption = format!(
+        "The exponent p of (4.3) sets the highlight's size, not its peak: at n = h, (n·h)^p = 1 for every p, so the \
+         peak is ks·I/r² in all three (bottom row, one shared scale ×{}). (n·h)^p falls to one half at θ½ = \
+         acos(0.5^(1/p)) between n and h: {:.1}° for p = 10, {:.1}° for p = 50, {:.1}° for p = 150 (the course's \
+         value). Light 1's highlight covers {} / {} / {} pixels where (n·h)^p ≥ ½; the area ratio {measured:.1} \
+         between p = 10 and p = 150 is close to (θ½ ratio)² = {predicted:.1}, as a small spot's area grows with its \
+         angular radius squared.",
+        format_number(k),
+        half_angle(10.0),
+        half_angle(50.0),
+        half_angle(150.0),
+        areas[0],
+        areas[1],
+        areas[2]
+    );
+    Figure {
+        file: "lesson4_exponents.png".into(),
+        title: "The specular exponent p = 10, 50, 150".into(),
+        caption,
+        tags: vec!["4.3", "4.4"],
+        numbers,
+        picture: Picture::Png(panels(&sums, 3)),
+    }
+}

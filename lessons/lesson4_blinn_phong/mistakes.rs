@@ -1,0 +1,256 @@
+//! Wrong versions of the terms, written here in the lesson (never in `src/`) for two uses: the
+//! figure that shows what each mistake looks like, and the checkpoints' hints, which name the
+//! mistake whose numbers the code under test reproduces.
+
+use glam::Vec3;
+
+use crate::shading::{Light, Material, Terms};
+
+/// A common mistake in (4.1)–(4.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mistake {
+    /// `n·l` and `n·h` used without `max(0, ·)`: light from behind becomes negative light.
+    NoClamp,
+    /// `I/r` instead of `I/r²`.
+    OverR,
+    /// No falloff at all: `I` instead of `I/r²`.
+    NoFalloff,
+    /// `h = l + v`, not normalized.
+    UnnormalizedHalf,
+    /// Phong's reflect vector: `(r·v)^p` with `r = 2(n·l)n − l`, instead of the half vector.
+    PhongReflect,
+    /// The half vector built from the light alone: `h = l`.
+    HalfIsLight,
+    /// v pointing from the eye to the point (`p − eye`), so h is built from the wrong side.
+    ViewFlipped,
+    /// The ambient multiplied by `max(0, n·l)`, as if it came from the light.
+    AmbientFromLight,
+}
+
+impl Mistake {
+    /// Every mistake, in the order the hints try them.
+    pub const ALL: [Mistake; 8] = [
+        Mistake::NoClamp,
+        Mistake::OverR,
+        Mistake::NoFalloff,
+        Mistake::UnnormalizedHalf,
+        Mistake::PhongReflect,
+        Mistake::HalfIsLight,
+        Mistake::ViewFlipped,
+        Mistake::AmbientFromLight,
+    ];
+
+    /// The hint a checkpoint prints when the code reproduces this mistake.
+    pub fn hint(self) -> &'static str {
+        match self {
+            Mistake::NoClamp => "missing max(0, ·): a light behind the surface gives negative light (4.2, 4.3)",
+            Mistake::OverR => "divided by r instead of r²: the falloff is I/r² with r² = |light − p|² (4.2, 4.3)",
+            Mistake::NoFalloff => "no falloff: the light reaching p is I/r², not I (4.2, 4.3)",
+            Mistake::UnnormalizedHalf => "h = l + v not normalized: |l + v| is up to 2, so n·h can exceed 1 (4.4)",
+            Mistake::PhongReflect => {
+                "used the reflect vector (Phong, (r·v)^p) instead of the half vector (Blinn-Phong, (n·h)^p) (4.3, 4.4)"
+            }
+            Mistake::HalfIsLight => "h built from l alone: h = normalize(l + v) needs the view direction too (4.4)",
+            Mistake::ViewFlipped => "v points from the eye to the point: v = normalize(eye − p), toward the eye (4.4)",
+            Mistake::AmbientFromLight => "ambient scaled by n·l: La = ka·Ia does not depend on the light (4.1)",
+        }
+    }
+
+    /// A short name for figure captions.
+    pub fn label(self) -> &'static str {
+        match self {
+            Mistake::NoClamp => "no max(0, ·)",
+            Mistake::OverR => "I/r instead of I/r²",
+            Mistake::NoFalloff => "no falloff",
+            Mistake::UnnormalizedHalf => "h = l + v, not normalized",
+            Mistake::PhongReflect => "Phong: (r·v)^p",
+            Mistake::HalfIsLight => "h = l",
+            Mistake::ViewFlipped => "v = p − eye",
+            Mistake::AmbientFromLight => "ambient × n·l",
+        }
+    }
+
+    /// The three terms of one light at `p`, computed with this mistake. Written out here in
+    /// full, independent of `src/shading.rs`, so the hints still work when that code is wrong.
+    pub fn terms(
+        self,
+        p: Vec3,
+        n: Vec3,
+        eye: Vec3,
+        light: &Light,
+        ambient_intensity: Vec3,
+        m: &Material,
+    ) -> Terms {
+        let r2 = (light.position - p).length_squared();
+        let l = (light.position - p) / r2.sqrt();
+        let mut v = (eye - p).normalize();
+        let mut h = (l + v).normalize();
+        let mut falloff = light.intensity / r2;
+        let clamp = |x: f32| if self == Mistake::NoClamp { x } else { x.max(0.0) };
+        match self {
+            Mistake::OverR => falloff = light.intensity / r2.sqrt(),
+            Mistake::NoFalloff => falloff = light.intensity,
+            Mistake::UnnormalizedHalf => h = l + v,
+            Mistake::HalfIsLight => h = l,
+            Mistake::ViewFlipped => {
+                v = -v;
+                h = (l + v).normalize_or_zero();
+            }
+            _ => {}
+        }
+        let specular_cos = if self == Mistake::PhongReflect {
+            let r = 2.0 * n.dot(l) * n - l;
+            r.dot(v)
+        } else {
+            n.dot(h)
+        };
+        let ambient = if self == Mistake::AmbientFromLight {
+            m.ka * ambient_intensity * n.dot(l).max(0.0)
+        } else {
+            m.ka * ambient_intensity
+        };
+        Terms {
+            ambient,
+            diffuse: m.kd * falloff * clamp(n.dot(l)),
+            specular: m.ks * falloff * clamp(specular_cos).powf(m.p),
+        }
+    }
+}
+
+/// Which term of [`Terms`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Term {
+    /// La.
+    Ambient,
+    /// Ld.
+    Diffuse,
+    /// Ls.
+    Specular,
+}
+
+impl Term {
+    /// The term's value.
+    pub fn of(self, t: &Terms) -> Vec3 {
+        match self {
+            Term::Ambient => t.ambient,
+            Term::Diffuse => t.diffuse,
+            Term::Specular => t.specular,
+        }
+    }
+
+    /// Its name with its symbol.
+    pub fn name(self) -> &'static str {
+        match self {
+            Term::Ambient => "ambient La",
+            Term::Diffuse => "diffuse Ld",
+            Term::Specular => "specular Ls",
+        }
+    }
+}
+
+/// The hint for a wrong `term` at one configuration: the first mistake whose value matches
+/// `actual` (the code under test reproduces it) where it differs from `expected`, else
+/// `fallback`.
+#[allow(clippy::too_many_arguments)]
+pub fn diagnose(
+    actual: Vec3,
+    expected: Vec3,
+    term: Term,
+    (p, n, eye): (Vec3, Vec3, Vec3),
+    light: &Light,
+    ambient_intensity: Vec3,
+    m: &Material,
+    fallback: &str,
+) -> String {
+    let close = |a: Vec3, b: Vec3| (a - b).abs().max_element() <= 1e-4 * (1.0 + b.abs().max_element());
+    for mistake in Mistake::ALL {
+        let wrong = term.of(&mistake.terms(p, n, eye, light, ambient_intensity, m));
+        if !close(wrong, expected) && close(actual, wrong) {
+            return format!("your {} equals that of this mistake: {}", term.name(), mistake.hint());
+        }
+    }
+    fallback.to_string()
+}
+
+/// Figure (f): the sum as it is, and as five common mistakes make it.
+pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -> crate::lesson::Figure {
+    use super::figures::{range, term_image};
+    use crate::figure::{panels, Panel};
+    use crate::lesson::{Figure, Number, Picture};
+
+    let wrong = |mistake: Mistake, s: super::scene::Surface| -> Vec3 {
+        let lights = &scene.lights;
+        lights
+            .iter()
+            .map(|l| mistake.terms(s.p, s.n, scene.eye, l, scene.ambient, &scene.material).sum())
+            .sum()
+    };
+    let not_renormalized = |s: super::scene::Surface| -> Vec3 {
+        let lights = &scene.lights;
+        lights
+            .iter()
+            .map(|l| {
+                crate::shading::blinn_phong_terms(
+                    s.p,
+                    s.n_interpolated,
+                    scene.eye,
+                    l,
+                    scene.ambient,
+                    &scene.material,
+                )
+                .sum()
+            })
+            .sum()
+    };
+    let changed = |f: &dyn Fn(super::scene::Surface) -> Vec3| {
+        g.pixels()
+            .filter(|(_, _, s)| {
+                crate::framebuffer::to_rgb8(f(*s)) != crate::framebuffer::to_rgb8(scene.shade(*s))
+            })
+            .count()
+    };
+    let mut list =
+        vec![Panel::rgb(&term_image(g, 1.0, |s| scene.shade(s)), "correct: (4.1)–(4.4) as written")];
+    let mut numbers = Vec::new();
+    for mistake in [Mistake::NoClamp, Mistake::OverR, Mistake::UnnormalizedHalf, Mistake::PhongReflect] {
+        let f = |s| wrong(mistake, s);
+        let r = range(g, f);
+        let n = changed(&f);
+        list.push(Panel::rgb(&term_image(g, 1.0, f), format!("{}: {}", mistake.label(), r.text())));
+        numbers.push(Number::new(
+            format!("{}: red min … max; pixels changed", mistake.label()),
+            format!("{}; {n}", r.text()),
+        ));
+    }
+    let r = range(g, not_renormalized);
+    let n = changed(&not_renormalized);
+    list.push(Panel::rgb(
+        &term_image(g, 1.0, not_renormalized),
+        format!("n not re-normalized: {}", r.text()),
+    ));
+    let shortest = g.pixels().map(|(_, _, s)| s.n_interpolated.length()).fold(f32::INFINITY, f32::min);
+    numbers.push(Number::new(
+        "n not re-normalized: red min … max; pixels changed",
+        format!("{}; {n}", r.text()),
+    ));
+    numbers.push(Number::new("shortest interpolated normal", format!("{shortest:.5}")));
+    Figure {
+        file: "lesson4_mistakes.png".into(),
+        title: "What the common mistakes look like".into(),
+        caption: format!(
+            "The frame as (4.1)–(4.4) make it (top left), then with one mistake each, all shown ×1 and clamped, with \
+             the red channel's min … max before clamping. Without max(0, ·) a light behind the surface subtracts \
+             light: the side facing away from one light goes darker than the ambient, and values go negative. \
+             Dividing by r instead of r² makes the light r times too strong (r ≈ 29 and 39 here), so nearly all is white. An \
+             unnormalized h = l + v has a length near 2, so (n·h)^150 explodes into a white disc. Phong's reflect \
+             vector with the same p gives a smaller highlight: the angle between r and v is about twice the angle \
+             between n and h. Shading with the interpolated normal without re-normalizing it (shortest {shortest:.4}) \
+             dims the highlight between vertices ({n} pixels change). The checkpoints' hints name these mistakes \
+             when your numbers reproduce one.",
+            n = n
+        ),
+        tags: vec!["4.2", "4.3", "4.4"],
+        numbers,
+        picture: Picture::Png(panels(&list, 3)),
+    }
+}

@@ -1,0 +1,298 @@
+//! The lesson's scene and its render: the course's lights and constants, the model under the
+//! course's model matrix, and a G-buffer that keeps, per pixel, the surface the fragment shader
+//! saw (the interpolated view-space position and the re-normalized normal), so every term can
+//! be shown from one rasterization.
+
+use glam::{Mat4, Vec2, Vec3};
+
+use crate::framebuffer::Framebuffer;
+use crate::games101::{self, Frame, AMBIENT, EXPONENT, EYE, KA, KS, LIGHTS, VERTEX_COLOR};
+use crate::mesh::Mesh;
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
+use crate::raster::{draw, ClipVertex, DrawStats, RasterSettings};
+use crate::shading::{blinn_phong, blinn_phong_terms, Light, Material, Terms};
+use crate::transform::{look_at, orthographic, Frustum};
+use crate::varyings::Interpolation;
+use crate::viewport::screen_from_ndc;
+
+/// The course's material: ka = 0.005, kd = the vertex colour (148, 121, 92)/255,
+/// ks = 0.7937, p = 150.
+pub fn course_material() -> Material {
+    Material { ka: Vec3::splat(KA), kd: VERTEX_COLOR, ks: Vec3::splat(KS), p: EXPONENT }
+}
+
+/// What the fragment shader shades: the interpolated view-space position `p`, the
+/// re-normalized normal `n`, and the interpolated normal before normalizing (for the figure of
+/// what skipping that step does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Surface {
+    /// Interpolated view-space position.
+    pub p: Vec3,
+    /// Unit normal: the interpolated normal, re-normalized.
+    pub n: Vec3,
+    /// The interpolated normal as it comes out of interpolation (slightly shorter than 1).
+    pub n_interpolated: Vec3,
+}
+
+/// Per pixel (screen order, row 0 at the bottom), the surface that won the depth test, and the
+/// frame the fragment shader wrote.
+pub struct GBuffer {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The winning surface per pixel; `None` where nothing was drawn.
+    pub surface: Vec<Option<Surface>>,
+    /// The shaded frame (colour = what the shader returned).
+    pub framebuffer: Framebuffer,
+    /// Triangle and fragment counts.
+    pub stats: DrawStats,
+    /// Fragments whose interpolated normal was zero or not finite (left unshaded).
+    pub bad_normals: usize,
+}
+
+impl GBuffer {
+    /// Rasterizes `mesh` with the clip-space `vertices`, shading every fragment with `shade`.
+    pub fn rasterize(
+        mesh: &Mesh,
+        vertices: &[ClipVertex],
+        (width, height): (u32, u32),
+        interpolation: Interpolation,
+        shade: impl Fn(Surface) -> Vec3,
+    ) -> GBuffer {
+        let mut framebuffer = Framebuffer::new(width, height);
+        let mut surface = vec![None; width as usize * height as usize];
+        let mut bad_normals = 0;
+        let settings = RasterSettings { interpolation, ..Default::default() };
+        let stats = draw(&mut framebuffer, triangles(mesh, vertices), &settings, |frag| {
+            let i = frag.y as usize * width as usize + frag.x as usize;
+            let n_interpolated = frag.varyings.normal;
+            // Interpolated unit normals are shorter than 1 between vertices: re-normalize.
+            let n = n_interpolated.normalize();
+            if !n.is_finite() {
+                bad_normals += 1;
+                surface[i] = None;
+                return Vec3::ZERO;
+            }
+            let s = Surface { p: frag.varyings.p_view, n, n_interpolated };
+            surface[i] = Some(s);
+            shade(s)
+        });
+        GBuffer { width, height, surface, framebuffer, stats, bad_normals }
+    }
+
+    /// The surface at screen pixel (x, y), y counted from the bottom.
+    pub fn at(&self, x: u32, y: u32) -> Option<Surface> {
+        self.surface[y as usize * self.width as usize + x as usize]
+    }
+
+    /// Every drawn pixel with its surface: (x, y, surface).
+    pub fn pixels(&self) -> impl Iterator<Item = (u32, u32, Surface)> + '_ {
+        let w = self.width as usize;
+        self.surface
+            .iter()
+            .enumerate()
+            .filter_map(move |(i, s)| s.map(|s| ((i % w) as u32, (i / w) as u32, s)))
+    }
+}
+
+/// Maps view-space points to screen pixels (y up) through a projection and the viewport.
+#[derive(Clone, Copy, Debug)]
+pub struct Projector {
+    /// The projection (for the side view: the side camera's view matrix and an orthographic box).
+    pub clip_from_view: Mat4,
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+}
+
+impl Projector {
+    /// The screen position of view-space point `p_view`: project, divide by w, viewport.
+    pub fn screen(&self, p_view: Vec3) -> Vec2 {
+        let p_clip = self.clip_from_view * p_view.extend(1.0);
+        screen_from_ndc(p_clip.truncate() / p_clip.w, self.width, self.height).truncate()
+    }
+}
+
+/// The scene of the lesson: the model, its matrices, the lights, the eye and the material.
+pub struct Scene {
+    /// The model.
+    pub mesh: Mesh,
+    /// Model, view and projection.
+    pub matrices: Matrices,
+    /// Image size.
+    pub size: (u32, u32),
+    /// Point lights, in view-space numbers (as the course gives them).
+    pub lights: Vec<Light>,
+    /// The eye point used for v, in view-space numbers (the course's (0, 0, 10)).
+    pub eye: Vec3,
+    /// Ambient intensity Ia.
+    pub ambient: Vec3,
+    /// ka, kd, ks, p.
+    pub material: Material,
+    /// Whether the model was first fitted into the unit sphere (it did not already lie near it).
+    pub fitted: bool,
+    /// How attributes are interpolated (perspective-correct in this lesson).
+    pub interpolation: Interpolation,
+}
+
+impl Scene {
+    /// The course's scene for `mesh`: model `rotate_y(140°)·scale(2.5)`, eye (0, 0, 10),
+    /// fov 45°, the two lights and the material. A model that does not already lie in a ball of
+    /// radius 2 around its origin (with a radius of at least 0.5) is first fitted into the unit
+    /// sphere; the sphere, the torus and Spot are used as they are.
+    pub fn course(mesh: Mesh, size: (u32, u32)) -> Scene {
+        let (centre, radius) = mesh.bounds();
+        let fitted = !(radius >= 0.5 && centre.length() + radius <= 2.0);
+        let frame = Frame {
+            width: size.0,
+            height: size.1,
+            angle: 140.0,
+            interpolation: Interpolation::PerspectiveCorrect,
+        };
+        let mut matrices = games101::matrices(&frame);
+        if fitted {
+            matrices.world_from_model *= fit_to_radius(&mesh, 1.0);
+        }
+        Scene {
+            mesh,
+            matrices,
+            size,
+            lights: LIGHTS.to_vec(),
+            eye: EYE,
+            ambient: AMBIENT,
+            material: course_material(),
+            fitted,
+            interpolation: Interpolation::PerspectiveCorrect,
+        }
+    }
+
+    /// The three terms at surface `s`, each summed over the lights (so the ambient is counted
+    /// once per light, as the course does).
+    pub fn terms(&self, s: Surface) -> Terms {
+        self.terms_with(s, &self.material)
+    }
+
+    /// [`Scene::terms`] with another material (another exponent, say).
+    pub fn terms_with(&self, s: Surface, m: &Material) -> Terms {
+        let mut sum = Terms::default();
+        for light in &self.lights {
+            let t = blinn_phong_terms(s.p, s.n, self.eye, light, self.ambient, m);
+            sum.ambient += t.ambient;
+            sum.diffuse += t.diffuse;
+            sum.specular += t.specular;
+        }
+        sum
+    }
+
+    /// The terms of one light at surface `s`.
+    pub fn light_terms(&self, s: Surface, light: usize) -> Terms {
+        blinn_phong_terms(s.p, s.n, self.eye, &self.lights[light], self.ambient, &self.material)
+    }
+
+    /// The shaded colour at `s`: Blinn-Phong summed over the lights (what the frame shows).
+    pub fn shade(&self, s: Surface) -> Vec3 {
+        blinn_phong(s.p, s.n, self.eye, &self.lights, self.ambient, &self.material)
+    }
+
+    /// The vertex stage of the model: clip-space positions and view-space varyings.
+    pub fn vertices(&self) -> Vec<ClipVertex> {
+        vertex_stage(&self.mesh, &self.matrices)
+    }
+
+    /// Renders the model through the camera, shaded with the course's Blinn-Phong.
+    pub fn render(&self) -> GBuffer {
+        GBuffer::rasterize(&self.mesh, &self.vertices(), self.size, self.interpolation, |s| self.shade(s))
+    }
+
+    /// The camera's projector (perspective).
+    pub fn camera(&self) -> Projector {
+        Projector { clip_from_view: self.matrices.clip_from_view, width: self.size.0, height: self.size.1 }
+    }
+
+    /// The model's extent in view space: the centre of its box and the largest distance of a
+    /// vertex from it.
+    pub fn bounds_view(&self) -> (Vec3, f32) {
+        let view_from_model = self.matrices.view_from_model();
+        let p: Vec<Vec3> = self.mesh.positions.iter().map(|&q| view_from_model.transform_point3(q)).collect();
+        let min = p.iter().fold(Vec3::splat(f32::INFINITY), |a, &q| a.min(q));
+        let max = p.iter().fold(Vec3::splat(f32::NEG_INFINITY), |a, &q| a.max(q));
+        let centre = (min + max) / 2.0;
+        let radius = p.iter().map(|&q| q.distance(centre)).fold(0.0, f32::max);
+        (centre, radius.max(1e-6))
+    }
+
+    /// A side view of the same scene, centred on `focus`: seen from view-space −x toward +x,
+    /// orthographic, so view z runs to the right (toward the camera) and view y up, with true
+    /// lengths in that plane.
+    pub fn side_projector(&self, focus: Vec3) -> Projector {
+        let (centre, r) = self.bounds_view();
+        let target = Vec3::new(centre.x, focus.y, focus.z);
+        let side_from_view = look_at(target - Vec3::X * 4.0 * r, target, Vec3::Y);
+        let half = 1.3 * r;
+        let aspect = self.size.0 as f32 / self.size.1 as f32;
+        let box_ =
+            Frustum { l: -half * aspect, r: half * aspect, b: -half, t: half, near: 0.5 * r, far: 8.0 * r };
+        Projector {
+            clip_from_view: orthographic(&box_) * side_from_view,
+            width: self.size.0,
+            height: self.size.1,
+        }
+    }
+
+    /// Renders the side view: the same vertices (same view-space p and n, so the same shading)
+    /// placed on screen by the side projector.
+    pub fn render_side(&self, side: &Projector) -> GBuffer {
+        let mut vertices = self.vertices();
+        for v in &mut vertices {
+            v.p_clip = side.clip_from_view * v.varyings.p_view.extend(1.0);
+        }
+        GBuffer::rasterize(&self.mesh, &vertices, self.size, self.interpolation, |s| self.shade(s))
+    }
+}
+
+/// The probe: a pixel on the flank of light 1's highlight, where all three terms are visible.
+#[derive(Clone, Copy, Debug)]
+pub struct Probe {
+    /// Pixel column.
+    pub x: u32,
+    /// Pixel row counted from the bottom (screen y).
+    pub y: u32,
+    /// What was shaded there.
+    pub surface: Surface,
+}
+
+impl Probe {
+    /// The pixel centre on screen.
+    pub fn centre(&self) -> Vec2 {
+        Vec2::new(self.x as f32 + 0.5, self.y as f32 + 0.5)
+    }
+}
+
+/// Chooses the probe: a pixel where light 1's specular factor max(0, n·h)^p lies in
+/// [0.15, 0.45] and n·l > 0.1, on the same row as the highlight's peak if it can (so n and l do
+/// not line up on screen), to the left of it, as near the peak as possible; failing that the
+/// peak itself.
+pub fn choose_probe(scene: &Scene, g: &GBuffer) -> Option<Probe> {
+    let light = scene.lights.first()?;
+    let factor = |s: &Surface| {
+        let sv = crate::shading::shading_vectors(s.p, light.position, scene.eye);
+        (s.n.dot(sv.l), s.n.dot(sv.h).max(0.0).powf(scene.material.p))
+    };
+    let peak = g.pixels().max_by(|a, b| factor(&a.2).1.total_cmp(&factor(&b.2).1))?;
+    let cost = |x: u32, y: u32| {
+        let (dx, dy) = (x as f32 - peak.0 as f32, y as f32 - peak.1 as f32);
+        // Rows away from the peak's cost much more than columns; the right side costs extra.
+        dy.abs() * 10.0 + dx.abs() + if dx > 0.0 { 1000.0 } else { 0.0 }
+    };
+    let flank = g
+        .pixels()
+        .filter(|(_, _, s)| {
+            let (n_dot_l, f) = factor(s);
+            n_dot_l > 0.1 && (0.15..=0.45).contains(&f)
+        })
+        .min_by(|a, b| cost(a.0, a.1).total_cmp(&cost(b.0, b.1)));
+    let pick = flank.unwrap_or(peak);
+    Some(Probe { x: pick.0, y: pick.1, surface: pick.2 })
+}
