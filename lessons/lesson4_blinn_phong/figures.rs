@@ -3,13 +3,13 @@
 
 use glam::{Vec2, Vec3};
 
-use super::scene::{GBuffer, Probe, Projector, Scene, Surface};
+use super::scene::{GBuffer, Probe, ProbeKind, Projector, Scene, Surface};
 use crate::figure::{format_number, panels, Panel, BACKGROUND};
 use crate::framebuffer::buffer_to_image;
 use crate::lesson::{Figure, Number, Picture};
 use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::PixelRect;
-use crate::shading::{shading_vectors, Material};
+use crate::shading::{shading_vectors, Material, Terms};
 use crate::text;
 
 /// The background of pixels the model does not cover.
@@ -17,21 +17,54 @@ fn background() -> Vec3 {
     Vec3::from(BACKGROUND.map(|c| c as f32 / 255.0))
 }
 
-/// An image of `f(surface)` over the drawn pixels, multiplied by `k`.
-pub fn term_image(g: &GBuffer, k: f32, f: impl Fn(Surface) -> Vec3) -> image::RgbImage {
-    buffer_to_image(g.width, g.height, |x, y| g.at(x, y).map_or(background(), |s| f(s) * k))
+/// One value per pixel (screen order), `None` where the model was not drawn: a term evaluated
+/// once, then shown, measured and compared.
+pub struct Values {
+    width: u32,
+    height: u32,
+    v: Vec<Option<Vec3>>,
 }
 
-/// Min and max over the drawn pixels of the red channel of `f`, and the max over all channels.
-pub fn range(g: &GBuffer, f: impl Fn(Surface) -> Vec3) -> Range {
-    let mut r = Range { min: f32::INFINITY, max: f32::NEG_INFINITY, peak: 0.0 };
-    for (_, _, s) in g.pixels() {
-        let v = f(s);
-        r.min = r.min.min(v.x);
-        r.max = r.max.max(v.x);
-        r.peak = r.peak.max(v.max_element());
+impl Values {
+    /// `f(surface)` at every drawn pixel of `g`.
+    pub fn of(g: &GBuffer, f: impl Fn(Surface) -> Vec3) -> Values {
+        Values { width: g.width, height: g.height, v: g.surface.iter().map(|s| s.map(&f)).collect() }
     }
-    r
+
+    /// `f(terms)` from terms already evaluated per pixel.
+    pub fn of_terms(g: &GBuffer, terms: &[Option<Terms>], f: impl Fn(&Terms) -> Vec3) -> Values {
+        Values { width: g.width, height: g.height, v: terms.iter().map(|t| t.as_ref().map(&f)).collect() }
+    }
+
+    /// The image of the values multiplied by `k`, the background where nothing was drawn.
+    pub fn image(&self, k: f32) -> image::RgbImage {
+        let w = self.width as usize;
+        buffer_to_image(self.width, self.height, |x, y| {
+            self.v[y as usize * w + x as usize].map_or(background(), |v| v * k)
+        })
+    }
+
+    /// Min and max of the red channel, and the max over all channels.
+    pub fn range(&self) -> Range {
+        let mut r = Range { min: f32::INFINITY, max: f32::NEG_INFINITY, peak: 0.0 };
+        for v in self.v.iter().flatten() {
+            r.min = r.min.min(v.x);
+            r.max = r.max.max(v.x);
+            r.peak = r.peak.max(v.max_element());
+        }
+        r
+    }
+
+    /// How many pixels differ from `other` once both are written as 8-bit colours.
+    pub fn changed_from(&self, other: &Values) -> usize {
+        let q = crate::framebuffer::to_rgb8;
+        self.v.iter().zip(&other.v).filter(|(a, b)| a.map(q) != b.map(q)).count()
+    }
+}
+
+/// The terms of the scene's lights, summed, at every drawn pixel, with `m`.
+pub fn terms_per_pixel(scene: &Scene, g: &GBuffer, m: &Material) -> Vec<Option<Terms>> {
+    g.surface.iter().map(|s| s.map(|s| scene.terms_with(s, m))).collect()
 }
 
 /// The spread of one term over the model.
@@ -76,21 +109,25 @@ pub fn vec_text(v: Vec3) -> String {
 /// Figure (a): La, Ld, Ls and their sum over the model, each scaled so its largest channel
 /// shows as full brightness (the sum as it is written: ×1, clamped).
 pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
-    let ambient = range(g, |s| scene.terms(s).ambient);
-    let diffuse = range(g, |s| scene.terms(s).diffuse);
-    let specular = range(g, |s| scene.terms(s).specular);
-    let sum = range(g, |s| scene.terms(s).sum());
-    let clamped = g.pixels().filter(|(_, _, s)| scene.shade(*s).max_element() > 1.0).count();
-    let panel = |tag: &str, name: &str, r: &Range, k: f32, f: &dyn Fn(Surface) -> Vec3| {
+    let terms = terms_per_pixel(scene, g, &scene.material);
+    let values = [
+        Values::of_terms(g, &terms, |t| t.ambient),
+        Values::of_terms(g, &terms, |t| t.diffuse),
+        Values::of_terms(g, &terms, |t| t.specular),
+        Values::of_terms(g, &terms, |t| t.sum()),
+    ];
+    let [ambient, diffuse, specular, sum] = [0, 1, 2, 3].map(|k| values[k].range());
+    let clamped = terms.iter().flatten().filter(|t| t.sum().max_element() > 1.0).count();
+    let panel = |tag: &str, name: &str, values: &Values, r: &Range, k: f32| {
         let k_text = if k == 1.0 { "1".to_string() } else { format_number(k) };
         let caption = format!("{tag} {name}, shown ×{k_text}: red {}", r.text());
-        Panel::rgb(&term_image(g, k, f), caption)
+        Panel::rgb(&values.image(k), caption)
     };
     let list = [
-        panel("(4.1)", "La", &ambient, ambient.scale(), &|s| scene.terms(s).ambient),
-        panel("(4.2)", "Ld", &diffuse, diffuse.scale(), &|s| scene.terms(s).diffuse),
-        panel("(4.3)", "Ls", &specular, specular.scale(), &|s| scene.terms(s).specular),
-        panel("sum", "La+Ld+Ls", &sum, 1.0, &|s| scene.terms(s).sum()),
+        panel("(4.1)", "La", &values[0], &ambient, ambient.scale()),
+        panel("(4.2)", "Ld", &values[1], &diffuse, diffuse.scale()),
+        panel("(4.3)", "Ls", &values[2], &specular, specular.scale()),
+        panel("sum", "La+Ld+Ls", &values[3], &sum, 1.0),
     ];
     let caption = format!(
         "The three terms of (4.1)–(4.3), each summed over the course's two lights, and their sum, which is the \
@@ -144,26 +181,26 @@ fn tip_label(ov: &mut Overlay, placed: &mut Placed, from: Vec2, to: Vec2, label:
     let (tx, ty) = ov.to_canvas(to);
     let d = Vec2::new(tx - fx, ty - fy);
     let dir = if d.length() > 4.0 { d.normalize() } else { Vec2::new(0.7, 0.7) };
+    let perp = Vec2::new(-dir.y, dir.x);
     let (tw, th) = text::measure(label, ov.text_size);
     let reach = 8.0 + 0.5 * (dir.x.abs() * tw + dir.y.abs() * th);
-    let c = Vec2::new(tx, ty) + dir * reach;
     let (cw, ch) = ov.size();
-    let (x0, y0) = (c.x - tw / 2.0, c.y - th / 2.0);
-    let step = th + 8.0;
-    // Where it would sit, then just right of a label it would cover (on the same line), then
-    // up or down a line at a time.
-    let mut candidates = vec![(x0, y0)];
-    candidates.extend(
-        placed.0.iter().filter(|q| !placed.free_of(q, [x0, y0, tw, th])).map(|q| (q[0] + q[2] + 10.0, q[1])),
-    );
-    candidates.extend([1.0, -1.0, 2.0, -2.0, 3.0, -3.0, 4.0, -4.0].iter().map(|k| (x0, y0 + k * step)));
-    let fit = |(x, y): (f32, f32)| {
+    let fit = |c: Vec2| {
+        let (x, y) = (c.x - tw / 2.0, c.y - th / 2.0);
         (x.clamp(3.0, (cw as f32 - tw - 3.0).max(3.0)), y.clamp(3.0, (ch as f32 - th - 3.0).max(3.0)))
     };
-    let (x0, y) =
-        candidates.into_iter().map(fit).find(|&(x, y)| placed.free([x, y, tw, th])).unwrap_or(fit((x0, y0)));
-    placed.0.push([x0, y, tw, th]);
-    ov.text_box(x0, y, label, style.rgba);
+    // Just beyond the tip; then further along the arrow, and to either side of it, until the
+    // label covers no arrow and no earlier label.
+    let tip = Vec2::new(tx, ty);
+    let candidates = (0..5).flat_map(|m| {
+        [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
+            .into_iter()
+            .map(move |j| tip + dir * (reach + m as f32 * 14.0) + perp * (j * (th + 6.0)))
+    });
+    let (x, y) =
+        candidates.map(fit).find(|&(x, y)| placed.free([x, y, tw, th])).unwrap_or(fit(tip + dir * reach));
+    placed.0.push([x, y, tw, th]);
+    ov.text_box(x, y, label, style.rgba);
 }
 
 /// The four vectors at the probe with their styles and labels.
@@ -178,7 +215,15 @@ fn draw_arrows(ov: &mut Overlay, proj: &Projector, p: Vec3, arrows: &Arrows, ord
     placed.0.push([cx - 8.0, cy - 8.0, 16.0, 16.0]);
     for &k in order {
         let (d, style, _) = &arrows[k];
-        ov.arrow(from, proj.screen(p + *d * length), *style);
+        let to = proj.screen(p + *d * length);
+        ov.arrow(from, to, *style);
+        // The arrow, as small boxes every few pixels, so that no label covers it.
+        let (a, b) = (Vec2::from(ov.to_canvas(from)), Vec2::from(ov.to_canvas(to)));
+        let steps = (a.distance(b) / 5.0).ceil().max(1.0) as usize;
+        for i in 0..=steps {
+            let q = a.lerp(b, i as f32 / steps as f32);
+            placed.0.push([q.x - 2.0, q.y - 2.0, 4.0, 4.0]);
+        }
     }
     for (d, style, label) in arrows {
         tip_label(ov, &mut placed, from, proj.screen(p + *d * length), label, *style);
@@ -203,40 +248,46 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     ];
     // Drawn in this order, so n ends up on top of h where they nearly coincide.
     let draw_order = [3, 1, 2, 0];
-    let (_, radius) = scene.bounds_view();
-    let length = 0.8 * radius;
-    let (w, h) = scene.size;
-
-    // The whole camera view with the probe and the zoomed region marked.
+    // The camera view is zoomed ×2 around the probe, and the arrows are 0.8 of the model's
+    // radius long or shorter, so that the longest reaches 40% of the panel; when that would
+    // leave them under 0.3 of the radius, the zoom is ×1.
     let frame = g.framebuffer.to_image();
-    let zoom = 2;
-    let half = (w.min(h) / (2 * zoom)).max(2);
-    let clampx = |v: i64| v.clamp(0, w as i64 - 1) as u32;
-    let clampy = |v: i64| v.clamp(0, h as i64 - 1) as u32;
-    let (px, py) = (probe.x as i64, probe.y as i64);
-    let (x0, y0) = (
-        clampx((px - half as i64).min(w as i64 - 2 * half as i64)),
-        clampy((py - half as i64).min(h as i64 - 2 * half as i64)),
-    );
-    let region = PixelRect {
-        x0,
-        y0,
-        x1: clampx(x0 as i64 + 2 * half as i64 - 1),
-        y1: clampy(y0 as i64 + 2 * half as i64 - 1),
+    let camera = scene.camera();
+    let from = camera.screen(s.p);
+    let px_per_unit = |d: Vec3| camera.screen(s.p + d * 0.01).distance(from) / 0.01;
+    let per_unit = arrows.iter().map(|(d, _, _)| px_per_unit(*d)).fold(1e-3, f32::max);
+    let (w, h) = scene.size;
+    let side_px = w.min(h);
+    let (_, radius) = scene.bounds_view();
+    let fit = |zoom: u32| (0.8 * radius).min(0.4 * side_px as f32 / (zoom as f32 * per_unit));
+    let zoom = if fit(2) >= 0.3 * radius { 2 } else { 1 };
+    let length = fit(zoom);
+    let half = (side_px / (2 * zoom)).max(2);
+    // Padded with the frame's black so the probe can sit in the middle of the zoom.
+    let mut padded = image::RgbImage::new(w + 2 * half, h + 2 * half);
+    image::imageops::replace(&mut padded, &frame, half as i64, half as i64);
+    // In the padded image the probe is at (x + half, y + half): the region starts at (x, y).
+    let region =
+        PixelRect { x0: probe.x, y0: probe.y, x1: probe.x + 2 * half - 1, y1: probe.y + 2 * half - 1 };
+    let shown = PixelRect {
+        x0: probe.x.saturating_sub(half),
+        y0: probe.y.saturating_sub(half),
+        x1: (probe.x + half - 1).min(w - 1),
+        y1: (probe.y + half - 1).min(h - 1),
     };
     let mut whole = Overlay::from_image(&frame, 1);
-    whole.pixel_rect(region, Style::BBOX);
+    whole.pixel_rect(shown, Style::BBOX);
     whole.ring(probe.centre(), 7.0, Style::MARK);
-    whole.label(probe.centre(), &format!("probe ({}, {})", probe.x, probe.y), Anchor::BelowRight);
     whole.legend(&["the camera's view, shaded (the sum)", "dashed: the region zoomed on the right"]);
+    whole.label(probe.centre(), &format!("probe ({}, {})", probe.x, probe.y), Anchor::BelowRight);
 
-    let mut zoomed = Overlay::zoomed(&frame, region, zoom);
-    let camera = scene.camera();
+    let mut zoomed = Overlay::zoomed(&padded, region, zoom);
+    let camera = camera.shifted(Vec2::splat(half as f32));
     draw_arrows(&mut zoomed, &camera, s.p, &arrows, &draw_order, length);
 
     let side = scene.side_projector(s.p + Vec3::new(0.0, 0.25, 0.35) * length);
     let side_g = scene.render_side(&side);
-    let dimmed = term_image(&side_g, 0.6, |q| scene.shade(q));
+    let dimmed = Values::of(&side_g, |q| scene.shade(q)).image(0.6);
     let mut side_ov = Overlay::from_image(&dimmed, 1);
     draw_arrows(&mut side_ov, &side, s.p, &arrows, &draw_order, length);
     side_ov.legend(&[
@@ -279,8 +330,20 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
         Panel::new(numbers.into_image(), "the numbers at the probe"),
     ];
     let angle_to_camera = sv.v.angle_between(-s.p.normalize()).to_degrees();
+    let where_ = match probe.kind {
+        ProbeKind::Flank => "on the flank of light 1's highlight",
+        ProbeKind::Peak => {
+            "light 1's brightest specular pixel (this model shows no clear highlight at this p)"
+        }
+    };
+    let factor = n_dot_h.max(0.0).powf(scene.material.p);
+    let bright = if factor > 0.05 {
+        "which is why this pixel is bright in the specular term"
+    } else {
+        "so the specular term is negligible here"
+    };
     let caption = format!(
-        "At the probe pixel ({}, {}), on the flank of light 1's highlight: the normal n, the direction to light 1 l, \
+        "At the probe pixel ({}, {}), {where_}: the normal n, the direction to light 1 l, \
          the direction to the eye v and the half vector h, each {length:.2} view units long, drawn from the probe's \
          interpolated view-space position p. Top right: projected to the screen like the model (zoomed ×{zoom}). \
          There v is almost a dot and n and h are short because they point nearly at the camera, and h falls along l, \
@@ -288,12 +351,11 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
          point (0, 0, 10) is used in view space, so v is {angle_to_camera:.1}° off the true direction to the camera \
          at the view origin. Bottom left: a side view seen from −x with an orthographic projection, which keeps the \
          y and z parts of each arrow at true length (the x parts are not shown). h lies halfway between l and v; \
-         n·h = {n_dot_h:.4}, about {:.1}° between n and h, gives (n·h)^150 = {:.3}, which is why this pixel is bright \
-         in the specular term.",
+         n·h = {n_dot_h:.4}, about {:.1}° between n and h, gives (n·h)^{} = {factor:.3}, {bright}.",
         probe.x,
         probe.y,
         n_dot_h.clamp(-1.0, 1.0).acos().to_degrees(),
-        n_dot_h.max(0.0).powf(scene.material.p)
+        scene.material.p
     );
     Figure {
         file: "lesson4_probe.png".into(),
@@ -329,15 +391,21 @@ pub fn half_angle(p: f32) -> f32 {
 /// Figure (c): the sum and the specular term for p = 10, 50 and 150.
 pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
     let materials: Vec<Material> = EXPONENTS.iter().map(|&p| Material { p, ..scene.material }).collect();
-    let spec = |m: &Material| range(g, |s| scene.terms_with(s, m).specular);
-    let peak = materials.iter().map(|m| spec(m).peak).fold(0.0, f32::max);
+    let per_exponent: Vec<(Values, Values)> = materials
+        .iter()
+        .map(|m| {
+            let terms = terms_per_pixel(scene, g, m);
+            (Values::of_terms(g, &terms, |t| t.sum()), Values::of_terms(g, &terms, |t| t.specular))
+        })
+        .collect();
+    let peak = per_exponent.iter().map(|(_, spec)| spec.range().peak).fold(0.0, f32::max);
     let k = if peak > 0.0 { 1.0 / peak } else { 1.0 };
     let light = scene.lights[0];
     let mut sums = Vec::new();
     let mut speculars = Vec::new();
     let mut numbers = Vec::new();
     let mut areas = Vec::new();
-    for m in &materials {
+    for (m, (sum, spec)) in materials.iter().zip(&per_exponent) {
         let area = g
             .pixels()
             .filter(|(_, _, s)| {
@@ -346,13 +414,10 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
             })
             .count();
         areas.push(area);
-        let r = spec(m);
-        sums.push(Panel::rgb(
-            &term_image(g, 1.0, |s| scene.terms_with(s, m).sum()),
-            format!("p = {}: the sum, ×1", m.p),
-        ));
+        let r = spec.range();
+        sums.push(Panel::rgb(&sum.image(1.0), format!("p = {}: the sum, ×1", m.p)));
         speculars.push(Panel::rgb(
-            &term_image(g, k, |s| scene.terms_with(s, m).specular),
+            &spec.image(k),
             format!("p = {}: Ls ×{}, max {}", m.p, format_number(k), format_number(r.max)),
         ));
         numbers.push(Number::new(

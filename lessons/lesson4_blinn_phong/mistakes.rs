@@ -174,7 +174,7 @@ pub fn diagnose(
 
 /// Figure (f): the sum as it is, and as five common mistakes make it.
 pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -> crate::lesson::Figure {
-    use super::figures::{range, term_image};
+    use super::figures::Values;
     use crate::figure::{panels, Panel};
     use crate::lesson::{Figure, Number, Picture};
 
@@ -202,37 +202,23 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
             })
             .sum()
     };
-    let changed = |f: &dyn Fn(super::scene::Surface) -> Vec3| {
-        g.pixels()
-            .filter(|(_, _, s)| {
-                crate::framebuffer::to_rgb8(f(*s)) != crate::framebuffer::to_rgb8(scene.shade(*s))
-            })
-            .count()
-    };
-    let mut list =
-        vec![Panel::rgb(&term_image(g, 1.0, |s| scene.shade(s)), "correct: (4.1)–(4.4) as written")];
+    let correct = Values::of(g, |s| scene.shade(s));
+    let mut list = vec![Panel::rgb(&correct.image(1.0), "correct: (4.1)–(4.4) as written")];
     let mut numbers = Vec::new();
-    for mistake in [Mistake::NoClamp, Mistake::OverR, Mistake::UnnormalizedHalf, Mistake::PhongReflect] {
-        let f = |s| wrong(mistake, s);
-        let r = range(g, f);
-        let n = changed(&f);
-        list.push(Panel::rgb(&term_image(g, 1.0, f), format!("{}: {}", mistake.label(), r.text())));
+    let mut add = |label: &str, values: Values| {
+        let (r, n) = (values.range(), values.changed_from(&correct));
+        list.push(Panel::rgb(&values.image(1.0), format!("{label}: {}", r.text())));
         numbers.push(Number::new(
-            format!("{}: red min … max; pixels changed", mistake.label()),
+            format!("{label}: red min … max; pixels changed"),
             format!("{}; {n}", r.text()),
         ));
+        n
+    };
+    for mistake in [Mistake::NoClamp, Mistake::OverR, Mistake::UnnormalizedHalf, Mistake::PhongReflect] {
+        add(mistake.label(), Values::of(g, |s| wrong(mistake, s)));
     }
-    let r = range(g, not_renormalized);
-    let n = changed(&not_renormalized);
-    list.push(Panel::rgb(
-        &term_image(g, 1.0, not_renormalized),
-        format!("n not re-normalized: {}", r.text()),
-    ));
+    let n = add("n not re-normalized", Values::of(g, not_renormalized));
     let shortest = g.pixels().map(|(_, _, s)| s.n_interpolated.length()).fold(f32::INFINITY, f32::min);
-    numbers.push(Number::new(
-        "n not re-normalized: red min … max; pixels changed",
-        format!("{}; {n}", r.text()),
-    ));
     numbers.push(Number::new("shortest interpolated normal", format!("{shortest:.5}")));
     Figure {
         file: "lesson4_mistakes.png".into(),

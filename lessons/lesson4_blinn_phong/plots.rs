@@ -3,7 +3,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::figures::{half_angle, term_image, EXPONENTS};
+use super::figures::{half_angle, Values, EXPONENTS};
 use super::scene::{GBuffer, Projector};
 use crate::figure::{panels, Panel, BACKGROUND};
 use crate::lesson::{Figure, Number, Picture};
@@ -160,7 +160,8 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
         GBuffer::rasterize(plane, &vertex_stage(plane, &m), size, Interpolation::PerspectiveCorrect, |s| {
             diffuse(s.p, s.n)
         });
-    let proj = Projector { clip_from_view: m.clip_from_view, width: size.0, height: size.1 };
+    let proj =
+        Projector { clip_from_view: m.clip_from_view, width: size.0, height: size.1, offset: Vec2::ZERO };
     let foot = proj.screen(m.view_from_world.transform_point3(Vec3::ZERO));
     let row = (foot.y.floor().max(0.0) as u32).min(size.1.saturating_sub(1));
     // (r, falloff the render used, Ld) along the row through the light's foot.
@@ -173,7 +174,7 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
         })
         .collect();
 
-    let mut image = Overlay::from_image(&term_image(&g, 1.0, |s| diffuse(s.p, s.n)), 1);
+    let mut image = Overlay::from_image(&Values::of(&g, |s| diffuse(s.p, s.n)).image(1.0), 1);
     if let (Some(first), Some(last)) =
         ((0..size.0).find(|&x| g.at(x, row).is_some()), (0..size.0).rev().find(|&x| g.at(x, row).is_some()))
     {

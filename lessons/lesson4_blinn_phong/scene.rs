@@ -105,13 +105,20 @@ pub struct Projector {
     pub width: u32,
     /// Image height.
     pub height: u32,
+    /// Added to every screen position (for a padded image).
+    pub offset: Vec2,
 }
 
 impl Projector {
+    /// The same projector, its screen positions moved by `offset`.
+    pub fn shifted(self, offset: Vec2) -> Projector {
+        Projector { offset: self.offset + offset, ..self }
+    }
+
     /// The screen position of view-space point `p_view`: project, divide by w, viewport.
     pub fn screen(&self, p_view: Vec3) -> Vec2 {
         let p_clip = self.clip_from_view * p_view.extend(1.0);
-        screen_from_ndc(p_clip.truncate() / p_clip.w, self.width, self.height).truncate()
+        screen_from_ndc(p_clip.truncate() / p_clip.w, self.width, self.height).truncate() + self.offset
     }
 }
 
@@ -208,7 +215,12 @@ impl Scene {
 
     /// The camera's projector (perspective).
     pub fn camera(&self) -> Projector {
-        Projector { clip_from_view: self.matrices.clip_from_view, width: self.size.0, height: self.size.1 }
+        Projector {
+            clip_from_view: self.matrices.clip_from_view,
+            width: self.size.0,
+            height: self.size.1,
+            offset: Vec2::ZERO,
+        }
     }
 
     /// The model's extent in view space: the centre of its box and the largest distance of a
@@ -238,6 +250,7 @@ impl Scene {
             clip_from_view: orthographic(&box_) * side_from_view,
             width: self.size.0,
             height: self.size.1,
+            offset: Vec2::ZERO,
         }
     }
 
@@ -252,7 +265,16 @@ impl Scene {
     }
 }
 
-/// The probe: a pixel on the flank of light 1's highlight, where all three terms are visible.
+/// How the probe was found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProbeKind {
+    /// On the flank of light 1's highlight, where (n·h)^p is between 0.15 and 0.45.
+    Flank,
+    /// The brightest specular pixel of light 1 (the model shows no clear highlight).
+    Peak,
+}
+
+/// The probe: a pixel where all three terms can be seen.
 #[derive(Clone, Copy, Debug)]
 pub struct Probe {
     /// Pixel column.
@@ -261,6 +283,8 @@ pub struct Probe {
     pub y: u32,
     /// What was shaded there.
     pub surface: Surface,
+    /// How it was chosen.
+    pub kind: ProbeKind,
 }
 
 impl Probe {
@@ -270,29 +294,42 @@ impl Probe {
     }
 }
 
-/// Chooses the probe: a pixel where light 1's specular factor max(0, n·h)^p lies in
-/// [0.15, 0.45] and n·l > 0.1, on the same row as the highlight's peak if it can (so n and l do
-/// not line up on screen), to the left of it, as near the peak as possible; failing that the
-/// peak itself.
+/// Chooses the probe among the pixels at least 3 pixels inside the silhouette: one where
+/// light 1's specular factor max(0, n·h)^p lies in [0.15, 0.45] and n·l > 0.1, on the same row as
+/// the highlight's peak if it can (so n and l do not line up on screen), to the left of it, as
+/// near the peak as possible; failing that the peak itself; failing that any drawn pixel.
 pub fn choose_probe(scene: &Scene, g: &GBuffer) -> Option<Probe> {
     let light = scene.lights.first()?;
     let factor = |s: &Surface| {
         let sv = crate::shading::shading_vectors(s.p, light.position, scene.eye);
         (s.n.dot(sv.l), s.n.dot(sv.h).max(0.0).powf(scene.material.p))
     };
-    let peak = g.pixels().max_by(|a, b| factor(&a.2).1.total_cmp(&factor(&b.2).1))?;
+    let drawn = |x: i64, y: i64| {
+        x >= 0 && y >= 0 && x < g.width as i64 && y < g.height as i64 && g.at(x as u32, y as u32).is_some()
+    };
+    let inside = |x: u32, y: u32| {
+        let (x, y) = (x as i64, y as i64);
+        drawn(x - 3, y) && drawn(x + 3, y) && drawn(x, y - 3) && drawn(x, y + 3)
+    };
+    let interior: Vec<(u32, u32, Surface)> = g.pixels().filter(|&(x, y, _)| inside(x, y)).collect();
+    let Some(&peak) = interior.iter().max_by(|a, b| factor(&a.2).1.total_cmp(&factor(&b.2).1)) else {
+        let (x, y, surface) = g.pixels().next()?;
+        return Some(Probe { x, y, surface, kind: ProbeKind::Peak });
+    };
     let cost = |x: u32, y: u32| {
         let (dx, dy) = (x as f32 - peak.0 as f32, y as f32 - peak.1 as f32);
         // Rows away from the peak's cost much more than columns; the right side costs extra.
         dy.abs() * 10.0 + dx.abs() + if dx > 0.0 { 1000.0 } else { 0.0 }
     };
-    let flank = g
-        .pixels()
+    let flank = interior
+        .iter()
         .filter(|(_, _, s)| {
             let (n_dot_l, f) = factor(s);
             n_dot_l > 0.1 && (0.15..=0.45).contains(&f)
         })
         .min_by(|a, b| cost(a.0, a.1).total_cmp(&cost(b.0, b.1)));
-    let pick = flank.unwrap_or(peak);
-    Some(Probe { x: pick.0, y: pick.1, surface: pick.2 })
+    Some(match flank {
+        Some(&(x, y, surface)) => Probe { x, y, surface, kind: ProbeKind::Flank },
+        None => Probe { x: peak.0, y: peak.1, surface: peak.2, kind: ProbeKind::Peak },
+    })
 }
