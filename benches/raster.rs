@@ -39,12 +39,16 @@ fn fill_rate(c: &mut Criterion) {
     group.throughput(Throughput::Elements(SIZE as u64 * SIZE as u64));
     for mode in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
         let settings = RasterSettings { interpolation: mode, ..Default::default() };
-        group.bench_with_input(BenchmarkId::new("flat", format!("{mode:?}")), &settings, |bench, settings| {
-            bench.iter(|| {
-                clear(&mut fb);
-                draw(&mut fb, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
-            })
-        });
+        group.bench_with_input(
+            BenchmarkId::new("flat", format!("{mode:?}")),
+            &settings,
+            |bench, settings| {
+                bench.iter(|| {
+                    clear(&mut fb);
+                    draw(&mut fb, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
+                })
+            },
+        );
     }
     group.finish();
 }

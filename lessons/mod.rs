@@ -32,7 +32,8 @@ pub fn find(key: &str) -> Option<&'static dyn Lesson> {
 
 /// The message for an unknown lesson: the list of lessons and what to type.
 pub fn unknown_lesson_message(key: &str) -> String {
-    let list: Vec<String> = all().iter().map(|l| format!("  {}  {:<14} {}", l.id(), l.name(), l.title())).collect();
+    let list: Vec<String> =
+        all().iter().map(|l| format!("  {}  {:<14} {}", l.id(), l.name(), l.title())).collect();
     format!(
         "no lesson '{key}'; the lessons are:\n{}\nname one by id, number or name, e.g. `tutor run lesson3`, `tutor run 3` or `tutor run interpolation`",
         list.join("\n")

@@ -17,7 +17,12 @@ pub struct Comparison {
 
 /// Compares `actual` with `reference` over the reference's non-black pixels, with `actual`'s
 /// rows shifted by `row_shift` (reference row r against actual row r − row_shift).
-pub fn compare_shifted(reference: &image::RgbImage, actual: &image::RgbImage, tol: u8, row_shift: i32) -> Comparison {
+pub fn compare_shifted(
+    reference: &image::RgbImage,
+    actual: &image::RgbImage,
+    tol: u8,
+    row_shift: i32,
+) -> Comparison {
     let (w, h) = reference.dimensions();
     let (mut compared, mut within, mut sq) = (0usize, 0usize, 0f64);
     for y in 0..h {

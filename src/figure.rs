@@ -56,7 +56,14 @@ pub fn with_colorbar(img: &image::RgbImage, range: (f32, f32), label: &str) -> i
     let mut canvas = Pixmap::new(w + extra, h.max(top + 60)).expect("non-zero size");
     canvas.fill(Color::from_rgba8(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 255));
     let rgba = image::DynamicImage::ImageRgb8(img.clone()).to_rgba8();
-    canvas.draw_pixmap(0, 0, image_to_pixmap(&rgba).as_ref(), &PixmapPaint::default(), Transform::identity(), None);
+    canvas.draw_pixmap(
+        0,
+        0,
+        image_to_pixmap(&rgba).as_ref(),
+        &PixmapPaint::default(),
+        Transform::identity(),
+        None,
+    );
     let bar_x = w + 8;
     let bar_h = canvas.height() - top - 12;
     for j in 0..bar_h {

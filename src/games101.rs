@@ -32,7 +32,8 @@ pub enum Shader {
 
 impl Shader {
     /// All five, in the assignment's order.
-    pub const ALL: [Shader; 5] = [Shader::Normal, Shader::Phong, Shader::Texture, Shader::Bump, Shader::Displacement];
+    pub const ALL: [Shader; 5] =
+        [Shader::Normal, Shader::Phong, Shader::Texture, Shader::Bump, Shader::Displacement];
 
     /// The name used on the command line and for the reference images.
     pub fn name(self) -> &'static str {

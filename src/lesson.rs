@@ -115,7 +115,14 @@ pub struct RunContext {
 
 impl Default for RunContext {
     fn default() -> Self {
-        RunContext { model: None, texture: None, height_map: None, scene: None, size: None, assets: assets_dir() }
+        RunContext {
+            model: None,
+            texture: None,
+            height_map: None,
+            scene: None,
+            size: None,
+            assets: assets_dir(),
+        }
     }
 }
 
@@ -172,11 +179,23 @@ impl Outcome {
         actual: impl Into<String>,
         hint: impl Into<String>,
     ) -> Outcome {
-        Outcome { passed, input: input.into(), expected: expected.into(), actual: actual.into(), hint: hint.into() }
+        Outcome {
+            passed,
+            input: input.into(),
+            expected: expected.into(),
+            actual: actual.into(),
+            hint: hint.into(),
+        }
     }
 
     /// Passes when |actual − expected| ≤ tol (and both are finite).
-    pub fn close(input: impl Into<String>, actual: f64, expected: f64, tol: f64, hint: impl Into<String>) -> Outcome {
+    pub fn close(
+        input: impl Into<String>,
+        actual: f64,
+        expected: f64,
+        tol: f64,
+        hint: impl Into<String>,
+    ) -> Outcome {
         let passed = actual.is_finite() && (actual - expected).abs() <= tol;
         Outcome::check(passed, input, format!("{expected:.6} ± {tol:e}"), format!("{actual:.6}"), hint)
     }

@@ -7,8 +7,8 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 
-use tutor::lesson::{check_size, Lesson, RunContext};
 use tutor::games101::{Frame, Shader};
+use tutor::lesson::{check_size, Lesson, RunContext};
 use tutor::render_cmd::{self, RenderArgs};
 use tutor::{lessons, report, Interpolation};
 
@@ -129,9 +129,7 @@ macro_rules! say {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
     let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
     check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
 }
@@ -162,7 +160,12 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
         let result = l.run(&ctx).with_context(|| format!("{} could not run", l.id()))?;
         let written = report::write_lesson(&dir, l, &result)?;
         say!("{}", report::run_text(&result, &written));
-        say!("{} done in {:.2} s; open {}\n", l.id(), started.elapsed().as_secs_f64(), dir.join("index.html").display());
+        say!(
+            "{} done in {:.2} s; open {}\n",
+            l.id(),
+            started.elapsed().as_secs_f64(),
+            dir.join("index.html").display()
+        );
     }
     Ok(())
 }
@@ -223,7 +226,18 @@ fn main() -> ExitCode {
             true
         }),
         Command::Check { lesson } => check(&lesson),
-        Command::Render { shader, preset: Preset::Games101, model, texture, height_map, data, angle, interp, size, out } => {
+        Command::Render {
+            shader,
+            preset: Preset::Games101,
+            model,
+            texture,
+            height_map,
+            data,
+            angle,
+            interp,
+            size,
+            out,
+        } => {
             let frame = Frame {
                 width: size.0,
                 height: size.1,

@@ -32,10 +32,9 @@ impl Mesh {
             .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
         check_obj_text(path, &text)?;
         let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
-        let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
-            Ok((Vec::new(), Default::default()))
-        })
-        .map_err(|e| TutorError::Obj { path: path.to_path_buf(), line: None, what: e.to_string() })?;
+        let (models, _) =
+            tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| Ok((Vec::new(), Default::default())))
+                .map_err(|e| TutorError::Obj { path: path.to_path_buf(), line: None, what: e.to_string() })?;
         let mut mesh = Mesh { path: path.to_path_buf(), ..Default::default() };
         let mut has_normals = true;
         let mut has_uvs = true;
@@ -53,8 +52,7 @@ impl Mesh {
             if has_uvs {
                 uvs.extend(m.texcoords.chunks_exact(2).map(|t| Vec2::new(t[0], t[1])));
             }
-            mesh.triangles
-                .extend(m.indices.chunks_exact(3).map(|t| [base + t[0], base + t[1], base + t[2]]));
+            mesh.triangles.extend(m.indices.chunks_exact(3).map(|t| [base + t[0], base + t[1], base + t[2]]));
         }
         if mesh.triangles.is_empty() {
             return Err(TutorError::Obj {
@@ -116,7 +114,8 @@ pub fn compute_normals(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> 
 /// range. tobj's own errors name no line; these do.
 fn check_obj_text(path: &Path, text: &str) -> Result<()> {
     let (mut nv, mut nvt, mut nvn) = (0i64, 0i64, 0i64);
-    let err = |line: usize, what: String| TutorError::Obj { path: path.to_path_buf(), line: Some(line), what };
+    let err =
+        |line: usize, what: String| TutorError::Obj { path: path.to_path_buf(), line: Some(line), what };
     for (i, raw) in text.lines().enumerate() {
         let line = i + 1;
         let mut words = raw.split_whitespace();
@@ -155,7 +154,12 @@ fn check_obj_text(path: &Path, text: &str) -> Result<()> {
         for word in rest.iter().take(if tag == "vt" { 2.min(rest.len()) } else { 3 }) {
             match word.parse::<f32>() {
                 Ok(x) if x.is_finite() => {}
-                Ok(_) => return Err(err(line, format!("'{tag}' has a non-finite number '{word}'; every coordinate must be finite"))),
+                Ok(_) => {
+                    return Err(err(
+                        line,
+                        format!("'{tag}' has a non-finite number '{word}'; every coordinate must be finite"),
+                    ))
+                }
                 Err(_) => return Err(err(line, format!("'{tag}' has '{word}', which is not a number"))),
             }
         }

@@ -360,4 +360,3 @@ pub fn image_to_pixmap(img: &image::RgbaImage) -> Pixmap {
     }
     pixmap
 }
-

@@ -111,6 +111,9 @@ pub fn vertex_stage(mesh: &Mesh, m: &Matrices) -> Vec<ClipVertex> {
 }
 
 /// The mesh's triangles as clip-space vertex triples, in file order.
-pub fn triangles<'a>(mesh: &'a Mesh, vertices: &'a [ClipVertex]) -> impl Iterator<Item = [ClipVertex; 3]> + 'a {
+pub fn triangles<'a>(
+    mesh: &'a Mesh,
+    vertices: &'a [ClipVertex],
+) -> impl Iterator<Item = [ClipVertex; 3]> + 'a {
     mesh.triangles.iter().map(move |t| t.map(|i| vertices[i as usize]))
 }

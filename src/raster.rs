@@ -27,11 +27,7 @@ impl Edge {
     fn new(a: Vec2, b: Vec2, orientation: f32) -> Edge {
         // Anchor on the lexicographically smaller end so that a → b and b → a give exactly
         // negated values: shared edges then have no gaps and no double hits.
-        let (origin, d, sign) = if (a.x, a.y) <= (b.x, b.y) {
-            (a, b - a, 1.0)
-        } else {
-            (b, a - b, -1.0)
-        };
+        let (origin, d, sign) = if (a.x, a.y) <= (b.x, b.y) { (a, b - a, 1.0) } else { (b, a - b, -1.0) };
         // (2.3) The top-left rule. Walking the edge counter-clockwise (interior on the left),
         // a left edge goes down, a top edge is horizontal and goes left. Screen y is up and
         // image rows are down, but "top" is the same edge in both and left/right do not flip.

@@ -116,7 +116,8 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
         frag.varyings.attr.truncate()
     });
     // Window depth: NDC z ∈ [−1, 1] → [0, 1]; a cleared pixel is the far plane, 1.0.
-    let depth: Vec<f32> = fb.depth.iter().map(|&z| if z.is_finite() { (z + 1.0) / 2.0 } else { 1.0 }).collect();
+    let depth: Vec<f32> =
+        fb.depth.iter().map(|&z| if z.is_finite() { (z + 1.0) / 2.0 } else { 1.0 }).collect();
 
     let id = image_order(width, height, &fb.id);
     let attr_persp = image_order(width, height, &persp);
@@ -168,7 +169,11 @@ pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 }
 
 /// Writes every file, or none: on a failed write the ones already written are removed.
-fn write_all(out: &Path, files: &[(&str, Vec<u8>)], remove_texture_outputs: bool) -> anyhow::Result<Vec<PathBuf>> {
+fn write_all(
+    out: &Path,
+    files: &[(&str, Vec<u8>)],
+    remove_texture_outputs: bool,
+) -> anyhow::Result<Vec<PathBuf>> {
     report::prepare_dir(out)?;
     let mut written = Vec::new();
     for (name, bytes) in files {
@@ -293,7 +298,8 @@ fn draw_edges(overlay: &mut Overlay, r: &Rasterized, style: Style) {
 
 /// `img` with a one-pixel grey frame, so the image's edge shows against the background.
 fn framed(img: &image::RgbaImage) -> image::RgbaImage {
-    let mut out = image::RgbaImage::from_pixel(img.width() + 2, img.height() + 2, image::Rgba([110, 110, 118, 255]));
+    let mut out =
+        image::RgbaImage::from_pixel(img.width() + 2, img.height() + 2, image::Rgba([110, 110, 118, 255]));
     image::imageops::replace(&mut out, img, 1, 1);
     out
 }
@@ -314,12 +320,20 @@ fn annotated(title: &str, img: &image::RgbaImage, notes: &[String]) -> image::Rg
         .fold(text::measure(title, title_size).0, f32::max);
     let width = (img.width() as f32).max(text_w) + 2.0 * pad;
     let height = pad + title_h + img.height() as f32 + pad + notes.len() as f32 * note_h + pad;
-    let mut canvas = Overlay::blank(width.ceil() as u32, height.ceil() as u32, figure::BACKGROUND, 1.0).into_pixmap();
+    let mut canvas =
+        Overlay::blank(width.ceil() as u32, height.ceil() as u32, figure::BACKGROUND, 1.0).into_pixmap();
     let white = [240, 240, 240, 255];
     text::draw_text(&mut canvas, pad, pad, title, title_size, white);
     let pix = crate::overlay::image_to_pixmap(img);
     let paint = tiny_skia::PixmapPaint::default();
-    canvas.draw_pixmap(pad as i32, (pad + title_h) as i32, pix.as_ref(), &paint, tiny_skia::Transform::identity(), None);
+    canvas.draw_pixmap(
+        pad as i32,
+        (pad + title_h) as i32,
+        pix.as_ref(),
+        &paint,
+        tiny_skia::Transform::identity(),
+        None,
+    );
     let mut y = pad + title_h + img.height() as f32 + pad;
     for note in notes {
         text::draw_text(&mut canvas, pad, y, note, note_size, [200, 200, 200, 255]);
@@ -369,12 +383,18 @@ fn debug_triangles(r: &Rasterized) -> image::RgbaImage {
     let mut notes = vec![
         format!("{} triangles, {} of {} pixels covered", s.triangles, r.covered(), r.width * r.height),
         "colour: the triangle that won the depth test (id.npy)".to_string(),
-        if labelled { "number: the triangle's index, at its centroid" } else { "too many triangles to number" }.to_string(),
+        if labelled {
+            "number: the triangle's index, at its centroid"
+        } else {
+            "too many triangles to number"
+        }
+        .to_string(),
         "yellow: edges on screen".to_string(),
         format!("cyan: the pieces of a triangle cut by the near plane ({} cut)", s.clipped),
     ];
     if !r.skipped.is_empty() {
-        let list: Vec<String> = r.skipped.iter().take(8).map(|(t, why)| format!("{t} ({})", skip_reason(*why))).collect();
+        let list: Vec<String> =
+            r.skipped.iter().take(8).map(|(t, why)| format!("{t} ({})", skip_reason(*why))).collect();
         let more = if r.skipped.len() > 8 { ", …" } else { "" };
         notes.push(format!("skipped, not drawn: {}{more}", list.join(", ")));
     }
@@ -396,7 +416,13 @@ fn debug_depth(r: &Rasterized) -> image::RgbaImage {
     let covered: Vec<f32> = (0..r.depth.len()).filter(|&i| r.id[i] >= 0).map(|i| r.depth[i]).collect();
     let lo = covered.iter().copied().fold(f32::INFINITY, f32::min);
     let hi = covered.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    let range = if covered.is_empty() { (0.0, 1.0) } else if hi - lo < 1e-6 { (lo - 0.01, hi + 0.01) } else { (lo, hi) };
+    let range = if covered.is_empty() {
+        (0.0, 1.0)
+    } else if hi - lo < 1e-6 {
+        (lo - 0.01, hi + 0.01)
+    } else {
+        (lo, hi)
+    };
     let heat = figure::heatmap(r.width, r.height, range, |x, y| {
         let i = r.at(x, image_row_of_pixel(y, r.height));
         (r.id[i] >= 0).then(|| r.depth[i])
@@ -414,7 +440,11 @@ fn debug_depth(r: &Rasterized) -> image::RgbaImage {
         "(3.4) z_ndc is affine in screen space:".to_string(),
         "the screen weights interpolate it exactly".to_string(),
     ];
-    annotated("Depth: window depth (z_ndc + 1)/2 of the winner", &figure::with_colorbar(&heat, range, "depth"), &notes)
+    annotated(
+        "Depth: window depth (z_ndc + 1)/2 of the winner",
+        &figure::with_colorbar(&heat, range, "depth"),
+        &notes,
+    )
 }
 
 /// A scene-sized RGB image enlarged for reading.
@@ -429,7 +459,8 @@ fn debug_attr(r: &Rasterized) -> image::RgbaImage {
     let naive = enlarged(r, &buffer_image(r, |i| r.attr_noperspective[i].truncate()));
     let diff: Vec<f32> =
         r.attr_persp.iter().zip(&r.attr_noperspective).map(|(a, b)| (*a - *b).abs().max_element()).collect();
-    let (worst, max) = diff.iter().enumerate().fold((0, 0.0f32), |m, (i, &d)| if d > m.1 { (i, d) } else { m });
+    let (worst, max) =
+        diff.iter().enumerate().fold((0, 0.0f32), |m, (i, &d)| if d > m.1 { (i, d) } else { m });
     let heat = figure::heatmap(r.width, r.height, (0.0, max.max(1e-6)), |x, y| {
         let i = r.at(x, image_row_of_pixel(y, r.height));
         (r.id[i] >= 0).then(|| diff[i])
@@ -472,7 +503,10 @@ fn debug_texture(r: &Rasterized, tex: &Texture) -> image::RgbaImage {
         2,
     );
     let notes = [
-        format!("texture {}×{} sampled at the perspective-correct (u, v) = (attr[0], attr[1])", tex.width, tex.height),
+        format!(
+            "texture {}×{} sampled at the perspective-correct (u, v) = (attr[0], attr[1])",
+            tex.width, tex.height
+        ),
         "u left to right, v bottom to top; out-of-range uv is clamped to the edge".to_string(),
     ];
     annotated("Texture: nearest vs bilinear", &grid, &notes)

@@ -109,7 +109,10 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
         ));
     }
     if rendered.framebuffer.covered_count() == 0 {
-        lines.push("warning       nothing was drawn: the model is outside the view (try another --angle or model)".into());
+        lines.push(
+            "warning       nothing was drawn: the model is outside the view (try another --angle or model)"
+                .into(),
+        );
     }
     Ok(RenderSummary { out: args.out.clone(), lines })
 }

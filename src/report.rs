@@ -163,7 +163,8 @@ fn figure_html(k: usize, fig: &Figure) -> String {
 /// The lesson's text for the terminal (`tutor explain`, and the top of `tutor run`).
 pub fn explanation_text(lesson: &dyn Lesson) -> String {
     let ex = lesson.explanation();
-    let mut s = format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(ex.summary, 92));
+    let mut s =
+        format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(ex.summary, 92));
     for f in ex.formulas {
         let _ = writeln!(s, "  ({}) {}\n        {}", f.tag, f.text, f.meaning);
     }

@@ -52,8 +52,8 @@ impl SceneFile {
     /// Parses scene JSON `text` (as if read from `path`).
     pub fn parse(path: &Path, text: &str) -> Result<SceneFile> {
         let err = |what: String| TutorError::Scene { path: path.to_path_buf(), what };
-        let raw: RawScene = serde_json::from_str(text)
-            .map_err(|e| err(format!("not valid scene JSON: {e}")))?;
+        let raw: RawScene =
+            serde_json::from_str(text).map_err(|e| err(format!("not valid scene JSON: {e}")))?;
         let side = |v: Option<u64>, name: &str| -> Result<u32> {
             let v = v.ok_or_else(|| err(format!("missing \"{name}\" (a whole number of pixels)")))?;
             if v == 0 || v > 8192 {
@@ -63,21 +63,31 @@ impl SceneFile {
         };
         let width = side(raw.width, "width")?;
         let height = side(raw.height, "height")?;
-        let raw_tris = raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
+        let raw_tris =
+            raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
         let mut triangles = Vec::with_capacity(raw_tris.len());
         for (t, tri) in raw_tris.into_iter().enumerate() {
-            let tri: Vec<RawVertex> = serde_json::from_value(tri)
-                .map_err(|e| err(format!("triangle {t}: {e} (write [{{\"clip\": [x, y, z, w], \"attr\": [..]}}, {{..}}, {{..}}])")))?;
+            let tri: Vec<RawVertex> = serde_json::from_value(tri).map_err(|e| {
+                err(format!(
+                    "triangle {t}: {e} (write [{{\"clip\": [x, y, z, w], \"attr\": [..]}}, {{..}}, {{..}}])"
+                ))
+            })?;
             if tri.len() != 3 {
                 return Err(err(format!("triangle {t} has {} vertices; it needs exactly 3", tri.len())));
             }
             let mut verts = [ClipVertex::default(); 3];
             for (k, v) in tri.iter().enumerate() {
                 if v.clip.len() != 4 {
-                    return Err(err(format!("triangle {t}, vertex {k}: \"clip\" needs 4 numbers [x, y, z, w], found {}", v.clip.len())));
+                    return Err(err(format!(
+                        "triangle {t}, vertex {k}: \"clip\" needs 4 numbers [x, y, z, w], found {}",
+                        v.clip.len()
+                    )));
                 }
                 if v.attr.len() > 4 {
-                    return Err(err(format!("triangle {t}, vertex {k}: \"attr\" holds at most 4 numbers, found {}", v.attr.len())));
+                    return Err(err(format!(
+                        "triangle {t}, vertex {k}: \"attr\" holds at most 4 numbers, found {}",
+                        v.attr.len()
+                    )));
                 }
                 // JSON numbers are f64; one beyond f32's range (say 1e39) would silently become ∞.
                 let to_f32 = |x: f64, what: &str, i: usize| -> Result<f32> {

@@ -92,6 +92,13 @@ pub fn blinn_phong_terms(
 
 /// Blinn-Phong summed over `lights`, the ambient term counted once per light (as the course's
 /// framework does).
-pub fn blinn_phong(p: Vec3, n: Vec3, eye: Vec3, lights: &[Light], ambient_intensity: Vec3, m: &Material) -> Vec3 {
+pub fn blinn_phong(
+    p: Vec3,
+    n: Vec3,
+    eye: Vec3,
+    lights: &[Light],
+    ambient_intensity: Vec3,
+    m: &Material,
+) -> Vec3 {
     lights.iter().map(|light| blinn_phong_terms(p, n, eye, light, ambient_intensity, m).sum()).sum()
 }

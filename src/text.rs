@@ -8,7 +8,9 @@ use tiny_skia::Pixmap;
 
 fn font() -> &'static FontRef<'static> {
     static FONT: OnceLock<FontRef<'static>> = OnceLock::new();
-    FONT.get_or_init(|| FontRef::try_from_slice(dejavu::sans::regular()).expect("DejaVu Sans is a valid font"))
+    FONT.get_or_init(|| {
+        FontRef::try_from_slice(dejavu::sans::regular()).expect("DejaVu Sans is a valid font")
+    })
 }
 
 /// The width and height in pixels of `text` at `size` px (one line).

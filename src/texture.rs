@@ -30,7 +30,8 @@ pub enum Filter {
 impl Texture {
     /// Loads an image file (PNG, JPEG, …).
     pub fn load(path: &Path) -> Result<Texture> {
-        let bytes = std::fs::read(path).map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
+        let bytes =
+            std::fs::read(path).map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
         let img = image::load_from_memory(&bytes)
             .map_err(|e| TutorError::Image { path: path.to_path_buf(), what: e.to_string() })?;
         Ok(Texture::from_image(&img.to_rgba8()))

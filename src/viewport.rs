@@ -15,11 +15,7 @@ pub fn viewport(width: u32, height: u32) -> Mat4 {
 
 /// Applies the viewport to an NDC point (same as `viewport(w, h).transform_point3(p_ndc)`).
 pub fn screen_from_ndc(p_ndc: Vec3, width: u32, height: u32) -> Vec3 {
-    Vec3::new(
-        (p_ndc.x + 1.0) * 0.5 * width as f32,
-        (p_ndc.y + 1.0) * 0.5 * height as f32,
-        p_ndc.z,
-    )
+    Vec3::new((p_ndc.x + 1.0) * 0.5 * width as f32, (p_ndc.y + 1.0) * 0.5 * height as f32, p_ndc.z)
 }
 
 /// The image row (top-down, as PNG stores it) of screen y (up): `row = H − 1 − floor(y)`.

@@ -82,10 +82,24 @@ fn a_malformed_obj_names_its_line() {
     let dir = scratch("malformed_obj");
     let obj = dir.join("bad.obj");
     std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n").unwrap();
-    let o = tutor(&["run", "lesson3", "--model", obj.to_str().unwrap(), "--out", dir.join("o").to_str().unwrap()]);
+    let o = tutor(&[
+        "run",
+        "lesson3",
+        "--model",
+        obj.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
     assert_clean_failure(&o, "bad.obj:3");
     std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").unwrap();
-    let o = tutor(&["run", "lesson3", "--model", obj.to_str().unwrap(), "--out", dir.join("o").to_str().unwrap()]);
+    let o = tutor(&[
+        "run",
+        "lesson3",
+        "--model",
+        obj.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
     assert_clean_failure(&o, "bad.obj:4");
 }
 

@@ -9,7 +9,8 @@ use tutor::lesson::{Picture, RunContext};
 use tutor::lessons;
 
 fn gallery_files() -> Vec<String> {
-    let readme = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let readme =
+        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
     let mut files: Vec<String> = readme
         .split("docs/gallery/")
         .skip(1)
@@ -34,7 +35,11 @@ fn the_readme_gallery_is_what_the_code_makes_now() {
             let lesson = lessons::find(&lesson_id).unwrap_or_else(|| panic!("{file}: no lesson {lesson_id}"));
             lesson.run(&RunContext::default()).unwrap()
         });
-        let figure = run.figures.iter().find(|f| &f.file == file).unwrap_or_else(|| panic!("{lesson_id} makes no {file}"));
+        let figure = run
+            .figures
+            .iter()
+            .find(|f| &f.file == file)
+            .unwrap_or_else(|| panic!("{lesson_id} makes no {file}"));
         let Picture::Png(fresh) = &figure.picture else { panic!("{file} is not a PNG figure") };
         let path = dir.join(file);
         if bless {
@@ -45,13 +50,20 @@ fn the_readme_gallery_is_what_the_code_makes_now() {
         let shown = image::open(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8();
         let same_size = shown.dimensions() == fresh.dimensions();
         let off = if same_size {
-            shown.pixels().zip(fresh.pixels()).filter(|(a, b)| (0..4).any(|k| a[k].abs_diff(b[k]) > 2)).count()
+            shown
+                .pixels()
+                .zip(fresh.pixels())
+                .filter(|(a, b)| (0..4).any(|k| a[k].abs_diff(b[k]) > 2))
+                .count()
         } else {
             usize::MAX
         };
         // Allow anti-aliasing noise on 0.5% of the pixels, nothing more.
         if !same_size || off as f64 > 0.005 * (shown.width() * shown.height()) as f64 {
-            stale.push(format!("{file} ({} pixels differ)", if same_size { off.to_string() } else { "size".into() }));
+            stale.push(format!(
+                "{file} ({} pixels differ)",
+                if same_size { off.to_string() } else { "size".into() }
+            ));
         }
     }
     assert!(stale.is_empty(), "the README shows images the code no longer makes: {stale:?}; run TUTOR_BLESS=1 cargo test --test gallery");

@@ -9,7 +9,9 @@ use tutor::games101::{render, Frame, Inputs, Shader};
 use tutor::{Interpolation, Mesh, Texture};
 
 fn data_dir() -> PathBuf {
-    PathBuf::from(std::env::var_os("TUTOR_GAMES101_DIR").expect("set TUTOR_GAMES101_DIR to the GAMES101 data folder"))
+    PathBuf::from(
+        std::env::var_os("TUTOR_GAMES101_DIR").expect("set TUTOR_GAMES101_DIR to the GAMES101 data folder"),
+    )
 }
 
 /// The share of the reference's covered pixels within 8/255 on every channel that each shader
@@ -35,7 +37,8 @@ fn games101_renders_match_the_reference_images() {
     let mut failures = Vec::new();
     println!("shader        naive  (shift)   correct  threshold");
     for shader in Shader::ALL {
-        let reference = image::open(dir.join("reference").join(format!("{}.png", shader.name()))).unwrap().to_rgb8();
+        let reference =
+            image::open(dir.join("reference").join(format!("{}.png", shader.name()))).unwrap().to_rgb8();
         let mut shares = Vec::new();
         for interpolation in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
             let frame = Frame { interpolation, ..Frame::default() };
@@ -45,8 +48,15 @@ fn games101_renders_match_the_reference_images() {
                 assert_eq!(c.row_shift, 1, "{}: the framework's one-row offset", shader.name());
                 if c.share_within < threshold(shader) {
                     img.save(out.join(format!("{}.actual.png", shader.name()))).unwrap();
-                    diff_image(&reference, &img).save(out.join(format!("{}.diff.png", shader.name()))).unwrap();
-                    failures.push(format!("{}: {:.4} < {}", shader.name(), c.share_within, threshold(shader)));
+                    diff_image(&reference, &img)
+                        .save(out.join(format!("{}.diff.png", shader.name())))
+                        .unwrap();
+                    failures.push(format!(
+                        "{}: {:.4} < {}",
+                        shader.name(),
+                        c.share_within,
+                        threshold(shader)
+                    ));
                 }
             }
             shares.push(c);
@@ -60,5 +70,9 @@ fn games101_renders_match_the_reference_images() {
             threshold(shader)
         );
     }
-    assert!(failures.is_empty(), "below the thresholds (actual and diff images in {}): {failures:?}", out.display());
+    assert!(
+        failures.is_empty(),
+        "below the thresholds (actual and diff images in {}): {failures:?}",
+        out.display()
+    );
 }

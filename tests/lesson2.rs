@@ -106,11 +106,7 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
         let m = latex2mathml::latex_to_mathml(f.tex, latex2mathml::DisplayStyle::Block)
             .unwrap_or_else(|e| panic!("({}) does not convert: {e:?}", f.tag));
         assert!(!m.contains("PARSE ERROR"), "({}) converts with an error: {m}", f.tag);
-        assert!(
-            code.contains(&format!("// ({})", f.tag)),
-            "no `// ({})` comment in the code",
-            f.tag
-        );
+        assert!(code.contains(&format!("// ({})", f.tag)), "no `// ({})` comment in the code", f.tag);
     }
 }
 
@@ -129,17 +125,9 @@ fn default_run_writes_five_labelled_figures_and_the_shared_edge_numbers() {
         Picture::Gif(bytes) => Some(bytes.len()),
         Picture::Png(_) => None,
     });
-    assert!(
-        gif.is_some_and(|n| n < 2_000_000),
-        "the scan GIF is missing or over 2 MB: {gif:?}"
-    );
-    let number = |name: &str| {
-        run.numbers
-            .iter()
-            .find(|n| n.name == name)
-            .map(|n| n.value.clone())
-            .unwrap_or_default()
-    };
+    assert!(gif.is_some_and(|n| n < 2_000_000), "the scan GIF is missing or over 2 MB: {gif:?}");
+    let number =
+        |name: &str| run.numbers.iter().find(|n| n.name == name).map(|n| n.value.clone()).unwrap_or_default();
     assert_eq!(number("centres exactly on shared edges"), "12");
     assert_eq!(number("… hit once with the top-left rule"), "12");
     assert_eq!(number("… hit twice with naive E ≥ 0"), "12");
@@ -156,10 +144,7 @@ fn scene_file(name: &str, text: &str) -> PathBuf {
 }
 
 fn run_scene(path: PathBuf) -> Result<tutor::LessonRun, String> {
-    let ctx = RunContext {
-        scene: Some(path),
-        ..RunContext::default()
-    };
+    let ctx = RunContext { scene: Some(path), ..RunContext::default() };
     Coverage.run(&ctx).map_err(|e| format!("{e:#}"))
 }
 
@@ -167,13 +152,8 @@ fn run_scene(path: PathBuf) -> Result<tutor::LessonRun, String> {
 fn example_scene_file_runs_and_its_shared_edge_is_hit_once() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/two_triangles.json");
     let run = run_scene(path).expect("the example scene runs");
-    let number = |name: &str| {
-        run.numbers
-            .iter()
-            .find(|n| n.name == name)
-            .map(|n| n.value.clone())
-            .unwrap_or_default()
-    };
+    let number =
+        |name: &str| run.numbers.iter().find(|n| n.name == name).map(|n| n.value.clone()).unwrap_or_default();
     let on: usize = number("centres exactly on shared edges").parse().unwrap();
     assert!(on > 0, "the example scene should have centres on its shared edge");
     assert_eq!(number("… hit once with the top-left rule"), on.to_string());
@@ -182,13 +162,12 @@ fn example_scene_file_runs_and_its_shared_edge_is_hit_once() {
 #[test]
 fn bad_scene_files_give_clear_errors_not_panics() {
     let v = r#"{"clip": [0, 0, 0, 1]}"#;
-    let tri = |a: &str, b: &str, c: &str| format!(r#"{{"width": 32, "height": 24, "triangles": [[{a}, {b}, {c}]]}}"#);
+    let tri = |a: &str, b: &str, c: &str| {
+        format!(r#"{{"width": 32, "height": 24, "triangles": [[{a}, {b}, {c}]]}}"#)
+    };
     let cases: Vec<(PathBuf, &str)> = vec![
         (PathBuf::from("/no/such/scene.json"), "cannot read"),
-        (
-            scene_file("malformed.json", "{\"width\": 32, \"height\": "),
-            "not valid scene JSON",
-        ),
+        (scene_file("malformed.json", "{\"width\": 32, \"height\": "), "not valid scene JSON"),
         (
             scene_file(
                 "two_vertices.json",
@@ -225,32 +204,15 @@ fn bad_scene_files_give_clear_errors_not_panics() {
         (
             scene_file(
                 "offscreen.json",
-                &tri(
-                    r#"{"clip": [5, 5, 0, 1]}"#,
-                    r#"{"clip": [6, 5, 0, 1]}"#,
-                    r#"{"clip": [5, 6, 0, 1]}"#,
-                ),
+                &tri(r#"{"clip": [5, 5, 0, 1]}"#, r#"{"clip": [6, 5, 0, 1]}"#, r#"{"clip": [5, 6, 0, 1]}"#),
             ),
             "no triangle lands on the 32x24 image",
         ),
-        (
-            scene_file("no_width.json", r#"{"height": 24, "triangles": []}"#),
-            "missing \"width\"",
-        ),
+        (scene_file("no_width.json", r#"{"height": 24, "triangles": []}"#), "missing \"width\""),
     ];
     for (path, want) in cases {
-        let err = run_scene(path.clone())
-            .err()
-            .unwrap_or_else(|| panic!("{} should fail", path.display()));
-        assert!(
-            err.contains(want),
-            "{}: error {err:?} should contain {want:?}",
-            path.display()
-        );
-        assert!(
-            !err.contains('\n'),
-            "{}: error should be one line: {err:?}",
-            path.display()
-        );
+        let err = run_scene(path.clone()).err().unwrap_or_else(|| panic!("{} should fail", path.display()));
+        assert!(err.contains(want), "{}: error {err:?} should contain {want:?}", path.display());
+        assert!(!err.contains('\n'), "{}: error should be one line: {err:?}", path.display());
     }
 }

@@ -77,7 +77,9 @@ fn buffers_have_the_documented_shapes_and_little_endian_dtypes() {
         assert_eq!(npy.shape(), &shape[..], "{file} shape");
         assert_eq!(npy.dtype().descr(), format!("'{dtype}'"), "{file} dtype");
     }
-    for png in ["coverage.png", "debug_triangles.png", "debug_depth.png", "debug_attr.png", "debug_texture.png"] {
+    for png in
+        ["coverage.png", "debug_triangles.png", "debug_depth.png", "debug_attr.png", "debug_texture.png"]
+    {
         assert!(image::open(out.join(png)).is_ok(), "{png} is a readable image");
     }
 }
@@ -96,7 +98,11 @@ fn one_triangle_covers_the_centres_below_its_hypotenuse_and_not_those_on_it() {
             let (r, c) = (row as usize, col as usize);
             assert_eq!(count.at(r, c, 0), inside as i32, "count at row {row}, col {col}");
             assert_eq!(id.at(r, c, 0), if inside { 0 } else { -1 }, "id at row {row}, col {col}");
-            assert_eq!(coverage.get_pixel(col, row).0[0], if inside { 255 } else { 0 }, "coverage.png at {col}, {row}");
+            assert_eq!(
+                coverage.get_pixel(col, row).0[0],
+                if inside { 255 } else { 0 },
+                "coverage.png at {col}, {row}"
+            );
         }
     }
     assert_eq!(count.data.iter().sum::<i32>(), 28);
@@ -165,20 +171,29 @@ fn perspective_correct_and_screen_space_attr_differ_when_w_differs() {
 #[test]
 fn count_has_every_fragment_and_id_the_nearest_earliest_triangle() {
     let out = raster("overlap.json", "overlap");
-    let (count, id, depth) = (read::<i32>(&out, "count.npy"), read::<i32>(&out, "id.npy"), read::<f32>(&out, "depth.npy"));
+    let (count, id, depth) =
+        (read::<i32>(&out, "count.npy"), read::<i32>(&out, "id.npy"), read::<f32>(&out, "depth.npy"));
     // The quad (0, 1) covers each of the 64 pixels once (its diagonal is not hit twice:
     // triangle 0 owns the 8 centres on it, so 28 + 8 = 36 pixels with x ≥ y), the small
     // triangle 6 pixels, the copy 3 of triangle 0 those 36 pixels again.
     assert_eq!(count.data.iter().sum::<i32>(), 64 + 6 + 36);
     for d in 0..8 {
-        assert_eq!(count.at(7 - d, d, 0) - (2..=3).contains(&d) as i32, 2, "diagonal pixel ({d}, {d}) is in 0 and 3 only");
+        assert_eq!(
+            count.at(7 - d, d, 0) - (2..=3).contains(&d) as i32,
+            2,
+            "diagonal pixel ({d}, {d}) is in 0 and 3 only"
+        );
     }
     // Triangle 2 covers screen (x, y) with x, y ≥ 2 and x + y ≤ 6: nearer, it wins there.
     for (x, y) in [(2, 2), (2, 3), (2, 4), (3, 2), (3, 3), (4, 2)] {
         let row = 7 - y;
         assert_eq!(id.at(row, x, 0), 2, "id at screen ({x}, {y})");
         let expected = 2 + (x >= y) as i32;
-        assert_eq!(count.at(row, x, 0), expected, "count at screen ({x}, {y}): quad, triangle 2, the copy 3 where x ≥ y");
+        assert_eq!(
+            count.at(row, x, 0),
+            expected,
+            "count at screen ({x}, {y}): quad, triangle 2, the copy 3 where x ≥ y"
+        );
         assert_close(depth.at(row, x, 0), 0.25, 1e-6, "depth of triangle 2");
     }
     // Screen (7, 0) lies in triangle 0 and its copy 3, at equal depth: the earlier one stays.
@@ -187,7 +202,11 @@ fn count_has_every_fragment_and_id_the_nearest_earliest_triangle() {
 
     let r = raster_cmd::rasterize(&SceneFile::load(&scene("overlap.json")).unwrap(), None);
     assert_eq!((r.stats.triangles, r.stats.degenerate, r.stats.behind_near), (6, 1, 1));
-    assert_eq!(r.stats.fragments as i32, count.data.iter().sum::<i32>(), "count.npy sums to the draw's fragments");
+    assert_eq!(
+        r.stats.fragments as i32,
+        count.data.iter().sum::<i32>(),
+        "count.npy sums to the draw's fragments"
+    );
 }
 
 #[test]
@@ -202,8 +221,11 @@ fn a_triangle_behind_the_camera_is_clipped_at_the_near_plane_not_wrapped() {
     assert!((4..14).all(|c| count.at(4, c, 0) == 1) && (3..16).all(|c| count.at(5, c, 0) == 1));
     // The cut is at screen y 10.24 (w = 5/7, attr 3/7, z −1), the top edge at 12.4 (w = 2,
     // attr 0, z 0.5); at the centre of screen row 10, s = 0.26/2.16 of the way up.
-    let (persp, naive, depth) =
-        (read::<f32>(&out, "attr_persp.npy"), read::<f32>(&out, "attr_noperspective.npy"), read::<f32>(&out, "depth.npy"));
+    let (persp, naive, depth) = (
+        read::<f32>(&out, "attr_persp.npy"),
+        read::<f32>(&out, "attr_noperspective.npy"),
+        read::<f32>(&out, "depth.npy"),
+    );
     assert_close(naive.at(5, 8, 0), 0.376_984, 1e-5, "screen-space attr[0], screen row 10");
     assert_close(persp.at(5, 8, 0), 0.408_602, 1e-5, "perspective-correct attr[0], screen row 10");
     assert_close(depth.at(5, 8, 0), 0.090_278, 1e-5, "window depth, screen row 10");
@@ -218,14 +240,21 @@ fn texture_samples_are_the_checker_texels_at_the_pixel_uv() {
     // uv = ((col + 0.5)/16, 1 − (row + 0.5)/16) on the 512×512 checker: the nearest texel is
     // (32·col + 16, 32·row + 16); bilinear sits halfway between texels 15 and 16 both ways.
     let out = raster("textured.json", "texture");
-    let checker = image::open(Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/checker.png")).unwrap().to_rgba8();
+    let checker =
+        image::open(Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/checker.png")).unwrap().to_rgba8();
     let texel = |i: u32, j: u32, ch: usize| checker.get_pixel(i, j).0[ch] as f32 / 255.0;
     let (nearest, linear) = (read::<f32>(&out, "tex_nearest.npy"), read::<f32>(&out, "tex_linear.npy"));
     for (row, col) in [(0, 0), (15, 0), (3, 7), (8, 8), (15, 15), (10, 1)] {
         let (i, j) = (32 * col as u32 + 16, 32 * row as u32 + 16);
         for ch in 0..4 {
-            assert_close(nearest.at(row, col, ch), texel(i, j, ch), 1e-6, &format!("nearest [{row}, {col}, {ch}]"));
-            let mean = (texel(i - 1, j - 1, ch) + texel(i, j - 1, ch) + texel(i - 1, j, ch) + texel(i, j, ch)) / 4.0;
+            assert_close(
+                nearest.at(row, col, ch),
+                texel(i, j, ch),
+                1e-6,
+                &format!("nearest [{row}, {col}, {ch}]"),
+            );
+            let mean =
+                (texel(i - 1, j - 1, ch) + texel(i, j - 1, ch) + texel(i - 1, j, ch) + texel(i, j, ch)) / 4.0;
             assert_close(linear.at(row, col, ch), mean, 1e-5, &format!("bilinear [{row}, {col}, {ch}]"));
         }
     }
@@ -241,7 +270,8 @@ fn texture_outputs_of_an_earlier_run_are_removed_when_the_scene_has_none() {
     for stale in ["tex_nearest.npy", "tex_linear.npy", "debug_texture.png"] {
         assert!(!out.join(stale).exists(), "{stale} of the textured scene must not remain");
     }
-    let names: Vec<_> = written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    let names: Vec<_> =
+        written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
     assert_eq!(
         names,
         [
@@ -284,7 +314,10 @@ fn a_missing_scene_file_is_named_in_the_error() {
 #[test]
 fn malformed_json_is_reported_with_its_file_and_line() {
     let e = error_of("bad_malformed.json", "malformed");
-    assert!(e.contains("bad_malformed.json") && e.contains("not valid scene JSON") && e.contains("line"), "{e}");
+    assert!(
+        e.contains("bad_malformed.json") && e.contains("not valid scene JSON") && e.contains("line"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -322,7 +355,12 @@ fn a_number_beyond_f32_range_is_rejected_not_turned_into_infinity() {
 #[test]
 fn a_missing_texture_is_named_in_the_error() {
     let e = error_of("bad_missing_texture.json", "missing_texture");
-    assert!(e.contains("no_such_texture.png") && e.contains("texture") && e.contains("relative to the scene file"), "{e}");
+    assert!(
+        e.contains("no_such_texture.png")
+            && e.contains("texture")
+            && e.contains("relative to the scene file"),
+        "{e}"
+    );
 }
 
 #[test]

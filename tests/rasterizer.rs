@@ -39,8 +39,9 @@ fn a_triangle_crossing_the_near_plane_is_clipped_not_wrapped() {
 
 #[test]
 fn a_triangle_entirely_behind_the_near_plane_is_skipped_and_counted() {
-    let tri = [Vec4::new(0.0, 0.0, -2.0, 1.0), Vec4::new(1.0, 0.0, -2.0, 1.0), Vec4::new(0.0, 1.0, -2.0, 1.0)]
-        .map(vertex);
+    let tri =
+        [Vec4::new(0.0, 0.0, -2.0, 1.0), Vec4::new(1.0, 0.0, -2.0, 1.0), Vec4::new(0.0, 1.0, -2.0, 1.0)]
+            .map(vertex);
     assert_eq!(prepare(&tri, 8, 8, Cull::None).err(), Some(Skip::BehindNear));
     let mut fb = Framebuffer::new(8, 8);
     let stats = draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);

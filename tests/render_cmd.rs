@@ -48,10 +48,26 @@ fn a_model_without_uvs_is_refused_by_the_shaders_that_need_them() {
     let obj = dir.join("flat.obj");
     std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&["render", "--shader", "texture", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let o = tutor(&[
+        "render",
+        "--shader",
+        "texture",
+        "--model",
+        obj.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert_fails_naming(&o, "no texture coordinates");
     assert!(!out.exists());
-    let o = tutor(&["render", "--shader", "phong", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let o = tutor(&[
+        "render",
+        "--shader",
+        "phong",
+        "--model",
+        obj.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "phong needs no uvs");
 }
 
@@ -61,9 +77,18 @@ fn a_missing_or_unreadable_texture_is_named_and_nothing_is_written() {
     let not_image = dir.join("notes.png");
     std::fs::write(&not_image, "not an image").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&["render", "--shader", "texture", "--texture", not_image.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let o = tutor(&[
+        "render",
+        "--shader",
+        "texture",
+        "--texture",
+        not_image.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert_fails_naming(&o, "notes.png is not a readable image");
-    let o = tutor(&["render", "--shader", "bump", "--height-map", "nowhere/h.jpg", "-o", out.to_str().unwrap()]);
+    let o =
+        tutor(&["render", "--shader", "bump", "--height-map", "nowhere/h.jpg", "-o", out.to_str().unwrap()]);
     assert_fails_naming(&o, "nowhere/h.jpg");
     assert!(!out.exists());
 }
@@ -74,7 +99,15 @@ fn zero_normals_are_counted_and_said_not_drawn_black_silently() {
     let obj = dir.join("zero.obj");
     std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&["render", "--shader", "phong", "--model", obj.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let o = tutor(&[
+        "render",
+        "--shader",
+        "phong",
+        "--model",
+        obj.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("zero or non-finite normal"), "{text}");
 }

@@ -10,8 +10,8 @@ use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{prepare, Cull};
 use crate::transform::{
-    look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form, rotate_z, scale,
-    Frustum,
+    look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form, rotate_z,
+    scale, Frustum,
 };
 use crate::viewport::{image_row, screen_from_ndc, viewport};
 
@@ -100,7 +100,10 @@ fn max_diff(a: &Mat4, b: &Mat4) -> f32 {
 /// The frusta the projection checks run on: a symmetric one (4:3) and an off-centre one,
 /// which catches a missing (r + l) or (t + b) term.
 fn test_frusta() -> [Frustum; 2] {
-    [Frustum::from_fov(60.0, 4.0 / 3.0, 0.5, 20.0), Frustum { l: -0.3, r: 0.5, b: -0.2, t: 0.4, near: 0.5, far: 10.0 }]
+    [
+        Frustum::from_fov(60.0, 4.0 / 3.0, 0.5, 20.0),
+        Frustum { l: -0.3, r: 0.5, b: -0.2, t: 0.4, near: 0.5, far: 10.0 },
+    ]
 }
 
 fn describe(f: &Frustum) -> String {
@@ -159,7 +162,10 @@ fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() -> Outcom
     let n = Vec3::new(1.0, 1.0, 0.0).normalize();
     let tangents = [Vec3::new(1.0, -1.0, 0.0).normalize(), Vec3::Z];
     let cos = |n2: Vec3| {
-        tangents.iter().map(|&t| m.transform_vector3(t).normalize().dot(n2.normalize()).abs()).fold(0.0, f32::max)
+        tangents
+            .iter()
+            .map(|&t| m.transform_vector3(t).normalize().dot(n2.normalize()).abs())
+            .fold(0.0, f32::max)
     };
     let good = cos(normal_matrix(m) * n);
     let naive = cos(m.transform_vector3(n));
@@ -218,7 +224,8 @@ fn persp_to_ortho_then_ortho_equals_the_closed_form() -> Outcome {
         .into_iter()
         .map(|f| (f, max_diff(&perspective(&f), &perspective_closed_form(&f)), perspective(&f)))
         .collect();
-    let (f, err, m) = results.iter().copied().fold(results[0], |a, b| if b.1 > a.1 || b.1.is_nan() { b } else { a });
+    let (f, err, m) =
+        results.iter().copied().fold(results[0], |a, b| if b.1 > a.1 || b.1.is_nan() { b } else { a });
     Outcome::check(
         err < 1e-5,
         format!("the frusta {} and {}", describe(&test_frusta()[0]), describe(&test_frusta()[1])),
@@ -232,7 +239,8 @@ fn persp_to_ortho_then_ortho_equals_the_closed_form() -> Outcome {
 
 fn perspective_maps_near_and_far_corners_onto_the_cube() -> Outcome {
     let worst = test_frusta().map(|f| (f, worst_corner(&perspective(&f), &f, Projection::Perspective)));
-    let (f, (err, k, got)) = if worst[1].1 .0 > worst[0].1 .0 || worst[1].1 .0.is_nan() { worst[1] } else { worst[0] };
+    let (f, (err, k, got)) =
+        if worst[1].1 .0 > worst[0].1 .0 || worst[1].1 .0.is_nan() { worst[1] } else { worst[0] };
     let want = cube_corners()[k];
     Outcome::check(
         err < 1e-4,
@@ -364,7 +372,8 @@ fn small_camera(aspect: f32) -> Matrices {
 fn lessons_chain_agrees_with_the_rasterizers_vertex_stage() -> Outcome {
     let (w, h) = (96, 64);
     let mesh = upright_triangle();
-    let m = Matrices { world_from_model: rotate_z(20.0) * scale(Vec3::new(1.5, 1.0, 1.0)), ..small_camera(1.5) };
+    let m =
+        Matrices { world_from_model: rotate_z(20.0) * scale(Vec3::new(1.5, 1.0, 1.0)), ..small_camera(1.5) };
     let verts = vertex_stage(&mesh, &m);
     let tri = triangles(&mesh, &verts).next().expect("one triangle");
     let mine: Vec<_> = mesh.positions.iter().map(|&p| follow(p, &m, w, h)).collect();

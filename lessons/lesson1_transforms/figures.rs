@@ -80,8 +80,8 @@ fn frustum_lines(plot: &mut Plot, corners: &[Vec3; 8], apex: Option<Vec3>) {
 
 fn world_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
     let world_from_view = scene.matrices.view_from_world.inverse();
-    let corners =
-        frustum_corners(&scene.frustum(), Projection::Perspective).map(|p| world_from_view.transform_point3(p));
+    let corners = frustum_corners(&scene.frustum(), Projection::Perspective)
+        .map(|p| world_from_view.transform_point3(p));
     let eye = scene.camera.eye;
     let points: Vec<Vec3> = stages.iter().map(|s| s.p_world).collect();
     let extra = [eye, Vec3::X * 1.6, Vec3::Y * 1.6, Vec3::Z * 1.6];
@@ -142,7 +142,8 @@ fn ndc_panel(stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
 
 fn screen_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
     let (w, h) = (scene.width as f32, scene.height as f32);
-    let mut plot = Plot::with_margins(PANEL, PANEL, Vec2::ZERO, Vec2::new(w, h) * 1.1, [40.0, 16.0, 36.0, 34.0]);
+    let mut plot =
+        Plot::with_margins(PANEL, PANEL, Vec2::ZERO, Vec2::new(w, h) * 1.1, [40.0, 16.0, 36.0, 34.0]);
     let style = wire_style(edges.len());
     for &[a, b] in edges {
         let (a, b) = (stages[a as usize].p_screen, stages[b as usize].p_screen);
@@ -220,7 +221,11 @@ fn annotated_render(scene: &Scene, projection: Projection, fb: &Framebuffer, nam
         overlay.segment(a, b, Style::MARK.with_width(2.5));
         overlay.label((a + b) / 2.0, &format!("{what} {:.0} px", (a - b).length()), Anchor::AboveRight);
     }
-    overlay.legend(&[name, "yellow: the model's bounding box", "red: its nearest and farthest vertical edges"]);
+    overlay.legend(&[
+        name,
+        "yellow: the model's bounding box",
+        "red: its nearest and farthest vertical edges",
+    ]);
     overlay.into_image()
 }
 
@@ -239,8 +244,10 @@ pub fn pixels_per_unit(scene: &Scene, projection: Projection, p_view: Vec3) -> f
 pub fn projections_figure(scene: &Scene, persp: &Framebuffer, ortho: &Framebuffer) -> Figure {
     let ortho_box = scene.ortho_box();
     let views: Vec<Vec3> = scene.follow_all(&scene.matrices).iter().map(|s| s.p_view).collect();
-    let nearest = views.iter().copied().fold(Vec3::splat(f32::NEG_INFINITY), |a, p| if p.z > a.z { p } else { a });
-    let farthest = views.iter().copied().fold(Vec3::splat(f32::INFINITY), |a, p| if p.z < a.z { p } else { a });
+    let nearest =
+        views.iter().copied().fold(Vec3::splat(f32::NEG_INFINITY), |a, p| if p.z > a.z { p } else { a });
+    let farthest =
+        views.iter().copied().fold(Vec3::splat(f32::INFINITY), |a, p| if p.z < a.z { p } else { a });
     let ppu = |proj, p| pixels_per_unit(scene, proj, p);
     let (pn, pf) = (ppu(Projection::Perspective, nearest), ppu(Projection::Perspective, farthest));
     let (on, of) = (ppu(Projection::Orthographic, nearest), ppu(Projection::Orthographic, farthest));

@@ -62,7 +62,9 @@ fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) ->
     let margins = [24.0, 24.0, 58.0, 80.0];
     // The box is thin (the near plane's height); it is stretched vertically to be readable.
     let mut plot = match which {
-        Side::Box => Plot::stretched(380, 340, Vec2::new(0.0, -f.t * 1.2), Vec2::new(f.far, f.t * 1.2), margins),
+        Side::Box => {
+            Plot::stretched(380, 340, Vec2::new(0.0, -f.t * 1.2), Vec2::new(f.far, f.t * 1.2), margins)
+        }
         _ => Plot::with_margins(380, 340, lo, hi, margins),
     };
     // The mesh, seen from the side, faintly.
@@ -182,10 +184,20 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
     plot.colored(Vec2::new(far, -1.0), (-150.0, 8.0), "distance d = −z_view →", Style::AXIS_Z.rgba);
     plot.colored(Vec2::new(0.0, -1.0), (-4.0, 8.0), "0", [220, 220, 220, 255]);
     // The model's depth range, as a band.
-    let band = [Vec2::new(model.0, -1.0), Vec2::new(model.1, -1.0), Vec2::new(model.1, 1.0), Vec2::new(model.0, 1.0)];
+    let band = [
+        Vec2::new(model.0, -1.0),
+        Vec2::new(model.1, -1.0),
+        Vec2::new(model.1, 1.0),
+        Vec2::new(model.0, 1.0),
+    ];
     plot.polygon(&band, Style::solid([255, 220, 60, 90], 1.0), Some([255, 220, 60, 40]));
     let (z0, z1) = (ndc_depth(near, far, model.0), ndc_depth(near, far, model.1));
-    plot.colored(Vec2::new(model.1, -0.35), (6.0, -9.0), &format!("model: z ∈ [{z0:.3}, {z1:.3}]"), Style::EDGE.rgba);
+    plot.colored(
+        Vec2::new(model.1, -0.35),
+        (6.0, -9.0),
+        &format!("model: z ∈ [{z0:.3}, {z1:.3}]"),
+        Style::EDGE.rgba,
+    );
     // Orthographic: z is linear in d. Perspective: z = (f+n)/(f−n) − 2fn/((f−n)·d).
     plot.segment(
         Vec2::new(near, -1.0),
@@ -220,11 +232,15 @@ pub fn depth_figure(scene: &Scene) -> Figure {
                 depth_panel(n, f, (d_min, d_max), &format!("this lesson: near {n}, far {f}")),
                 "the lesson's camera",
             ),
-            Panel::new(depth_panel(cn, cf, (d_min, d_max), "the course's: near 0.1, far 50"), "GAMES101's camera"),
+            Panel::new(
+                depth_panel(cn, cf, (d_min, d_max), "the course's: near 0.1, far 50"),
+                "GAMES101's camera",
+            ),
         ],
         2,
     );
-    let share = |near: f32, far: f32| (ndc_depth(near, far, d_max) - ndc_depth(near, far, d_min)) / 2.0 * 100.0;
+    let share =
+        |near: f32, far: f32| (ndc_depth(near, far, d_max) - ndc_depth(near, far, d_min)) / 2.0 * 100.0;
     Figure {
         file: "lesson1_depth.png".into(),
         title: "Near → −1, far → +1, and the uneven spread in between".into(),

@@ -37,7 +37,11 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
     let z = zoom as f32;
     let white = [255, 255, 255, 255];
     let border = Style::solid([150, 150, 160, 255], 1.0);
-    o.polygon(&[at(Vec2::ZERO), at(Vec2::new(wf, 0.0)), at(Vec2::new(wf, hf)), at(Vec2::new(0.0, hf))], border, None);
+    o.polygon(
+        &[at(Vec2::ZERO), at(Vec2::new(wf, 0.0)), at(Vec2::new(wf, hf)), at(Vec2::new(0.0, hf))],
+        border,
+        None,
+    );
 
     // The screen's axes, just outside the bottom and left edges: x right, y up.
     let gap = 10.0 / z;
@@ -90,7 +94,13 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
     // on the pink one.
     let guide = Style { rgba: [255, 220, 60, 200], width: 1.0, dashed: true };
     o.segment(at(s.truncate()), at(Vec2::new(-gap2, s.y)), guide);
-    put(&mut o, at(Vec2::new(0.0, s.y)), (6.0, -22.0), &format!("y = {} from the bottom", px(s.y)), Style::AXIS_Y.rgba);
+    put(
+        &mut o,
+        at(Vec2::new(0.0, s.y)),
+        (6.0, -22.0),
+        &format!("y = {} from the bottom", px(s.y)),
+        Style::AXIS_Y.rgba,
+    );
     let row_text = format!("row {row} from the top");
     let tw = text::measure(&row_text, o.text_size).0;
     put(&mut o, at(Vec2::new(-gap2, s.y)), (-tw - 8.0, 4.0), &row_text, IMAGE_AXIS.rgba);

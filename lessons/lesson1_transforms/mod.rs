@@ -12,7 +12,9 @@ mod plot;
 pub mod scene;
 
 use self::scene::{format_matrix, px, ranges, v3, v4, Projection, Scene, RADIUS, YAW};
-use crate::lesson::{check_size, Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
+use crate::lesson::{
+    check_size, Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock,
+};
 use crate::transform::{orthographic, persp_to_ortho, perspective_closed_form};
 use crate::viewport::image_row;
 
@@ -157,7 +159,10 @@ fn key_numbers(scene: &Scene) -> Vec<Number> {
                 scene.mesh.triangles.len()
             ),
         ),
-        Number::new("model bounding sphere (model space)", format!("centre {}, radius {:.4}", v3(centre, 4), radius)),
+        Number::new(
+            "model bounding sphere (model space)",
+            format!("centre {}, radius {:.4}", v3(centre, 4), radius),
+        ),
         Number::new("image", format!("{}×{} (aspect {:.4})", scene.width, scene.height, scene.aspect())),
         Number::new(
             "camera",

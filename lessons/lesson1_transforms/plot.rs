@@ -208,9 +208,9 @@ pub fn thin_line(img: &mut image::RgbImage, a: Vec2, b: Vec2, rgba: [u8; 4]) {
 
 /// The data box of observed 3-D points.
 pub fn observed_bounds(points: impl Iterator<Item = Vec3>) -> (Vec2, Vec2) {
-    points
-        .map(observe)
-        .fold((Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)), |(lo, hi), p| (lo.min(p), hi.max(p)))
+    points.map(observe).fold((Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)), |(lo, hi), p| {
+        (lo.min(p), hi.max(p))
+    })
 }
 
 /// The style of a wireframe of `edges` edges: fainter when there are many, so that the shape

@@ -92,10 +92,7 @@ impl Rng {
 /// `w` (the divide by w undoes it). With a power-of-two `size` and w = 1 this is exact.
 pub(super) fn clip_at(p: Vec2, size: u32, w: f32) -> ClipVertex {
     let ndc = p / (size as f32 / 2.0) - Vec2::ONE;
-    ClipVertex {
-        p_clip: Vec4::new(ndc.x * w, ndc.y * w, 0.0, w),
-        ..Default::default()
-    }
+    ClipVertex { p_clip: Vec4::new(ndc.x * w, ndc.y * w, 0.0, w), ..Default::default() }
 }
 
 pub(super) fn clip_tri(t: [Vec2; 3], size: u32) -> [ClipVertex; 3] {
@@ -117,7 +114,9 @@ fn sample_triangles() -> Vec<ScreenTriangle> {
         [(31.5, 7.25), (32.5, 70.75), (30.0, 40.0)],
     ];
     tris.iter()
-        .map(|t| ScreenTriangle::new(t.map(|(x, y)| Vec3::new(x, y, 0.0))).expect("sample triangles have area"))
+        .map(|t| {
+            ScreenTriangle::new(t.map(|(x, y)| Vec3::new(x, y, 0.0))).expect("sample triangles have area")
+        })
         .collect()
 }
 
@@ -146,9 +145,7 @@ fn sample_points(tri: &ScreenTriangle, rng: &mut Rng, n: usize) -> Vec<Vec2> {
     let min = tri.v[0].min(tri.v[1]).min(tri.v[2]).truncate();
     let max = tri.v[0].max(tri.v[1]).max(tri.v[2]).truncate();
     let (lo, hi) = (min - (max - min) * 0.5, max + (max - min) * 0.5);
-    (0..n)
-        .map(|_| Vec2::new(rng.range(lo.x, hi.x), rng.range(lo.y, hi.y)))
-        .collect()
+    (0..n).map(|_| Vec2::new(rng.range(lo.x, hi.x), rng.range(lo.y, hi.y))).collect()
 }
 
 /// (2.2) α + β + γ = 1 everywhere, not only inside.
@@ -201,10 +198,7 @@ pub fn point_is_rebuilt_from_barycentrics() -> Outcome {
 
 /// Whether the written image (rows top-down) is lit at screen pixel (x, y).
 fn lit(img: &image::RgbImage, x: u32, y: u32) -> bool {
-    img.get_pixel(x, image_row_of_pixel(y, img.height()))
-        .0
-        .iter()
-        .any(|&c| c > 0)
+    img.get_pixel(x, image_row_of_pixel(y, img.height())).0.iter().any(|&c| c > 0)
 }
 
 /// Draws screen triangles on a 16×16 image through clip space and returns the written image.
@@ -243,14 +237,10 @@ pub fn top_left_rule_owns_top_and_left_edges() -> Outcome {
     }
     // The rectangle of centres x 2.5…9.5, y 2.5…7.5 split in two keeps its top row and left
     // column and loses its bottom row and right column.
-    let img = written_image(&[
-        [v(2.5, 7.5), v(9.5, 7.5), v(2.5, 2.5)],
-        [v(9.5, 7.5), v(9.5, 2.5), v(2.5, 2.5)],
-    ]);
-    let lit_set: Vec<(u32, u32)> = (0..16)
-        .flat_map(|y| (0..16).map(move |x| (x, y)))
-        .filter(|&(x, y)| lit(&img, x, y))
-        .collect();
+    let img =
+        written_image(&[[v(2.5, 7.5), v(9.5, 7.5), v(2.5, 2.5)], [v(9.5, 7.5), v(9.5, 2.5), v(2.5, 2.5)]]);
+    let lit_set: Vec<(u32, u32)> =
+        (0..16).flat_map(|y| (0..16).map(move |x| (x, y))).filter(|&(x, y)| lit(&img, x, y)).collect();
     let expected: Vec<(u32, u32)> = (3..=7).flat_map(|y| (2..=8).map(move |x| (x, y))).collect();
     let mut sorted = lit_set.clone();
     sorted.sort_by_key(|&(x, y)| (y, x));
@@ -291,16 +281,12 @@ pub fn centre_on_an_edge_is_covered_by_exactly_one_triangle() -> Outcome {
 pub fn centres_on_vertices_are_covered_once() -> Outcome {
     // A fan of 8 triangles around the centre (8.5, 8.5), alternating windings.
     let hub = Vec2::new(8.5, 8.5);
-    let rim: Vec<Vec2> = (0..8)
-        .map(|k| hub + 6.0 * Vec2::from_angle(k as f32 * std::f32::consts::FRAC_PI_4 + 0.3))
-        .collect();
+    let rim: Vec<Vec2> =
+        (0..8).map(|k| hub + 6.0 * Vec2::from_angle(k as f32 * std::f32::consts::FRAC_PI_4 + 0.3)).collect();
     let fan: Vec<[ClipVertex; 3]> = (0..8)
         .map(|k| {
-            let t = if k % 2 == 0 {
-                [hub, rim[k], rim[(k + 1) % 8]]
-            } else {
-                [hub, rim[(k + 1) % 8], rim[k]]
-            };
+            let t =
+                if k % 2 == 0 { [hub, rim[k], rim[(k + 1) % 8]] } else { [hub, rim[(k + 1) % 8], rim[k]] };
             clip_tri(t, 16)
         })
         .collect();
@@ -311,7 +297,8 @@ pub fn centres_on_vertices_are_covered_once() -> Outcome {
     let mut block = Vec::new();
     for j in 0..3 {
         for i in 0..4 {
-            let (p00, p10, p11, p01) = (corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+            let (p00, p10, p11, p01) =
+                (corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
             if (i + j) % 2 == 0 {
                 block.push(clip_tri([p00, p10, p11], 16));
                 block.push(clip_tri([p00, p11, p01], 16));

@@ -68,7 +68,8 @@ impl View {
 
     /// The pixels of the region, bottom row first.
     pub fn pixels(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
-        (self.region.y0..=self.region.y1).flat_map(move |y| (self.region.x0..=self.region.x1).map(move |x| (x, y)))
+        (self.region.y0..=self.region.y1)
+            .flat_map(move |y| (self.region.x0..=self.region.x1).map(move |x| (x, y)))
     }
 }
 
@@ -113,7 +114,13 @@ pub fn corners(tri: &ScreenTriangle) -> [Vec2; 3] {
 /// edge opposite each vertex named (E_bc, E_ca, E_ab). Labels sit on a pixel corner just
 /// outside the triangle, the spot farthest from the centre dots, so they hide none; the
 /// spots are returned.
-pub fn triangle(ov: &mut Overlay, tri: &ScreenTriangle, style: Style, names: [&str; 3], edge_names: bool) -> Vec<Vec2> {
+pub fn triangle(
+    ov: &mut Overlay,
+    tri: &ScreenTriangle,
+    style: Style,
+    names: [&str; 3],
+    edge_names: bool,
+) -> Vec<Vec2> {
     let mut spots = Vec::new();
     let v = corners(tri);
     ov.polygon(&v, style, None);
@@ -177,11 +184,8 @@ fn write_barycentrics(ov: &mut Overlay, x: u32, y: u32, bary: glam::Vec3) {
     let (cx, cy) = ov.to_canvas(Vec2::new(x as f32, y as f32 + 1.0));
     let size = ov.text_size;
     ov.text_size = (z * 0.2).clamp(10.0, 13.0);
-    let texts: Vec<String> = ["α", "β", "γ"]
-        .iter()
-        .zip(bary.to_array())
-        .map(|(g, v)| format!("{g}{}", short(v)))
-        .collect();
+    let texts: Vec<String> =
+        ["α", "β", "γ"].iter().zip(bary.to_array()).map(|(g, v)| format!("{g}{}", short(v))).collect();
     let (th, pad) = (text::measure("Ag", ov.text_size).1, 3.0);
     let w: Vec<f32> = texts.iter().map(|t| text::measure(t, ov.text_size).0).collect();
     let mid = cx + z / 2.0;
@@ -205,11 +209,7 @@ pub fn short(v: f32) -> String {
     if (v - 1.0).abs() < 0.005 {
         return "1".into();
     }
-    let s = if v.abs() < 0.005 {
-        format!("{v:.3}")
-    } else {
-        format!("{v:.2}")
-    };
+    let s = if v.abs() < 0.005 { format!("{v:.3}") } else { format!("{v:.2}") };
     s.replacen("0.", ".", 1).replace('-', "−")
 }
 
@@ -242,11 +242,8 @@ pub fn figure(scene: &Scene, learner: bool) -> (Figure, Vec<Number>) {
     ov.pixel_rect(bbox, Style::BBOX);
     let spots = triangle(&mut ov, tri, Style::EDGE, ["a", "b", "c"], true);
     centre_dots(&mut ov, &view, is_covered);
-    let labelled = if view.zoom >= 40 {
-        pick_pixels(tri, &view, &bbox, &is_covered, &spots)
-    } else {
-        Vec::new()
-    };
+    let labelled =
+        if view.zoom >= 40 { pick_pixels(tri, &view, &bbox, &is_covered, &spots) } else { Vec::new() };
     for &(x, y) in &labelled {
         // (2.2) the library's barycentrics at the centre.
         write_barycentrics(&mut ov, x, y, tri.barycentric(centre(x, y)));
@@ -282,10 +279,7 @@ pub fn figure(scene: &Scene, learner: bool) -> (Figure, Vec<Number>) {
     }
     let numbers = vec![
         Number::new("figure 1: covered pixels", n_covered),
-        Number::new(
-            "figure 1: bounding box",
-            format!("{bw} × {bh} = {} pixels", bbox.area()),
-        ),
+        Number::new("figure 1: bounding box", format!("{bw} × {bh} = {} pixels", bbox.area())),
         Number::new("figure 1: share of the box covered", format!("{:.1} %", share * 100.0)),
         Number::new("figure 1: triangle area", format!("{area:.2} px² (≈ covered count)")),
     ];
@@ -314,13 +308,12 @@ fn pick_pixels(
     let centroid = (v[0] + v[1] + v[2]) / 3.0;
     let free = |x: u32, y: u32| {
         let (x, y) = (x as f32, y as f32);
-        spots
-            .iter()
-            .all(|s| !(s.x >= x - 0.5 && s.x <= x + 1.5 && s.y >= y - 0.2 && s.y <= y + 1.2))
+        spots.iter().all(|s| !(s.x >= x - 0.5 && s.x <= x + 1.5 && s.y >= y - 0.2 && s.y <= y + 1.2))
     };
     // Not on the border of a cropped view, where the labels would be cut.
     let r = &view.region;
-    let inner = |x: u32, y: u32| (x > r.x0 || x == 0) && (y > r.y0 || y == 0) && x < r.x1.max(1) && y < r.y1.max(1);
+    let inner =
+        |x: u32, y: u32| (x > r.x0 || x == 0) && (y > r.y0 || y == 0) && x < r.x1.max(1) && y < r.y1.max(1);
     let in_both = |x: u32, y: u32| {
         view.contains(x, y)
             && inner(x, y)

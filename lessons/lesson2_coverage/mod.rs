@@ -99,18 +99,11 @@ impl Lesson for Coverage {
         let mut run = LessonRun::default();
         if input.learner {
             run.numbers.push(Number::new("scene", &input.grid.name));
-            run.numbers.push(Number::new(
-                "image",
-                format!("{} × {} pixels", input.grid.width, input.grid.height),
-            ));
             run.numbers
-                .push(Number::new("triangles in the file", input.grid.submitted));
-            run.numbers.push(Number::new(
-                "pieces drawn (after near clipping)",
-                input.grid.triangles.len(),
-            ));
-            run.numbers
-                .push(Number::new("triangles skipped", input.grid.skip_summary()));
+                .push(Number::new("image", format!("{} × {} pixels", input.grid.width, input.grid.height)));
+            run.numbers.push(Number::new("triangles in the file", input.grid.submitted));
+            run.numbers.push(Number::new("pieces drawn (after near clipping)", input.grid.triangles.len()));
+            run.numbers.push(Number::new("triangles skipped", input.grid.skip_summary()));
         }
         let (fig, numbers) = grid::figure(&input.grid, input.learner);
         run.figures.push(fig);
@@ -203,17 +196,12 @@ pub fn shared_edge_scene() -> Scene {
 /// The lesson's triangle for figure 2, in clip space (w = 1, so clip = NDC), with the
 /// barycentric-coloured vertices' colours in `attr`.
 pub fn shading_triangle() -> [ClipVertex; 3] {
-    let v = |x: f32, y: f32| ClipVertex {
-        p_clip: Vec4::new(x, y, 0.0, 1.0),
-        ..Default::default()
-    };
+    let v = |x: f32, y: f32| ClipVertex { p_clip: Vec4::new(x, y, 0.0, 1.0), ..Default::default() };
     [v(-0.8, -0.75), v(0.85, -0.5), v(-0.15, 0.85)]
 }
 
 /// The lesson's figure-2 triangle drawn at `width`×`height`, coloured (α, β, γ) as RGB, with
 /// no overlay: what the golden-image test compares.
 pub fn barycentric_image(width: u32, height: u32) -> image::RgbImage {
-    shading::barycentric_frame(width, height, &[shading_triangle()])
-        .0
-        .to_image()
+    shading::barycentric_frame(width, height, &[shading_triangle()]).0.to_image()
 }

@@ -80,12 +80,7 @@ fn frame(scene: &Scene, tri: &ScreenTriangle, bbox: &PixelRect, view: &View, sta
     centre_dots(&mut ov, view, covered);
     if let Some((y0, y1)) = state.rows {
         ov.pixel_rect(
-            PixelRect {
-                x0: bbox.x0,
-                y0,
-                x1: bbox.x1,
-                y1,
-            },
+            PixelRect { x0: bbox.x0, y0, x1: bbox.x1, y1 },
             Style::solid([255, 255, 255, 255], 2.0),
         );
     }
@@ -93,19 +88,9 @@ fn frame(scene: &Scene, tri: &ScreenTriangle, bbox: &PixelRect, view: &View, sta
         let p = centre(x, y);
         ov.ring(p, view.zoom as f32 * 0.38, Style::solid([255, 255, 255, 255], 2.5));
         let s = signs(tri, x, y);
-        let anchor = if x + 4 > view.region.x1 {
-            Anchor::AboveLeft
-        } else {
-            Anchor::AboveRight
-        };
-        let corner = Vec2::new(
-            if anchor == Anchor::AboveLeft {
-                x as f32
-            } else {
-                x as f32 + 1.0
-            },
-            y as f32 + 1.0,
-        );
+        let anchor = if x + 4 > view.region.x1 { Anchor::AboveLeft } else { Anchor::AboveRight };
+        let corner =
+            Vec2::new(if anchor == Anchor::AboveLeft { x as f32 } else { x as f32 + 1.0 }, y as f32 + 1.0);
         ov.label(corner, &format!("bc{} ca{} ab{}", s[0], s[1], s[2]), anchor);
     }
     ov.into_pixmap()
@@ -119,14 +104,7 @@ fn with_status(frame: Pixmap, status: &str) -> RgbaImage {
     let (w, h) = (frame.width(), frame.height() + bar);
     let mut canvas = Pixmap::new(w, h).expect("frames are not empty");
     canvas.fill(Color::from_rgba8(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 255));
-    canvas.draw_pixmap(
-        0,
-        bar as i32,
-        frame.as_ref(),
-        &PixmapPaint::default(),
-        Transform::identity(),
-        None,
-    );
+    canvas.draw_pixmap(0, bar as i32, frame.as_ref(), &PixmapPaint::default(), Transform::identity(), None);
     text::draw_text(&mut canvas, 8.0, 6.0, status, size, [240, 240, 240, 255]);
     // Every pixel is opaque, so the premultiplied bytes are the straight ones.
     RgbaImage::from_raw(w, h, canvas.take()).expect("the buffer is w × h × 4 bytes")
@@ -154,11 +132,7 @@ fn palette() -> Vec<[u8; 3]> {
     };
     let mut colours = Vec::new();
     for fill in [BACKGROUND, IN_BOX, VISITED, COVERED, CURRENT[0], CURRENT[1]] {
-        colours.extend([
-            fill,
-            blend(fill, [255; 3], 70.0 / 255.0),
-            blend(fill, [0; 3], 170.0 / 255.0),
-        ]);
+        colours.extend([fill, blend(fill, [255; 3], 70.0 / 255.0), blend(fill, [0; 3], 170.0 / 255.0)]);
     }
     let marks = [Style::EDGE.rgba, Style::BBOX.rgba, Style::CENTRE.rgba, [255; 4]];
     colours.extend(marks.iter().map(|c| [c[0], c[1], c[2]]));
@@ -219,18 +193,11 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
             return img;
         }
         let s = (720.0 / img.width() as f32).min(560.0 / img.height() as f32);
-        let (w, h) = (
-            (img.width() as f32 * s).max(1.0) as u32,
-            (img.height() as f32 * s).max(1.0) as u32,
-        );
+        let (w, h) = ((img.width() as f32 * s).max(1.0) as u32, (img.height() as f32 * s).max(1.0) as u32);
         image::imageops::resize(&img, w, h, image::imageops::FilterType::Triangle)
     };
     let mut frames: Vec<(RgbaImage, u32)> = Vec::new();
-    let first = State {
-        done: 0,
-        current: None,
-        rows: None,
-    };
+    let first = State { done: 0, current: None, rows: None };
     frames.push((
         shrink(with_status(
             frame(scene, tri, &bbox, &view, &first),
@@ -246,11 +213,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
                 let inside = tri.covers(centre(x, y));
                 covered_so_far += inside as usize;
                 let s = signs(tri, x, y);
-                let state = State {
-                    done: order(&bbox, x, y),
-                    current: Some((x, y)),
-                    rows: None,
-                };
+                let state = State { done: order(&bbox, x, y), current: Some((x, y)), rows: None };
                 let text = format!(
                     "({x}, {y}): E_bc {} E_ca {} E_ab {} → {} · {covered_so_far}/{total}",
                     s[0],
@@ -270,29 +233,14 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
                     covered_so_far += tri.covers(centre(x, yy)) as usize;
                 }
             }
-            let state = State {
-                done: order(&bbox, bbox.x1, last) + 1,
-                current: None,
-                rows: Some((y, last)),
-            };
-            let rows = if last == y {
-                format!("row {y}")
-            } else {
-                format!("rows {y}–{last}")
-            };
-            let text = format!(
-                "{rows} of {}–{} done: {covered_so_far} covered so far",
-                bbox.y0, bbox.y1
-            );
+            let state = State { done: order(&bbox, bbox.x1, last) + 1, current: None, rows: Some((y, last)) };
+            let rows = if last == y { format!("row {y}") } else { format!("rows {y}–{last}") };
+            let text = format!("{rows} of {}–{} done: {covered_so_far} covered so far", bbox.y0, bbox.y1);
             frames.push((shrink(with_status(frame(scene, tri, &bbox, &view, &state), &text)), 200));
             y = last + 1;
         }
     }
-    let end = State {
-        done: total,
-        current: None,
-        rows: None,
-    };
+    let end = State { done: total, current: None, rows: None };
     let share = covered_total as f64 / total as f64 * 100.0;
     frames.push((
         shrink(with_status(
@@ -306,10 +254,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
     let mode = if by_pixel {
         "one pixel per frame".to_string()
     } else {
-        format!(
-            "{rows_per_frame} row{} per frame",
-            if rows_per_frame == 1 { "" } else { "s" }
-        )
+        format!("{rows_per_frame} row{} per frame", if rows_per_frame == 1 { "" } else { "s" })
     };
     Ok(Figure {
         file: "lesson2_scan.gif".into(),

@@ -70,10 +70,7 @@ impl Scene {
         let (width, height) = size.unwrap_or((file.width, file.height));
         let scene = Scene::from_clip(&path.display().to_string(), width, height, &file.triangles);
         if file.triangles.is_empty() {
-            anyhow::bail!(
-                "{}: \"triangles\" is empty; give at least one [v0, v1, v2]",
-                path.display()
-            );
+            anyhow::bail!("{}: \"triangles\" is empty; give at least one [v0, v1, v2]", path.display());
         }
         if scene.triangles.is_empty() {
             anyhow::bail!(
@@ -136,12 +133,7 @@ impl Scene {
 
     /// The whole image as a pixel rectangle.
     pub fn full_rect(&self) -> PixelRect {
-        PixelRect {
-            x0: 0,
-            y0: 0,
-            x1: self.width - 1,
-            y1: self.height - 1,
-        }
+        PixelRect { x0: 0, y0: 0, x1: self.width - 1, y1: self.height - 1 }
     }
 }
 
@@ -236,11 +228,7 @@ impl Counts {
 pub fn count(scene: &Scene, rule: InsideRule) -> Counts {
     let (w, h) = (scene.width, scene.height);
     let n = w as usize * h as usize;
-    let mut counts = Counts {
-        width: w,
-        count: vec![0; n],
-        owner: vec![-1; n],
-    };
+    let mut counts = Counts { width: w, count: vec![0; n], owner: vec![-1; n] };
     let mut add = |k: usize, x: u32, y: u32| {
         let i = (y * w + x) as usize;
         counts.count[i] += 1;
@@ -332,10 +320,7 @@ pub fn centres_on(scene: &Scene, edge: &SharedEdge) -> Vec<(u32, u32)> {
     } else {
         (edge.a.y.min(edge.b.y), edge.a.y.max(edge.b.y))
     };
-    let (lo, hi) = (
-        (lo - 0.5).ceil().max(-1.0) as i64,
-        (hi - 0.5).floor().min(8192.0) as i64,
-    );
+    let (lo, hi) = ((lo - 0.5).ceil().max(-1.0) as i64, (hi - 0.5).floor().min(8192.0) as i64);
     for i in lo..=hi {
         let c = i as f32 + 0.5;
         if walk_x {
@@ -370,10 +355,7 @@ pub struct EdgeHits {
 
 /// Tallies `counts` at the centres on the scene's shared edges.
 pub fn edge_hits(counts: &Counts, on_edges: &[(u32, u32)]) -> EdgeHits {
-    let mut hits = EdgeHits {
-        centres: on_edges.len(),
-        ..Default::default()
-    };
+    let mut hits = EdgeHits { centres: on_edges.len(), ..Default::default() };
     for &(x, y) in on_edges {
         match counts.at(x, y) {
             0 => hits.holes += 1,

@@ -16,9 +16,7 @@ use crate::raster::{draw, ClipVertex, DrawStats, RasterSettings};
 pub fn barycentric_frame(width: u32, height: u32, triangles: &[[ClipVertex; 3]]) -> (Framebuffer, DrawStats) {
     let mut fb = Framebuffer::new(width, height);
     // (2.2) the fragment's barycentrics, straight from the rasterizer, as a colour.
-    let stats = draw(&mut fb, triangles.iter().copied(), &RasterSettings::default(), |frag| {
-        frag.bary_screen
-    });
+    let stats = draw(&mut fb, triangles.iter().copied(), &RasterSettings::default(), |frag| frag.bary_screen);
     (fb, stats)
 }
 
@@ -85,12 +83,7 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
         ov.ring(p, 5.0, Style::solid([255, 255, 255, 255], 2.0));
         ov.label(
             p,
-            &format!(
-                "p = .2a + .5b + .3c → α{} β{} γ{}",
-                short(back.x),
-                short(back.y),
-                short(back.z)
-            ),
+            &format!("p = .2a + .5b + .3c → α{} β{} γ{}", short(back.x), short(back.y), short(back.z)),
             Anchor::BelowRight,
         );
         ov.ring(centroid, 5.0, Style::solid([30, 30, 30, 255], 2.0));
@@ -109,11 +102,7 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
             format!("({:.6}, {:.6}, {:.6})", back.x, back.y, back.z),
         ));
     }
-    let which = if learner {
-        "your scene's triangles, each"
-    } else {
-        "the lesson's triangle"
-    };
+    let which = if learner { "your scene's triangles, each" } else { "the lesson's triangle" };
     let caption = format!(
         "{which} drawn by the rasterizer at {width}×{height}{} with the colour of each pixel set to its (α, β, γ) (2.2): red = α, green = β, blue = γ. Each vertex is pure red, green or blue; along the edge opposite a vertex its coordinate is 0, so that colour is missing there; the centroid is the grey (⅓, ⅓, ⅓). The ringed point p was made as .2a + .5b + .3c, and the library's barycentrics give those weights back (2.4).",
         if zoom > 1 { format!(" (shown {zoom}× larger)") } else { String::new() }

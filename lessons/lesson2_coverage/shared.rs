@@ -14,14 +14,8 @@ use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::PixelRect;
 
 /// Fill colours of the triangles in figure 3, by index.
-const OWNER: [[u8; 3]; 6] = [
-    [51, 110, 190],
-    [215, 125, 45],
-    [70, 160, 80],
-    [170, 80, 170],
-    [190, 175, 60],
-    [60, 170, 170],
-];
+const OWNER: [[u8; 3]; 6] =
+    [[51, 110, 190], [215, 125, 45], [70, 160, 80], [170, 80, 170], [190, 175, 60], [60, 170, 170]];
 /// Count colours: 1, 2, 3 or more fragments.
 const COUNT: [[u8; 3]; 3] = [[60, 150, 110], [225, 50, 50], [235, 90, 235]];
 /// Rings around centres on a shared edge.
@@ -115,10 +109,8 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
 
     // The view: around the first shared edge that has centres on it (else the first shared
     // edge, else the first triangle).
-    let with_centres = edges
-        .iter()
-        .find(|e| !super::scene::centres_on(scene, e).is_empty())
-        .or(edges.first());
+    let with_centres =
+        edges.iter().find(|e| !super::scene::centres_on(scene, e).is_empty()).or(edges.first());
     let (rect, anchor) = match with_centres {
         Some(e) => {
             let clamp = |v: f32, size: u32| v.floor().clamp(0.0, size as f32 - 1.0) as u32;
@@ -139,9 +131,7 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
     let view = View::around(scene, rect, anchor, (20, 15), (900, 680), 48);
 
     // Figure 3: owners.
-    let mut ov = canvas(scene, &view, |x, y| {
-        right.owner_at(x, y).map(|k| OWNER[k % OWNER.len()])
-    });
+    let mut ov = canvas(scene, &view, |x, y| right.owner_at(x, y).map(|k| OWNER[k % OWNER.len()]));
     outlines(&mut ov, scene, view.region);
     for e in &edges {
         ov.segment(e.a, e.b, Style::solid([255, 255, 255, 255], 2.5));
@@ -201,30 +191,15 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
     let mut list: Vec<Panel> = (0..3)
         .map(|k| {
             let c = &counts[k];
-            let caption = format!(
-                "{}: {} twice, {} holes",
-                rules[k].label(),
-                hits[k].doubled,
-                hits[k].holes
-            );
+            let caption = format!("{}: {} twice, {} holes", rules[k].label(), hits[k].doubled, hits[k].holes);
             Panel::new(count_panel(scene, &small, c, &on_edges), caption)
         })
         .collect();
     let size = list[0].image.dimensions();
     list.push(Panel::new(legend_panel(size), "legend"));
     if small.region != scene.full_rect() {
-        let whole = View::around(
-            scene,
-            scene.full_rect(),
-            Vec2::ZERO,
-            (u32::MAX, u32::MAX),
-            (440, 330),
-            28,
-        );
-        list.push(Panel::new(
-            count_panel(scene, &whole, right, &on_edges),
-            "whole image, top-left rule",
-        ));
+        let whole = View::around(scene, scene.full_rect(), Vec2::ZERO, (u32::MAX, u32::MAX), (440, 330), 28);
+        list.push(Panel::new(count_panel(scene, &whole, right, &on_edges), "whole image, top-left rule"));
     }
     let picture = panels(&list, 2);
     let caption = format!(
@@ -243,12 +218,7 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
         Number::new("pixels hit twice anywhere (top-left rule)", right.doubled()),
         Number::new(
             "fragments: top-left / E ≥ 0 / E > 0",
-            format!(
-                "{} / {} / {}",
-                right.fragments(),
-                counts[1].fragments(),
-                counts[2].fragments()
-            ),
+            format!("{} / {} / {}", right.fragments(), counts[1].fragments(), counts[2].fragments()),
         ),
     ];
     let fig4 = Figure {

@@ -33,11 +33,7 @@ fn jittered_grid(rng: &mut Rng, quarter_pixels: bool) -> Vec<[ClipVertex; 3]> {
     for j in 0..n {
         for i in 0..n {
             let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-            let pair = if rng.coin() {
-                [[a, b, c], [a, c, d]]
-            } else {
-                [[a, b, d], [b, c, d]]
-            };
+            let pair = if rng.coin() { [[a, b, c], [a, c, d]] } else { [[a, b, d], [b, c, d]] };
             for t in pair {
                 tris.push(if rng.coin() { t } else { [t[0], t[2], t[1]] });
             }
@@ -51,10 +47,7 @@ pub fn jittered_triangulated_grid_has_no_gaps_and_no_double_hits() -> Outcome {
     let mut rng = Rng(2024);
     let mut parts = Vec::new();
     let mut passed = true;
-    for (name, quarter) in [
-        ("quarter-pixel jitter, w = 1", true),
-        ("float jitter, w in [0.5, 3]", false),
-    ] {
+    for (name, quarter) in [("quarter-pixel jitter, w = 1", true), ("float jitter, w in [0.5, 3]", false)] {
         let tris = jittered_grid(&mut rng, quarter);
         let scene = Scene::from_clip("grid", 64, 64, &tris);
         let counts = count(&scene, InsideRule::TopLeft);
@@ -146,10 +139,7 @@ pub fn degenerate_triangles_cover_nothing() -> Outcome {
         [v(5.5, 5.5), v(5.5, 5.5), v(5.5, 5.5)],
         [v(1.5, 2.5), v(7.5, 2.5), v(12.5, 2.5)],
     ];
-    let screen_none = flat
-        .iter()
-        .filter(|t| ScreenTriangle::new(t.map(|p| p.extend(0.0))).is_none())
-        .count();
+    let screen_none = flat.iter().filter(|t| ScreenTriangle::new(t.map(|p| p.extend(0.0))).is_none()).count();
     let mut tris: Vec<[ClipVertex; 3]> = flat.iter().map(|t| clip_tri(*t, 16)).collect();
     // A vertex at w = 0 has no point on screen (it is at infinity).
     let mut at_infinity = clip_tri([v(2.0, 2.0), v(12.0, 3.0), v(6.0, 12.0)], 16);
@@ -169,7 +159,8 @@ pub fn degenerate_triangles_cover_nothing() -> Outcome {
 /// (2.5) The bounding box is clamped to the image, and the scan stays inside it.
 pub fn bounding_box_is_clamped_to_the_image() -> Outcome {
     let (w, h) = (64u32, 48u32);
-    let tri = |p: [(f32, f32); 3]| ScreenTriangle::new(p.map(|(x, y)| Vec3::new(x, y, 0.0))).expect("has area");
+    let tri =
+        |p: [(f32, f32); 3]| ScreenTriangle::new(p.map(|(x, y)| Vec3::new(x, y, 0.0))).expect("has area");
     let huge = tri([(-100.3, -50.2), (500.7, 20.1), (30.2, 400.9)]);
     let partial = tri([(-5.3, 10.2), (20.6, 12.1), (8.1, 30.7)]);
     let off = tri([(-50.0, -50.0), (-10.0, -50.0), (-30.0, -10.0)]);
@@ -183,22 +174,10 @@ pub fn bounding_box_is_clamped_to_the_image() -> Outcome {
         scanned += 1;
         outside_image += (x >= w || y >= h) as usize;
     });
-    let brute = (0..h)
-        .flat_map(|y| (0..w).map(move |x| (x, y)))
-        .filter(|&(x, y)| huge.covers(centre(x, y)))
-        .count();
-    let want_huge = PixelRect {
-        x0: 0,
-        y0: 0,
-        x1: w - 1,
-        y1: h - 1,
-    };
-    let want_partial = PixelRect {
-        x0: 0,
-        y0: 10,
-        x1: 20,
-        y1: 30,
-    };
+    let brute =
+        (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).filter(|&(x, y)| huge.covers(centre(x, y))).count();
+    let want_huge = PixelRect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
+    let want_partial = PixelRect { x0: 0, y0: 10, x1: 20, y1: 30 };
     Outcome::check(
         huge_box == Some(want_huge) && partial_box == Some(want_partial) && off_box.is_none() && outside_image == 0 && scanned == brute,
         "on 64×48: a triangle far larger than the image, one hanging off the left edge, one wholly off-screen",

@@ -44,9 +44,19 @@ fn run() -> Res<()> {
         write_obj(&dir, "sphere.obj", "UV sphere, radius 1, 48 segments x 24 rings", &sphere())?,
         write_obj(&dir, "torus.obj", "torus around y, radii 0.7 / 0.3, 48 x 24 segments", &torus())?,
         write_obj(&dir, "cube.obj", "cube [-1,1]^3, flat normals, uv [0,1]^2 per face", &cube())?,
-        write_png(&dir, "checker.png", "8x8 checkerboard, red 2 px border, blue square at uv (0,0)", &checker())?,
+        write_png(
+            &dir,
+            "checker.png",
+            "8x8 checkerboard, red 2 px border, blue square at uv (0,0)",
+            &checker(),
+        )?,
         write_png(&dir, "bricks.png", "brick wall colour: 8 staggered rows, 6 px mortar", &bricks_colour())?,
-        write_png(&dir, "bricks_height.png", "height of bricks.png: brick ~200, mortar ~40, bevel", &bricks_height())?,
+        write_png(
+            &dir,
+            "bricks_height.png",
+            "height of bricks.png: brick ~200, mortar ~40, bevel",
+            &bricks_height(),
+        )?,
         write_png(&dir, "uv_grid.png", "red = u, green = v, black lines at every 1/8 of uv", &uv_grid())?,
     ];
     write_readme(&dir, &entries)?;
@@ -163,8 +173,9 @@ fn sphere() -> ObjMesh {
             m.vertex(p, Vec2::new(u, 1.0 - r as f32 / RINGS as f32), p);
         }
     }
-    let south: Vec<u32> =
-        (0..SEG).map(|s| m.vertex(-Vec3::Y, Vec2::new((s as f32 + 0.5) / SEG as f32, 0.0), -Vec3::Y)).collect();
+    let south: Vec<u32> = (0..SEG)
+        .map(|s| m.vertex(-Vec3::Y, Vec2::new((s as f32 + 0.5) / SEG as f32, 0.0), -Vec3::Y))
+        .collect();
     let id = |r: u32, s: u32| ring_start + (r - 1) * (SEG + 1) + s;
     for s in 0..SEG {
         // Counter-clockwise in uv (u right, v up) is counter-clockwise seen from outside.
@@ -221,7 +232,8 @@ fn cube() -> ObjMesh {
     ];
     let mut m = ObjMesh::default();
     for (n, du, dv) in faces {
-        let mut corner = |u: f32, v: f32| m.vertex(n + du * (2.0 * u - 1.0) + dv * (2.0 * v - 1.0), Vec2::new(u, v), n);
+        let mut corner =
+            |u: f32, v: f32| m.vertex(n + du * (2.0 * u - 1.0) + dv * (2.0 * v - 1.0), Vec2::new(u, v), n);
         let ids = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(u, v)| corner(u, v));
         m.quad(ids[0], ids[1], ids[2], ids[3]);
     }
@@ -327,7 +339,8 @@ fn bricks_colour() -> RgbImage {
     let tones: Vec<Vec3> = (0..32)
         .map(|_| {
             let shade = 0.8 + 0.3 * rng.next(); // darker and lighter bricks
-            Vec3::new(165.0 + 25.0 * rng.signed(), 62.0 + 14.0 * rng.signed(), 48.0 + 10.0 * rng.signed()) * shade
+            Vec3::new(165.0 + 25.0 * rng.signed(), 62.0 + 14.0 * rng.signed(), 48.0 + 10.0 * rng.signed())
+                * shade
         })
         .collect();
     let noise = ValueNoise::new(7);
@@ -405,7 +418,9 @@ fn write_readme(dir: &Path, entries: &[Entry]) -> Res<()> {
     );
     for e in entries {
         let path = dir.join(e.file);
-        let bytes = std::fs::metadata(&path).map_err(|err| format!("could not read {}: {err}", path.display()))?.len();
+        let bytes = std::fs::metadata(&path)
+            .map_err(|err| format!("could not read {}: {err}", path.display()))?
+            .len();
         let _ = writeln!(s, "| `{}` | {} | {} | {} |", e.file, e.what, e.counts, bytes);
     }
     write_file(&dir.join("README.md"), s.as_bytes())

@@ -45,14 +45,17 @@ pub fn output_dir() -> PathBuf {
 /// `<name>.actual.png` and `<name>.diff.png` (red where over tolerance) and reports the count
 /// and the first bad pixel. `TUTOR_BLESS=1` rewrites the golden image instead.
 pub fn assert_golden(name: &str, actual: &image::RgbaImage, tol: u8, max_bad_share: f64) {
-    let golden_path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
+    let golden_path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
     if std::env::var_os("TUTOR_BLESS").is_some() {
         std::fs::create_dir_all(golden_path.parent().unwrap()).unwrap();
         actual.save(&golden_path).unwrap();
         return;
     }
     let golden = image::open(&golden_path)
-        .unwrap_or_else(|e| panic!("cannot open {} ({e}); run with TUTOR_BLESS=1 to create it", golden_path.display()))
+        .unwrap_or_else(|e| {
+            panic!("cannot open {} ({e}); run with TUTOR_BLESS=1 to create it", golden_path.display())
+        })
         .to_rgba8();
     assert_eq!(golden.dimensions(), actual.dimensions(), "{name}: size differs from the golden image");
     let mut diff = image::RgbaImage::new(golden.width(), golden.height());
