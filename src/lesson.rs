@@ -76,6 +76,27 @@ pub struct Figure {
     pub picture: Picture,
 }
 
+impl Figure {
+    /// A still figure.
+    pub fn png(
+        file: impl Into<String>,
+        title: impl Into<String>,
+        caption: impl Into<String>,
+        tags: &[&'static str],
+        numbers: Vec<Number>,
+        picture: image::RgbaImage,
+    ) -> Figure {
+        Figure {
+            file: file.into(),
+            title: title.into(),
+            caption: caption.into(),
+            tags: tags.to_vec(),
+            numbers,
+            picture: Picture::Png(picture),
+        }
+    }
+}
+
 /// A block of preformatted text (a matrix, a table) in the output.
 #[derive(Clone, Debug)]
 pub struct TextBlock {

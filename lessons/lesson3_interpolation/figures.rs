@@ -8,7 +8,7 @@ use super::measure::{Line, PlaneErrors};
 use super::model::{ModelRender, ModelSample};
 use super::scene::{with_sky, PlaneRender, PlaneScene};
 use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel};
-use crate::lesson::{Figure, Number, Picture};
+use crate::lesson::{Figure, Number};
 use crate::overlay::{Anchor, Overlay, Style};
 
 /// Everything the plane figures need.
@@ -33,24 +33,6 @@ pub struct PlaneRun<'a> {
 
 fn rgb(img: &RgbaImage) -> RgbImage {
     DynamicImage::ImageRgba8(img.clone()).to_rgb8()
-}
-
-pub(super) fn figure(
-    file: &str,
-    title: &str,
-    caption: String,
-    tags: &[&'static str],
-    numbers: Vec<Number>,
-    picture: RgbaImage,
-) -> Figure {
-    Figure {
-        file: file.into(),
-        title: title.into(),
-        caption,
-        tags: tags.to_vec(),
-        numbers,
-        picture: Picture::Png(picture),
-    }
 }
 
 /// Draws the triangles' edges (dashed, thin) over an overlay.
@@ -99,7 +81,7 @@ pub fn checkers(run: &PlaneRun) -> Figure {
         3,
     );
     let e = run.errors;
-    figure(
+    Figure::png(
         "lesson3_checkers.png",
         "The checkerboard at a grazing angle, naive and perspective-correct",
         format!(
@@ -159,7 +141,7 @@ pub fn error_map(run: &PlaneRun) -> Figure {
         format_number(e.naive_max_texels as f32)
     )]);
     let picture = with_colorbar(&rgb(&o.into_image()), range, "|Δuv| (uv)");
-    figure(
+    Figure::png(
         "lesson3_error_map.png",
         "How wrong the naive uv is",
         format!(
@@ -239,7 +221,7 @@ pub fn depth(run: &PlaneRun) -> Figure {
         ],
         2,
     );
-    figure(
+    Figure::png(
         "lesson3_depth.png",
         "Depth: view depth Z, naive w, and NDC z",
         format!(
@@ -334,7 +316,7 @@ fn shading_numbers(v: [f32; 5]) -> Vec<Number> {
 /// Figure 5: a model shaded with naive and corrected view positions and normals.
 pub fn model(render: &ModelRender, model_name: &str) -> Figure {
     let (picture, v) = shading_panels(render, &[]);
-    figure(
+    Figure::png(
         "lesson3_model.png",
         "The forum's question on a model: interpolate the shading position how?",
         format!(
@@ -361,7 +343,7 @@ pub fn model(render: &ModelRender, model_name: &str) -> Figure {
 /// Figure 6: the two-triangle quad lit by a lamp just above it, shaded both ways.
 pub fn quad_shading(render: &ModelRender, scene: &PlaneScene) -> Figure {
     let (picture, v) = shading_panels(render, &scene.screen_triangles());
-    figure(
+    Figure::png(
         "lesson3_quad_shading.png",
         "The same question on two big triangles: the highlight moves",
         format!(

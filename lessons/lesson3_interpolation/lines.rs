@@ -5,7 +5,7 @@ use glam::{DVec2, Vec2};
 use image::RgbaImage;
 
 use super::chart::{Chart, Mark, Series};
-use super::figures::{figure, PlaneRun};
+use super::figures::PlaneRun;
 use super::measure::{in_texels, Line};
 use super::scene::with_sky;
 use crate::figure::{format_number, panels, Panel};
@@ -146,7 +146,7 @@ pub fn scanlines(run: &PlaneRun) -> Figure {
         ],
         3,
     );
-    figure(
+    Figure::png(
         "lesson3_scanlines.png",
         "u along a row and a column: naive, corrected and exact",
         format!(
@@ -193,10 +193,10 @@ pub fn why(run: &PlaneRun) -> Figure {
     let column = run.column;
     let points = line_points(run, column);
     let (Some(a), Some(b)) = (points.first(), points.last()) else {
-        return figure(
+        return Figure::png(
             "lesson3_why.png",
             "Why dividing by w works",
-            "The column has no covered pixels at this size.".into(),
+            "The column has no covered pixels at this size.",
             &["3.5"],
             vec![],
             RgbaImage::new(1, 1),
@@ -282,7 +282,7 @@ pub fn why(run: &PlaneRun) -> Figure {
         ],
         2,
     );
-    figure(
+    Figure::png(
         "lesson3_why.png",
         "Why dividing by w works: 1/w is affine on screen",
         format!(

@@ -6,7 +6,7 @@ use glam::{Vec2, Vec3};
 
 use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel, BACKGROUND};
 use crate::framebuffer::to_rgb8;
-use crate::lesson::{Figure, Number, Picture};
+use crate::lesson::{Figure, Number};
 use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::PixelRect;
 use crate::tangent::height;
@@ -35,24 +35,6 @@ pub(super) fn dimmed(img: &image::RgbImage, k: f32) -> image::RgbImage {
     image::RgbImage::from_fn(img.width(), img.height(), |x, y| {
         image::Rgb(img.get_pixel(x, y).0.map(|c| (c as f32 * k).round() as u8))
     })
-}
-
-pub(super) fn figure(
-    file: &str,
-    title: &str,
-    caption: String,
-    tags: &[&'static str],
-    numbers: Vec<Number>,
-    img: image::RgbaImage,
-) -> Figure {
-    Figure {
-        file: file.into(),
-        title: title.into(),
-        caption,
-        tags: tags.to_vec(),
-        numbers,
-        picture: Picture::Png(img),
-    }
 }
 
 /// The texel (column, row; row 0 at the top) holding `uv`.
@@ -121,7 +103,7 @@ pub fn height_map_figure(map: &Texture, probe_uv: Option<Vec2>) -> Figure {
         Number::new("kh, kn, kh·kn", format!("{KH}, {KN}, {}", format_number(KH * KN))),
         Number::new("|dU|, |dV| max", format_number(m)),
     ];
-    figure(
+    Figure::png(
         "lesson6_height_map.png",
         "The height map and its differences",
         caption,
@@ -223,7 +205,7 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
         ),
         Number::new("dU, dV", format!("{d_u:.4}, {d_v:.4}")),
     ];
-    figure(
+    Figure::png(
         "lesson6_differences.png",
         "Where dU and dV come from",
         caption,
@@ -259,7 +241,7 @@ pub fn normals_figure(samples: &Samples, map: &Texture, probe: Option<(u32, u32)
         Number::new("visible pixels", samples.covered()),
         Number::new("pixels where n' leans more than 5° from n (uv frame)", changed),
     ];
-    figure(
+    Figure::png(
         "lesson6_normals.png",
         "Unperturbed and bumped normals",
         caption,
@@ -300,7 +282,7 @@ pub fn shading_figure(samples: &Samples, map: &Texture, texture: Option<&Texture
             format!("{}, {}, {}", crate::games101::KA, crate::games101::KS, crate::games101::EXPONENT),
         ),
     ];
-    figure(
+    Figure::png(
         "lesson6_shading.png",
         "Plain and bumped shading",
         caption,

@@ -10,7 +10,7 @@ use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::PixelRect;
 use crate::texture::Texture;
 
-use super::figures::{background, dimmed, figure, rgb};
+use super::figures::{background, dimmed, rgb};
 use super::scene::{
     angle_degrees, course_t_tilt_degrees, normal_image, shade, NormalShown, Sample, Samples, TangentFrame,
 };
@@ -78,7 +78,7 @@ pub fn frames_figure(samples: &Samples, texture: Option<&Texture>, probe: Option
         Number::new("triad spacing", format!("{spacing} px")),
         Number::new("arrow length", format!("≈ {len:.0} px")),
     ];
-    figure(
+    Figure::png(
         "lesson6_frames.png",
         "The two tangent frames",
         caption,
@@ -232,7 +232,7 @@ pub fn angle_figure(samples: &Samples, map: &Texture, st: &FrameStats) -> Figure
         Number::new("smallest √(x²+z²)", format!("{} at pixel {:?}", format_number(st.min_s.0), st.min_s.1)),
     ];
     let img = panels(&list, 3);
-    figure(
+    Figure::png(
         "lesson6_frame_angle.png",
         "Where the two frames differ",
         caption,
@@ -293,7 +293,7 @@ pub fn collapse_zoom_figure(samples: &Samples, map: &Texture) -> Option<Figure> 
         region.x0, region.x1, region.y0, region.y1
     );
     let numbers = vec![Number::new("pixels in the band (tilt > +80°)", band.len())];
-    Some(figure(
+    Some(Figure::png(
         "lesson6_collapse_zoom.png",
         "Where the course's frame collapses",
         caption,
