@@ -4,8 +4,14 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+/// Runs `tutor` on the tutor's own assets: without `TUTOR_GAMES101_DIR`, which would make
+/// `tutor render` pick the course's Spot instead.
 fn tutor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tutor")).args(args).output().expect("tutor runs")
+    Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .args(args)
+        .env_remove("TUTOR_GAMES101_DIR")
+        .output()
+        .expect("tutor runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
