@@ -10,7 +10,7 @@ use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{draw, DrawStats, Fragment, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
-use crate::tangent::{course_tbn, perturbed_normal};
+use crate::tangent::{course_tbn, height, height_differences, perturbed_normal};
 use crate::texture::Texture;
 use crate::transform::{perspective, rotate_y, scale, translate, Frustum};
 use crate::varyings::Interpolation;
@@ -129,21 +129,12 @@ fn material(kd: Vec3) -> Material {
     Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
 }
 
-/// `h(u, v) = |RGB|` of the nearest height-map texel on the raw 0–255 scale.
-#[inline]
-fn height(map: &Texture, uv: Vec2) -> f32 {
-    map.nearest(uv).truncate().length() * 255.0
-}
-
-/// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`.
+/// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`, and
+/// the height there.
 #[inline]
 fn bumped(map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
-    let (w, h) = (map.width as f32, map.height as f32);
-    let h0 = height(map, uv);
-    // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
-    let d_u = KH * KN * (height(map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
-    let d_v = KH * KN * (height(map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
-    (perturbed_normal(course_tbn(n), d_u, d_v), h0)
+    let (d_u, d_v) = height_differences(map, uv, KH, KN);
+    (perturbed_normal(course_tbn(n), d_u, d_v), height(map, uv))
 }
 
 /// Renders one frame with one shader.
