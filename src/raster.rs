@@ -148,12 +148,6 @@ impl ScreenTriangle {
             }
         }
     }
-
-    /// The barycentrics at the centre of pixel (x, y), the same bits `for_each_covered` gives.
-    pub fn barycentric_at_pixel(&self, x: u32, y: u32) -> Vec3 {
-        let scan = Scan::new(self);
-        scan.at(&scan.row(y), x) * scan.inv_area
-    }
 }
 
 /// The edge functions of (2.1) split into a part constant along a row and a part that varies
