@@ -259,6 +259,8 @@ pub trait Lesson: Sync {
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun>;
     /// The checkpoints.
     fn checkpoints(&self) -> Vec<Checkpoint>;
+    /// The functions a learner writes for this stage, their checks and the stage's picture.
+    fn exercise(&self) -> crate::practice::Exercise;
 
     /// The lesson's number (from its id).
     fn number(&self) -> u32 {

@@ -10,11 +10,13 @@ pub mod error;
 pub mod figure;
 pub mod framebuffer;
 pub mod games101;
+pub mod learn_cmd;
 pub mod lesson;
 pub mod mesh;
 pub mod npy;
 pub mod overlay;
 pub mod pipeline;
+pub mod practice;
 pub mod raster;
 pub mod raster_cmd;
 pub mod render_cmd;
@@ -31,6 +33,10 @@ pub mod viewport;
 
 #[path = "../lessons/mod.rs"]
 pub mod lessons;
+
+#[path = "../learner/mod.rs"]
+#[allow(unused_variables)]
+pub mod learner;
 
 pub use error::{Result, TutorError};
 pub use framebuffer::Framebuffer;

@@ -8,9 +8,11 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 
 use tutor::games101::{Frame, Shader};
+use tutor::lesson::Outcome;
 use tutor::lesson::{check_size, Lesson, RunContext};
+use tutor::practice::{Implementation, Report, State, Verdict};
 use tutor::render_cmd::{self, RenderArgs};
-use tutor::{lessons, report, Interpolation};
+use tutor::{learn_cmd, lessons, report, Interpolation};
 
 /// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
 #[derive(Parser)]
@@ -22,7 +24,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// List the lessons with their titles.
+    /// List the lessons with their titles and where your own functions stand.
     List,
     /// Run a lesson (or `all`): print it and write its images and index.html.
     Run {
@@ -46,6 +48,10 @@ enum Command {
         /// Image size of the renders, e.g. 640x480 (each side 1 to 8192).
         #[arg(long, value_name = "WxH", value_parser = parse_size)]
         size: Option<(u32, u32)>,
+        /// Draw the lesson's picture with your functions from learner/, beside the reference's
+        /// [default output: out/<lesson>-mine].
+        #[arg(long)]
+        mine: bool,
     },
     /// Print a lesson's explanation: summary, formulas, steps and what to look at.
     Explain {
@@ -55,6 +61,15 @@ enum Command {
     /// Run a lesson's checkpoints (or `all`), each pass or fail with expected and actual values.
     Check {
         /// A lesson by id, number or name, or `all`.
+        lesson: String,
+        /// Check your own functions in learner/ instead of the tutor's.
+        #[arg(long)]
+        mine: bool,
+    },
+    /// What to do next in a lesson's exercise: how to start, or what your first failing check
+    /// means.
+    Hint {
+        /// A lesson by id, number or name.
         lesson: String,
     },
     /// Render one whole frame of the GAMES101 Assignment 3 scene with one shader.
@@ -146,18 +161,20 @@ fn selection(key: &str) -> anyhow::Result<Vec<&'static dyn Lesson>> {
     }
 }
 
-fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
+fn run(key: &str, out: Option<PathBuf>, ctx: RunContext, mine: bool) -> anyhow::Result<()> {
     let chosen = selection(key)?;
     let many = chosen.len() > 1;
     for l in chosen {
+        let name = if mine { format!("{}-mine", l.id()) } else { l.id().to_string() };
         let dir = match &out {
-            Some(d) if many => d.join(l.id()),
+            Some(d) if many => d.join(&name),
             Some(d) => d.clone(),
-            None => PathBuf::from("out").join(l.id()),
+            None => PathBuf::from("out").join(&name),
         };
         say!("{}", report::explanation_text(l));
         let started = std::time::Instant::now();
-        let result = l.run(&ctx).with_context(|| format!("{} could not run", l.id()))?;
+        let result = if mine { learn_cmd::run_mine(l, &ctx) } else { l.run(&ctx) }
+            .with_context(|| format!("{} could not run", l.id()))?;
         let written = report::write_lesson(&dir, l, &result)?;
         say!("{}", report::run_text(&result, &written));
         say!(
@@ -170,18 +187,36 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn check(key: &str) -> anyhow::Result<bool> {
+fn check(key: &str, mine: bool) -> anyhow::Result<bool> {
+    if mine {
+        let mut all_pass = true;
+        for l in selection(key)? {
+            let report = learn_cmd::check_mine(l);
+            all_pass &= report.state() == State::Passing;
+            say!("{}\n", learn_cmd::check_text(l, &report));
+        }
+        return Ok(all_pass);
+    }
     let (mut passed, mut failed) = (0, 0);
     for l in selection(key)? {
         say!("{}  {}", l.id(), l.title());
-        for c in l.checkpoints() {
-            let o = (c.check)();
+        let reference = Report::run(&l.exercise(), &Implementation::reference());
+        let exercise = reference.results.iter().map(|(c, v)| {
+            let o = match v {
+                Verdict::Ran(o) => o.clone(),
+                Verdict::Stopped(caught) => Outcome::check(false, "", "", caught.message(), ""),
+            };
+            (c.name, c.about, o)
+        });
+        for (name, about, o) in
+            l.checkpoints().into_iter().map(|c| (c.name, c.about, (c.check)())).chain(exercise)
+        {
             if o.passed {
                 passed += 1;
-                say!("  PASS  {}  ({}: {})", c.name, o.actual, c.about);
+                say!("  PASS  {}  ({}: {})", name, o.actual, about);
             } else {
                 failed += 1;
-                say!("  FAIL  {}  — {}", c.name, c.about);
+                say!("  FAIL  {}  — {}", name, about);
                 say!("        input:    {}", o.input);
                 say!("        expected: {}", o.expected);
                 say!("        actual:   {}", o.actual);
@@ -212,20 +247,28 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::List => {
-            for l in lessons::all() {
-                say!("{}  {:<14} {}", l.id(), l.name(), l.title());
+            let titles: Vec<String> = lessons::all().iter().map(|l| l.title().to_string()).collect();
+            let width = titles.iter().map(|t| t.chars().count()).max().unwrap_or(0);
+            say!("{:<7}  {:<14} {:<width$}  yours (learner/)", "lesson", "name", "title");
+            for (l, title) in lessons::all().into_iter().zip(&titles) {
+                say!("{}  {:<14} {:<width$}  {}", l.id(), l.name(), title, learn_cmd::state_word(l));
             }
+            say!("\n`tutor check lessonN --mine` checks your functions and updates the last column.");
             Ok(true)
         }
-        Command::Run { lesson, out, model, texture, height_map, scene, size } => {
+        Command::Run { lesson, out, model, texture, height_map, scene, size, mine } => {
             let ctx = RunContext { model, texture, height_map, scene, size, ..RunContext::default() };
-            run(&lesson, out, ctx).map(|_| true)
+            run(&lesson, out, ctx, mine).map(|_| true)
         }
+        Command::Hint { lesson: key } => lesson(&key).map(|l| {
+            say!("{}", learn_cmd::hint_text(l));
+            true
+        }),
         Command::Explain { lesson: key } => lesson(&key).map(|l| {
             say!("{}", report::explanation_text(l));
             true
         }),
-        Command::Check { lesson } => check(&lesson),
+        Command::Check { lesson, mine } => check(&lesson, mine),
         Command::Render {
             shader,
             preset: Preset::Games101,

@@ -37,8 +37,10 @@ fn list_shows_the_lessons_in_order() {
     let o = tutor(&["list"]);
     assert!(o.status.success());
     let out = stdout(&o);
-    let ids: Vec<&str> = out.lines().filter_map(|l| l.split_whitespace().next()).collect();
+    // A header line, then one line per lesson.
+    let ids: Vec<&str> = out.lines().skip(1).filter_map(|l| l.split_whitespace().next()).collect();
     assert_eq!(&ids[..3], &["lesson1", "lesson2", "lesson3"], "{out}");
+    assert!(out.lines().next().unwrap().ends_with("yours (learner/)"), "{out}");
 }
 
 #[test]

@@ -9,6 +9,7 @@ mod figures;
 mod figures_depth;
 mod figures_viewport;
 mod plot;
+pub mod practice;
 pub mod scene;
 
 use self::scene::{format_matrix, px, ranges, v3, v4, Projection, Scene, RADIUS, YAW};
@@ -135,6 +136,10 @@ impl Lesson for Transforms {
 
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checkpoints::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }
 

@@ -17,6 +17,7 @@ use crate::raster::ClipVertex;
 
 pub mod checkpoints;
 pub mod grid;
+pub mod practice;
 pub mod scan;
 pub mod scene;
 pub mod shading;
@@ -119,6 +120,10 @@ impl Lesson for Coverage {
     }
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checkpoints::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }
 

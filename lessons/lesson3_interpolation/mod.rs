@@ -13,6 +13,7 @@ pub mod figures;
 pub mod lines;
 pub mod measure;
 pub mod model;
+pub mod practice;
 pub mod scene;
 
 use crate::figure::format_number;
@@ -177,5 +178,9 @@ impl Lesson for InterpolationLesson {
 
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::checkpoints()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }

@@ -13,7 +13,8 @@ mod checks;
 mod figures;
 mod mistakes;
 mod plots;
-mod scene;
+pub mod practice;
+pub mod scene;
 
 use anyhow::Context;
 use glam::Vec3;
@@ -209,6 +210,10 @@ impl Lesson for BlinnPhong {
     }
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }
 

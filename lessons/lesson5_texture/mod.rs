@@ -10,6 +10,7 @@
 mod checks;
 mod closeups;
 mod figures;
+pub mod practice;
 pub mod scene;
 
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
@@ -161,5 +162,9 @@ impl Lesson for TextureMapping {
 
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }

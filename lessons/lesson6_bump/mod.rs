@@ -11,6 +11,7 @@
 pub mod checks;
 pub mod figures;
 pub mod frames;
+pub mod practice;
 pub mod scene;
 
 use anyhow::Context;
@@ -235,5 +236,9 @@ impl Lesson for BumpMapping {
 
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }

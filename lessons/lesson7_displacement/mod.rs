@@ -10,6 +10,7 @@
 mod checks;
 mod drawing;
 mod figures;
+pub mod practice;
 pub mod shade;
 
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, RunContext};
@@ -116,5 +117,9 @@ impl Lesson for Displacement {
     }
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::all()
+    }
+
+    fn exercise(&self) -> crate::practice::Exercise {
+        practice::exercise()
     }
 }

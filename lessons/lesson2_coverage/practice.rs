@@ -1,0 +1,328 @@
+//! Learner mode for lesson 2: the inside test, the barycentric coordinates and the depth test
+//! the learner writes (`learner/lesson2.rs`), their reference versions, the checks with the
+//! mistakes they recognise, and the stage's picture: a fan of triangles whose edges run
+//! through pixel centres, drawn with the learner's functions.
+
+use glam::{Vec2, Vec3};
+
+use crate::lesson::{Outcome, RunContext};
+use crate::practice::{close3, suspect, v2, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::raster::ScreenTriangle;
+
+fn setup(tri: [Vec2; 3]) -> Option<ScreenTriangle> {
+    ScreenTriangle::new(tri.map(|v| v.extend(0.0)))
+}
+
+/// (2.3) The reference inside test: the rasterizer's, with the top-left rule.
+pub fn inside(tri: [Vec2; 3], p: Vec2) -> bool {
+    setup(tri).is_some_and(|t| t.covers(p))
+}
+
+/// (2.2) The reference barycentric coordinates (NaN for a degenerate triangle).
+pub fn barycentric(tri: [Vec2; 3], p: Vec2) -> Vec3 {
+    setup(tri).map_or(Vec3::NAN, |t| t.barycentric(p))
+}
+
+/// The reference depth test: smaller NDC z wins; ties keep the fragment already stored.
+pub fn depth_test(z: f32, stored_z: f32) -> bool {
+    z < stored_z
+}
+
+const TASKS: &[Task] = &[
+    Task {
+        function: "barycentric",
+        what: "(2.1), (2.2) the edge functions at p divided by the doubled signed area: α from the edge opposite a, β opposite b, γ opposite c",
+    },
+    Task {
+        function: "inside",
+        what: "(2.3) whether p is covered: inside all three edges for either winding, and on an edge only when it is a top or left edge",
+    },
+    Task { function: "depth_test", what: "whether a fragment at NDC z replaces the stored one: the smaller z wins, a tie keeps the stored one" },
+];
+
+/// The lesson's exercise.
+pub fn exercise() -> Exercise {
+    Exercise {
+        file: "learner/lesson2.rs",
+        tasks: TASKS,
+        start: "Start with the edge function E(a, b, p) = (b − a) × (p − a) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x) \
+                (glam: (b - a).perp_dot(p - a)). barycentric: α = E(b, c, p)/A, β = E(c, a, p)/A, γ = E(a, b, p)/A with \
+                A = E(a, b, c). inside: multiply the three by the sign of A so inside is positive for both windings; \
+                covered when all are > 0, or one is exactly 0 on a top or left edge. depth_test: one comparison.",
+        checks,
+        picture,
+        picture_caption: "A fan of eight triangles of both windings, every edge through pixel centres, with one triangle in front and one behind, each pixel coloured by your (α, β, γ); magenta marks a centre two fan triangles both covered.",
+    }
+}
+
+/// The exercise checks, in teaching order.
+pub fn checks() -> Vec<PracticeCheck> {
+    vec![
+        PracticeCheck {
+            name: "barycentrics_at_the_vertices_centroid_and_a_point",
+            about: "(2.2) on a = (1, 1), b = (9, 2), c = (4, 8): (1, 0, 0) at a, ⅓ each at the centroid, the exact value at (5, 4)",
+            check: barycentrics_at_the_vertices_centroid_and_a_point,
+        },
+        PracticeCheck {
+            name: "barycentrics_of_a_clockwise_triangle_are_positive_inside",
+            about: "(2.2) the same triangle listed clockwise gives the same positive weights, in its own vertex order",
+            check: barycentrics_of_a_clockwise_triangle_are_positive_inside,
+        },
+        PracticeCheck {
+            name: "inside_covers_both_windings",
+            about: "(2.3) the centroid is inside a counter-clockwise and a clockwise triangle; a point beyond an edge is not",
+            check: inside_covers_both_windings,
+        },
+        PracticeCheck {
+            name: "shared_edges_are_covered_exactly_once",
+            about: "(2.3) on the 8-triangle fan, every pixel centre of the square, many exactly on edges, is covered by exactly one triangle",
+            check: shared_edges_are_covered_exactly_once,
+        },
+        PracticeCheck {
+            name: "depth_test_keeps_the_nearer_fragment",
+            about: "smaller NDC z wins, a tie keeps the stored fragment, anything beats the cleared +∞",
+            check: depth_test_keeps_the_nearer_fragment,
+        },
+    ]
+}
+
+const TRIANGLE: [Vec2; 3] = [Vec2::new(1.0, 1.0), Vec2::new(9.0, 2.0), Vec2::new(4.0, 8.0)];
+
+fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3) -> String {
+    let e = setup(tri).map_or(Vec3::NAN, |t| t.edge_values(p));
+    let good = barycentric(tri, p);
+    let suspects = [
+        (e, "the edge functions were not divided by the doubled area: α, β, γ = E/A must sum to 1 (2.2)"),
+        (
+            Vec3::new(good.y, good.z, good.x),
+            "the weights are rotated: α belongs to vertex a and comes from the edge opposite it, E(b, c, p) (2.1)",
+        ),
+        (
+            Vec3::new(good.z, good.x, good.y),
+            "the weights are rotated: α belongs to vertex a and comes from the edge opposite it, E(b, c, p) (2.1)",
+        ),
+        (
+            Vec3::new(good.x, good.z, good.y),
+            "β and γ are swapped: β = E(c, a, p)/A belongs to b, γ = E(a, b, p)/A to c",
+        ),
+        (
+            -good,
+            "the signs are flipped: divide by the signed doubled area A = E(a, b, c), not |A| or −A — for a clockwise \
+             triangle the edge functions and A are both negative, so α, β, γ stay positive inside",
+        ),
+        (e.abs() / e.abs().element_sum(), "absolute values were taken: the weights are signed (negative outside the triangle), divide by the signed area"),
+    ];
+    suspect(&actual, &suspects, |a, s| close3(*a, *s, 1e-4)).map(str::to_string).unwrap_or_else(|| {
+        "compute E(a, b, p) = (b − a) × (p − a) for the three edges and divide by A = E(a, b, c) (2.1), (2.2)".into()
+    })
+}
+
+fn compare_bary(tri: [Vec2; 3], points: &[Vec2], imp: &Implementation) -> Outcome {
+    Outcome::all(points.iter().map(|&p| {
+        let expected = barycentric(tri, p);
+        let actual = (imp.barycentric)(tri, p);
+        let passed = close3(actual, expected, 1e-5);
+        Outcome::check(
+            passed,
+            format!("barycentric([{}, {}, {}], p = {})", v2(tri[0]), v2(tri[1]), v2(tri[2]), v2(p)),
+            format!("{} ± 1e-5", v3(expected)),
+            v3(actual),
+            if passed { String::new() } else { bary_hint(tri, p, actual) },
+        )
+    }))
+}
+
+fn barycentrics_at_the_vertices_centroid_and_a_point(imp: &Implementation) -> Outcome {
+    let centroid = (TRIANGLE[0] + TRIANGLE[1] + TRIANGLE[2]) / 3.0;
+    compare_bary(TRIANGLE, &[TRIANGLE[0], TRIANGLE[1], centroid, Vec2::new(5.0, 4.0)], imp)
+}
+
+fn barycentrics_of_a_clockwise_triangle_are_positive_inside(imp: &Implementation) -> Outcome {
+    let cw = [TRIANGLE[0], TRIANGLE[2], TRIANGLE[1]];
+    compare_bary(cw, &[Vec2::new(5.0, 4.0), Vec2::new(4.0, 3.0)], imp)
+}
+
+fn inside_covers_both_windings(imp: &Implementation) -> Outcome {
+    let cw = [TRIANGLE[0], TRIANGLE[2], TRIANGLE[1]];
+    let centroid = (TRIANGLE[0] + TRIANGLE[1] + TRIANGLE[2]) / 3.0;
+    let outside = Vec2::new(8.0, 6.0);
+    let cases =
+        [(TRIANGLE, centroid, true), (cw, centroid, true), (TRIANGLE, outside, false), (cw, outside, false)];
+    Outcome::all(cases.into_iter().map(|(tri, p, expected)| {
+        let actual = (imp.inside)(tri, p);
+        let clockwise = tri == cw;
+        let hint = match (expected, actual, clockwise) {
+            (true, false, true) => {
+                "only counter-clockwise triangles are covered: when the doubled area A is negative (clockwise), \
+                 flip the edge functions' signs before testing them — a model seen from behind is clockwise"
+            }
+            (true, false, false) => {
+                "a centroid is not covered: inside means all three edge functions have the sign of A (2.3)"
+            }
+            (false, true, _) => "a point beyond the edge b–c is covered: all three edge functions must pass, not one or two",
+            _ => "",
+        };
+        Outcome::check(
+            actual == expected,
+            format!(
+                "inside([{}, {}, {}] ({}), p = {})",
+                v2(tri[0]),
+                v2(tri[1]),
+                v2(tri[2]),
+                if clockwise { "clockwise" } else { "counter-clockwise" },
+                v2(p)
+            ),
+            expected.to_string(),
+            actual.to_string(),
+            hint,
+        )
+    }))
+}
+
+/// The fan: the square [10.5, 38.5] × [4.5, 32.5] cut into 8 triangles around its centre, every
+/// edge horizontal, vertical or diagonal through pixel centres; odd ones listed clockwise.
+fn fan() -> Vec<[Vec2; 3]> {
+    let c = Vec2::new(24.5, 18.5);
+    let ring = [
+        Vec2::new(10.5, 4.5),
+        Vec2::new(24.5, 4.5),
+        Vec2::new(38.5, 4.5),
+        Vec2::new(38.5, 18.5),
+        Vec2::new(38.5, 32.5),
+        Vec2::new(24.5, 32.5),
+        Vec2::new(10.5, 32.5),
+        Vec2::new(10.5, 18.5),
+    ];
+    (0..8)
+        .map(|k| {
+            let (a, b) = (ring[k], ring[(k + 1) % 8]);
+            if k % 2 == 0 {
+                [c, a, b]
+            } else {
+                [c, b, a]
+            }
+        })
+        .collect()
+}
+
+fn shared_edges_are_covered_exactly_once(imp: &Implementation) -> Outcome {
+    let tris = fan();
+    let (mut twice, mut none, mut on_edges) = (Vec::new(), Vec::new(), 0);
+    for j in 0..40 {
+        for i in 0..48 {
+            let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
+            let in_square = (10.5..=38.5).contains(&p.x) && (4.5..=32.5).contains(&p.y);
+            // The reference covers the square's interior and its bottom and left sides.
+            let expected = tris.iter().filter(|&&t| inside(t, p)).count();
+            let got = tris.iter().filter(|&&t| (imp.inside)(t, p)).count();
+            let on_edge = tris.iter().any(|&t| barycentric(t, p).min_element() == 0.0) && in_square;
+            on_edges += on_edge as usize;
+            if got > expected {
+                twice.push((i, j, on_edge));
+            } else if got < expected {
+                none.push((i, j, on_edge));
+            }
+        }
+    }
+    let passed = twice.is_empty() && none.is_empty();
+    let show = |v: &[(u32, u32, bool)]| {
+        v.iter().take(4).map(|(i, j, _)| format!("({i}, {j})")).collect::<Vec<_>>().join(", ")
+            + if v.len() > 4 { ", …" } else { "" }
+    };
+    let hint = if passed {
+        String::new()
+    } else if !twice.is_empty() && none.is_empty() && twice.iter().all(|t| t.2) {
+        "centres exactly on a shared edge are covered by both triangles (double hits): a tie, an edge function of \
+         exactly 0, counts only on a top or left edge (2.3) — `>= 0` on every edge is the usual cause"
+            .into()
+    } else if twice.is_empty() && !none.is_empty() && none.iter().all(|t| t.2) {
+        "centres exactly on an edge are covered by no triangle (gaps): a tie, an edge function of exactly 0, must \
+         count on a top or left edge (2.3) — `> 0` on every edge is the usual cause"
+            .into()
+    } else if twice.iter().chain(&none).all(|t| t.2) {
+        "ties go to the wrong triangle: walking a counter-clockwise triangle's edge a → b, a left edge goes down \
+         (b.y < a.y) and a top edge is horizontal going left (b.y = a.y, b.x < a.x), screen y up (2.3); flip \
+         the edge's direction together with its sign for clockwise triangles"
+            .into()
+    } else {
+        "centres away from the edges are wrong too: check inside_covers_both_windings first".into()
+    };
+    Outcome::check(
+        passed,
+        format!("the 8-triangle fan on [10.5, 38.5] × [4.5, 32.5], 4 of them clockwise; {on_edges} centres lie on edges"),
+        "every centre covered as often as the reference (once inside the square, including its bottom and left sides)",
+        format!(
+            "{} centres covered too often [{}], {} too seldom [{}]",
+            twice.len(),
+            show(&twice),
+            none.len(),
+            show(&none)
+        ),
+        hint,
+    )
+}
+
+fn depth_test_keeps_the_nearer_fragment(imp: &Implementation) -> Outcome {
+    let cases = [(-0.5, 0.3, true), (0.3, -0.5, false), (0.2, 0.2, false), (0.999, f32::INFINITY, true)];
+    let got: Vec<bool> = cases.iter().map(|&(z, s, _)| (imp.depth_test)(z, s)).collect();
+    let passed = cases.iter().zip(&got).all(|(c, g)| c.2 == *g);
+    let hint = if passed {
+        String::new()
+    } else if !got[0] && got[1] {
+        "reversed depth test: the smaller NDC z is nearer (near plane → −1, far → +1), so `z < stored` wins; \
+         `z > stored` keeps the farthest surface and the model is drawn inside out"
+            .into()
+    } else if got[0] && !got[1] && got[2] {
+        "a tie replaced the stored fragment: use z < stored, not ≤, so the earlier triangle keeps a pixel of equal depth"
+            .into()
+    } else if !got[3] {
+        "nothing beats the cleared buffer: the depth buffer starts at +∞ and any finite z is nearer".into()
+    } else {
+        "the depth test is one comparison: z < stored_z".into()
+    };
+    let show = |v: Vec<String>| v.join(", ");
+    Outcome::check(
+        passed,
+        "depth_test(z, stored) for (−0.5, 0.3), (0.3, −0.5), (0.2, 0.2), (0.999, +∞)",
+        show(cases.iter().map(|c| c.2.to_string()).collect()),
+        show(got.iter().map(|g| g.to_string()).collect()),
+        hint,
+    )
+}
+
+/// The fan (z = 0.5), a triangle in front (z = 0.2) and one behind (z = 0.8), drawn with `imp`,
+/// each pixel enlarged to 8×8.
+pub fn picture(imp: &Implementation, _ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+    let (w, h) = (48u32, 40u32);
+    let mut scene: Vec<([Vec2; 3], f32, bool)> = fan().into_iter().map(|t| (t, 0.5, true)).collect();
+    scene.push(([Vec2::new(30.0, 12.0), Vec2::new(46.0, 20.0), Vec2::new(28.0, 38.0)], 0.2, false));
+    scene.push(([Vec2::new(2.0, 2.0), Vec2::new(20.0, 10.0), Vec2::new(6.0, 26.0)], 0.8, false));
+    let n = (w * h) as usize;
+    let (mut color, mut depth, mut fan_hits) =
+        (vec![Vec3::splat(0.1); n], vec![f32::INFINITY; n], vec![0u8; n]);
+    for (tri, z, in_fan) in &scene {
+        for j in 0..h {
+            for i in 0..w {
+                let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
+                if !(imp.inside)(*tri, p) {
+                    continue;
+                }
+                let k = (j * w + i) as usize;
+                fan_hits[k] += *in_fan as u8;
+                if (imp.depth_test)(*z, depth[k]) {
+                    depth[k] = *z;
+                    let b = (imp.barycentric)(*tri, p);
+                    let shade = if *in_fan { 1.0 } else { 0.55 };
+                    color[k] = b.clamp(Vec3::ZERO, Vec3::ONE) * shade;
+                }
+            }
+        }
+    }
+    const ZOOM: u32 = 8;
+    Ok(image::RgbImage::from_fn(w * ZOOM, h * ZOOM, |x, y| {
+        let (i, j) = (x / ZOOM, h - 1 - y / ZOOM);
+        let k = (j * w + i) as usize;
+        let c = if fan_hits[k] > 1 { Vec3::new(1.0, 0.0, 1.0) } else { color[k] };
+        image::Rgb(crate::framebuffer::to_rgb8(c))
+    }))
+}

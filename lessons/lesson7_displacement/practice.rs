@@ -1,0 +1,146 @@
+//! Learner mode for lesson 7: the displaced shading point the learner writes
+//! (`learner/lesson7.rs`), its reference version, the checks with the mistakes they recognise,
+//! and the stage's picture: the course's displacement shader with the learner's point.
+
+use glam::Vec3;
+
+use super::shade::course_height;
+use crate::games101::{AMBIENT, EYE, KH, KN, LIGHTS};
+use crate::lesson::{Outcome, RunContext};
+use crate::lessons::lesson4_blinn_phong::scene::Scene;
+use crate::practice::{close3, course_picture, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::shading::blinn_phong;
+use crate::tangent::{course_tbn, height_differences, perturbed_normal};
+
+/// (7.1) The reference: `p + kn·n·h` along the unperturbed normal; the bumped normal is for
+/// shading only.
+pub fn displaced_point(p: Vec3, n: Vec3, _n_bumped: Vec3, kn: f32, h: f32) -> Vec3 {
+    crate::subdivide::displace_point(p, n, kn, h)
+}
+
+const TASKS: &[Task] = &[Task {
+    function: "displaced_point",
+    what: "(7.1) the shading point moved by the height: p' = p + kn·n·h(u, v), along the surface normal n (n_bumped is what the point is lit with, not where it moves)",
+}];
+
+/// The lesson's exercise.
+pub fn exercise() -> Exercise {
+    Exercise {
+        file: "learner/lesson7.rs",
+        tasks: TASKS,
+        start: "One line: p + kn * h * n. The function is given both normals because the shader has both at hand; the \
+                point moves along the interpolated surface normal n, and is then lit with n_bumped.",
+        checks,
+        picture,
+        picture_caption: "The lesson's model and height map with the course's displacement shader: Blinn-Phong at your displaced point with the bumped normal.",
+    }
+}
+
+/// The exercise checks, in teaching order.
+pub fn checks() -> Vec<PracticeCheck> {
+    vec![
+        PracticeCheck {
+            name: "zero_height_leaves_the_point_where_it_is",
+            about: "(7.1) h = 0 gives p' = p exactly",
+            check: zero_height_leaves_the_point_where_it_is,
+        },
+        PracticeCheck {
+            name: "point_moves_along_n_by_kn_times_h",
+            about: "(7.1) p = (1, 2, 3), n = normalize(1, 1, 0), kn = 0.1, h = 2.5: p' = p + 0.25·n, whatever n_bumped is",
+            check: point_moves_along_n_by_kn_times_h,
+        },
+        PracticeCheck {
+            name: "move_is_kn_h_long_at_the_course_scale",
+            about: "(7.1) with the course's kn = 0.1 and heights up to 441, |p' − p| = kn·h along n at five points",
+            check: move_is_kn_h_long_at_the_course_scale,
+        },
+    ]
+}
+
+fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> String {
+    let suspects = [
+        (p + kn * h * n_bumped, "the displacement uses the perturbed normal: move p along the surface normal n (interpolated, unperturbed) — n_bumped is only for lighting the moved point (7.1)"),
+        (p + h * n, "kn is missing: p' = p + kn·n·h; without it the point jumps h units (the course's heights go up to 441)"),
+        (p + kn * n, "h is missing: p' = p + kn·n·h(u, v), the move is proportional to the height"),
+        (p - kn * h * n, "moved against n: p' = p + kn·n·h goes outward for a positive height"),
+        (kn * h * n, "returned the offset, not the moved point: p' = p + kn·n·h"),
+        (p + KH * kn * h * n, "kh does not belong here: kh·kn scales the bump slopes (6.2); the displacement is kn·h (7.1)"),
+    ];
+    suspects
+        .iter()
+        .find(|(s, _)| close3(*s, actual, 1e-4))
+        .map(|(_, h)| h.to_string())
+        .unwrap_or_else(|| "p' = p + kn·n·h(u, v) along the unperturbed n (7.1)".into())
+}
+
+fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, imp: &Implementation) -> Outcome {
+    let expected = displaced_point(p, n, n_bumped, kn, h);
+    let actual = (imp.displaced_point)(p, n, n_bumped, kn, h);
+    let tol = 1e-5 * (1.0 + expected.abs().max_element());
+    let passed = close3(actual, expected, tol);
+    Outcome::check(
+        passed,
+        format!(
+            "displaced_point(p = {}, n = {}, n_bumped = {}, kn = {kn}, h = {h})",
+            v3(p),
+            v3(n),
+            v3(n_bumped)
+        ),
+        format!("{} ± {tol:.0e}", v3(expected)),
+        v3(actual),
+        if passed { String::new() } else { hint(p, n, n_bumped, kn, h, actual) },
+    )
+}
+
+fn zero_height_leaves_the_point_where_it_is(imp: &Implementation) -> Outcome {
+    let p = Vec3::new(1.0, 2.0, 3.0);
+    let n = Vec3::new(1.0, 1.0, 0.0).normalize();
+    let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
+    let actual = (imp.displaced_point)(p, n, n_bumped, 0.1, 0.0);
+    let passed = actual == p;
+    Outcome::check(
+        passed,
+        format!("displaced_point(p = {}, n, n_bumped, kn = 0.1, h = 0)", v3(p)),
+        v3(p),
+        v3(actual),
+        if passed { String::new() } else { hint(p, n, n_bumped, 0.1, 0.0, actual) },
+    )
+}
+
+fn point_moves_along_n_by_kn_times_h(imp: &Implementation) -> Outcome {
+    let p = Vec3::new(1.0, 2.0, 3.0);
+    let n = Vec3::new(1.0, 1.0, 0.0).normalize();
+    let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
+    compare(p, n, n_bumped, 0.1, 2.5, imp)
+}
+
+fn move_is_kn_h_long_at_the_course_scale(imp: &Implementation) -> Outcome {
+    let cases = [
+        (Vec3::new(0.5, -0.2, 1.1), Vec3::new(0.0, 0.0, 1.0), 0.0),
+        (Vec3::new(-1.0, 0.3, 0.2), Vec3::new(-0.6, 0.0, 0.8), 120.0),
+        (Vec3::new(0.1, 2.0, -0.4), Vec3::new(0.0, 1.0, 0.0), 255.0),
+        (Vec3::new(1.5, 1.5, 1.5), Vec3::new(1.0, 1.0, 1.0).normalize(), 441.0),
+        (Vec3::new(0.0, -2.0, 0.0), Vec3::new(0.0, -1.0, 0.0), 33.0),
+    ];
+    Outcome::all(cases.into_iter().map(|(p, n, h)| {
+        let n_bumped = perturbed_normal(course_tbn(n), 3.0, -2.0);
+        compare(p, n, n_bumped, KN, h, imp)
+    }))
+}
+
+/// The course's displacement shader on the lesson's model, with `imp`'s displaced point.
+pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+    let mesh = ctx.load_model("sphere.obj")?;
+    mesh.require_uvs("lesson 7's displacement")?;
+    let map = ctx.load_height_map("bricks_height.png")?;
+    let size = ctx.size_or((400, 400));
+    let scene = Scene::course(mesh, size);
+    let m = scene.material;
+    Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
+        let uv = frag.varyings.uv;
+        let (d_u, d_v) = height_differences(&map, uv, KH, KN);
+        let n_bumped = perturbed_normal(course_tbn(n), d_u, d_v);
+        let p = (imp.displaced_point)(frag.varyings.p_view, n, n_bumped, KN, course_height(&map, uv));
+        blinn_phong(p, n_bumped, EYE, &LIGHTS, AMBIENT, &m)
+    }))
+}
