@@ -19,7 +19,10 @@ fn record(lesson: &dyn Lesson, report: &Report) {
     let entry =
         progress::Entry { state: report.state(), passed: report.passed(), total: report.results.len() };
     if let Err(e) = progress::record(lesson.id(), entry) {
-        eprintln!("note: could not record progress ({e}); `tutor list` will not show it");
+        eprintln!(
+            "note: could not record progress in {} ({e}); set TUTOR_STATE to a file that can be written, or `tutor list` will not show this check",
+            progress::path().display()
+        );
     }
 }
 
@@ -114,6 +117,21 @@ pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonR
         numbers,
         blocks: vec![TextBlock { title: "Checks of your functions".into(), body: report.text() }],
     })
+}
+
+/// Writes the picture with the learner's functions beside the reference's and their difference
+/// into `dir` (what `tutor check --mine` leaves for a lesson that has been started); returns
+/// the file written.
+pub fn write_comparison(lesson: &dyn Lesson, dir: &std::path::Path) -> anyhow::Result<std::path::PathBuf> {
+    let (figure, _) = practice::comparison_figure(lesson, &Implementation::mine(), &RunContext::default())?;
+    crate::report::prepare_dir(dir)?;
+    let path = dir.join(&figure.file);
+    let bytes = match &figure.picture {
+        crate::lesson::Picture::Png(img) => crate::report::png_bytes(img),
+        crate::lesson::Picture::Gif(bytes) => bytes.clone(),
+    };
+    crate::report::write_atomic(&path, &bytes)?;
+    Ok(path)
 }
 
 /// The state column of `tutor list`, from the progress file.

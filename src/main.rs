@@ -193,7 +193,15 @@ fn check(key: &str, mine: bool) -> anyhow::Result<bool> {
         for l in selection(key)? {
             let report = learn_cmd::check_mine(l);
             all_pass &= report.state() == State::Passing;
-            say!("{}\n", learn_cmd::check_text(l, &report));
+            say!("{}", learn_cmd::check_text(l, &report));
+            if report.state() != State::NotStarted {
+                let dir = PathBuf::from("out").join(format!("{}-mine", l.id()));
+                match learn_cmd::write_comparison(l, &dir) {
+                    Ok(path) => say!("  picture: {} (yours | reference | difference)", path.display()),
+                    Err(e) => say!("  picture: not written ({})", one_line(&e)),
+                }
+            }
+            say!("");
         }
         return Ok(all_pass);
     }

@@ -494,16 +494,18 @@ pub mod progress {
     }
 
     /// Records `lesson`'s entry.
-    pub fn record(lesson: &str, entry: Entry) -> crate::Result<()> {
+    pub fn record(lesson: &str, entry: Entry) -> std::io::Result<()> {
         let mut all = load();
         all.insert(lesson.to_string(), entry);
         let p = path();
         if let Some(dir) = p.parent() {
-            std::fs::create_dir_all(dir)
-                .map_err(|cause| crate::TutorError::Write { path: dir.to_path_buf(), cause })?;
+            std::fs::create_dir_all(dir)?;
         }
         let json = serde_json::to_string_pretty(&all).expect("the progress map serializes");
-        crate::report::write_atomic(&p, json.as_bytes())
+        crate::report::write_atomic(&p, json.as_bytes()).map_err(|e| match e {
+            crate::TutorError::Write { cause, .. } => cause,
+            other => std::io::Error::other(other.to_string()),
+        })
     }
 }
 
