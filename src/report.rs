@@ -176,6 +176,16 @@ pub fn explanation_text(lesson: &dyn Lesson) -> String {
     for l in ex.look_for {
         let _ = writeln!(s, "  - {l}");
     }
+    let exercise = lesson.exercise();
+    let _ = writeln!(
+        s,
+        "\nWrite it yourself: {} (`tutor check {} --mine` checks it)",
+        exercise.file,
+        lesson.id()
+    );
+    for t in exercise.tasks {
+        let _ = writeln!(s, "  - {}: {}", t.function, t.what);
+    }
     s
 }
 

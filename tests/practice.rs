@@ -570,3 +570,83 @@ fn list_shows_each_lessons_state_from_the_progress_file() {
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).lines().nth(3).unwrap().ends_with("not started"));
 }
+
+// More of the named mistakes, one test each -------------------------------------------------
+
+fn viewport_without_offset(w: u32, h: u32) -> Mat4 {
+    Mat4::from_scale(Vec3::new(w as f32 / 2.0, h as f32 / 2.0, 1.0))
+}
+
+fn bary_rotated(t: [Vec2; 3], p: Vec2) -> Vec3 {
+    let a = edge(t[0], t[1], t[2]);
+    Vec3::new(edge(t[2], t[0], p), edge(t[0], t[1], p), edge(t[1], t[2], p)) / a
+}
+
+fn specular_view_flipped(ks: Vec3, e: f32, light: &Light, p: Vec3, n: Vec3, eye: Vec3) -> Vec3 {
+    let d = light.position - p;
+    let h = (d.normalize() + (p - eye).normalize()).normalize();
+    ks * light.intensity / d.length_squared() * n.dot(h).max(0.0).powf(e)
+}
+
+fn index_scaled_by_w_minus_one(uv: Vec2, w: u32, h: u32) -> (u32, u32) {
+    let (u, v) = (uv.x.clamp(0.0, 1.0), uv.y.clamp(0.0, 1.0));
+    ((u * (w - 1) as f32) as u32, ((1.0 - v) * (h - 1) as f32) as u32)
+}
+
+fn normal_not_normalized(tbn: Mat3, d_u: f32, d_v: f32) -> Vec3 {
+    tbn * Vec3::new(-d_u, -d_v, 1.0)
+}
+
+fn displaced_inward(p: Vec3, n: Vec3, _n_bumped: Vec3, kn: f32, h: f32) -> Vec3 {
+    p - n * (kn * h)
+}
+
+#[test]
+fn lesson1_catches_a_viewport_without_its_translation() {
+    assert_caught(
+        "lesson1",
+        Implementation { viewport: viewport_without_offset, ..wrong("no offset") },
+        "translation",
+    );
+}
+
+#[test]
+fn lesson2_catches_rotated_barycentrics() {
+    assert_caught("lesson2", Implementation { barycentric: bary_rotated, ..wrong("rotated") }, "rotated");
+}
+
+#[test]
+fn lesson4_catches_the_view_vector_pointing_away_from_the_eye() {
+    assert_caught(
+        "lesson4",
+        Implementation { specular: specular_view_flipped, ..wrong("p − eye") },
+        "toward the eye",
+    );
+}
+
+#[test]
+fn lesson5_catches_scaling_by_w_minus_one() {
+    assert_caught(
+        "lesson5",
+        Implementation { texel_index: index_scaled_by_w_minus_one, ..wrong("W − 1") },
+        "scaled by W − 1",
+    );
+}
+
+#[test]
+fn lesson6_catches_a_perturbed_normal_that_is_not_normalized() {
+    assert_caught(
+        "lesson6",
+        Implementation { perturbed_normal: normal_not_normalized, ..wrong("not unit") },
+        "not normalized",
+    );
+}
+
+#[test]
+fn lesson7_catches_a_move_against_the_normal() {
+    assert_caught(
+        "lesson7",
+        Implementation { displaced_point: displaced_inward, ..wrong("inward") },
+        "against n",
+    );
+}
