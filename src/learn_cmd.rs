@@ -97,6 +97,13 @@ pub fn hint_text(lesson: &dyn Lesson) -> String {
     s
 }
 
+/// What to look at in the learner's run.
+pub const MINE_LOOK_FOR: [&str; 3] = [
+    "The picture: yours on the left, the reference in the middle, their difference on the right — black where they agree to the last bit, pale yellow where a channel is 32/255 or more off.",
+    "Where the difference lights up says which inputs your function gets wrong: everywhere (a formula), at the edges (a rule for ties or clamping), in one half (a sign, a flip).",
+    "The checks below give the input, the expected and your value for each failure, and a hint that names the likely mistake; `tutor hint` repeats the first one.",
+];
+
 /// `tutor run LESSON --mine`: the picture with the learner's functions beside the reference's
 /// and their difference, and the checks.
 pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonRun> {
@@ -116,6 +123,7 @@ pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonR
         figures: vec![figure],
         numbers,
         blocks: vec![TextBlock { title: "Checks of your functions".into(), body: report.text() }],
+        look_for: MINE_LOOK_FOR.map(String::from).to_vec(),
     })
 }
 

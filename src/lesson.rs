@@ -115,6 +115,9 @@ pub struct LessonRun {
     pub numbers: Vec<Number>,
     /// Matrices and tables.
     pub blocks: Vec<TextBlock>,
+    /// What to look at in these pictures, when it is not the lesson's own list (the
+    /// learner's run has other pictures).
+    pub look_for: Vec<String>,
 }
 
 /// The inputs of a run: the user's files and sizes, or the lesson's defaults.

@@ -171,7 +171,11 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext, mine: bool) -> anyhow::
             Some(d) => d.clone(),
             None => PathBuf::from("out").join(&name),
         };
-        say!("{}", report::explanation_text(l));
+        if mine {
+            say!("{}", report::explanation_text_with(l, &learn_cmd::MINE_LOOK_FOR.map(String::from)));
+        } else {
+            say!("{}", report::explanation_text(l));
+        }
         let started = std::time::Instant::now();
         let result = if mine { learn_cmd::run_mine(l, &ctx) } else { l.run(&ctx) }
             .with_context(|| format!("{} could not run", l.id()))?;

@@ -368,7 +368,7 @@ pub fn comparison_figure(
             );
             let msg = caught.message();
             let diff = with_colorbar(&blank, (0.0, 32.0), "|Δ| /255");
-            (Panel::rgb(&blank, msg.clone()), diff, vec![Number::new("yours", msg)], Err(caught))
+            (Panel::rgb(&blank, msg), diff, Vec::new(), Err(caught))
         }
     };
     let picture = panels(&[panel, Panel::rgb(&reference, "reference"), Panel::new(diff, "difference")], 3);

@@ -113,8 +113,20 @@ pub fn lesson_page(lesson: &dyn Lesson, run: &LessonRun) -> String {
         let _ = writeln!(h, "<li>{}</li>", escape(s));
     }
     h.push_str("</ol>\n<h2>What to look at</h2>\n<ul>\n");
-    for s in ex.look_for {
-        let _ = writeln!(h, "<li>{}</li>", escape(s));
+    for s in look_for(lesson, &run.look_for) {
+        let _ = writeln!(h, "<li>{}</li>", escape(&s));
+    }
+    h.push_str("</ul>\n");
+    let exercise = lesson.exercise();
+    let _ = writeln!(
+        h,
+        "<h2>Write it yourself</h2>\n<p>In <code>{}</code>; <code>tutor check {} --mine</code> checks it, <code>tutor run {} --mine</code> draws it.</p>\n<ul>",
+        escape(exercise.file),
+        lesson.id(),
+        lesson.id()
+    );
+    for t in exercise.tasks {
+        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), escape(t.what));
     }
     h.push_str("</ul>\n");
     if !run.numbers.is_empty() {
@@ -160,8 +172,22 @@ fn figure_html(k: usize, fig: &Figure) -> String {
     h
 }
 
+/// The run's own list of what to look at, or else the lesson's.
+fn look_for(lesson: &dyn Lesson, own: &[String]) -> Vec<String> {
+    if own.is_empty() {
+        lesson.explanation().look_for.iter().map(|s| s.to_string()).collect()
+    } else {
+        own.to_vec()
+    }
+}
+
 /// The lesson's text for the terminal (`tutor explain`, and the top of `tutor run`).
 pub fn explanation_text(lesson: &dyn Lesson) -> String {
+    explanation_text_with(lesson, &[])
+}
+
+/// [`explanation_text`] with the run's own list of what to look at (when not empty).
+pub fn explanation_text_with(lesson: &dyn Lesson, own_look_for: &[String]) -> String {
     let ex = lesson.explanation();
     let mut s =
         format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(ex.summary, 92));
@@ -173,7 +199,7 @@ pub fn explanation_text(lesson: &dyn Lesson) -> String {
         let _ = writeln!(s, "  {}. {}", k + 1, step);
     }
     s.push_str("\nWhat to look at\n");
-    for l in ex.look_for {
+    for l in look_for(lesson, own_look_for) {
         let _ = writeln!(s, "  - {l}");
     }
     let exercise = lesson.exercise();

@@ -131,7 +131,7 @@ impl Lesson for Transforms {
             figures_depth::squish_figure(&scene),
             figures_depth::depth_figure(&scene),
         ];
-        Ok(LessonRun { figures, numbers: key_numbers(&scene), blocks: blocks(&scene) })
+        Ok(LessonRun { figures, numbers: key_numbers(&scene), blocks: blocks(&scene), ..Default::default() })
     }
 
     fn checkpoints(&self) -> Vec<Checkpoint> {

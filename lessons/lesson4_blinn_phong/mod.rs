@@ -206,7 +206,7 @@ impl Lesson for BlinnPhong {
             title: "At the probe, term by term".into(),
             body: worked_probe(&scene, &probe),
         }];
-        Ok(LessonRun { figures, numbers, blocks })
+        Ok(LessonRun { figures, numbers, blocks, ..Default::default() })
     }
     fn checkpoints(&self) -> Vec<Checkpoint> {
         checks::all()

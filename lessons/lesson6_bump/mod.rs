@@ -231,7 +231,7 @@ impl Lesson for BumpMapping {
         figs.push(frames::angle_figure(&samples, &map, &stats));
         figs.extend(frames::collapse_zoom_figure(&samples, &map));
         figs.push(figures::shading_figure(&samples, &map, texture.as_ref()));
-        Ok(LessonRun { figures: figs, numbers, blocks })
+        Ok(LessonRun { figures: figs, numbers, blocks, ..Default::default() })
     }
 
     fn checkpoints(&self) -> Vec<Checkpoint> {

@@ -347,5 +347,5 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
         title: "Subdivision levels (7.4): V' = V + E, T' = 4T".into(),
         body: level_table(&rows),
     }];
-    Ok(LessonRun { figures, numbers, blocks })
+    Ok(LessonRun { figures, numbers, blocks, ..Default::default() })
 }
