@@ -66,3 +66,75 @@ pub fn diff_image(a: &image::RgbImage, b: &image::RgbImage) -> image::RgbImage {
         image::Rgb(crate::framebuffer::to_rgb8(c))
     })
 }
+
+/// Every number `tutor diff` reports about two images of the same size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiffStats {
+    /// All pixels.
+    pub pixels: usize,
+    /// The share of all pixels within the tolerance on every channel.
+    pub share_within_all: f64,
+    /// The pixels that are non-black in `a` (the course's reference images have black
+    /// backgrounds, so these are the covered ones).
+    pub covered: usize,
+    /// The share of the `covered` pixels within the tolerance on every channel (0 when none).
+    pub share_within_covered: f64,
+    /// The largest difference on any channel of any pixel (0–255).
+    pub max_diff: u8,
+    /// Where it is first reached, (x, y) in image pixels with row 0 at the top.
+    pub max_at: (u32, u32),
+    /// The mean absolute difference over all pixels and channels (0–255).
+    pub mean_abs: f64,
+    /// Peak signal-to-noise ratio over all pixels and channels, in dB (∞ when equal).
+    pub psnr: f64,
+}
+
+/// Compares `a` with `b` pixel by pixel; a pixel of `a` outside `b` is compared with black.
+pub fn diff_stats(a: &image::RgbImage, b: &image::RgbImage, tol: u8) -> DiffStats {
+    let (w, h) = a.dimensions();
+    let (mut covered, mut within_all, mut within_covered) = (0usize, 0usize, 0usize);
+    let (mut sq, mut abs, mut max_diff, mut max_at) = (0f64, 0f64, 0u8, (0, 0));
+    for (x, y, p) in a.enumerate_pixels() {
+        let p = p.0;
+        let q = if x < b.width() && y < b.height() { b.get_pixel(x, y).0 } else { [0, 0, 0] };
+        let d = [0, 1, 2].map(|k| p[k].abs_diff(q[k]));
+        let worst = d.into_iter().max().unwrap();
+        sq += d.iter().map(|&c| (c as f64).powi(2)).sum::<f64>();
+        abs += d.iter().map(|&c| c as f64).sum::<f64>();
+        if worst > max_diff {
+            (max_diff, max_at) = (worst, (x, y));
+        }
+        let within = worst <= tol;
+        within_all += within as usize;
+        if p != [0, 0, 0] {
+            covered += 1;
+            within_covered += within as usize;
+        }
+    }
+    let pixels = w as usize * h as usize;
+    let samples = (pixels * 3).max(1) as f64;
+    let mse = sq / samples;
+    DiffStats {
+        pixels,
+        share_within_all: within_all as f64 / pixels.max(1) as f64,
+        covered,
+        share_within_covered: within_covered as f64 / covered.max(1) as f64,
+        max_diff,
+        max_at,
+        mean_abs: abs / samples,
+        psnr: if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 / mse).log10() },
+    }
+}
+
+/// `img` with its rows moved down by `row_shift` (row r holds `img`'s row r − row_shift) and
+/// black where no row comes in: the image that [`compare_shifted`] compares with.
+pub fn shift_rows(img: &image::RgbImage, row_shift: i32) -> image::RgbImage {
+    image::RgbImage::from_fn(img.width(), img.height(), |x, y| {
+        let from = y as i64 - row_shift as i64;
+        if (0..img.height() as i64).contains(&from) {
+            *img.get_pixel(x, from as u32)
+        } else {
+            image::Rgb([0, 0, 0])
+        }
+    })
+}

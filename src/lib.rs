@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 
 pub mod compare;
+pub mod diff_cmd;
 pub mod error;
 pub mod figure;
 pub mod framebuffer;
@@ -28,6 +29,7 @@ pub mod texture;
 pub mod transform;
 pub mod varyings;
 pub mod viewport;
+pub mod watch;
 
 #[path = "../lessons/mod.rs"]
 pub mod lessons;

@@ -99,6 +99,11 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
+    /// Compare two images: PSNR, the share of pixels within a tolerance, the largest difference,
+    /// and a heat map of where they differ.
+    Diff(tutor::diff_cmd::DiffArgs),
+    /// Check your own versions of a lesson's functions (in learner/) every time you save one.
+    Watch(tutor::watch::WatchArgs),
 }
 
 /// The scene presets of `tutor render`.
@@ -263,6 +268,11 @@ fn main() -> ExitCode {
             }
             true
         }),
+        Command::Diff(args) => tutor::diff_cmd::run(&args).map(|report| {
+            report.lines.iter().for_each(|line| say!("{line}"));
+            true
+        }),
+        Command::Watch(args) => tutor::watch::run(&args),
     };
     match result {
         Ok(true) => ExitCode::SUCCESS,

@@ -1,0 +1,193 @@
+//! `tutor watch LESSON`: checks your own versions of a lesson's functions every time you save
+//! one, like rustlings' watch mode.
+//!
+//! The check runs as a child process (`cargo run --bin tutor -- check LESSON --mine` in the
+//! tutor's folder), so a compile error in your code is shown like any other output and the
+//! watch goes on. Saves are debounced: an editor's burst of writes makes one check.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::mpsc::{channel, Receiver};
+use std::time::Duration;
+
+use anyhow::{anyhow, bail};
+use notify_debouncer_mini::notify::{RecommendedWatcher, RecursiveMode};
+use notify_debouncer_mini::{new_debouncer, DebounceEventResult, DebouncedEventBatch, Debouncer};
+
+use crate::lessons;
+
+/// How long the folder must be quiet after a change before the check runs.
+pub const DEBOUNCE: Duration = Duration::from_millis(300);
+
+/// Overrides the check's command line: words split on whitespace, no shell; `{lesson}` in a
+/// word becomes the lesson's id.
+pub const COMMAND_VAR: &str = "TUTOR_WATCH_COMMAND";
+
+/// Overrides the folder watched (default: `learner/` in the tutor's folder).
+pub const LEARNER_DIR_VAR: &str = "TUTOR_LEARNER_DIR";
+
+/// The arguments of `tutor watch`.
+#[derive(Clone, Debug, clap::Args)]
+#[command(
+    after_help = "The check is `cargo run --quiet --bin tutor -- check LESSON --mine` in the tutor's folder; \
+it runs at the start and after every save of a .rs file under learner/ (editors' temporary files are ignored). \
+TUTOR_LEARNER_DIR watches another folder; TUTOR_WATCH_COMMAND runs another command \
+(split on whitespace, no shell; {lesson} becomes the lesson's id)."
+)]
+pub struct WatchArgs {
+    /// A lesson by id, number or name (`lesson3`, `3`, `interpolation`).
+    pub lesson: String,
+    /// Run the check once and exit: status 0 if it passed, 1 if not.
+    #[arg(long, conflicts_with = "max_runs")]
+    pub once: bool,
+    /// Stop after N checks, the first one included, with the last one's status.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub max_runs: Option<u32>,
+}
+
+/// The folder with the tutor's sources, where the check runs.
+fn tutor_dir() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The folder watched: `$TUTOR_LEARNER_DIR`, else `learner/` in the tutor's folder.
+pub fn learner_dir() -> PathBuf {
+    std::env::var_os(LEARNER_DIR_VAR).map(PathBuf::from).unwrap_or_else(|| tutor_dir().join("learner"))
+}
+
+/// The check's command line: `override_` (see [`COMMAND_VAR`]) if given, else `cargo run` of
+/// `tutor check LESSON --mine`, with `--release` when this tutor was built for release.
+///
+/// ```
+/// let argv = tutor::watch::check_command("lesson3", Some("echo checked {lesson}")).unwrap();
+/// assert_eq!(argv, ["echo", "checked", "lesson3"]);
+/// let argv = tutor::watch::check_command("lesson3", None).unwrap();
+/// assert!(argv.ends_with(&["check".to_string(), "lesson3".into(), "--mine".into()]));
+/// ```
+pub fn check_command(lesson_id: &str, override_: Option<&str>) -> anyhow::Result<Vec<String>> {
+    if let Some(line) = override_ {
+        let argv: Vec<String> = line.split_whitespace().map(|w| w.replace("{lesson}", lesson_id)).collect();
+        if argv.is_empty() {
+            bail!("{COMMAND_VAR} is set but empty; unset it, or give a command such as `cargo test`");
+        }
+        return Ok(argv);
+    }
+    let mut argv = vec!["cargo", "run", "--quiet"];
+    if !cfg!(debug_assertions) {
+        argv.push("--release");
+    }
+    argv.extend(["--bin", "tutor", "--", "check", lesson_id, "--mine"]);
+    Ok(argv.into_iter().map(String::from).collect())
+}
+
+/// Whether a change to `path` should run the check: a `.rs` file, not an editor's backup, swap
+/// or lock file (`lesson1.rs~`, `.lesson1.rs.swp`, vim's `4913`, emacs' `.#lesson1.rs`).
+pub fn is_trigger(path: &Path) -> bool {
+    let Some(name) = path.file_name().and_then(|n| n.to_str()) else { return false };
+    name.ends_with(".rs") && !name.starts_with('.') && !name.starts_with('#')
+}
+
+/// Prints a line, ignoring a closed stdout.
+fn say(line: &str) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout();
+    let _ = writeln!(out, "{line}");
+    let _ = out.flush();
+}
+
+/// Runs the check with its output going straight to the terminal; returns whether it passed.
+fn run_check(argv: &[String], lesson_id: &str) -> anyhow::Result<bool> {
+    let status = Command::new(&argv[0]).args(&argv[1..]).current_dir(tutor_dir()).status().map_err(|e| {
+        let fix = if std::env::var_os(COMMAND_VAR).is_some() {
+            format!("check {COMMAND_VAR}")
+        } else {
+            "check that cargo is on your PATH".to_string()
+        };
+        anyhow!("cannot start `{}`: {e}; {fix}", argv.join(" "))
+    })?;
+    if status.success() {
+        say(&format!("── {lesson_id}: the check passed ──"));
+    } else {
+        let how = match status.code() {
+            Some(code) => format!("exit status {code}"),
+            None => "stopped by a signal".to_string(),
+        };
+        say(&format!("── {lesson_id}: the check failed ({how}); fix your code and save again ──"));
+    }
+    Ok(status.success())
+}
+
+/// Starts watching `dir` (and its subfolders), sending debounced batches to the returned channel.
+fn watch(dir: &Path) -> anyhow::Result<(Debouncer<RecommendedWatcher>, Receiver<DebounceEventResult>)> {
+    if !dir.is_dir() {
+        let what = if dir.exists() { "is not a folder" } else { "does not exist" };
+        bail!(
+            "cannot watch {}: it {what}; put your versions of the lesson's functions in that folder, or point {LEARNER_DIR_VAR} at yours",
+            dir.display()
+        );
+    }
+    let (tx, rx) = channel();
+    let mut debouncer =
+        new_debouncer(DEBOUNCE, tx).map_err(|e| anyhow!("cannot start watching {}: {e}", dir.display()))?;
+    debouncer
+        .watcher()
+        .watch(dir, RecursiveMode::Recursive)
+        .map_err(|e| anyhow!("cannot watch {}: {e}", dir.display()))?;
+    Ok((debouncer, rx))
+}
+
+/// Waits for a change that should run the check; returns what changed, for the terminal.
+fn next_change(rx: &Receiver<DebounceEventResult>, dir: &Path) -> anyhow::Result<String> {
+    loop {
+        let batch = rx.recv().map_err(|_| anyhow!("the watch of {} stopped", dir.display()))?;
+        let changed: Vec<String> = match batch {
+            Ok(DebouncedEventBatch::Events(events)) => events
+                .iter()
+                .filter(|e| is_trigger(&e.path))
+                .map(|e| e.path.strip_prefix(dir).unwrap_or(&e.path).display().to_string())
+                .collect(),
+            Ok(DebouncedEventBatch::Rescan) => vec!["something (events were missed)".to_string()],
+            Ok(_) => Vec::new(),
+            Err(e) => {
+                say(&format!("── the watch reported an error: {e}; still watching ──"));
+                Vec::new()
+            }
+        };
+        if !changed.is_empty() {
+            let mut changed = changed;
+            changed.sort();
+            changed.dedup();
+            return Ok(changed.join(", "));
+        }
+    }
+}
+
+/// Runs the check now and after every save under the learner folder; returns whether the last
+/// check passed (with `--once` or `--max-runs`; otherwise it runs until Ctrl-C).
+pub fn run(args: &WatchArgs) -> anyhow::Result<bool> {
+    let lesson =
+        lessons::find(&args.lesson).ok_or_else(|| anyhow!(lessons::unknown_lesson_message(&args.lesson)))?;
+    let id = lesson.id();
+    let argv = check_command(id, std::env::var(COMMAND_VAR).ok().as_deref())?;
+    let max_runs = if args.once { Some(1) } else { args.max_runs };
+    let dir = learner_dir();
+    let shown = if std::env::var_os(LEARNER_DIR_VAR).is_some() {
+        format!("{}/", dir.display())
+    } else {
+        "learner/".to_string()
+    };
+    // Watch before the first check, so that a save during it is not missed.
+    let watching = if max_runs == Some(1) { None } else { Some(watch(&dir)?) };
+    say(&format!("── {id} ({}): {} ──", lesson.title(), argv.join(" ")));
+    let mut runs = 0;
+    loop {
+        let passed = run_check(&argv, id)?;
+        runs += 1;
+        let Some((_debouncer, rx)) = watching.as_ref().filter(|_| max_runs.is_none_or(|m| runs < m)) else {
+            return Ok(passed);
+        };
+        say(&format!("── watching {shown} for changes (Ctrl-C to stop) ──"));
+        let changed = next_change(rx, &dir)?;
+        say(&format!("\n── {changed} changed: checking {id} ──"));
+    }
+}
