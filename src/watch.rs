@@ -11,8 +11,8 @@ use std::sync::mpsc::{channel, Receiver};
 use std::time::Duration;
 
 use anyhow::{anyhow, bail};
-use notify_debouncer_mini::notify::{RecommendedWatcher, RecursiveMode};
-use notify_debouncer_mini::{new_debouncer, DebounceEventResult, DebouncedEventBatch, Debouncer};
+use notify::event::ModifyKind;
+use notify::{Event, EventKind, RecommendedWatcher, RecursiveMode, Watcher};
 
 use crate::lessons;
 
@@ -117,8 +117,8 @@ fn run_check(argv: &[String], lesson_id: &str) -> anyhow::Result<bool> {
     Ok(status.success())
 }
 
-/// Starts watching `dir` (and its subfolders), sending debounced batches to the returned channel.
-fn watch(dir: &Path) -> anyhow::Result<(Debouncer<RecommendedWatcher>, Receiver<DebounceEventResult>)> {
+/// Starts watching `dir` (and its subfolders), sending its events to the returned channel.
+fn watch(dir: &Path) -> anyhow::Result<(RecommendedWatcher, Receiver<notify::Result<Event>>)> {
     if !dir.is_dir() {
         let what = if dir.exists() { "is not a folder" } else { "does not exist" };
         bail!(
@@ -127,39 +127,61 @@ fn watch(dir: &Path) -> anyhow::Result<(Debouncer<RecommendedWatcher>, Receiver<
         );
     }
     let (tx, rx) = channel();
-    let mut debouncer =
-        new_debouncer(DEBOUNCE, tx).map_err(|e| anyhow!("cannot start watching {}: {e}", dir.display()))?;
-    debouncer
-        .watcher()
+    let mut watcher = notify::recommended_watcher(tx)
+        .map_err(|e| anyhow!("cannot start watching {}: {e}", dir.display()))?;
+    watcher
         .watch(dir, RecursiveMode::Recursive)
         .map_err(|e| anyhow!("cannot watch {}: {e}", dir.display()))?;
-    Ok((debouncer, rx))
+    Ok((watcher, rx))
 }
 
-/// Waits for a change that should run the check; returns what changed, for the terminal.
-fn next_change(rx: &Receiver<DebounceEventResult>, dir: &Path) -> anyhow::Result<String> {
-    loop {
-        let batch = rx.recv().map_err(|_| anyhow!("the watch of {} stopped", dir.display()))?;
-        let changed: Vec<String> = match batch {
-            Ok(DebouncedEventBatch::Events(events)) => events
-                .iter()
-                .filter(|e| is_trigger(&e.path))
-                .map(|e| e.path.strip_prefix(dir).unwrap_or(&e.path).display().to_string())
-                .collect(),
-            Ok(DebouncedEventBatch::Rescan) => vec!["something (events were missed)".to_string()],
-            Ok(_) => Vec::new(),
-            Err(e) => {
-                say(&format!("── the watch reported an error: {e}; still watching ──"));
-                Vec::new()
-            }
-        };
-        if !changed.is_empty() {
-            let mut changed = changed;
-            changed.sort();
-            changed.dedup();
-            return Ok(changed.join(", "));
+/// Whether an event is a save: a file created, written, renamed or removed. Reads and opens
+/// are not — the check itself reads the learner's files, and must not trigger the next one.
+fn is_save(kind: &EventKind) -> bool {
+    matches!(
+        kind,
+        EventKind::Create(_)
+            | EventKind::Remove(_)
+            | EventKind::Modify(ModifyKind::Data(_) | ModifyKind::Name(_) | ModifyKind::Any)
+    )
+}
+
+/// The saved files of one event that should run the check, relative to `dir`.
+fn saved(event: notify::Result<Event>, dir: &Path) -> Vec<String> {
+    match event {
+        Ok(e) if e.need_rescan() => vec!["something (events were missed)".to_string()],
+        Ok(e) if is_save(&e.kind) => e
+            .paths
+            .iter()
+            .filter(|p| is_trigger(p))
+            .map(|p| p.strip_prefix(dir).unwrap_or(p).display().to_string())
+            .collect(),
+        Ok(_) => Vec::new(),
+        Err(e) => {
+            say(&format!("── the watch reported an error: {e}; still watching ──"));
+            Vec::new()
         }
     }
+}
+
+/// Waits for a save that should run the check, then until the folder has been quiet for
+/// [`DEBOUNCE`] (an editor's burst of writes makes one check); returns what changed.
+fn next_change(rx: &Receiver<notify::Result<Event>>, dir: &Path) -> anyhow::Result<String> {
+    let stopped = || anyhow!("the watch of {} stopped", dir.display());
+    let mut changed = Vec::new();
+    while changed.is_empty() {
+        changed = saved(rx.recv().map_err(|_| stopped())?, dir);
+    }
+    loop {
+        match rx.recv_timeout(DEBOUNCE) {
+            Ok(event) => changed.extend(saved(event, dir)),
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => break,
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => return Err(stopped()),
+        }
+    }
+    changed.sort();
+    changed.dedup();
+    Ok(changed.join(", "))
 }
 
 /// Runs the check now and after every save under the learner folder; returns whether the last
@@ -183,7 +205,7 @@ pub fn run(args: &WatchArgs) -> anyhow::Result<bool> {
     loop {
         let passed = run_check(&argv, id)?;
         runs += 1;
-        let Some((_debouncer, rx)) = watching.as_ref().filter(|_| max_runs.is_none_or(|m| runs < m)) else {
+        let Some((_watcher, rx)) = watching.as_ref().filter(|_| max_runs.is_none_or(|m| runs < m)) else {
             return Ok(passed);
         };
         say(&format!("── watching {shown} for changes (Ctrl-C to stop) ──"));

@@ -132,6 +132,29 @@ fn the_check_runs_at_the_start_and_again_after_a_save() {
 }
 
 #[test]
+fn a_check_that_reads_the_learners_files_does_not_run_itself_again() {
+    // The real check reads learner/ (the compiler does, and so do its messages); a read is not
+    // a save. Were it one, the second check would run on its own and print the old text.
+    let dir = scratch("reads");
+    let file = dir.join("lesson1.rs");
+    std::fs::write(&file, "// mine\n").unwrap();
+    let command = format!("cat {}", file.display());
+    let mut w = Watch::start(&["watch", "lesson1", "--max-runs", "2"], &dir, &command);
+    w.wait_for("watching");
+    // Give a wrongly triggered second check time to happen before the real save.
+    std::thread::sleep(Duration::from_secs(2));
+    std::fs::write(&file, "// mine, edited\n").unwrap();
+    let (status, out, err) = w.finish();
+    assert!(status.success(), "{out}\n{err}");
+    assert_eq!(out.lines().filter(|l| *l == "// mine").count(), 1, "{out}");
+    assert_eq!(
+        out.lines().filter(|l| *l == "// mine, edited").count(),
+        1,
+        "the second check ran after the save:\n{out}"
+    );
+}
+
+#[test]
 fn a_failing_check_is_shown_and_the_watch_goes_on() {
     let dir = scratch("failing");
     std::fs::create_dir_all(dir.join("sub")).unwrap();
