@@ -5,8 +5,28 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use tutor::lesson::{Picture, RunContext};
+use tutor::lesson::{Figure, Picture, RunContext};
 use tutor::lessons;
+use tutor::practice::{comparison_figure, Implementation};
+
+/// The README's learner-mode picture: lesson 3 with the first attempt its walkthrough makes,
+/// α/w0, β/w1, γ/w2 without dividing by their sum.
+fn first_attempt(bary_screen: glam::Vec3, w: glam::Vec3) -> glam::Vec3 {
+    bary_screen / w
+}
+
+fn practice_figure(file: &str) -> Figure {
+    assert_eq!(file, "practice_lesson3_first_attempt.png", "the README's learner picture");
+    let imp = Implementation {
+        label: "yours: bary_screen / w",
+        perspective_weights: first_attempt,
+        ..Implementation::reference()
+    };
+    let mut fig =
+        comparison_figure(lessons::find("lesson3").unwrap(), &imp, &RunContext::default()).unwrap().0;
+    fig.file = file.to_string();
+    fig
+}
 
 fn gallery_files() -> Vec<String> {
     let readme =
@@ -30,16 +50,22 @@ fn the_readme_gallery_is_what_the_code_makes_now() {
     let mut runs = HashMap::new();
     let mut stale = Vec::new();
     for file in &files {
-        let lesson_id = file.split('_').next().unwrap().to_string();
-        let run = runs.entry(lesson_id.clone()).or_insert_with(|| {
-            let lesson = lessons::find(&lesson_id).unwrap_or_else(|| panic!("{file}: no lesson {lesson_id}"));
-            lesson.run(&RunContext::default()).unwrap()
-        });
-        let figure = run
-            .figures
-            .iter()
-            .find(|f| &f.file == file)
-            .unwrap_or_else(|| panic!("{lesson_id} makes no {file}"));
+        let practice;
+        let figure = if file.starts_with("practice_") {
+            practice = practice_figure(file);
+            &practice
+        } else {
+            let lesson_id = file.split('_').next().unwrap().to_string();
+            let run = runs.entry(lesson_id.clone()).or_insert_with(|| {
+                let lesson =
+                    lessons::find(&lesson_id).unwrap_or_else(|| panic!("{file}: no lesson {lesson_id}"));
+                lesson.run(&RunContext::default()).unwrap()
+            });
+            run.figures
+                .iter()
+                .find(|f| &f.file == file)
+                .unwrap_or_else(|| panic!("{lesson_id} makes no {file}"))
+        };
         let Picture::Png(fresh) = &figure.picture else { panic!("{file} is not a PNG figure") };
         let path = dir.join(file);
         if bless {
