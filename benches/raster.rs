@@ -3,16 +3,17 @@
 //! of a dense mesh (the UV sphere, 2208 triangles) through the vertex stage and the draw, and
 //! the five GAMES101 shaders on Spot (with `TUTOR_GAMES101_DIR`).
 //!
-//! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would.
+//! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would, and
+//! reuses the draw's scratch memory.
 
 use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{Vec3, Vec4};
 
-use tutor::games101::{render, Frame, Inputs, Shader};
+use tutor::games101::{render, render_into, Frame, Inputs, Shader};
 use tutor::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use tutor::{draw, ClipVertex, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings};
+use tutor::{draw, draw_with, ClipVertex, DrawScratch, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings};
 
 const SIZE: u32 = 700;
 
@@ -35,6 +36,7 @@ fn full_screen_quad() -> [[ClipVertex; 3]; 2] {
 fn fill_rate(c: &mut Criterion) {
     let quad = full_screen_quad();
     let mut fb = Framebuffer::new(SIZE, SIZE);
+    let mut scratch = DrawScratch::default();
     let mut group = c.benchmark_group("fill_rate_700x700_quad");
     group.throughput(Throughput::Elements(SIZE as u64 * SIZE as u64));
     for mode in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
@@ -45,7 +47,7 @@ fn fill_rate(c: &mut Criterion) {
             |bench, settings| {
                 bench.iter(|| {
                     clear(&mut fb);
-                    draw(&mut fb, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
+                    draw_with(&mut fb, &mut scratch, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
                 })
             },
         );
@@ -74,6 +76,7 @@ fn mesh_triangles(c: &mut Criterion) {
         covered * 100.0
     );
     assert!(covered > 0.5, "the sphere should fill the view");
+    let mut scratch = DrawScratch::default();
     let mut group = c.benchmark_group("mesh_700x700");
     // A frame takes tens of milliseconds: 20 samples need more than the default 3 s.
     group.measurement_time(std::time::Duration::from_secs(8));
@@ -82,14 +85,15 @@ fn mesh_triangles(c: &mut Criterion) {
         bench.iter(|| {
             clear(&mut fb);
             let vertices = vertex_stage(&mesh, &m);
-            draw(&mut fb, triangles(&mesh, &vertices), &settings, shade)
+            draw_with(&mut fb, &mut scratch, triangles(&mesh, &vertices), &settings, shade)
         })
     });
     group.finish();
 }
 
 /// The five GAMES101 shaders on Spot at 700×700, milliseconds per frame (render only: the
-/// files are loaded once). Needs `TUTOR_GAMES101_DIR`; skipped without it.
+/// files are loaded once, and each frame reuses the last one's memory, as an interactive
+/// renderer would). Needs `TUTOR_GAMES101_DIR`; skipped without it.
 fn games101_shaders(c: &mut Criterion) {
     let Some(dir) = std::env::var_os("TUTOR_GAMES101_DIR").map(std::path::PathBuf::from) else {
         eprintln!("games101: TUTOR_GAMES101_DIR is not set; skipping the Spot benchmarks");
@@ -102,7 +106,10 @@ fn games101_shaders(c: &mut Criterion) {
     let frame = Frame::default();
     let mut group = c.benchmark_group("games101_spot_700x700");
     for shader in Shader::ALL {
-        group.bench_function(shader.name(), |bench| bench.iter(|| render(shader, inputs, &frame).unwrap()));
+        let mut rendered = render(shader, inputs, &frame).unwrap();
+        group.bench_function(shader.name(), |bench| {
+            bench.iter(|| render_into(shader, inputs, &frame, &mut rendered).unwrap())
+        });
     }
     group.finish();
 }

@@ -33,6 +33,13 @@ impl Framebuffer {
         }
     }
 
+    /// Clears to what [`Framebuffer::new`] makes (black, depth +∞, id −1) without allocating.
+    pub fn clear(&mut self) {
+        self.color.fill(Vec3::ZERO);
+        self.depth.fill(f32::INFINITY);
+        self.id.fill(-1);
+    }
+
     /// Index into the buffers of screen pixel (x, y), y counted from the bottom.
     #[inline]
     pub fn index(&self, x: u32, y: u32) -> usize {

@@ -8,7 +8,7 @@ use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
-use crate::raster::{draw, DrawStats, Fragment, RasterSettings};
+use crate::raster::{draw_with, DrawScratch, DrawStats, Fragment, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
 use crate::tangent::{course_tbn, height, height_differences, perturbed_normal};
 use crate::texture::Texture;
@@ -122,6 +122,8 @@ pub struct Rendered {
     pub stats: DrawStats,
     /// Fragments whose interpolated normal was zero or not finite (shaded black).
     pub bad_normals: usize,
+    /// The draw's memory, kept for [`render_into`] to reuse.
+    scratch: DrawScratch,
 }
 
 /// The material of the assignment with diffuse colour `kd`.
@@ -139,6 +141,21 @@ fn bumped(map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
 
 /// Renders one frame with one shader.
 pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered> {
+    let mut rendered = Rendered {
+        // Empty, so that `render_into` allocates it at the frame's size.
+        framebuffer: Framebuffer::new(0, 0),
+        stats: DrawStats::default(),
+        bad_normals: 0,
+        scratch: DrawScratch::default(),
+    };
+    render_into(shader, inputs, frame, &mut rendered)?;
+    Ok(rendered)
+}
+
+/// Renders one frame into the memory of an earlier one: its framebuffer is cleared (or
+/// allocated anew if the size changed) and the draw's scratch is reused, so frame after frame
+/// takes no fresh pages. The result is the one [`render`] returns.
+pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut Rendered) -> Result<()> {
     if shader.needs_uvs() {
         inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
     }
@@ -157,10 +174,16 @@ pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered>
     for v in &mut vertices {
         v.varyings.color = VERTEX_COLOR;
     }
-    let mut fb = Framebuffer::new(frame.width, frame.height);
+    let fb = &mut target.framebuffer;
+    if (fb.width, fb.height) == (frame.width, frame.height) {
+        fb.clear();
+    } else {
+        *fb = Framebuffer::new(frame.width, frame.height);
+    }
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
-    let stats = draw(&mut fb, triangles(inputs.mesh, &vertices), &settings, |frag: &Fragment| {
+    let tris = triangles(inputs.mesh, &vertices);
+    let stats = draw_with(fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
         let n = frag.varyings.normal.normalize();
         if !n.is_finite() {
             bad_normals += 1;
@@ -185,7 +208,9 @@ pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered>
             }
         }
     });
-    Ok(Rendered { framebuffer: fb, stats, bad_normals })
+    target.stats = stats;
+    target.bad_normals = bad_normals;
+    Ok(())
 }
 
 fn missing(what: &str, flag: &str) -> TutorError {

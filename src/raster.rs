@@ -5,7 +5,8 @@
 //! [`ScreenTriangle::for_each_covered`] (the bounding-box scan), then the depth test and the
 //! shader in [`draw`].
 
-use glam::{Vec2, Vec3, Vec4};
+use arrayvec::ArrayVec;
+use glam::{BVec3A, Vec2, Vec3, Vec3A, Vec4};
 
 use crate::framebuffer::Framebuffer;
 use crate::varyings::{perspective_weights, Interpolation, Varyings};
@@ -61,6 +62,16 @@ impl PixelRect {
     pub fn area(&self) -> usize {
         (self.x1 - self.x0 + 1) as usize * (self.y1 - self.y0 + 1) as usize
     }
+
+    /// The smallest rectangle holding both.
+    pub fn union(&self, other: &PixelRect) -> PixelRect {
+        PixelRect {
+            x0: self.x0.min(other.x0),
+            y0: self.y0.min(other.y0),
+            x1: self.x1.max(other.x1),
+            y1: self.y1.max(other.y1),
+        }
+    }
 }
 
 /// A triangle in screen space (x, y in pixels, y up; z = NDC z), ready to scan.
@@ -109,7 +120,7 @@ impl ScreenTriangle {
     /// edge that is a top or left edge.
     #[inline]
     pub fn covers(&self, p: Vec2) -> bool {
-        Scan::new(self).inside(self.edge_values(p) * self.area2.signum())
+        Scan::new(self).inside(Vec3A::from(self.edge_values(p) * self.area2.signum()))
     }
 
     /// The pixels whose centres can lie in the triangle, clamped to a `width`×`height` image;
@@ -136,11 +147,11 @@ impl ScreenTriangle {
         for y in rect.y0..=rect.y1 {
             let row = scan.row(y);
             let mut entered = false;
-            for x in scan.first_column(&row, rect.x0, rect.x1)..=rect.x1 {
-                let e = scan.at(&row, x);
+            for x in scan.first_column(row, rect.x0, rect.x1)..=rect.x1 {
+                let e = scan.at(row, x);
                 if scan.inside(e) {
                     entered = true;
-                    f(x, y, e * scan.inv_area);
+                    f(x, y, Vec3::from(e * scan.inv_area));
                 } else if entered {
                     // A triangle is convex: its pixels in a row are contiguous.
                     break;
@@ -153,39 +164,46 @@ impl ScreenTriangle {
 /// The edge functions of (2.1) split into a part constant along a row and a part that varies
 /// with x, each already multiplied by the orientation so that interior values are positive.
 /// Multiplying by ±1 is exact: the values are bit for bit those of `edge_values` times the
-/// orientation, so shared edges stay watertight.
+/// orientation, so shared edges stay watertight. The three edges are the three lanes of one
+/// SIMD vector, so a pixel's three edge functions are one subtraction, one product and one more
+/// subtraction, each the same IEEE operation per lane as the scalar formula.
 struct Scan {
-    kx: [(f32, f32); 3],
-    ky: [(f32, f32); 3],
-    own: [bool; 3],
+    /// Per edge: the slope along x and y (`d.y` and `d.x`, signed) and the anchor's x and y.
+    slope_x: Vec3A,
+    slope_y: Vec3A,
+    origin_x: Vec3A,
+    origin_y: Vec3A,
+    /// Per edge: whether it is a top or left edge.
+    own: BVec3A,
     inv_area: f32,
 }
 
 impl Scan {
     fn new(t: &ScreenTriangle) -> Scan {
         let o = t.area2.signum();
+        let lanes = |f: fn(Edge, f32) -> f32| Vec3A::from_array(t.edges.map(|e| f(e, o)));
         Scan {
-            kx: t.edges.map(|e| (e.sign * o * e.d.y, e.origin.x)),
-            ky: t.edges.map(|e| (e.sign * o * e.d.x, e.origin.y)),
-            own: t.edges.map(|e| e.owns_boundary),
+            slope_x: lanes(|e, o| e.sign * o * e.d.y),
+            slope_y: lanes(|e, o| e.sign * o * e.d.x),
+            origin_x: lanes(|e, _| e.origin.x),
+            origin_y: lanes(|e, _| e.origin.y),
+            own: BVec3A::from_array(t.edges.map(|e| e.owns_boundary)),
             inv_area: 1.0 / t.area2.abs(),
         }
     }
 
+    /// The part of the edge functions fixed by the row: `d.x · (p.y − a.y)`.
     #[inline]
-    fn row(&self, y: u32) -> [f32; 3] {
-        let py = y as f32 + 0.5;
-        [0, 1, 2].map(|i| self.ky[i].0 * (py - self.ky[i].1))
+    fn row(&self, y: u32) -> Vec3A {
+        let py = Vec3A::splat(y as f32 + 0.5);
+        self.slope_y * (py - self.origin_y)
     }
 
+    /// (2.1) The edge functions at the centre of pixel `x` of a row: `row − d.y · (p.x − a.x)`.
     #[inline]
-    fn at(&self, row: &[f32; 3], x: u32) -> Vec3 {
-        let px = x as f32 + 0.5;
-        Vec3::new(
-            row[0] - self.kx[0].0 * (px - self.kx[0].1),
-            row[1] - self.kx[1].0 * (px - self.kx[1].1),
-            row[2] - self.kx[2].0 * (px - self.kx[2].1),
-        )
+    fn at(&self, row: Vec3A, x: u32) -> Vec3A {
+        let px = Vec3A::splat(x as f32 + 0.5);
+        row - self.slope_x * (px - self.origin_x)
     }
 
     /// A column at or left of the row's first covered pixel, to start the scan there instead
@@ -193,10 +211,10 @@ impl Scan {
     /// left of `px = o + row / k`; the span starts right of the largest such bound. The slack
     /// covers rounding, so the exact test still decides every pixel it could cover.
     #[inline]
-    fn first_column(&self, row: &[f32; 3], x0: u32, x1: u32) -> u32 {
+    fn first_column(&self, row: Vec3A, x0: u32, x1: u32) -> u32 {
         let mut bound = f32::NEG_INFINITY;
         for i in 0..3 {
-            let (k, o) = self.kx[i];
+            let (k, o) = (self.slope_x[i], self.origin_x[i]);
             if k < 0.0 {
                 bound = bound.max(o + row[i] / k);
             }
@@ -210,10 +228,8 @@ impl Scan {
 
     /// (2.3) Inside every edge, or exactly on one that is a top or left edge.
     #[inline]
-    fn inside(&self, e: Vec3) -> bool {
-        (e.x > 0.0 || (self.own[0] && e.x >= 0.0))
-            && (e.y > 0.0 || (self.own[1] && e.y >= 0.0))
-            && (e.z > 0.0 || (self.own[2] && e.z >= 0.0))
+    fn inside(&self, e: Vec3A) -> bool {
+        (e.cmpgt(Vec3A::ZERO) | (self.own & e.cmpge(Vec3A::ZERO))).all()
     }
 }
 
@@ -307,10 +323,11 @@ impl DrawStats {
 }
 
 /// Clips a polygon against the near plane `z ≥ −w` (NDC z ≥ −1), Sutherland–Hodgman style,
-/// interpolating attributes linearly in clip space where an edge crosses it.
-fn clip_near(tri: &[ClipVertex; 3]) -> Vec<ClipVertex> {
+/// interpolating attributes linearly in clip space where an edge crosses it. A triangle cut by
+/// one plane keeps at most 4 vertices.
+fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
     let dist = |v: &ClipVertex| v.p_clip.z + v.p_clip.w;
-    let mut out = Vec::with_capacity(4);
+    let mut out = ArrayVec::new();
     for i in 0..3 {
         let (a, b) = (&tri[i], &tri[(i + 1) % 3]);
         let (da, db) = (dist(a), dist(b));
@@ -328,14 +345,21 @@ fn clip_near(tri: &[ClipVertex; 3]) -> Vec<ClipVertex> {
     out
 }
 
+/// The pieces of one triangle on screen: one, or two when the near plane cuts off a corner.
+/// A fixed-capacity list on the stack, since [`draw`] prepares every triangle of every frame.
+pub type Pieces = ArrayVec<Prepared, 2>;
+
 /// Clip, divide by w, apply the viewport and set up edges: the pieces of one triangle ready to
-/// scan on a `width`×`height` image (one, two with a near-plane cut), or why there are none.
+/// scan on a `width`×`height` image (one, two with a near-plane cut) and whether it was cut,
+/// or why there are none.
+// Inlined into `draw`, so that the pieces are built where they are used instead of copied out.
+#[inline]
 pub fn prepare(
     tri: &[ClipVertex; 3],
     width: u32,
     height: u32,
     cull: Cull,
-) -> Result<(Vec<Prepared>, bool), Skip> {
+) -> Result<(Pieces, bool), Skip> {
     if !tri.iter().all(|v| v.p_clip.is_finite()) {
         return Err(Skip::NonFinite);
     }
@@ -344,11 +368,17 @@ pub fn prepare(
         return Err(Skip::BehindNear);
     }
     let clipped = inside < 3;
-    let polygon = if clipped { clip_near(tri) } else { tri.to_vec() };
-    let mut pieces = Vec::with_capacity(polygon.len() - 2);
+    let cut;
+    let polygon: &[ClipVertex] = if clipped {
+        cut = clip_near(tri);
+        &cut
+    } else {
+        tri
+    };
+    let mut pieces = Pieces::new();
     let mut last_skip = Skip::Degenerate;
     for k in 1..polygon.len() - 1 {
-        let piece = [polygon[0], polygon[k], polygon[k + 1]];
+        let piece = [&polygon[0], &polygon[k], &polygon[k + 1]];
         // (1.7) The perspective divide, then (1.6) the viewport.
         let inv_w = Vec3::new(1.0 / piece[0].p_clip.w, 1.0 / piece[1].p_clip.w, 1.0 / piece[2].p_clip.w);
         let p_screen = [0, 1, 2].map(|i| {
@@ -411,6 +441,29 @@ pub fn weights(bary_screen: Vec3, inv_w: Vec3, mode: Interpolation) -> Vec3 {
     }
 }
 
+/// What pass 2 of [`draw`] keeps of a piece: its scan setup, to recompute a pixel's
+/// barycentrics to the same bits, its 1/w and attributes, and its triangle's index.
+struct Piece {
+    scan: Scan,
+    inv_w: Vec3,
+    varyings: [Varyings; 3],
+    triangle: usize,
+}
+
+/// The memory [`draw_with`] needs besides the framebuffer, kept from one draw to the next so
+/// that drawing frame after frame allocates nothing (a fresh 700×700 winner buffer a frame is
+/// 2 MB of new pages).
+#[derive(Default)]
+pub struct DrawScratch {
+    /// The pieces of the current draw.
+    pieces: Vec<Piece>,
+    /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
+    /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads.
+    winner: Vec<u32>,
+}
+
+const NO_WINNER: u32 = u32::MAX;
+
 /// Draws triangles into `fb`: coverage, the depth test (smaller NDC z wins, ties keep the
 /// earlier triangle), then `shade` once for each pixel's visible fragment. Triangle ids are
 /// their index in `triangles`. Non-finite, degenerate and fully clipped triangles are skipped
@@ -425,6 +478,20 @@ pub fn draw<I>(
     fb: &mut Framebuffer,
     triangles: I,
     settings: &RasterSettings,
+    shade: impl FnMut(&Fragment) -> Vec3,
+) -> DrawStats
+where
+    I: IntoIterator<Item = [ClipVertex; 3]>,
+{
+    draw_with(fb, &mut DrawScratch::default(), triangles, settings, shade)
+}
+
+/// [`draw`], reusing `scratch`'s memory for the pieces and the per-pixel winners.
+pub fn draw_with<I>(
+    fb: &mut Framebuffer,
+    scratch: &mut DrawScratch,
+    triangles: I,
+    settings: &RasterSettings,
     mut shade: impl FnMut(&Fragment) -> Vec3,
 ) -> DrawStats
 where
@@ -432,15 +499,20 @@ where
 {
     let mut stats = DrawStats::default();
     let (width, height) = (fb.width, fb.height);
+    let DrawScratch { pieces, winner } = scratch;
+    pieces.clear();
+    winner.resize(fb.depth.len(), NO_WINNER);
+    // The pixels pass 1 can touch: the union of the pieces' bounding boxes.
+    let mut touched: Option<PixelRect> = None;
     // Pass 1: visibility.
-    let mut pieces: Vec<(Prepared, Scan, usize)> = Vec::new();
-    let mut winner = vec![u32::MAX; fb.depth.len()];
     for (id, tri) in triangles.into_iter().enumerate() {
         stats.triangles += 1;
         match prepare(&tri, width, height, settings.cull) {
             Ok((prepared, clipped)) => {
                 stats.clipped += clipped as usize;
-                for piece in prepared {
+                for piece in &prepared {
+                    let Some(rect) = piece.screen.bounding_box(width, height) else { continue };
+                    touched = Some(touched.map_or(rect, |t| t.union(&rect)));
                     let k = pieces.len() as u32;
                     let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
                     piece.screen.for_each_covered(width, height, |x, y, bary_screen| {
@@ -454,19 +526,23 @@ where
                             winner[i] = k;
                         }
                     });
-                    pieces.push((piece, Scan::new(&piece.screen), id));
+                    let scan = Scan::new(&piece.screen);
+                    pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
                 }
             }
             Err(skip) => stats.count(skip),
         }
     }
-    // Pass 2: shading, once per covered pixel.
-    for y in 0..height {
-        for x in 0..width {
+    // Pass 2: shading, once per covered pixel, in the same order as a scan of the whole image.
+    let Some(rect) = touched else { return stats };
+    for y in rect.y0..=rect.y1 {
+        for x in rect.x0..=rect.x1 {
             let i = fb.index(x, y);
-            let Some((piece, scan, id)) = pieces.get(winner[i] as usize) else { continue };
+            let k = std::mem::replace(&mut winner[i], NO_WINNER);
+            let Some(piece) = pieces.get(k as usize) else { continue };
+            let scan = &piece.scan;
             // The same bits as pass 1 computed for this pixel.
-            let bary_screen = scan.at(&scan.row(y), x) * scan.inv_area;
+            let bary_screen = Vec3::from(scan.at(scan.row(y), x) * scan.inv_area);
             let (corrected, view_depth) = perspective_weights(bary_screen, piece.inv_w);
             let bary = match settings.interpolation {
                 Interpolation::Naive => bary_screen,
@@ -480,7 +556,7 @@ where
                 bary,
                 view_depth,
                 varyings: Varyings::weighted(&piece.varyings, bary),
-                triangle: *id,
+                triangle: piece.triangle,
                 vertices: &piece.varyings,
                 inv_w: piece.inv_w,
             };

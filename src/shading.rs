@@ -59,10 +59,16 @@ pub struct ShadingVectors {
 /// l, v, h and r² at point `p` for a light at `light` and an eye at `eye`.
 #[inline]
 pub fn shading_vectors(p: Vec3, light: Vec3, eye: Vec3) -> ShadingVectors {
+    shading_vectors_toward(p, light, (eye - p).normalize())
+}
+
+/// [`shading_vectors`] with the unit view vector `v` already known: v does not depend on the
+/// light, so [`blinn_phong`] computes it once for all of them.
+#[inline]
+fn shading_vectors_toward(p: Vec3, light: Vec3, v: Vec3) -> ShadingVectors {
     let to_light = light - p;
     let r2 = to_light.length_squared();
     let l = to_light / r2.sqrt();
-    let v = (eye - p).normalize();
     // (4.4) The half vector: halfway between the light and view directions.
     let h = (l + v).normalize();
     ShadingVectors { l, v, h, r2 }
@@ -78,7 +84,13 @@ pub fn blinn_phong_terms(
     ambient_intensity: Vec3,
     m: &Material,
 ) -> Terms {
-    let ShadingVectors { l, h, r2, .. } = shading_vectors(p, light.position, eye);
+    terms(n, shading_vectors(p, light.position, eye), light, ambient_intensity, m)
+}
+
+/// The three terms from the shading vectors.
+#[inline]
+fn terms(n: Vec3, sv: ShadingVectors, light: &Light, ambient_intensity: Vec3, m: &Material) -> Terms {
+    let ShadingVectors { l, h, r2, .. } = sv;
     let falloff = light.intensity / r2;
     Terms {
         // (4.1) La = ka·Ia
@@ -92,6 +104,9 @@ pub fn blinn_phong_terms(
 
 /// Blinn-Phong summed over `lights`, the ambient term counted once per light (as the course's
 /// framework does).
+// Always inlined: a shader passes constant lights and materials, and inlined, the repeated
+// divisions and products of those constants fold away.
+#[inline(always)]
 pub fn blinn_phong(
     p: Vec3,
     n: Vec3,
@@ -100,5 +115,10 @@ pub fn blinn_phong(
     ambient_intensity: Vec3,
     m: &Material,
 ) -> Vec3 {
-    lights.iter().map(|light| blinn_phong_terms(p, n, eye, light, ambient_intensity, m).sum()).sum()
+    let v = (eye - p).normalize();
+    let mut sum = Vec3::ZERO;
+    for light in lights {
+        sum += terms(n, shading_vectors_toward(p, light.position, v), light, ambient_intensity, m).sum();
+    }
+    sum
 }
