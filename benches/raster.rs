@@ -13,7 +13,9 @@ use glam::{Vec3, Vec4};
 
 use tutor::games101::{render, render_into, Frame, Inputs, Shader};
 use tutor::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use tutor::{draw, draw_with, ClipVertex, DrawScratch, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings};
+use tutor::{
+    draw, draw_with, ClipVertex, DrawScratch, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings,
+};
 
 const SIZE: u32 = 700;
 

@@ -36,7 +36,9 @@ pub use error::{Result, TutorError};
 pub use framebuffer::Framebuffer;
 pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
 pub use mesh::Mesh;
-pub use raster::{draw, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, RasterSettings, ScreenTriangle};
+pub use raster::{
+    draw, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, RasterSettings, ScreenTriangle,
+};
 pub use texture::{Filter, Texture};
 pub use varyings::{Interpolation, Varyings};
 pub use viewport::{image_row, image_row_of_pixel, screen_from_ndc, viewport};

@@ -141,25 +141,15 @@ impl ScreenTriangle {
 
     /// The bounding-box scan: calls `f(x, y, (α, β, γ))` for every covered pixel centre of a
     /// `width`×`height` image, bottom row first, left to right.
-    pub fn for_each_covered(&self, width: u32, height: u32, mut f: impl FnMut(u32, u32, Vec3)) {
+    pub fn for_each_covered(&self, width: u32, height: u32, f: impl FnMut(u32, u32, Vec3)) {
         let Some(rect) = self.bounding_box(width, height) else { return };
-        let scan = Scan::new(self);
-        for y in rect.y0..=rect.y1 {
-            let row = scan.row(y);
-            let mut entered = false;
-            for x in scan.first_column(row, rect.x0, rect.x1)..=rect.x1 {
-                let e = scan.at(row, x);
-                if scan.inside(e) {
-                    entered = true;
-                    f(x, y, Vec3::from(e * scan.inv_area));
-                } else if entered {
-                    // A triangle is convex: its pixels in a row are contiguous.
-                    break;
-                }
-            }
-        }
+        Scan::new(self).for_each_covered(rect, f);
     }
 }
+
+/// Boxes at least this wide find where each row's span starts before testing pixels; on
+/// narrower ones, testing the few pixels left of the span costs less than finding it.
+const SKIP_AHEAD_WIDTH: u32 = 32;
 
 /// The edge functions of (2.1) split into a part constant along a row and a part that varies
 /// with x, each already multiplied by the orientation so that interior values are positive.
@@ -212,24 +202,43 @@ impl Scan {
     /// covers rounding, so the exact test still decides every pixel it could cover.
     #[inline]
     fn first_column(&self, row: Vec3A, x0: u32, x1: u32) -> u32 {
-        let mut bound = f32::NEG_INFINITY;
-        for i in 0..3 {
-            let (k, o) = (self.slope_x[i], self.origin_x[i]);
-            if k < 0.0 {
-                bound = bound.max(o + row[i] / k);
-            }
-        }
+        // All three crossings at once; only the edges with k < 0 bound the span on the left.
+        let crossing = self.origin_x + row / self.slope_x;
+        let grows = self.slope_x.cmplt(Vec3A::ZERO);
+        let bound = Vec3A::select(grows, crossing, Vec3A::NEG_INFINITY).max_element();
         if !bound.is_finite() {
             return x0;
         }
         let slack = 1.0 + bound.abs() * 1e-5;
-        ((bound - 0.5 - slack).floor().max(x0 as f32) as u32).min(x1)
+        // Truncating a value clamped to x0 ≥ 0 is its floor: no call to `floor` on every row.
+        ((bound - 0.5 - slack).max(x0 as f32) as u32).min(x1)
     }
 
     /// (2.3) Inside every edge, or exactly on one that is a top or left edge.
     #[inline]
     fn inside(&self, e: Vec3A) -> bool {
         (e.cmpgt(Vec3A::ZERO) | (self.own & e.cmpge(Vec3A::ZERO))).all()
+    }
+
+    /// The scan of [`ScreenTriangle::for_each_covered`] over the pixels of `rect`.
+    #[inline]
+    fn for_each_covered(&self, rect: PixelRect, mut f: impl FnMut(u32, u32, Vec3)) {
+        let skip_ahead = rect.x1 - rect.x0 >= SKIP_AHEAD_WIDTH;
+        for y in rect.y0..=rect.y1 {
+            let row = self.row(y);
+            let start = if skip_ahead { self.first_column(row, rect.x0, rect.x1) } else { rect.x0 };
+            let mut entered = false;
+            for x in start..=rect.x1 {
+                let e = self.at(row, x);
+                if self.inside(e) {
+                    entered = true;
+                    f(x, y, Vec3::from(e * self.inv_area));
+                } else if entered {
+                    // A triangle is convex: its pixels in a row are contiguous.
+                    break;
+                }
+            }
+        }
     }
 }
 
@@ -352,14 +361,7 @@ pub type Pieces = ArrayVec<Prepared, 2>;
 /// Clip, divide by w, apply the viewport and set up edges: the pieces of one triangle ready to
 /// scan on a `width`×`height` image (one, two with a near-plane cut) and whether it was cut,
 /// or why there are none.
-// Inlined into `draw`, so that the pieces are built where they are used instead of copied out.
-#[inline]
-pub fn prepare(
-    tri: &[ClipVertex; 3],
-    width: u32,
-    height: u32,
-    cull: Cull,
-) -> Result<(Pieces, bool), Skip> {
+pub fn prepare(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Result<(Pieces, bool), Skip> {
     if !tri.iter().all(|v| v.p_clip.is_finite()) {
         return Err(Skip::NonFinite);
     }
@@ -515,7 +517,8 @@ where
                     touched = Some(touched.map_or(rect, |t| t.union(&rect)));
                     let k = pieces.len() as u32;
                     let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
-                    piece.screen.for_each_covered(width, height, |x, y, bary_screen| {
+                    let scan = Scan::new(&piece.screen);
+                    scan.for_each_covered(rect, |x, y, bary_screen| {
                         stats.fragments += 1;
                         // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
                         let z_ndc = bary_screen.dot(z);
@@ -526,7 +529,6 @@ where
                             winner[i] = k;
                         }
                     });
-                    let scan = Scan::new(&piece.screen);
                     pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
                 }
             }

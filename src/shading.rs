@@ -98,8 +98,27 @@ fn terms(n: Vec3, sv: ShadingVectors, light: &Light, ambient_intensity: Vec3, m:
         // (4.2) Ld = kd·(I/r²)·max(0, n·l)
         diffuse: m.kd * falloff * n.dot(l).max(0.0),
         // (4.3) Ls = ks·(I/r²)·max(0, n·h)^p
-        specular: m.ks * falloff * n.dot(h).max(0.0).powf(m.p),
+        specular: m.ks * falloff * specular_power(n.dot(h).max(0.0), m.p),
     }
+}
+
+/// `x^p` for the specular lobe, x in [0, 1]. A whole exponent below 2¹⁶ (the course's is 150)
+/// is raised by squaring in f64, exact to about 10⁻¹⁵, so the f32 it rounds to is the correctly
+/// rounded x^p: as accurate as `powf` or more, and inline instead of a library call.
+#[inline]
+fn specular_power(x: f32, p: f32) -> f32 {
+    if p.fract() != 0.0 || !(0.0..65536.0).contains(&p) {
+        return x.powf(p);
+    }
+    let (mut base, mut e, mut power) = (x as f64, p as u32, 1.0f64);
+    while e > 0 {
+        if e & 1 == 1 {
+            power *= base;
+        }
+        base *= base;
+        e >>= 1;
+    }
+    power as f32
 }
 
 /// Blinn-Phong summed over `lights`, the ambient term counted once per light (as the course's
