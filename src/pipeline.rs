@@ -115,5 +115,6 @@ pub fn triangles<'a>(
     mesh: &'a Mesh,
     vertices: &'a [ClipVertex],
 ) -> impl Iterator<Item = [ClipVertex; 3]> + 'a {
-    mesh.triangles.iter().map(move |t| t.map(|i| vertices[i as usize]))
+    let vertex = move |i: u32| vertices[i as usize];
+    mesh.triangles.iter().map(move |t| [vertex(t[0]), vertex(t[1]), vertex(t[2])])
 }

@@ -362,6 +362,21 @@ pub type Pieces = ArrayVec<Prepared, 2>;
 /// scan on a `width`×`height` image (one, two with a near-plane cut) and whether it was cut,
 /// or why there are none.
 pub fn prepare(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Result<(Pieces, bool), Skip> {
+    let mut pieces = Pieces::new();
+    let clipped = prepare_each(tri, width, height, cull, |piece| pieces.push(*piece))?;
+    Ok((pieces, clipped))
+}
+
+/// [`prepare`], handing each piece to `emit` where it is built: [`draw`] prepares every
+/// triangle of every frame, and a piece is some 300 bytes that need not be copied out.
+#[inline]
+fn prepare_each(
+    tri: &[ClipVertex; 3],
+    width: u32,
+    height: u32,
+    cull: Cull,
+    mut emit: impl FnMut(&Prepared),
+) -> Result<bool, Skip> {
     if !tri.iter().all(|v| v.p_clip.is_finite()) {
         return Err(Skip::NonFinite);
     }
@@ -377,7 +392,7 @@ pub fn prepare(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Re
     } else {
         tri
     };
-    let mut pieces = Pieces::new();
+    let mut emitted = false;
     let mut last_skip = Skip::Degenerate;
     for k in 1..polygon.len() - 1 {
         let piece = [&polygon[0], &polygon[k], &polygon[k + 1]];
@@ -394,12 +409,14 @@ pub fn prepare(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Re
             last_skip = Skip::Culled;
             continue;
         }
-        pieces.push(Prepared { screen, inv_w, varyings: piece.map(|v| v.varyings) });
+        let varyings = [piece[0].varyings, piece[1].varyings, piece[2].varyings];
+        emit(&Prepared { screen, inv_w, varyings });
+        emitted = true;
     }
-    if pieces.is_empty() {
+    if !emitted {
         return Err(last_skip);
     }
-    Ok((pieces, clipped))
+    Ok(clipped)
 }
 
 /// What the shader sees at one pixel.
@@ -506,32 +523,31 @@ where
     winner.resize(fb.depth.len(), NO_WINNER);
     // The pixels pass 1 can touch: the union of the pieces' bounding boxes.
     let mut touched: Option<PixelRect> = None;
-    // Pass 1: visibility.
-    for (id, tri) in triangles.into_iter().enumerate() {
+    // Pass 1: visibility. (The id is counted by hand: `enumerate` would copy each triangle.)
+    for tri in triangles {
+        let id = stats.triangles;
         stats.triangles += 1;
-        match prepare(&tri, width, height, settings.cull) {
-            Ok((prepared, clipped)) => {
-                stats.clipped += clipped as usize;
-                for piece in &prepared {
-                    let Some(rect) = piece.screen.bounding_box(width, height) else { continue };
-                    touched = Some(touched.map_or(rect, |t| t.union(&rect)));
-                    let k = pieces.len() as u32;
-                    let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
-                    let scan = Scan::new(&piece.screen);
-                    scan.for_each_covered(rect, |x, y, bary_screen| {
-                        stats.fragments += 1;
-                        // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
-                        let z_ndc = bary_screen.dot(z);
-                        let i = fb.index(x, y);
-                        if z_ndc < fb.depth[i] {
-                            fb.depth[i] = z_ndc;
-                            fb.id[i] = id as i32;
-                            winner[i] = k;
-                        }
-                    });
-                    pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
+        let prepared = prepare_each(&tri, width, height, settings.cull, |piece| {
+            let Some(rect) = piece.screen.bounding_box(width, height) else { return };
+            touched = Some(touched.map_or(rect, |t| t.union(&rect)));
+            let k = pieces.len() as u32;
+            let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
+            let scan = Scan::new(&piece.screen);
+            scan.for_each_covered(rect, |x, y, bary_screen| {
+                stats.fragments += 1;
+                // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
+                let z_ndc = bary_screen.dot(z);
+                let i = fb.index(x, y);
+                if z_ndc < fb.depth[i] {
+                    fb.depth[i] = z_ndc;
+                    fb.id[i] = id as i32;
+                    winner[i] = k;
                 }
-            }
+            });
+            pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
+        });
+        match prepared {
+            Ok(clipped) => stats.clipped += clipped as usize,
             Err(skip) => stats.count(skip),
         }
     }
