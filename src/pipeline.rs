@@ -116,5 +116,6 @@ pub fn triangles<'a>(
     vertices: &'a [ClipVertex],
 ) -> impl Iterator<Item = [ClipVertex; 3]> + 'a {
     let vertex = move |i: u32| vertices[i as usize];
+    // An array written out, not `t.map(vertex)`: that builds the 240 bytes through a copy.
     mesh.triangles.iter().map(move |t| [vertex(t[0]), vertex(t[1]), vertex(t[2])])
 }

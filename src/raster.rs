@@ -355,7 +355,7 @@ fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
 }
 
 /// The pieces of one triangle on screen: one, or two when the near plane cuts off a corner.
-/// A fixed-capacity list on the stack, since [`draw`] prepares every triangle of every frame.
+/// A fixed-capacity list on the stack, so preparing a triangle allocates nothing.
 pub type Pieces = ArrayVec<Prepared, 2>;
 
 /// Clip, divide by w, apply the viewport and set up edges: the pieces of one triangle ready to
@@ -477,7 +477,8 @@ pub struct DrawScratch {
     /// The pieces of the current draw.
     pieces: Vec<Piece>,
     /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
-    /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads.
+    /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
+    /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
     winner: Vec<u32>,
 }
 
@@ -519,7 +520,10 @@ where
     let mut stats = DrawStats::default();
     let (width, height) = (fb.width, fb.height);
     let DrawScratch { pieces, winner } = scratch;
+    let triangles = triangles.into_iter();
     pieces.clear();
+    // Room for a piece per triangle up front, instead of growing (and copying) as they come.
+    pieces.reserve(triangles.size_hint().0);
     winner.resize(fb.depth.len(), NO_WINNER);
     // The pixels pass 1 can touch: the union of the pieces' bounding boxes.
     let mut touched: Option<PixelRect> = None;
