@@ -12,7 +12,7 @@ use std::sync::Once;
 
 use glam::{Mat3, Mat4, Vec2, Vec3};
 
-use crate::compare::{compare_shifted, diff_image};
+use crate::compare::{diff_image, diff_stats};
 use crate::figure::{panels, with_colorbar, Panel};
 use crate::lesson::{Figure, Lesson, Number, Outcome, RunContext};
 use crate::shading::Light;
@@ -350,11 +350,11 @@ pub fn comparison_figure(
     let title = "Your functions against the reference";
     let (panel, diff, numbers, stopped) = match mine {
         Ok(img) => {
-            let c = compare_shifted(&reference, &img, 8, 0);
-            let differing = pixels_differing(&reference, &img);
+            let stats = diff_stats(&img, &reference, 8);
+            let differing = img.pixels().zip(reference.pixels()).filter(|(p, q)| p != q).count();
             let numbers = vec![
-                Number::new("PSNR yours vs reference", format_psnr(c.psnr)),
-                Number::new("pixels within 8/255", format!("{:.4}", share_within(&reference, &img, 8))),
+                Number::new("PSNR yours vs reference", format_psnr(stats.psnr)),
+                Number::new("pixels within 8/255", format!("{:.4}", stats.share_within_all)),
                 Number::new("pixels that differ at all", differing),
             ];
             let diff = with_colorbar(&diff_image(&img, &reference), (0.0, 32.0), "|Δ| /255");
@@ -396,20 +396,6 @@ fn format_psnr(psnr: f64) -> String {
     }
 }
 
-/// The share of all pixels within `tol` on every channel.
-pub fn share_within(a: &image::RgbImage, b: &image::RgbImage, tol: u8) -> f64 {
-    let n = a.pixels().zip(b.pixels()).filter(|(p, q)| max_channel_diff(p.0, q.0) <= tol as u32).count();
-    n as f64 / (a.width() as f64 * a.height() as f64).max(1.0)
-}
-
-fn pixels_differing(a: &image::RgbImage, b: &image::RgbImage) -> usize {
-    a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count()
-}
-
-fn max_channel_diff(p: [u8; 3], q: [u8; 3]) -> u32 {
-    (0..3).map(|k| (p[k] as i32 - q[k] as i32).unsigned_abs()).max().unwrap_or(0)
-}
-
 /// What a hint search found: the first suspect whose value matches the learner's.
 pub fn suspect<'a, T>(
     actual: &T,
@@ -422,15 +408,6 @@ pub fn suspect<'a, T>(
 /// Whether two vectors agree to `tol` on every component (and are finite).
 pub fn close3(a: Vec3, b: Vec3, tol: f32) -> bool {
     a.is_finite() && b.is_finite() && (a - b).abs().max_element() <= tol
-}
-
-/// Whether two matrices agree to `tol` on every entry (relative to the larger entry).
-pub fn close_mat4(a: &Mat4, b: &Mat4, tol: f32) -> bool {
-    let scale = b.to_cols_array().iter().fold(1.0f32, |m, x| m.max(x.abs()));
-    a.to_cols_array()
-        .iter()
-        .zip(b.to_cols_array())
-        .all(|(x, y)| x.is_finite() && (x - y).abs() <= tol * scale)
 }
 
 /// Whether two 3×3 matrices agree to `tol` on every entry.

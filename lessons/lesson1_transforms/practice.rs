@@ -4,7 +4,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use super::scene::{Scene, BACKGROUND, FAR, FOV_Y, NEAR};
+use super::scene::{frustum_corners, Projection, Scene, BACKGROUND, FAR, FOV_Y, NEAR};
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{mat4_rows, v3, Exercise, Implementation, PracticeCheck, Task};
@@ -137,18 +137,6 @@ fn viewport_maps_ndc_corners_to_the_screen_corners(imp: &Implementation) -> Outc
     )
 }
 
-/// The corners of the frustum in view space: near ones first, each (±r, ±t, −d).
-fn frustum_corners(f: &Frustum) -> Vec<(Vec3, Vec3)> {
-    let mut out = Vec::new();
-    for (d, z_ndc) in [(f.near, -1.0), (f.far, 1.0)] {
-        let k = d / f.near;
-        for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
-            out.push((Vec3::new(sx * f.r * k, sy * f.t * k, -d), Vec3::new(sx, sy, z_ndc)));
-        }
-    }
-    out
-}
-
 /// What is wrong with a projection matrix, judged by where it sends a few view-space points.
 fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) -> String {
     let f = Frustum::from_fov(fov, aspect, near, far);
@@ -219,7 +207,10 @@ fn perspective_maps_the_frustum_corners_onto_the_cube(imp: &Implementation) -> O
     let m = (imp.perspective)(fov, aspect, near, far);
     let f = Frustum::from_fov(fov, aspect, near, far);
     let mut worst = (0.0f32, Vec3::ZERO, Vec3::ZERO, Vec3::ZERO);
-    for (p, expected) in frustum_corners(&f) {
+    // The scene's corner order: (l, b), (r, b), (r, t), (l, t) on the near plane, then the far.
+    let cube = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+    for (k, p) in frustum_corners(&f, Projection::Perspective).into_iter().enumerate() {
+        let expected = Vec3::new(cube[k % 4].0, cube[k % 4].1, if k < 4 { -1.0 } else { 1.0 });
         let c = m * p.extend(1.0);
         let got = c.truncate() / c.w;
         let err = if got.is_finite() { (got - expected).abs().max_element() } else { f32::INFINITY };

@@ -100,7 +100,10 @@ fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
 }
 
 fn compare(b: Vec3, w: Vec3, imp: &Implementation) -> Outcome {
-    let expected = perspective_weights(b, w);
+    compare_with(b, w, perspective_weights(b, w), imp)
+}
+
+fn compare_with(b: Vec3, w: Vec3, expected: Vec3, imp: &Implementation) -> Outcome {
     let actual = (imp.perspective_weights)(b, w);
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
@@ -116,10 +119,7 @@ fn weights_match_hand_computed_values(imp: &Implementation) -> Outcome {
     // q = (0.2/1, 0.3/2, 0.5/4) = (0.2, 0.15, 0.125), sum 0.475.
     let b = Vec3::new(0.2, 0.3, 0.5);
     let w = Vec3::new(1.0, 2.0, 4.0);
-    let o = compare(b, w, imp);
-    let by_hand = Vec3::new(0.2, 0.15, 0.125) / 0.475;
-    debug_assert!(close3(perspective_weights(b, w), by_hand, 1e-6));
-    o
+    compare_with(b, w, Vec3::new(0.2, 0.15, 0.125) / 0.475, imp)
 }
 
 fn weights_sum_to_one(imp: &Implementation) -> Outcome {
