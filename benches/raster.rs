@@ -7,6 +7,7 @@
 //! reuses the draw's scratch memory.
 
 use std::path::Path;
+use tutor::Reference;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{Vec3, Vec4};
@@ -49,7 +50,7 @@ fn fill_rate(c: &mut Criterion) {
             |bench, settings| {
                 bench.iter(|| {
                     clear(&mut fb);
-                    draw_with(&mut fb, &mut scratch, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
+                    draw_with(&Reference, &mut fb, &mut scratch, quad, settings, |_| Vec3::new(0.8, 0.6, 0.2))
                 })
             },
         );
@@ -68,7 +69,7 @@ fn mesh_triangles(c: &mut Criterion) {
     let mut fb = Framebuffer::new(SIZE, SIZE);
     let settings = RasterSettings::default();
     let shade = |frag: &tutor::Fragment| frag.varyings.normal.normalize_or_zero() * 0.5 + Vec3::splat(0.5);
-    let once = draw(&mut fb, triangles(&mesh, &vertex_stage(&mesh, &m)), &settings, shade);
+    let once = draw(&Reference, &mut fb, triangles(&mesh, &vertex_stage(&mesh, &m)), &settings, shade);
     let covered = fb.covered_count() as f64 / (SIZE * SIZE) as f64;
     eprintln!(
         "sphere: {} triangles, {} drawn fragments, {} shaded, {:.0}% of the pixels covered",
@@ -87,7 +88,7 @@ fn mesh_triangles(c: &mut Criterion) {
         bench.iter(|| {
             clear(&mut fb);
             let vertices = vertex_stage(&mesh, &m);
-            draw_with(&mut fb, &mut scratch, triangles(&mesh, &vertices), &settings, shade)
+            draw_with(&Reference, &mut fb, &mut scratch, triangles(&mesh, &vertices), &settings, shade)
         })
     });
     group.finish();

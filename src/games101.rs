@@ -10,9 +10,10 @@ use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{draw_with, DrawScratch, DrawStats, Fragment, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
-use crate::tangent::{course_tbn, height, height_differences, perturbed_normal};
+use crate::stages::{Reference, Stages};
+use crate::tangent::{height_differences_with, height_with};
 use crate::texture::Texture;
-use crate::transform::{perspective, rotate_y, scale, translate, Frustum};
+use crate::transform::{rotate_y, scale, translate};
 use crate::varyings::Interpolation;
 
 /// The assignment's five fragment shaders.
@@ -95,11 +96,16 @@ impl Default for Frame {
 
 /// The model, view and projection of the assignment.
 pub fn matrices(frame: &Frame) -> Matrices {
+    matrices_with(&Reference, frame)
+}
+
+/// [`matrices`] with the projection of `stages` ([`Stages::perspective`]).
+pub fn matrices_with<S: Stages + ?Sized>(stages: &S, frame: &Frame) -> Matrices {
     let aspect = frame.width as f32 / frame.height as f32;
     Matrices {
         world_from_model: rotate_y(frame.angle) * scale(Vec3::splat(2.5)),
         view_from_world: translate(-EYE),
-        clip_from_view: perspective(&Frustum::from_fov(45.0, aspect, 0.1, 50.0)),
+        clip_from_view: stages.perspective(45.0, aspect, 0.1, 50.0),
     }
 }
 
@@ -134,13 +140,23 @@ fn material(kd: Vec3) -> Material {
 /// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`, and
 /// the height there.
 #[inline]
-fn bumped(map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
-    let (d_u, d_v) = height_differences(map, uv, KH, KN);
-    (perturbed_normal(course_tbn(n), d_u, d_v), height(map, uv))
+fn bumped<S: Stages + ?Sized>(stages: &S, map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
+    let (d_u, d_v) = height_differences_with(stages, map, uv, KH, KN);
+    (stages.perturbed_normal(stages.tbn(n), d_u, d_v), height_with(stages, map, uv))
 }
 
 /// Renders one frame with one shader.
 pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered> {
+    render_with(&Reference, shader, inputs, frame)
+}
+
+/// [`render`] with the stages of `stages`.
+pub fn render_with<S: Stages + ?Sized>(
+    stages: &S,
+    shader: Shader,
+    inputs: Inputs,
+    frame: &Frame,
+) -> Result<Rendered> {
     let mut rendered = Rendered {
         // Empty, so that `render_into` allocates it at the frame's size.
         framebuffer: Framebuffer::new(0, 0),
@@ -148,7 +164,7 @@ pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered>
         bad_normals: 0,
         scratch: DrawScratch::default(),
     };
-    render_into(shader, inputs, frame, &mut rendered)?;
+    render_into_with(stages, shader, inputs, frame, &mut rendered)?;
     Ok(rendered)
 }
 
@@ -156,6 +172,17 @@ pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered>
 /// allocated anew if the size changed) and the draw's scratch is reused, so frame after frame
 /// takes no fresh pages. The result is the one [`render`] returns.
 pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut Rendered) -> Result<()> {
+    render_into_with(&Reference, shader, inputs, frame, target)
+}
+
+/// [`render_into`] with the stages of `stages`.
+pub fn render_into_with<S: Stages + ?Sized>(
+    stages: &S,
+    shader: Shader,
+    inputs: Inputs,
+    frame: &Frame,
+    target: &mut Rendered,
+) -> Result<()> {
     if shader.needs_uvs() {
         inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
     }
@@ -169,7 +196,7 @@ pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut R
         }
         _ => None,
     };
-    let m = matrices(frame);
+    let m = matrices_with(stages, frame);
     let mut vertices = vertex_stage(inputs.mesh, &m);
     for v in &mut vertices {
         v.varyings.color = VERTEX_COLOR;
@@ -183,7 +210,7 @@ pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut R
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
     let tris = triangles(inputs.mesh, &vertices);
-    let stats = draw_with(fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
+    let stats = draw_with(stages, fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
         let n = frag.varyings.normal.normalize();
         if !n.is_finite() {
             bad_normals += 1;
@@ -193,18 +220,18 @@ pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut R
         let uv = frag.varyings.uv;
         match shader {
             Shader::Normal => (n + Vec3::ONE) / 2.0,
-            Shader::Phong => blinn_phong(p, n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color)),
+            Shader::Phong => blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color)),
             Shader::Texture => {
-                let kd = texture.map_or(Vec3::ZERO, |t| t.nearest(uv).truncate());
-                blinn_phong(p, n, EYE, &LIGHTS, AMBIENT, &material(kd))
+                let kd = texture.map_or(Vec3::ZERO, |t| t.nearest_with(stages, uv).truncate());
+                blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(kd))
             }
-            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| bumped(map, n, uv).0),
+            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv).0),
             Shader::Displacement => {
                 let Some(map) = height_map else { return Vec3::ZERO };
-                let (n_bumped, h) = bumped(map, n, uv);
+                let (n_bumped, h) = bumped(stages, map, n, uv);
                 // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
-                let p = p + KN * n * h;
-                blinn_phong(p, n_bumped, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
+                let p = stages.displaced_point(p, n, n_bumped, KN, h);
+                blinn_phong(stages, p, n_bumped, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
             }
         }
     });

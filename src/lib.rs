@@ -24,6 +24,7 @@ pub mod render_cmd;
 pub mod report;
 pub mod scene_file;
 pub mod shading;
+pub mod stages;
 pub mod subdivide;
 pub mod tangent;
 pub mod text;
@@ -47,6 +48,7 @@ pub use mesh::Mesh;
 pub use raster::{
     draw, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, RasterSettings, ScreenTriangle,
 };
+pub use stages::{Reference, Stage, StageSet, Stages};
 pub use texture::{Filter, Texture};
 pub use varyings::{Interpolation, Varyings};
 pub use viewport::{image_row, image_row_of_pixel, screen_from_ndc, viewport};

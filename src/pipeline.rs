@@ -5,7 +5,8 @@ use glam::{Mat4, Vec3};
 
 use crate::mesh::Mesh;
 use crate::raster::ClipVertex;
-use crate::transform::{look_at, normal_matrix, perspective, Frustum};
+use crate::stages::{Reference, Stages};
+use crate::transform::{look_at, normal_matrix, Frustum};
 use crate::varyings::Varyings;
 
 /// A camera: where it is, what it looks at, and its frustum.
@@ -43,7 +44,12 @@ impl Camera {
 
     /// `clip_from_view` for an image of `aspect` = W/H.
     pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
-        perspective(&self.frustum(aspect))
+        self.clip_from_view_with(&Reference, aspect)
+    }
+
+    /// `clip_from_view` by the projection of `stages` ([`Stages::perspective`]).
+    pub fn clip_from_view_with<S: Stages + ?Sized>(&self, stages: &S, aspect: f32) -> Mat4 {
+        stages.perspective(self.fov_y, aspect, self.near, self.far)
     }
 }
 
@@ -61,10 +67,20 @@ pub struct Matrices {
 impl Matrices {
     /// The matrices of `camera` on an image of `aspect`, with a model matrix.
     pub fn new(world_from_model: Mat4, camera: &Camera, aspect: f32) -> Matrices {
+        Matrices::new_with(&Reference, world_from_model, camera, aspect)
+    }
+
+    /// [`Matrices::new`] with the projection of `stages`.
+    pub fn new_with<S: Stages + ?Sized>(
+        stages: &S,
+        world_from_model: Mat4,
+        camera: &Camera,
+        aspect: f32,
+    ) -> Matrices {
         Matrices {
             world_from_model,
             view_from_world: camera.view_from_world(),
-            clip_from_view: camera.clip_from_view(aspect),
+            clip_from_view: camera.clip_from_view_with(stages, aspect),
         }
     }
 

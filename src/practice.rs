@@ -4,6 +4,7 @@
 //! pointers, [`Implementation`]. A `todo!()` or a panic in the learner's code is caught and
 //! reported as a message, never as a panic trace.
 
+use crate::stages::Reference;
 use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::panic::{self, AssertUnwindSafe};
@@ -501,13 +502,19 @@ pub fn course_picture(
     }
     let mut fb = crate::framebuffer::Framebuffer::new(width, height);
     let settings = crate::raster::RasterSettings::default();
-    crate::raster::draw(&mut fb, crate::pipeline::triangles(mesh, &vertices), &settings, |frag| {
-        let n = frag.varyings.normal.normalize();
-        if n.is_finite() {
-            shade(frag, n)
-        } else {
-            Vec3::ZERO
-        }
-    });
+    crate::raster::draw(
+        &Reference,
+        &mut fb,
+        crate::pipeline::triangles(mesh, &vertices),
+        &settings,
+        |frag| {
+            let n = frag.varyings.normal.normalize();
+            if n.is_finite() {
+                shade(frag, n)
+            } else {
+                Vec3::ZERO
+            }
+        },
+    );
     fb.to_image()
 }

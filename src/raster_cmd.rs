@@ -7,6 +7,7 @@
 //! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Only the near
 //! plane clips (CONVENTIONS.md), so geometry beyond the far plane is drawn with depth > 1.
 
+use crate::stages::Reference;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
@@ -107,7 +108,7 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
     let mut persp = vec![Vec4::ZERO; n];
     let mut naive = vec![Vec4::ZERO; n];
     let settings = RasterSettings { interpolation: Interpolation::PerspectiveCorrect, cull: Cull::None };
-    let stats = raster::draw(&mut fb, scene.triangles.iter().copied(), &settings, |frag| {
+    let stats = raster::draw(&Reference, &mut fb, scene.triangles.iter().copied(), &settings, |frag| {
         let i = frag.y as usize * width as usize + frag.x as usize;
         // (3.2) The draw's own weights are the perspective-correct ones ...
         persp[i] = frag.varyings.attr;

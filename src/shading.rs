@@ -2,6 +2,8 @@
 
 use glam::Vec3;
 
+use crate::stages::Stages;
+
 /// A point light.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light {
@@ -59,13 +61,7 @@ pub struct ShadingVectors {
 /// l, v, h and r² at point `p` for a light at `light` and an eye at `eye`.
 #[inline]
 pub fn shading_vectors(p: Vec3, light: Vec3, eye: Vec3) -> ShadingVectors {
-    shading_vectors_toward(p, light, (eye - p).normalize())
-}
-
-/// [`shading_vectors`] with the unit view vector `v` already known: v does not depend on the
-/// light, so [`blinn_phong`] computes it once for all of them.
-#[inline]
-fn shading_vectors_toward(p: Vec3, light: Vec3, v: Vec3) -> ShadingVectors {
+    let v = (eye - p).normalize();
     let to_light = light - p;
     let r2 = to_light.length_squared();
     let l = to_light / r2.sqrt();
@@ -74,9 +70,11 @@ fn shading_vectors_toward(p: Vec3, light: Vec3, v: Vec3) -> ShadingVectors {
     ShadingVectors { l, v, h, r2 }
 }
 
-/// The three Blinn-Phong terms of one light at point `p` with unit normal `n`.
+/// The three Blinn-Phong terms of one light at point `p` with unit normal `n`, each from its
+/// stage: (4.1) [`Stages::ambient`], (4.2) [`Stages::diffuse`], (4.3) [`Stages::specular`].
 #[inline]
-pub fn blinn_phong_terms(
+pub fn blinn_phong_terms<S: Stages + ?Sized>(
+    stages: &S,
     p: Vec3,
     n: Vec3,
     eye: Vec3,
@@ -84,21 +82,10 @@ pub fn blinn_phong_terms(
     ambient_intensity: Vec3,
     m: &Material,
 ) -> Terms {
-    terms(n, shading_vectors(p, light.position, eye), light, ambient_intensity, m)
-}
-
-/// The three terms from the shading vectors.
-#[inline]
-fn terms(n: Vec3, sv: ShadingVectors, light: &Light, ambient_intensity: Vec3, m: &Material) -> Terms {
-    let ShadingVectors { l, h, r2, .. } = sv;
-    let falloff = light.intensity / r2;
     Terms {
-        // (4.1) La = ka·Ia
-        ambient: m.ka * ambient_intensity,
-        // (4.2) Ld = kd·(I/r²)·max(0, n·l)
-        diffuse: m.kd * falloff * n.dot(l).max(0.0),
-        // (4.3) Ls = ks·(I/r²)·max(0, n·h)^p
-        specular: m.ks * falloff * specular_power(n.dot(h).max(0.0), m.p),
+        ambient: stages.ambient(m.ka, ambient_intensity),
+        diffuse: stages.diffuse(m.kd, light, p, n),
+        specular: stages.specular(m.ks, m.p, light, p, n, eye),
     }
 }
 
@@ -107,7 +94,7 @@ fn terms(n: Vec3, sv: ShadingVectors, light: &Light, ambient_intensity: Vec3, m:
 /// rounded: as accurate as `powf` or more (for p = 150 they differ by one ulp on 21 549 of the
 /// 1.07·10⁹ floats in [0, 1], where glibc's `powf` is the one off), and inline, not a call.
 #[inline]
-fn specular_power(x: f32, p: f32) -> f32 {
+pub fn specular_power(x: f32, p: f32) -> f32 {
     if p.fract() != 0.0 || !(0.0..65536.0).contains(&p) {
         return x.powf(p);
     }
@@ -125,9 +112,11 @@ fn specular_power(x: f32, p: f32) -> f32 {
 /// Blinn-Phong summed over `lights`, the ambient term counted once per light (as the course's
 /// framework does).
 // Always inlined: a shader passes constant lights and materials, and inlined, the repeated
-// divisions and products of those constants fold away.
+// divisions and products of those constants fold away, and so do the vectors the diffuse and
+// specular stages both compute.
 #[inline(always)]
-pub fn blinn_phong(
+pub fn blinn_phong<S: Stages + ?Sized>(
+    stages: &S,
     p: Vec3,
     n: Vec3,
     eye: Vec3,
@@ -135,10 +124,9 @@ pub fn blinn_phong(
     ambient_intensity: Vec3,
     m: &Material,
 ) -> Vec3 {
-    let v = (eye - p).normalize();
     let mut sum = Vec3::ZERO;
     for light in lights {
-        sum += terms(n, shading_vectors_toward(p, light.position, v), light, ambient_intensity, m).sum();
+        sum += blinn_phong_terms(stages, p, n, eye, light, ambient_intensity, m).sum();
     }
     sum
 }

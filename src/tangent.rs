@@ -5,6 +5,7 @@
 use glam::{Mat3, Vec2, Vec3, Vec4};
 
 use crate::mesh::Mesh;
+use crate::stages::{Reference, Stages};
 use crate::texture::Texture;
 
 /// (6.4) The course's frame from the normal n = (x, y, z):
@@ -53,19 +54,37 @@ pub fn perturbed_normal(tbn: Mat3, d_u: f32, d_v: f32) -> Vec3 {
 /// (0 to 255·√3 ≈ 441.7), the same lookup as the GAMES101 bump shader.
 #[inline]
 pub fn height(map: &Texture, uv: Vec2) -> f32 {
+    height_with(&Reference, map, uv)
+}
+
+/// [`height`] with the texel lookup of `stages`.
+#[inline]
+pub fn height_with<S: Stages + ?Sized>(stages: &S, map: &Texture, uv: Vec2) -> f32 {
     // (6.1) h(u, v) = |(R, G, B)|, each channel 0–255.
-    map.nearest(uv).truncate().length() * 255.0
+    map.nearest_with(stages, uv).truncate().length() * 255.0
 }
 
 /// (6.2) The course's height differences `(dU, dV)` at `uv`: one texel further along u and
 /// along v (a step of 1/w and 1/h in uv, not 1), minus the height here, scaled by kh·kn.
 #[inline]
 pub fn height_differences(map: &Texture, uv: Vec2, kh: f32, kn: f32) -> (f32, f32) {
+    height_differences_with(&Reference, map, uv, kh, kn)
+}
+
+/// [`height_differences`] with the texel lookup of `stages`.
+#[inline]
+pub fn height_differences_with<S: Stages + ?Sized>(
+    stages: &S,
+    map: &Texture,
+    uv: Vec2,
+    kh: f32,
+    kn: f32,
+) -> (f32, f32) {
     let (w, h) = (map.width as f32, map.height as f32);
-    let h0 = height(map, uv);
+    let h0 = height_with(stages, map, uv);
     // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
-    let d_u = kh * kn * (height(map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
-    let d_v = kh * kn * (height(map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
+    let d_u = kh * kn * (height_with(stages, map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
+    let d_v = kh * kn * (height_with(stages, map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
     (d_u, d_v)
 }
 

@@ -6,6 +6,7 @@ use std::path::Path;
 use glam::{Vec2, Vec4};
 
 use crate::error::{Result, TutorError};
+use crate::stages::{Reference, Stages};
 
 /// An RGBA texture of linear floats in [0, 1], rows top-down as the image stores them.
 #[derive(Clone, Debug)]
@@ -16,6 +17,23 @@ pub struct Texture {
     pub height: u32,
     /// Texels, row 0 at the top.
     pub texels: Vec<Vec4>,
+}
+
+/// What a lookup reads at an index outside the texture: magenta, a colour no lesson texture has.
+pub const OUT_OF_RANGE: Vec4 = Vec4::new(1.0, 0.0, 1.0, 1.0);
+
+/// (5.1), (5.2) The texel (column, row) of a `width`×`height` texture that holds (u, v), row 0
+/// at the top: u and v clamped to [0, 1], column `floor(u·W)`, row `floor((1 − v)·H)`, each
+/// at most W − 1 and H − 1.
+#[inline]
+pub fn texel_index(uv: Vec2, width: u32, height: u32) -> (u32, u32) {
+    // (5.1) u and v clamped to [0, 1]
+    let u = uv.x.clamp(0.0, 1.0);
+    let v = uv.y.clamp(0.0, 1.0);
+    // (5.2) v runs bottom to top, image rows top to bottom.
+    let col = (u * width as f32).floor() as i64;
+    let row = ((1.0 - v) * height as f32).floor() as i64;
+    (col.min(width as i64 - 1).max(0) as u32, row.min(height as i64 - 1).max(0) as u32)
 }
 
 /// How a texture is filtered.
@@ -54,18 +72,24 @@ impl Texture {
     /// (5.1) The texel that holds (u, v): column `floor(u·W)`, row `floor((1 − v)·H)`, with u
     /// and v clamped to [0, 1] and the index clamped to the image.
     pub fn texel_index(&self, uv: Vec2) -> (i64, i64) {
-        let u = uv.x.clamp(0.0, 1.0);
-        let v = uv.y.clamp(0.0, 1.0);
-        // (5.2) v runs bottom to top, image rows top to bottom.
-        let col = (u * self.width as f32).floor() as i64;
-        let row = ((1.0 - v) * self.height as f32).floor() as i64;
-        (col.min(self.width as i64 - 1), row.min(self.height as i64 - 1))
+        let (col, row) = texel_index(uv, self.width, self.height);
+        (col as i64, row as i64)
     }
 
     /// Nearest-texel lookup.
     pub fn nearest(&self, uv: Vec2) -> Vec4 {
-        let (i, j) = self.texel_index(uv);
-        self.texel(i, j)
+        self.nearest_with(&Reference, uv)
+    }
+
+    /// Nearest-texel lookup through the [`Stages::texel_index`] of `stages`. An index outside
+    /// the texture (a learner's, say) reads magenta, [`OUT_OF_RANGE`], instead of a texel.
+    #[inline]
+    pub fn nearest_with<S: Stages + ?Sized>(&self, stages: &S, uv: Vec2) -> Vec4 {
+        let (i, j) = stages.texel_index(uv, self.width, self.height);
+        if i >= self.width || j >= self.height {
+            return OUT_OF_RANGE;
+        }
+        self.texels[j as usize * self.width as usize + i as usize]
     }
 
     /// (5.3) Bilinear lookup: texel centres at +0.5, clamped to the edge.

@@ -112,7 +112,10 @@ fn every_formula_tag_is_implemented_in_the_code() {
         include_str!("../src/transform.rs"),
         include_str!("../src/viewport.rs"),
         include_str!("../src/pipeline.rs"),
-        include_str!("../src/raster.rs"),
+        include_str!("../src/raster/clip.rs"),
+        include_str!("../src/raster/coverage.rs"),
+        include_str!("../src/raster/scan.rs"),
+        include_str!("../src/raster/draw.rs"),
     ]
     .concat();
     for f in Transforms.explanation().formulas {

@@ -99,7 +99,10 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
         include_str!("../lessons/lesson2_coverage/scan.rs"),
         include_str!("../lessons/lesson2_coverage/checkpoints.rs"),
         include_str!("../lessons/lesson2_coverage/tiling.rs"),
-        include_str!("../src/raster.rs"),
+        include_str!("../src/raster/clip.rs"),
+        include_str!("../src/raster/coverage.rs"),
+        include_str!("../src/raster/scan.rs"),
+        include_str!("../src/raster/draw.rs"),
     ]
     .join("\n");
     for f in Coverage.explanation().formulas {

@@ -53,14 +53,15 @@ fn every_checkpoint_has_a_test() {
 #[test]
 fn every_formula_converts_to_mathml_and_is_tagged_in_the_shading_code() {
     let lesson = tutor::lessons::find("lesson4").unwrap();
-    let shading = include_str!("../src/shading.rs");
+    // The terms are the stages' reference bodies; the half vector is in the shading code.
+    let shading = [include_str!("../src/shading.rs"), include_str!("../src/stages.rs")].join("\n");
     for f in lesson.explanation().formulas {
         let m = latex2mathml::latex_to_mathml(f.tex, latex2mathml::DisplayStyle::Block)
             .unwrap_or_else(|e| panic!("({}) {} does not convert: {e}", f.tag, f.tex));
         assert!(!m.contains('\\'), "({}) left a raw LaTeX command in the MathML: {m}", f.tag);
         assert!(
             shading.contains(&format!("// ({})", f.tag)),
-            "({}) has no `// ({})` line in src/shading.rs",
+            "({}) has no `// ({})` line in src/shading.rs or src/stages.rs",
             f.tag,
             f.tag
         );

@@ -3,6 +3,7 @@
 
 use glam::{Vec3, Vec4};
 use tutor::raster::{prepare, Skip};
+use tutor::Reference;
 use tutor::*;
 
 fn vertex(p: Vec4) -> ClipVertex {
@@ -26,7 +27,7 @@ fn a_triangle_crossing_the_near_plane_is_clipped_not_wrapped() {
     assert!(clipped);
     assert_eq!(pieces.len(), 2, "a triangle with one vertex behind the near plane becomes a quad");
     let mut fb = Framebuffer::new(64, 64);
-    let stats = draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
     assert_eq!(stats.clipped, 1);
     // The floor is below the eye (y = −0.5), so every covered pixel is in the bottom half.
     let covered: Vec<(u32, u32)> =
@@ -44,7 +45,7 @@ fn a_triangle_entirely_behind_the_near_plane_is_skipped_and_counted() {
             .map(vertex);
     assert_eq!(prepare(&tri, 8, 8, Cull::None).err(), Some(Skip::BehindNear));
     let mut fb = Framebuffer::new(8, 8);
-    let stats = draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
     assert_eq!((stats.behind_near, fb.covered_count()), (1, 0));
 }
 
@@ -53,7 +54,7 @@ fn nan_and_degenerate_triangles_are_skipped_and_counted() {
     let nan = ndc_triangle((f32::NAN, 0.0), (1.0, 0.0), (0.0, 1.0), 0.0);
     let flat = ndc_triangle((-1.0, -1.0), (0.0, 0.0), (1.0, 1.0), 0.0);
     let mut fb = Framebuffer::new(8, 8);
-    let stats = draw(&mut fb, [nan, flat], &RasterSettings::default(), |_| Vec3::ONE);
+    let stats = draw(&Reference, &mut fb, [nan, flat], &RasterSettings::default(), |_| Vec3::ONE);
     assert_eq!((stats.non_finite, stats.degenerate, stats.skipped()), (1, 1, 2));
     assert_eq!(fb.covered_count(), 0);
 }
@@ -65,7 +66,7 @@ fn the_nearer_fragment_wins_and_ties_keep_the_earlier_triangle() {
     let tie = ndc_triangle((-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0), -0.5);
     let mut fb = Framebuffer::new(4, 4);
     let ids = [Vec3::X, Vec3::Y, Vec3::Z];
-    draw(&mut fb, [far, near, tie], &RasterSettings::default(), |f| ids[f.triangle]);
+    draw(&Reference, &mut fb, [far, near, tie], &RasterSettings::default(), |f| ids[f.triangle]);
     assert!(fb.id.iter().all(|&i| i == 1), "{:?}", fb.id);
     assert!(fb.depth.iter().all(|&d| (d + 0.5).abs() < 1e-6));
 }
@@ -76,7 +77,7 @@ fn back_face_culling_drops_clockwise_triangles_only() {
     let cw = ndc_triangle((1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), 0.0);
     let settings = RasterSettings { cull: Cull::Back, ..Default::default() };
     let mut fb = Framebuffer::new(8, 8);
-    let stats = draw(&mut fb, [ccw, cw], &settings, |_| Vec3::ONE);
+    let stats = draw(&Reference, &mut fb, [ccw, cw], &settings, |_| Vec3::ONE);
     // The lower-left half of 8×8: 28 centres strictly inside; the 8 on the hypotenuse belong
     // to it only if it were a top or left edge, and a right edge is neither.
     assert_eq!((stats.culled, fb.covered_count()), (1, 28));
@@ -87,7 +88,7 @@ fn screen_row_zero_is_the_bottom_row_of_the_written_image() {
     // A triangle covering only the bottom screen row's first pixel.
     let tri = ndc_triangle((-1.0, -1.0), (-0.5, -1.0), (-1.0, -0.5), 0.0);
     let mut fb = Framebuffer::new(8, 8);
-    draw(&mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
     let img = fb.to_image();
     assert_eq!(img.get_pixel(0, 7).0, [255, 255, 255], "screen (0, 0) is image row H − 1");
     assert_eq!(img.get_pixel(0, 0).0, [0, 0, 0]);

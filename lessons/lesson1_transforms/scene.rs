@@ -1,6 +1,7 @@
 //! The lesson's scene: one model, one camera, the four matrices of the chain, and one vertex
 //! followed through every space by hand, exactly as the rasterizer's vertex stage does it.
 
+use crate::stages::Reference;
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::framebuffer::Framebuffer;
@@ -159,7 +160,7 @@ pub fn render_normals(mesh: &Mesh, m: &Matrices, width: u32, height: u32) -> Fra
     let mut fb = Framebuffer::new(width, height);
     fb.clear_color(BACKGROUND);
     let vertices = vertex_stage(mesh, m);
-    draw(&mut fb, triangles(mesh, &vertices), &RasterSettings::default(), |frag| {
+    draw(&Reference, &mut fb, triangles(mesh, &vertices), &RasterSettings::default(), |frag| {
         (frag.varyings.normal.normalize_or_zero() + Vec3::ONE) * 0.5
     });
     fb

@@ -2,6 +2,7 @@
 //! functions (those on whole meshes are in [`super::tiling`]). Each builds triangles, runs the library's rasterizer (`ScreenTriangle`,
 //! `prepare`, `draw`) and compares real numbers, with a hint naming the likely mistake.
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::scene::{centres_on, count, edge_hits, shared_edges, InsideRule, Scene};
@@ -205,7 +206,7 @@ fn lit(img: &image::RgbImage, x: u32, y: u32) -> bool {
 fn written_image(tris: &[[Vec2; 3]]) -> image::RgbImage {
     let mut fb = Framebuffer::new(16, 16);
     let clip: Vec<[ClipVertex; 3]> = tris.iter().map(|t| clip_tri(*t, 16)).collect();
-    draw(&mut fb, clip, &RasterSettings::default(), |_| Vec3::ONE);
+    draw(&Reference, &mut fb, clip, &RasterSettings::default(), |_| Vec3::ONE);
     fb.to_image()
 }
 

@@ -1,7 +1,7 @@
 //! Lesson 2: the inside test and barycentric coordinates.
 //!
 //! The rasterizer's edge functions (2.1), barycentrics (2.2) and top-left rule (2.3) live in
-//! `src/raster.rs`; this lesson calls them and draws what they decide: which pixel centres
+//! `src/raster/`; this lesson calls them and draws what they decide: which pixel centres
 //! are covered, what (α, β, γ) are, who owns a centre on a shared edge, and how the
 //! bounding-box scan (2.5) walks the pixels. Two wrong inside tests are written here, and
 //! only here, to show the gaps and double hits the top-left rule prevents.

@@ -2,6 +2,7 @@
 //! blue), drawn by the library's `draw` at a normal size, with the vertices labelled and a
 //! point rebuilt from its coordinates (2.4).
 
+use crate::stages::Reference;
 use glam::Vec2;
 
 use super::grid::{corners, short};
@@ -16,7 +17,9 @@ use crate::raster::{draw, ClipVertex, DrawStats, RasterSettings};
 pub fn barycentric_frame(width: u32, height: u32, triangles: &[[ClipVertex; 3]]) -> (Framebuffer, DrawStats) {
     let mut fb = Framebuffer::new(width, height);
     // (2.2) the fragment's barycentrics, straight from the rasterizer, as a colour.
-    let stats = draw(&mut fb, triangles.iter().copied(), &RasterSettings::default(), |frag| frag.bary_screen);
+    let stats = draw(&Reference, &mut fb, triangles.iter().copied(), &RasterSettings::default(), |frag| {
+        frag.bary_screen
+    });
     (fb, stats)
 }
 

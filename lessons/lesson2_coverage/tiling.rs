@@ -1,6 +1,7 @@
 //! The checkpoints of lesson 2 on whole meshes: a jittered grid, slivers, degenerate
 //! triangles and triangles larger than the image. Listed by [`super::checkpoints::all`].
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::checkpoints::{clip_at, clip_counts, clip_tri, Rng};
@@ -146,7 +147,7 @@ pub fn degenerate_triangles_cover_nothing() -> Outcome {
     at_infinity[2].p_clip = Vec4::new(0.3, 0.4, 0.0, 0.0);
     tris.push(at_infinity);
     let mut fb = Framebuffer::new(16, 16);
-    let stats = draw(&mut fb, tris, &RasterSettings::default(), |_| Vec3::ONE);
+    let stats = draw(&Reference, &mut fb, tris, &RasterSettings::default(), |_| Vec3::ONE);
     Outcome::check(
         screen_none == 4 && stats.fragments == 0 && fb.covered_count() == 0 && stats.skipped() == 5,
         "4 zero-area triangles whose lines pass through centres (collinear, repeated vertex, a point, a flat horizontal one) and one with a vertex at w = 0, drawn on 16×16",

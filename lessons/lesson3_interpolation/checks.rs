@@ -121,7 +121,7 @@ fn suspects(tri: &[ClipVertex; 3], s: &Sample) -> Suspects {
 
 /// The hint for a wrong corrected uv: the suspect that matches, or the general advice.
 fn uv_hint(scene: &PlaneScene, r: &PlaneRender, at: (u32, u32)) -> String {
-    let general = "the uv is neither (3.2) nor a known mistake: check perspective_weights (varyings.rs) and that prepare keeps inv_w = 1/w of each vertex (raster.rs)".to_string();
+    let general = "the uv is neither (3.2) nor a known mistake: check perspective_weights (varyings.rs) and that prepare keeps inv_w = 1/w of each vertex (src/raster/clip.rs)".to_string();
     let Some(s) = r.at(at.0, at.1) else { return general };
     let tri = scene.clip_triangles()[s.triangle];
     let sus = suspects(&tri, s);
@@ -158,7 +158,7 @@ pub fn naive_uv_is_off_on_the_grazing_plane() -> Outcome {
     let (scene, _, e) = quad(Interpolation::Naive);
     let passed = e.drawn_max > NAIVE_MARGIN;
     let hint = if e.drawn_max < UV_TOL {
-        "the Naive mode matches the exact uv, so it is dividing by w: check that draw uses the screen weights bary_screen for Interpolation::Naive (raster.rs)"
+        "the Naive mode matches the exact uv, so it is dividing by w: check that draw uses the screen weights bary_screen for Interpolation::Naive (src/raster/draw.rs)"
     } else {
         "the naive error is smaller than expected: is the camera perspective, and is the quad still two big triangles?"
     };
@@ -207,7 +207,7 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
 pub fn ndc_depth_with_screen_weights_is_exact() -> Outcome {
     let (scene, r, e) = quad(Interpolation::PerspectiveCorrect);
     let passed = e.covered > 0 && e.z_ndc_max <= 1e-5;
-    let mut hint = "z_ndc must be α·z0 + β·z1 + γ·z2 with the screen weights and NDC z of the vertices (3.4): check draw_piece (raster.rs)".to_string();
+    let mut hint = "z_ndc must be α·z0 + β·z1 + γ·z2 with the screen weights and NDC z of the vertices (3.4): check draw_with (src/raster/draw.rs)".to_string();
     if let Some(s) = r.at(e.z_ndc_worst.0, e.z_ndc_worst.1) {
         let tri = scene.clip_triangles()[s.triangle];
         let z = Vec3::from_array(tri.map(|v| v.p_clip.z / v.p_clip.w));
@@ -303,7 +303,7 @@ pub fn draw_interpolates_with_the_mode_it_is_given() -> Outcome {
         "the grazing quad drawn with each mode; Fragment::varyings against Fragment::interpolate(mode)",
         "equal to 1e-6",
         format!("largest difference {:.2e} (mode {})", worst.0, worst.1),
-        "draw picks its weights by the mode in draw_piece (raster.rs): are Naive and PerspectiveCorrect swapped, or one mode always used?",
+        "draw picks its weights by the mode in draw_with (src/raster/draw.rs): are Naive and PerspectiveCorrect swapped, or one mode always used?",
     )
 }
 

@@ -2,6 +2,7 @@
 //! position (and normal) interpolated naively and perspective-correctly, and measure how far
 //! the naive shading point is from the pixel's ray — on a model, and on the two big triangles.
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
@@ -100,7 +101,7 @@ pub fn shade_both_ways(mesh: &Mesh, m: &Matrices, light: &Light, width: u32, hei
     let mut fb = Framebuffer::new(width, height);
     let mut samples = vec![None; fb.color.len()];
     let settings = RasterSettings { interpolation: Interpolation::PerspectiveCorrect, cull: Cull::None };
-    let stats = draw(&mut fb, triangles(mesh, &vertices), &settings, |frag| {
+    let stats = draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag| {
         let centre = Vec2::new(frag.x as f32 + 0.5, frag.y as f32 + 0.5);
         // Where a view-space point lands on screen: projection, (1.7) divide, (1.6) viewport.
         let offset = |v: &Varyings| {

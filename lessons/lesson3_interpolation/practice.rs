@@ -1,6 +1,7 @@
 //! Learner mode for lesson 3: the function the learner writes (`learner/lesson3.rs`), its
 //! reference version, the checks with the mistakes they recognise, and the stage's picture.
 
+use crate::stages::Reference;
 use glam::Vec3;
 
 use super::scene::{ground_quad, PlaneScene, SKY};
@@ -156,7 +157,7 @@ fn grazing_quad_uv_matches_the_ray_plane_value(imp: &Implementation) -> Outcome 
     // The worst pixel: error, (x, y), screen weights, w, uv drawn, uv exact.
     let mut worst = (0.0f64, (0, 0), Vec3::ZERO, Vec3::ONE, glam::Vec2::ZERO, glam::DVec2::ZERO);
     let mut covered = 0usize;
-    draw(&mut fb, scene.clip_triangles(), &settings, |frag| {
+    draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let w = frag.inv_w.recip();
         let weights = (imp.perspective_weights)(frag.bary_screen, w);
         let uv = Varyings::weighted(frag.vertices, weights).uv;
@@ -202,7 +203,7 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
     let scene = PlaneScene::grazing(ground_quad(), width, height);
     let mut fb = Framebuffer::new(width, height);
     let settings = RasterSettings { interpolation: Interpolation::Naive, cull: Cull::None };
-    draw(&mut fb, scene.clip_triangles(), &settings, |frag| {
+    draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let weights = (imp.perspective_weights)(frag.bary_screen, frag.inv_w.recip());
         let uv = Varyings::weighted(frag.vertices, weights).uv;
         texture.bilinear(uv).truncate()

@@ -1,6 +1,7 @@
 //! The lesson's scene: a textured ground plane seen at a grazing angle, rasterized with either
 //! interpolation mode, and the exact answer at every pixel from a ray–plane intersection.
 
+use crate::stages::Reference;
 use glam::{DVec2, DVec3, DVec4, Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
@@ -213,7 +214,7 @@ pub fn render(scene: &PlaneScene, texture: Option<&Texture>, mode: Interpolation
     let mut samples: Vec<Option<Sample>> = vec![None; fb.color.len()];
     let settings = RasterSettings { interpolation: mode, cull: Cull::None };
     let width = scene.width as usize;
-    let stats = draw(&mut fb, scene.clip_triangles(), &settings, |frag| {
+    let stats = draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let w = Vec3::ONE / frag.inv_w;
         samples[frag.y as usize * width + frag.x as usize] = Some(Sample {
             uv: frag.varyings.uv,

@@ -2,6 +2,7 @@
 //! and the properties that pin each formula down. A failing check names the mistake whose
 //! numbers the code reproduces (see `mistakes.rs`).
 
+use crate::stages::Reference;
 use glam::Vec3;
 
 use super::mistakes::{diagnose, Term};
@@ -70,7 +71,7 @@ struct Worked {
 /// Compares every channel of every term of `w` with the shared code, with a hint that names
 /// the mistake the code reproduces.
 fn compare(w: &Worked, ambient_intensity: Vec3, m: &Material) -> Outcome {
-    let actual = blinn_phong_terms(w.p, w.n, w.eye, &w.light, ambient_intensity, m);
+    let actual = blinn_phong_terms(&Reference, w.p, w.n, w.eye, &w.light, ambient_intensity, m);
     let mut outcomes = Vec::new();
     for term in [Term::Ambient, Term::Diffuse, Term::Specular] {
         let (a, e) = (term.of(&actual), term.of(&w.expected));
@@ -175,7 +176,7 @@ pub fn light_behind_the_surface_gives_no_diffuse_or_specular() -> Outcome {
     ];
     let mut outcomes = Vec::new();
     for (l, eye, what) in cases {
-        let t = blinn_phong_terms(Vec3::ZERO, Vec3::Z, eye, &l, ia, &m);
+        let t = blinn_phong_terms(&Reference, Vec3::ZERO, Vec3::Z, eye, &l, ia, &m);
         let inputs = (Vec3::ZERO, Vec3::Z, eye);
         let hint_d = diagnose(
             t.diffuse,
@@ -215,7 +216,8 @@ pub fn specular_peaks_where_n_equals_h() -> Outcome {
     let (mut best, mut best_ls) = (f32::NAN, f32::NEG_INFINITY);
     for k in -1798..=1798 {
         let theta = k as f32 * 0.05;
-        let ls = blinn_phong_terms(Vec3::ZERO, dir(theta), eye, &light, Vec3::ZERO, &m).specular.x;
+        let ls =
+            blinn_phong_terms(&Reference, Vec3::ZERO, dir(theta), eye, &light, Vec3::ZERO, &m).specular.x;
         if ls > best_ls {
             (best, best_ls) = (theta, ls);
         }
@@ -254,7 +256,7 @@ pub fn intensity_falls_off_as_one_over_r_squared() -> Outcome {
     let eye = Vec3::new(0.0, 0.0, 10.0);
     let at = |d: f32| {
         let light = Light { position: Vec3::new(0.0, 0.0, d), intensity: Vec3::splat(16.0) };
-        blinn_phong_terms(Vec3::ZERO, Vec3::Z, eye, &light, Vec3::ONE, &m)
+        blinn_phong_terms(&Reference, Vec3::ZERO, Vec3::Z, eye, &light, Vec3::ONE, &m)
     };
     let hint = |ratio: f32| {
         if (ratio - 0.5).abs() < 0.01 {
@@ -314,7 +316,7 @@ pub fn ambient_is_independent_of_the_light_direction() -> Outcome {
                 }
                 for dist in [0.5, 7.0] {
                     let light = Light { position: d.normalize() * dist, intensity: Vec3::splat(50.0) };
-                    let la = blinn_phong_terms(Vec3::ZERO, n, eye, &light, ia, &m).ambient;
+                    let la = blinn_phong_terms(&Reference, Vec3::ZERO, n, eye, &light, ia, &m).ambient;
                     let err = (la - expected).abs().max_element();
                     // A NaN error counts as the worst.
                     if err > worst.0 || err.is_nan() {
@@ -386,7 +388,7 @@ pub fn the_course_adds_the_ambient_once_per_light() -> Outcome {
     let mut outcomes = Vec::new();
     for count in 1..=3 {
         let lights: Vec<Light> = (0..count).map(|k| behind(k as f32)).collect();
-        let sum = blinn_phong(Vec3::ZERO, Vec3::Z, eye, &lights, ia, &m);
+        let sum = blinn_phong(&Reference, Vec3::ZERO, Vec3::Z, eye, &lights, ia, &m);
         // Every light is behind the surface, so only the ambient is left: count·0.1·2.
         let expected = count as f64 * 0.2;
         let hint = if (sum.x - 0.2).abs() < 1e-6 && count > 1 {
@@ -450,7 +452,7 @@ pub fn rendered_sphere_matches_the_formulas_on_the_true_sphere() -> Outcome {
         }
         let p = dir * (b - disc.sqrt());
         let n = (p - centre) / radius;
-        let exact = blinn_phong(p, n, scene.eye, &scene.lights, scene.ambient, &scene.material);
+        let exact = blinn_phong(&Reference, p, n, scene.eye, &scene.lights, scene.ambient, &scene.material);
         let shaded = g.framebuffer.get(x, y);
         let err = (shaded - exact).abs().max_element();
         count += 1;

@@ -2,6 +2,7 @@
 //! figure that shows what each mistake looks like, and the checkpoints' hints, which name the
 //! mistake whose numbers the code under test reproduces.
 
+use crate::stages::Reference;
 use glam::Vec3;
 
 use crate::shading::{Light, Material, Terms};
@@ -191,6 +192,7 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
             .iter()
             .map(|l| {
                 crate::shading::blinn_phong_terms(
+                    &Reference,
                     s.p,
                     s.n_interpolated,
                     scene.eye,

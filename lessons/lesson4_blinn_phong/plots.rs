@@ -1,6 +1,7 @@
 //! The figures off the model: the specular lobe max(0, cos θ)^p plotted against θ, and the
 //! 1/r² falloff measured on a lit plane.
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use super::figures::{half_angle, Values, EXPONENTS};
@@ -155,7 +156,8 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
     let light = Light { position: m.view_from_world.transform_point3(light_world), intensity: Vec3::ONE };
     let material = Material { ka: Vec3::ZERO, kd: Vec3::ONE, ks: Vec3::ZERO, p: 1.0 };
     let eye = Vec3::ZERO;
-    let diffuse = |p: Vec3, n: Vec3| blinn_phong_terms(p, n, eye, &light, Vec3::ZERO, &material).diffuse;
+    let diffuse =
+        |p: Vec3, n: Vec3| blinn_phong_terms(&Reference, p, n, eye, &light, Vec3::ZERO, &material).diffuse;
     let g =
         GBuffer::rasterize(plane, &vertex_stage(plane, &m), size, Interpolation::PerspectiveCorrect, |s| {
             diffuse(s.p, s.n)

@@ -2,6 +2,7 @@
 //! (`learner/lesson4.rs`), their reference versions, the checks — whose hints name the mistake
 //! of `mistakes.rs` that the learner's numbers reproduce — and the stage's picture.
 
+use crate::stages::Reference;
 use glam::Vec3;
 
 use super::mistakes::Mistake;
@@ -18,6 +19,7 @@ fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
 /// (4.1) The reference ambient term `La = ka·Ia`.
 pub fn ambient(ka: Vec3, ambient_intensity: Vec3) -> Vec3 {
     blinn_phong_terms(
+        &Reference,
         Vec3::ZERO,
         Vec3::Z,
         Vec3::Z,
@@ -30,12 +32,22 @@ pub fn ambient(ka: Vec3, ambient_intensity: Vec3) -> Vec3 {
 
 /// (4.2) The reference diffuse term `Ld = kd·(I/r²)·max(0, n·l)` (the eye does not matter).
 pub fn diffuse(kd: Vec3, light: &Light, p: Vec3, n: Vec3) -> Vec3 {
-    blinn_phong_terms(p, n, p + n, light, Vec3::ZERO, &material(Vec3::ZERO, kd, Vec3::ZERO, 1.0)).diffuse
+    blinn_phong_terms(&Reference, p, n, p + n, light, Vec3::ZERO, &material(Vec3::ZERO, kd, Vec3::ZERO, 1.0))
+        .diffuse
 }
 
 /// (4.3) The reference specular term `Ls = ks·(I/r²)·max(0, n·h)^p`.
 pub fn specular(ks: Vec3, exponent: f32, light: &Light, p: Vec3, n: Vec3, eye: Vec3) -> Vec3 {
-    blinn_phong_terms(p, n, eye, light, Vec3::ZERO, &material(Vec3::ZERO, Vec3::ZERO, ks, exponent)).specular
+    blinn_phong_terms(
+        &Reference,
+        p,
+        n,
+        eye,
+        light,
+        Vec3::ZERO,
+        &material(Vec3::ZERO, Vec3::ZERO, ks, exponent),
+    )
+    .specular
 }
 
 const TASKS: &[Task] = &[

@@ -3,6 +3,7 @@
 //! saw (the interpolated view-space position and the re-normalized normal), so every term can
 //! be shown from one rasterization.
 
+use crate::stages::Reference;
 use glam::{Mat4, Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
@@ -64,7 +65,7 @@ impl GBuffer {
         let mut surface = vec![None; width as usize * height as usize];
         let mut bad_normals = 0;
         let settings = RasterSettings { interpolation, ..Default::default() };
-        let stats = draw(&mut framebuffer, triangles(mesh, vertices), &settings, |frag| {
+        let stats = draw(&Reference, &mut framebuffer, triangles(mesh, vertices), &settings, |frag| {
             let i = frag.y as usize * width as usize + frag.x as usize;
             let n_interpolated = frag.varyings.normal;
             // Interpolated unit normals are shorter than 1 between vertices: re-normalize.
@@ -185,7 +186,7 @@ impl Scene {
     pub fn terms_with(&self, s: Surface, m: &Material) -> Terms {
         let mut sum = Terms::default();
         for light in &self.lights {
-            let t = blinn_phong_terms(s.p, s.n, self.eye, light, self.ambient, m);
+            let t = blinn_phong_terms(&Reference, s.p, s.n, self.eye, light, self.ambient, m);
             sum.ambient += t.ambient;
             sum.diffuse += t.diffuse;
             sum.specular += t.specular;
@@ -195,12 +196,12 @@ impl Scene {
 
     /// The terms of one light at surface `s`.
     pub fn light_terms(&self, s: Surface, light: usize) -> Terms {
-        blinn_phong_terms(s.p, s.n, self.eye, &self.lights[light], self.ambient, &self.material)
+        blinn_phong_terms(&Reference, s.p, s.n, self.eye, &self.lights[light], self.ambient, &self.material)
     }
 
     /// The shaded colour at `s`: Blinn-Phong summed over the lights (what the frame shows).
     pub fn shade(&self, s: Surface) -> Vec3 {
-        blinn_phong(s.p, s.n, self.eye, &self.lights, self.ambient, &self.material)
+        blinn_phong(&Reference, s.p, s.n, self.eye, &self.lights, self.ambient, &self.material)
     }
 
     /// The vertex stage of the model: clip-space positions and view-space varyings.

@@ -1,6 +1,7 @@
 //! Learner mode for lesson 5: the texel lookup the learner writes (`learner/lesson5.rs`), its
 //! reference version, the checks with the mistakes they recognise, and the stage's picture.
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use super::{DEFAULT_MODEL, DEFAULT_TEXTURE};
@@ -178,6 +179,14 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
         let (i, j) = (imp.texel_index)(frag.varyings.uv, texture.width, texture.height);
         let kd: Vec3 = texture.texel(i as i64, j as i64).truncate();
-        blinn_phong(frag.varyings.p_view, n, EYE, &LIGHTS, AMBIENT, &crate::shading::Material { kd, ..m })
+        blinn_phong(
+            &Reference,
+            frag.varyings.p_view,
+            n,
+            EYE,
+            &LIGHTS,
+            AMBIENT,
+            &crate::shading::Material { kd, ..m },
+        )
     }))
 }

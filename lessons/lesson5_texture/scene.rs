@@ -5,6 +5,7 @@
 //! perspective-correct interpolation, and every texture lookup through `tutor::texture`,
 //! except [`nearest_without_v_flip`], the mistake written out here to show it.
 
+use crate::stages::Reference;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 use crate::framebuffer::Framebuffer;
@@ -47,7 +48,7 @@ pub fn material(kd: Vec3) -> Material {
 /// Blinn-Phong of the lesson's two lights at view-space `p` with unit normal `n` and diffuse
 /// colour `kd` (the eye is the view-space origin).
 pub fn shade(p: Vec3, n: Vec3, kd: Vec3) -> Vec3 {
-    blinn_phong(p, n, Vec3::ZERO, &LIGHTS, AMBIENT, &material(kd))
+    blinn_phong(&Reference, p, n, Vec3::ZERO, &LIGHTS, AMBIENT, &material(kd))
 }
 
 /// What a render's fragment shader outputs.
@@ -160,7 +161,7 @@ pub fn render(
     // The default settings interpolate perspective-correctly, (3.2) of lesson 3.
     let settings = RasterSettings::default();
     let width = size.0 as usize;
-    let stats = draw(&mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
+    let stats = draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
         let uv = frag.varyings.uv;
         uv_buffer[frag.y as usize * width + frag.x as usize] = uv;
         let n = frag.varyings.normal.normalize_or_zero();

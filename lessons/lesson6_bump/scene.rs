@@ -3,6 +3,7 @@
 //! picture of the lesson is then computed from those samples with the shared code of
 //! `src/tangent.rs`.
 
+use crate::stages::Reference;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
 use crate::framebuffer::{buffer_to_image, Framebuffer};
@@ -170,15 +171,22 @@ pub fn rasterize(mesh: &Mesh, uvs: &[Vec2], size: (u32, u32)) -> Samples {
     let (width, height) = size;
     let mut fb = Framebuffer::new(width, height);
     let mut samples = vec![None; (width * height) as usize];
-    let stats = draw(&mut fb, triangles(mesh, &vertices), &RasterSettings::default(), |frag: &Fragment| {
-        let v = frag.varyings;
-        let n = v.normal.normalize_or_zero();
-        let i = (frag.y * width + frag.x) as usize;
-        // A fragment is shaded only when it passes the depth test, so the last one kept per
-        // pixel is the visible one.
-        samples[i] = (n != Vec3::ZERO).then_some(Sample { p_view: v.p_view, n, uv: v.uv, tangent: v.attr });
-        Vec3::ZERO
-    });
+    let stats = draw(
+        &Reference,
+        &mut fb,
+        triangles(mesh, &vertices),
+        &RasterSettings::default(),
+        |frag: &Fragment| {
+            let v = frag.varyings;
+            let n = v.normal.normalize_or_zero();
+            let i = (frag.y * width + frag.x) as usize;
+            // A fragment is shaded only when it passes the depth test, so the last one kept per
+            // pixel is the visible one.
+            samples[i] =
+                (n != Vec3::ZERO).then_some(Sample { p_view: v.p_view, n, uv: v.uv, tangent: v.attr });
+            Vec3::ZERO
+        },
+    );
     Samples {
         width,
         height,
@@ -222,7 +230,7 @@ pub fn normal_image(
 pub fn shade(s: &Sample, n: Vec3, texture: Option<&Texture>) -> Vec3 {
     let kd = texture.map_or(VERTEX_COLOR, |t| t.nearest(s.uv).truncate());
     let material = Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT };
-    blinn_phong(s.p_view, n, Vec3::ZERO, &LIGHTS, AMBIENT, &material)
+    blinn_phong(&Reference, s.p_view, n, Vec3::ZERO, &LIGHTS, AMBIENT, &material)
 }
 
 /// Angle between two vectors in degrees (0 when either is zero).

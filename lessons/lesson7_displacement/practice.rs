@@ -2,6 +2,7 @@
 //! (`learner/lesson7.rs`), its reference version, the checks with the mistakes they recognise,
 //! and the stage's picture: the course's displacement shader with the learner's point.
 
+use crate::stages::Reference;
 use glam::Vec3;
 
 use super::shade::course_height;
@@ -141,6 +142,6 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
         let (d_u, d_v) = height_differences(&map, uv, KH, KN);
         let n_bumped = perturbed_normal(course_tbn(n), d_u, d_v);
         let p = (imp.displaced_point)(frag.varyings.p_view, n, n_bumped, KN, course_height(&map, uv));
-        blinn_phong(p, n_bumped, EYE, &LIGHTS, AMBIENT, &m)
+        blinn_phong(&Reference, p, n_bumped, EYE, &LIGHTS, AMBIENT, &m)
     }))
 }

@@ -2,6 +2,7 @@
 //! the tutor's scale or the course's, the bump and the shader-displacement fragment shaders,
 //! and true displacement of a subdivided mesh.
 
+use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
@@ -177,7 +178,7 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
     let mut moved = vec![0.0; fb.color.len()];
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let width = frame.width as usize;
-    draw(&mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
+    draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
         let n = frag.varyings.normal.normalize();
         if !n.is_finite() {
             return Vec3::ZERO;
@@ -189,7 +190,7 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
         let shaded = shading_point(&s, map, scale, mode);
         moved[frag.y as usize * width + frag.x as usize] = shaded.p.distance(s.p);
         // (7.2) Blinn-Phong at the (moved) point p' with the bump normal n'
-        blinn_phong(shaded.p, shaded.n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
+        blinn_phong(&Reference, shaded.p, shaded.n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
     });
     Mapped { framebuffer: fb, moved }
 }

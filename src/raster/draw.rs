@@ -1,0 +1,323 @@
+//! The draw: every triangle through `prepare`, coverage and the depth test, then the shader
+//! once per covered pixel — with the stages of any [`Stages`].
+
+use glam::{Vec2, Vec3};
+
+use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
+use super::coverage::{pixel_centre, PixelRect, ScreenTriangle};
+use super::scan::Scan;
+use crate::framebuffer::Framebuffer;
+use crate::stages::{Stage, Stages};
+use crate::varyings::{perspective_weights, Interpolation, Varyings};
+
+/// How [`draw`] treats triangles.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RasterSettings {
+    /// Naive or perspective-correct.
+    pub interpolation: Interpolation,
+    /// Back-face culling.
+    pub cull: Cull,
+}
+
+/// Counts of what happened to the triangles of one or more draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawStats {
+    /// Triangles submitted.
+    pub triangles: usize,
+    /// Triangles that were cut by the near plane.
+    pub clipped: usize,
+    /// Skipped for NaN or infinite coordinates.
+    pub non_finite: usize,
+    /// Skipped as entirely behind the near plane.
+    pub behind_near: usize,
+    /// Skipped for zero area.
+    pub degenerate: usize,
+    /// Dropped by back-face culling.
+    pub culled: usize,
+    /// Covered pixel centres (fragments) before the depth test.
+    pub fragments: usize,
+    /// Fragments that passed the depth test and were shaded.
+    pub shaded: usize,
+}
+
+impl DrawStats {
+    /// Triangles skipped for any reason.
+    pub fn skipped(&self) -> usize {
+        self.non_finite + self.behind_near + self.degenerate + self.culled
+    }
+
+    fn count(&mut self, skip: Skip) {
+        match skip {
+            Skip::NonFinite => self.non_finite += 1,
+            Skip::BehindNear => self.behind_near += 1,
+            Skip::Degenerate => self.degenerate += 1,
+            Skip::Culled => self.culled += 1,
+        }
+    }
+}
+
+/// What the shader sees at one pixel.
+#[derive(Clone, Copy, Debug)]
+pub struct Fragment<'a> {
+    /// Pixel column.
+    pub x: u32,
+    /// Pixel row counted from the bottom (screen y).
+    pub y: u32,
+    /// Interpolated NDC z (the depth that was tested).
+    pub z_ndc: f32,
+    /// Screen-space barycentrics (α, β, γ) at the pixel centre.
+    pub bary_screen: Vec3,
+    /// The weights that made `varyings` (perspective-corrected or not, by the mode).
+    pub bary: Vec3,
+    /// (3.3) View depth `Z = 1/(α/w0 + β/w1 + γ/w2)`.
+    pub view_depth: f32,
+    /// The interpolated attributes.
+    pub varyings: Varyings,
+    /// Index of the triangle in the draw.
+    pub triangle: usize,
+    /// The attributes at the three vertices (of the clipped piece).
+    pub vertices: &'a [Varyings; 3],
+    /// 1/w at the three vertices.
+    pub inv_w: Vec3,
+}
+
+impl Fragment<'_> {
+    /// The attributes interpolated with `mode`, whatever mode the draw used.
+    pub fn interpolate(&self, mode: Interpolation) -> Varyings {
+        Varyings::weighted(self.vertices, weights(self.bary_screen, self.inv_w, mode))
+    }
+}
+
+/// The interpolation weights of `mode`: (3.1) the screen weights or (3.2) the corrected ones.
+#[inline]
+pub fn weights(bary_screen: Vec3, inv_w: Vec3, mode: Interpolation) -> Vec3 {
+    match mode {
+        Interpolation::Naive => bary_screen,
+        Interpolation::PerspectiveCorrect => perspective_weights(bary_screen, inv_w).0,
+    }
+}
+
+/// The coverage of one piece as a draw with `stages` decides it: the vectorized scan for the
+/// reference's `inside` and `barycentric`, else those two methods at every pixel centre of the
+/// bounding box.
+pub(crate) enum Coverage<'s, S: ?Sized> {
+    /// The reference's, vectorized.
+    Scan(Scan),
+    /// Anyone's, one centre at a time.
+    Stages(&'s S, [Vec2; 3]),
+}
+
+impl<'s, S: Stages + ?Sized> Coverage<'s, S> {
+    pub(crate) fn new(stages: &'s S, fast: bool, tri: &ScreenTriangle) -> Self {
+        if fast {
+            Coverage::Scan(Scan::new(tri))
+        } else {
+            Coverage::Stages(stages, tri.points())
+        }
+    }
+
+    /// Whether `stages` lets the draw use the vectorized scan.
+    pub(crate) fn fast(stages: &S) -> bool {
+        let reference = stages.reference_stages();
+        reference.contains(Stage::Inside) && reference.contains(Stage::Barycentric)
+    }
+
+    /// Calls `f(x, y, (α, β, γ))` for every covered pixel of `rect`, bottom row first.
+    #[inline]
+    pub(crate) fn for_each_covered(&self, rect: PixelRect, mut f: impl FnMut(u32, u32, Vec3)) {
+        match self {
+            Coverage::Scan(scan) => scan.for_each_covered(rect, f),
+            Coverage::Stages(stages, tri) => {
+                for y in rect.y0..=rect.y1 {
+                    for x in rect.x0..=rect.x1 {
+                        let p = pixel_centre(x, y);
+                        if stages.inside(*tri, p) {
+                            f(x, y, stages.barycentric(*tri, p));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The weights of `mode` with `stages`: the screen weights, or (3.2) the corrected ones —
+/// computed here for the reference (with the view depth (3.3) on the way), else by
+/// [`Stages::perspective_weights`].
+#[inline]
+pub(crate) fn stage_weights<S: Stages + ?Sized>(
+    stages: &S,
+    fast: bool,
+    mode: Interpolation,
+    bary_screen: Vec3,
+    w: Vec3,
+    inv_w: Vec3,
+) -> (Vec3, f32) {
+    let (corrected, view_depth) = perspective_weights(bary_screen, inv_w);
+    let bary = match mode {
+        Interpolation::Naive => bary_screen,
+        Interpolation::PerspectiveCorrect if fast => corrected,
+        Interpolation::PerspectiveCorrect => stages.perspective_weights(bary_screen, w),
+    };
+    (bary, view_depth)
+}
+
+/// What pass 2 of [`draw`] keeps of a piece: its scan setup, to recompute a pixel's
+/// barycentrics to the same bits, its 1/w and attributes, and its triangle's index.
+struct Piece {
+    scan: Scan,
+    inv_w: Vec3,
+    varyings: [Varyings; 3],
+    triangle: usize,
+}
+
+/// What pass 2 needs of a piece besides [`Piece`] when the stages are not all the reference's:
+/// its screen points (for their `barycentric`) and clip w (for their `perspective_weights`).
+struct PieceStages {
+    points: [Vec2; 3],
+    w: Vec3,
+}
+
+/// The memory [`draw_with`] needs besides the framebuffer, kept from one draw to the next so
+/// that drawing frame after frame allocates nothing (a fresh 700×700 winner buffer a frame is
+/// 2 MB of new pages).
+#[derive(Default)]
+pub struct DrawScratch {
+    /// The pieces of the current draw.
+    pieces: Vec<Piece>,
+    /// Their points and w, for stages that are not the reference's.
+    piece_stages: Vec<PieceStages>,
+    /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
+    /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
+    /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
+    winner: Vec<u32>,
+}
+
+const NO_WINNER: u32 = u32::MAX;
+
+/// Draws triangles into `fb` with the stages of `stages`: coverage, the depth test (with the
+/// reference, the smaller NDC z wins and ties keep the earlier triangle), then `shade` once for
+/// each pixel's visible fragment. Triangle ids are their index in `triangles`. Non-finite,
+/// degenerate and fully clipped triangles are skipped and counted.
+///
+/// It runs in two passes. Pass 1, visibility: every triangle's covered pixels go through the
+/// depth test, and each pixel remembers the triangle piece that won it. Pass 2, shading: each
+/// covered pixel is shaded once, with its winner's attributes. The image is the same as
+/// shading every fragment that passes the depth test as it arrives, but a pixel that several
+/// triangles cover is shaded once, not once per triangle.
+pub fn draw<S, I>(
+    stages: &S,
+    fb: &mut Framebuffer,
+    triangles: I,
+    settings: &RasterSettings,
+    shade: impl FnMut(&Fragment) -> Vec3,
+) -> DrawStats
+where
+    S: Stages + ?Sized,
+    I: IntoIterator<Item = [ClipVertex; 3]>,
+{
+    draw_with(stages, fb, &mut DrawScratch::default(), triangles, settings, shade)
+}
+
+/// [`draw`], reusing `scratch`'s memory for the pieces and the per-pixel winners.
+pub fn draw_with<S, I>(
+    stages: &S,
+    fb: &mut Framebuffer,
+    scratch: &mut DrawScratch,
+    triangles: I,
+    settings: &RasterSettings,
+    mut shade: impl FnMut(&Fragment) -> Vec3,
+) -> DrawStats
+where
+    S: Stages + ?Sized,
+    I: IntoIterator<Item = [ClipVertex; 3]>,
+{
+    let mut stats = DrawStats::default();
+    let (width, height) = (fb.width, fb.height);
+    let map = ScreenMapping::new(stages, width, height);
+    let fast_scan = Coverage::fast(stages);
+    let fast_weights = stages.reference_stages().contains(Stage::PerspectiveWeights);
+    let keep_stages = !(fast_scan && fast_weights);
+    let DrawScratch { pieces, piece_stages, winner } = scratch;
+    let triangles = triangles.into_iter();
+    pieces.clear();
+    piece_stages.clear();
+    // Room for a piece per triangle up front, instead of growing (and copying) as they come.
+    pieces.reserve(triangles.size_hint().0);
+    winner.resize(fb.depth.len(), NO_WINNER);
+    // The pixels pass 1 can touch: the union of the pieces' bounding boxes.
+    let mut touched: Option<PixelRect> = None;
+    // Pass 1: visibility. (The id is counted by hand: `enumerate` would copy each triangle.)
+    for tri in triangles {
+        let id = stats.triangles;
+        stats.triangles += 1;
+        let prepared = prepare_each(&tri, &map, settings.cull, |piece| {
+            let Some(rect) = piece.screen.bounding_box(width, height) else { return };
+            touched = Some(touched.map_or(rect, |t| t.union(&rect)));
+            let k = pieces.len() as u32;
+            let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
+            let coverage = Coverage::new(stages, fast_scan, &piece.screen);
+            coverage.for_each_covered(rect, |x, y, bary_screen| {
+                stats.fragments += 1;
+                // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
+                let z_ndc = bary_screen.dot(z);
+                let i = fb.index(x, y);
+                if stages.depth_test(z_ndc, fb.depth[i]) {
+                    fb.depth[i] = z_ndc;
+                    fb.id[i] = id as i32;
+                    winner[i] = k;
+                }
+            });
+            let scan = match coverage {
+                Coverage::Scan(scan) => scan,
+                Coverage::Stages(..) => Scan::new(&piece.screen),
+            };
+            pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
+            if keep_stages {
+                piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
+            }
+        });
+        match prepared {
+            Ok(clipped) => stats.clipped += clipped as usize,
+            Err(skip) => stats.count(skip),
+        }
+    }
+    // Pass 2: shading, once per covered pixel, in the same order as a scan of the whole image.
+    let Some(rect) = touched else { return stats };
+    for y in rect.y0..=rect.y1 {
+        for x in rect.x0..=rect.x1 {
+            let i = fb.index(x, y);
+            let k = std::mem::replace(&mut winner[i], NO_WINNER);
+            let Some(piece) = pieces.get(k as usize) else { continue };
+            let (bary_screen, w) = if keep_stages {
+                let own = &piece_stages[k as usize];
+                let bary_screen = if fast_scan {
+                    piece.scan.barycentric_at(x, y)
+                } else {
+                    stages.barycentric(own.points, pixel_centre(x, y))
+                };
+                (bary_screen, own.w)
+            } else {
+                // The same bits as pass 1 computed for this pixel.
+                (piece.scan.barycentric_at(x, y), Vec3::ZERO)
+            };
+            let (bary, view_depth) =
+                stage_weights(stages, fast_weights, settings.interpolation, bary_screen, w, piece.inv_w);
+            let fragment = Fragment {
+                x,
+                y,
+                z_ndc: fb.depth[i],
+                bary_screen,
+                bary,
+                view_depth,
+                varyings: Varyings::weighted(&piece.varyings, bary),
+                triangle: piece.triangle,
+                vertices: &piece.varyings,
+                inv_w: piece.inv_w,
+            };
+            fb.color[i] = shade(&fragment);
+            stats.shaded += 1;
+        }
+    }
+    stats
+}

@@ -1,0 +1,17 @@
+//! Triangles: near-plane clipping in clip space, the perspective divide and the viewport
+//! (`clip.rs`); edge functions at pixel centres, the top-left rule and the bounding box as
+//! lesson 2 writes them (`coverage.rs`) and the same test vectorized, a row at a time
+//! (`scan.rs`); the depth test and the shader (`draw.rs`).
+//!
+//! The pipeline of one triangle is [`prepare`] (clip, divide, viewport, set up edges), then
+//! the bounding-box scan, then the depth test and the shader in [`draw`], all with the stages
+//! of a [`crate::stages::Stages`].
+
+mod clip;
+mod coverage;
+mod draw;
+mod scan;
+
+pub use clip::{prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
+pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
+pub use draw::{draw, draw_with, weights, DrawScratch, DrawStats, Fragment, RasterSettings};

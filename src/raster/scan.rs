@@ -1,0 +1,195 @@
+//! The fast bounding-box scan: the edge functions of `coverage.rs` split into a part constant
+//! along a row and a part that varies with x, the three edges as the lanes of one SIMD vector,
+//! and a row's scan started near its span. It covers the same pixels with the same
+//! barycentrics, bit for bit up to the sign of a zero, as [`ScreenTriangle::covers`] and
+//! [`ScreenTriangle::barycentric`]; the tests below check it.
+
+use glam::{BVec3A, Vec3, Vec3A};
+
+use super::coverage::{Edge, PixelRect, ScreenTriangle};
+
+/// Boxes at least this wide find where each row's span starts before testing pixels; on
+/// narrower ones, testing the few pixels left of the span costs less than finding it.
+const SKIP_AHEAD_WIDTH: u32 = 32;
+
+/// The edge functions of (2.1), each already multiplied by the orientation so that interior
+/// values are positive. Multiplying by ±1 is exact: the values are bit for bit those of
+/// `edge_values` times the orientation, so shared edges stay watertight. A pixel's three edge
+/// functions are one subtraction, one product and one more subtraction, each the same IEEE
+/// operation per lane as the scalar formula.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scan {
+    /// Per edge: the slope along x and y (`d.y` and `d.x`, signed) and the anchor's x and y.
+    slope_x: Vec3A,
+    slope_y: Vec3A,
+    origin_x: Vec3A,
+    origin_y: Vec3A,
+    /// Per edge: whether it is a top or left edge.
+    own: BVec3A,
+    /// 1 / |A|: with the orientation already in the edge values, `e · (1/|A|)` is `E · (1/A)`
+    /// to the bit, the barycentrics of (2.2).
+    pub(crate) inv_area: f32,
+}
+
+impl Scan {
+    pub(crate) fn new(t: &ScreenTriangle) -> Scan {
+        let o = t.area2.signum();
+        let lanes = |f: fn(Edge, f32) -> f32| Vec3A::from_array(t.edges.map(|e| f(e, o)));
+        Scan {
+            slope_x: lanes(|e, o| e.sign * o * e.d.y),
+            slope_y: lanes(|e, o| e.sign * o * e.d.x),
+            origin_x: lanes(|e, _| e.origin.x),
+            origin_y: lanes(|e, _| e.origin.y),
+            own: BVec3A::from_array(t.edges.map(|e| e.owns_boundary)),
+            inv_area: 1.0 / t.area2.abs(),
+        }
+    }
+
+    /// The part of the edge functions fixed by the row: `d.x · (p.y − a.y)`.
+    #[inline]
+    pub(crate) fn row(&self, y: u32) -> Vec3A {
+        let py = Vec3A::splat(y as f32 + 0.5);
+        self.slope_y * (py - self.origin_y)
+    }
+
+    /// (2.1) The edge functions at the centre of pixel `x` of a row: `row − d.y · (p.x − a.x)`.
+    #[inline]
+    pub(crate) fn at(&self, row: Vec3A, x: u32) -> Vec3A {
+        let px = Vec3A::splat(x as f32 + 0.5);
+        row - self.slope_x * (px - self.origin_x)
+    }
+
+    /// (2.2) The barycentrics at pixel (x, y), the same bits as the scan hands out there.
+    #[inline]
+    pub(crate) fn barycentric_at(&self, x: u32, y: u32) -> Vec3 {
+        Vec3::from(self.at(self.row(y), x) * self.inv_area)
+    }
+
+    /// A column at or left of the row's first covered pixel, to start the scan there instead
+    /// of at the bounding box's left side. Each edge whose function grows with x is negative
+    /// left of `px = o + row / k`; the span starts right of the largest such bound. The slack
+    /// covers rounding, so the exact test still decides every pixel it could cover.
+    #[inline]
+    fn first_column(&self, row: Vec3A, x0: u32, x1: u32) -> u32 {
+        // All three crossings at once; only the edges with k < 0 bound the span on the left.
+        let crossing = self.origin_x + row / self.slope_x;
+        let grows = self.slope_x.cmplt(Vec3A::ZERO);
+        let bound = Vec3A::select(grows, crossing, Vec3A::NEG_INFINITY).max_element();
+        if !bound.is_finite() {
+            return x0;
+        }
+        let slack = 1.0 + bound.abs() * 1e-5;
+        // Truncating a value clamped to x0 ≥ 0 is its floor: no call to `floor` on every row.
+        ((bound - 0.5 - slack).max(x0 as f32) as u32).min(x1)
+    }
+
+    /// (2.3) Inside every edge, or exactly on one that is a top or left edge.
+    #[inline]
+    pub(crate) fn inside(&self, e: Vec3A) -> bool {
+        (e.cmpgt(Vec3A::ZERO) | (self.own & e.cmpge(Vec3A::ZERO))).all()
+    }
+
+    /// The scan of [`ScreenTriangle::for_each_covered`] over the pixels of `rect`.
+    #[inline]
+    pub(crate) fn for_each_covered(&self, rect: PixelRect, mut f: impl FnMut(u32, u32, Vec3)) {
+        let skip_ahead = rect.x1 - rect.x0 >= SKIP_AHEAD_WIDTH;
+        for y in rect.y0..=rect.y1 {
+            let row = self.row(y);
+            let start = if skip_ahead { self.first_column(row, rect.x0, rect.x1) } else { rect.x0 };
+            let mut entered = false;
+            for x in start..=rect.x1 {
+                let e = self.at(row, x);
+                if self.inside(e) {
+                    entered = true;
+                    f(x, y, Vec3::from(e * self.inv_area));
+                } else if entered {
+                    // A triangle is convex: its pixels in a row are contiguous.
+                    break;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec2;
+
+    use super::*;
+    use crate::raster::coverage::pixel_centre;
+
+    /// The bits of `v`, with −0 read as +0: on an edge the scan's `row − k·x` gives +0 where
+    /// the readable `sign·(…)` gives −0, the same number.
+    fn bits(v: Vec3) -> [u32; 3] {
+        (v + Vec3::ZERO).to_array().map(f32::to_bits)
+    }
+
+    /// A small deterministic generator, so the test needs no crate and fails the same way.
+    struct Lcg(u64);
+
+    impl Lcg {
+        fn next(&mut self) -> f32 {
+            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+    }
+
+    /// Triangles of both windings on a 48×40 grid: random ones, slivers, and ones whose edges
+    /// run through pixel centres (where the top-left rule decides).
+    fn triangles() -> Vec<ScreenTriangle> {
+        let mut rng = Lcg(7);
+        let mut out = Vec::new();
+        for k in 0..400 {
+            let mut p = || Vec2::new(rng.next() * 60.0 - 6.0, rng.next() * 52.0 - 6.0);
+            let mut tri = [p(), p(), p()];
+            if k % 3 == 0 {
+                // Snap to pixel centres: many centres lie exactly on edges.
+                tri = tri.map(|v| (v - 0.5).round() + 0.5);
+            }
+            if k % 7 == 0 {
+                tri[2] = tri[0] + (tri[1] - tri[0]) * 0.5 + Vec2::new(0.01, -0.02);
+            }
+            if let Some(t) = ScreenTriangle::flat(tri) {
+                out.push(t);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_scan_covers_the_same_pixels_with_the_same_barycentrics_as_the_readable_test() {
+        let (w, h) = (48, 40);
+        let mut compared = 0;
+        for t in triangles() {
+            let mut scanned = Vec::new();
+            t.for_each_covered(w, h, |x, y, b| scanned.push((x, y, bits(b))));
+            let mut readable = Vec::new();
+            if let Some(r) = t.bounding_box(w, h) {
+                for y in r.y0..=r.y1 {
+                    for x in r.x0..=r.x1 {
+                        let p = pixel_centre(x, y);
+                        if t.covers(p) {
+                            readable.push((x, y, bits(t.barycentric(p))));
+                        }
+                    }
+                }
+            }
+            compared += readable.len();
+            assert_eq!(scanned, readable, "triangle {:?}", t.points());
+        }
+        assert!(compared > 10_000, "only {compared} covered pixels compared");
+    }
+
+    #[test]
+    fn barycentric_at_is_the_bits_the_scan_hands_out() {
+        for t in triangles().into_iter().take(50) {
+            let scan = Scan::new(&t);
+            t.for_each_covered(48, 40, |x, y, b| {
+                assert_eq!(
+                    scan.barycentric_at(x, y).to_array().map(f32::to_bits),
+                    b.to_array().map(f32::to_bits)
+                );
+            });
+        }
+    }
+}
