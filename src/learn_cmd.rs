@@ -1,16 +1,48 @@
 //! The learner's commands: `tutor check --mine`, `tutor run --mine`, `tutor hint` and the
-//! state column of `tutor list`, on top of [`crate::practice`].
+//! state column of `tutor list`, on top of [`crate::practice`]. The checks, hints and pictures
+//! run inside a learner program (see [`crate::runner`]) with the learner's [`Functions`].
 
 use std::fmt::Write as _;
+use std::time::Duration;
 
+use crate::learner::{Functions, Mine};
 use crate::lesson::{Lesson, LessonRun, Number, RunContext, TextBlock};
-use crate::practice::{self, progress, Caught, Implementation, Report, State, Verdict};
+use crate::practice::{self, progress, Caught, Report, State, Verdict};
+use crate::runner::CompileFailure;
 
-/// Runs the exercise checks of `lesson` on the learner's functions and records the state.
-pub fn check_mine(lesson: &dyn Lesson) -> Report {
-    let report = Report::run(&lesson.exercise(), &Implementation::mine());
+/// Runs the exercise checks of `lesson` on the learner's functions, each within `limit`, and
+/// records the state.
+pub fn check_mine(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> Report {
+    let report = Report::run_within(&lesson.exercise(), Mine::lesson(functions, lesson.number()), limit);
     record(lesson, &report);
     report
+}
+
+/// Records that `lesson`'s file does not compile.
+pub fn record_not_compiling(lesson: &dyn Lesson) {
+    let total = (lesson.exercise().checks)().len();
+    let entry = progress::Entry { state: State::NotCompiling, passed: 0, total };
+    if let Err(e) = progress::record(lesson.id(), entry) {
+        eprintln!("note: could not record progress in {} ({e})", progress::path().display());
+    }
+}
+
+/// What `tutor check --mine` and `tutor hint` say of a lesson whose file does not compile.
+pub fn not_compiling_text(lesson: &dyn Lesson, failure: &CompileFailure) -> String {
+    let file = crate::runner::learner_file(lesson.number());
+    let mut s = format!(
+        "{}  {} — your functions in {file}
+",
+        lesson.id(),
+        lesson.title()
+    );
+    let _ = writeln!(s, "  DOES NOT COMPILE  {}", failure.summary);
+    let _ = write!(
+        s,
+        "  0/{} checked — fix {file} first (the compiler's messages are above); the other lessons are not affected",
+        (lesson.exercise().checks)().len()
+    );
+    s
 }
 
 /// Records `report` in the progress file. A file that cannot be written is not worth failing
@@ -28,21 +60,17 @@ fn record(lesson: &dyn Lesson, report: &Report) {
 
 /// The text `tutor check LESSON --mine` prints for one lesson.
 pub fn check_text(lesson: &dyn Lesson, report: &Report) -> String {
-    let ex = lesson.exercise();
-    let mut s = format!("{}  {} — your functions in {}\n", lesson.id(), lesson.title(), ex.file);
+    let file = crate::runner::learner_file(lesson.number());
+    let mut s = format!("{}  {} — your functions in {file}\n", lesson.id(), lesson.title());
     s.push_str(&report.text());
     let _ = write!(s, "  {}/{} passed", report.passed(), report.results.len());
     match report.state() {
         State::Passing => s.push_str(" — every check passes. Well done."),
         State::NotStarted => {
-            let _ = write!(
-                s,
-                " — not written yet: open {} (`tutor hint {}` says how to start)",
-                ex.file,
-                lesson.id()
-            );
+            let _ =
+                write!(s, " — not written yet: open {file} (`tutor hint {}` says how to start)", lesson.id());
         }
-        State::Failing => {
+        State::Failing | State::NotCompiling => {
             let _ = write!(s, " — `tutor hint {}` explains the first failure", lesson.id());
         }
     }
@@ -51,10 +79,11 @@ pub fn check_text(lesson: &dyn Lesson, report: &Report) -> String {
 
 /// What `tutor hint LESSON` prints: how to start, what the first failure means, or that all
 /// is well.
-pub fn hint_text(lesson: &dyn Lesson) -> String {
+pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> String {
     let ex = lesson.exercise();
-    let report = check_mine(lesson);
-    let mut s = format!("{}  {} — {}\n\n", lesson.id(), lesson.title(), ex.file);
+    let report = check_mine(lesson, functions, limit);
+    let mut s =
+        format!("{}  {} — {}\n\n", lesson.id(), lesson.title(), crate::runner::learner_file(lesson.number()));
     let tasks = |s: &mut String| {
         s.push_str("The functions to write:\n");
         for t in ex.tasks {
@@ -75,6 +104,15 @@ pub fn hint_text(lesson: &dyn Lesson) -> String {
             let _ = writeln!(s, "{}\n", caught.message());
             tasks(&mut s);
             let _ = writeln!(s, "\nHow to start: {}", crate::report::wrap(ex.start, 92));
+        }
+        Some((check, Verdict::Stopped(caught @ Caught::TimedOut { .. }))) => {
+            let _ = writeln!(s, "{} stopped: {}", check.name, caught.message());
+            let _ = writeln!(
+                s,
+                "A function that does not return is stuck in a loop: a `while` whose condition never changes, a \
+                 `loop` without a `break`, a counter that runs the wrong way. What the check does: {}",
+                check.about
+            );
         }
         Some((check, Verdict::Stopped(caught))) => {
             let _ = writeln!(s, "{} stopped: {}", check.name, caught.message());
@@ -106,12 +144,21 @@ pub const MINE_LOOK_FOR: [&str; 3] = [
 
 /// `tutor run LESSON --mine`: the picture with the learner's functions beside the reference's
 /// and their difference, and the checks.
-pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonRun> {
-    let ex = lesson.exercise();
-    let report = check_mine(lesson);
-    let (figure, stopped) = practice::comparison_figure(lesson, &Implementation::mine(), ctx)?;
+pub fn run_mine(
+    lesson: &dyn Lesson,
+    functions: Functions,
+    ctx: &RunContext,
+    limit: Duration,
+) -> anyhow::Result<LessonRun> {
+    let report = check_mine(lesson, functions, limit);
+    let theirs = match report.results.iter().find(|(_, v)| v.timed_out()) {
+        // Drawing would wait as long again.
+        Some((c, _)) => Err(Caught::NotRun { because: format!("your code did not return in {}", c.name) }),
+        None => practice::picture_within(lesson, Mine::lesson(functions, lesson.number()), ctx, limit)?,
+    };
+    let (figure, stopped) = practice::comparison_figure(lesson, theirs, functions.label, ctx)?;
     let mut numbers = vec![
-        Number::new("your file", ex.file),
+        Number::new("your file", crate::runner::learner_file(lesson.number())),
         Number::new("checks passed", format!("{}/{}", report.passed(), report.results.len())),
         Number::new("state", report.state().word()),
     ];
@@ -130,8 +177,15 @@ pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonR
 /// Writes the picture with the learner's functions beside the reference's and their difference
 /// into `dir` (what `tutor check --mine` leaves for a lesson that has been started); returns
 /// the file written.
-pub fn write_comparison(lesson: &dyn Lesson, dir: &std::path::Path) -> anyhow::Result<std::path::PathBuf> {
-    let (figure, _) = practice::comparison_figure(lesson, &Implementation::mine(), &RunContext::default())?;
+pub fn write_comparison(
+    lesson: &dyn Lesson,
+    functions: Functions,
+    dir: &std::path::Path,
+    limit: Duration,
+) -> anyhow::Result<std::path::PathBuf> {
+    let ctx = RunContext::default();
+    let theirs = practice::picture_within(lesson, Mine::lesson(functions, lesson.number()), &ctx, limit)?;
+    let (figure, _) = practice::comparison_figure(lesson, theirs, functions.label, &ctx)?;
     crate::report::prepare_dir(dir)?;
     let path = dir.join(&figure.file);
     let bytes = match &figure.picture {

@@ -5,13 +5,16 @@
 
 #![warn(missing_docs)]
 
+pub mod cli;
 pub mod compare;
+pub mod delegate;
 pub mod diff_cmd;
 pub mod error;
 pub mod figure;
 pub mod framebuffer;
 pub mod games101;
 pub mod learn_cmd;
+pub mod learner;
 pub mod lesson;
 pub mod mesh;
 pub mod npy;
@@ -22,6 +25,7 @@ pub mod raster;
 pub mod raster_cmd;
 pub mod render_cmd;
 pub mod report;
+pub mod runner;
 pub mod scene_file;
 pub mod shading;
 pub mod stages;
@@ -36,10 +40,6 @@ pub mod watch;
 
 #[path = "../lessons/mod.rs"]
 pub mod lessons;
-
-#[path = "../learner/mod.rs"]
-#[allow(unused_variables)]
-pub mod learner;
 
 pub use error::{Result, TutorError};
 pub use framebuffer::Framebuffer;

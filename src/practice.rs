@@ -1,84 +1,22 @@
 //! Learner mode. Each lesson names the functions that make its stage; the learner writes their
-//! own versions in `learner/`, and the lesson's exercise checks and picture take either the
-//! reference versions (the lessons' own code) or the learner's, through one table of function
-//! pointers, [`Implementation`]. A `todo!()` or a panic in the learner's code is caught and
-//! reported as a message, never as a panic trace.
+//! own versions in `learner/`, and the lesson's exercise checks and picture run on any
+//! [`Stages`]: the [`crate::stages::Reference`], or the learner's ([`crate::learner::Mine`]).
+//! A `todo!()` or a panic in the learner's code is caught and reported as a message, never as
+//! a panic trace.
 
-use crate::stages::Reference;
 use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::Once;
+use std::time::Duration;
 
 use glam::{Mat3, Mat4, Vec2, Vec3};
 
 use crate::compare::{diff_image, diff_stats};
 use crate::figure::{panels, with_colorbar, Panel};
 use crate::lesson::{Figure, Lesson, Number, Outcome, RunContext};
-use crate::shading::Light;
-
-/// The functions of every lesson's stage. The reference table is built from the lessons'
-/// code, the learner's from `learner/`; a test swaps one entry for a deliberately wrong one.
-#[derive(Clone, Copy)]
-pub struct Implementation {
-    /// Whose functions these are, for captions: "reference", "yours", or a test's name.
-    pub label: &'static str,
-    /// Lesson 1 (1.6): `viewport(width, height)`, NDC → screen pixels, y up, z kept.
-    pub viewport: fn(u32, u32) -> Mat4,
-    /// Lesson 1 (1.5): `perspective(fov_y_degrees, aspect, near, far)`, view → clip.
-    pub perspective: fn(f32, f32, f32, f32) -> Mat4,
-    /// Lesson 2 (2.3): `inside(triangle, p)`, the coverage test with the top-left rule.
-    pub inside: fn([Vec2; 3], Vec2) -> bool,
-    /// Lesson 2 (2.2): `barycentric(triangle, p)`, (α, β, γ) of p.
-    pub barycentric: fn([Vec2; 3], Vec2) -> Vec3,
-    /// Lesson 2: `depth_test(z, stored_z)`, whether the new fragment wins.
-    pub depth_test: fn(f32, f32) -> bool,
-    /// Lesson 3 (3.2): `perspective_weights(screen_weights, clip_w)`.
-    pub perspective_weights: fn(Vec3, Vec3) -> Vec3,
-    /// Lesson 4 (4.1): `ambient(ka, ambient_intensity)`.
-    pub ambient: fn(Vec3, Vec3) -> Vec3,
-    /// Lesson 4 (4.2): `diffuse(kd, light, p, n)`.
-    pub diffuse: fn(Vec3, &Light, Vec3, Vec3) -> Vec3,
-    /// Lesson 4 (4.3): `specular(ks, exponent, light, p, n, eye)`.
-    pub specular: fn(Vec3, f32, &Light, Vec3, Vec3, Vec3) -> Vec3,
-    /// Lesson 5 (5.1): `texel_index(uv, width, height)` → (column, row), row 0 at the top.
-    pub texel_index: fn(Vec2, u32, u32) -> (u32, u32),
-    /// Lesson 6 (6.4): `tbn(n)`, the course's frame [t b n] from the normal.
-    pub tbn: fn(Vec3) -> Mat3,
-    /// Lesson 6 (6.3): `perturbed_normal(tbn, dU, dV)`.
-    pub perturbed_normal: fn(Mat3, f32, f32) -> Vec3,
-    /// Lesson 7 (7.1): `displaced_point(p, n, n_bumped, kn, h)`.
-    pub displaced_point: fn(Vec3, Vec3, Vec3, f32, f32) -> Vec3,
-}
-
-impl Implementation {
-    /// The lessons' own functions.
-    pub fn reference() -> Implementation {
-        use crate::lessons::*;
-        Implementation {
-            label: "reference",
-            viewport: lesson1_transforms::practice::viewport,
-            perspective: lesson1_transforms::practice::perspective,
-            inside: lesson2_coverage::practice::inside,
-            barycentric: lesson2_coverage::practice::barycentric,
-            depth_test: lesson2_coverage::practice::depth_test,
-            perspective_weights: lesson3_interpolation::practice::perspective_weights,
-            ambient: lesson4_blinn_phong::practice::ambient,
-            diffuse: lesson4_blinn_phong::practice::diffuse,
-            specular: lesson4_blinn_phong::practice::specular,
-            texel_index: lesson5_texture::practice::texel_index,
-            tbn: lesson6_bump::practice::tbn,
-            perturbed_normal: lesson6_bump::practice::perturbed_normal,
-            displaced_point: lesson7_displacement::practice::displaced_point,
-        }
-    }
-
-    /// The learner's functions, from `learner/`.
-    pub fn mine() -> Implementation {
-        crate::learner::implementation()
-    }
-}
+use crate::stages::{Reference, Stages};
 
 /// One function the learner writes.
 #[derive(Clone, Copy, Debug)]
@@ -96,8 +34,8 @@ pub struct PracticeCheck {
     pub name: &'static str,
     /// What it pins down, in one line.
     pub about: &'static str,
-    /// The check, run on the functions of `imp`.
-    pub check: fn(&Implementation) -> Outcome,
+    /// The check, run on the stages given.
+    pub check: fn(&dyn Stages) -> Outcome,
 }
 
 /// A lesson's exercise: the functions to write, the checks, and the stage's picture.
@@ -111,8 +49,8 @@ pub struct Exercise {
     pub start: &'static str,
     /// The checks, in teaching order.
     pub checks: fn() -> Vec<PracticeCheck>,
-    /// The stage's picture drawn with the functions of an implementation.
-    pub picture: fn(&Implementation, &RunContext) -> anyhow::Result<image::RgbImage>,
+    /// The stage's picture drawn through the pipeline with the stages given.
+    pub picture: fn(&dyn Stages, &RunContext) -> anyhow::Result<image::RgbImage>,
     /// What the picture shows.
     pub picture_caption: &'static str,
 }
@@ -120,10 +58,12 @@ pub struct Exercise {
 /// Where a caught panic came from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Caught {
-    /// A `todo!()` not yet replaced: the file (relative to the repository) and line.
+    /// A `todo!()` not yet replaced: the file and line.
     NotWritten {
-        /// E.g. `learner/lesson3.rs`.
+        /// As messages name it, e.g. `learner/lesson3.rs`.
         file: String,
+        /// Where it is.
+        path: PathBuf,
         /// The line of the `todo!()`.
         line: u32,
     },
@@ -134,19 +74,39 @@ pub enum Caught {
         /// `file:line`.
         location: String,
     },
+    /// Not run: an earlier check's call into the learner's code never returned.
+    NotRun {
+        /// Why, in a few words.
+        because: String,
+    },
+    /// It did not return within the time limit.
+    TimedOut {
+        /// The learner's function that was running, if one was.
+        function: Option<&'static str>,
+        /// The limit.
+        limit: Duration,
+    },
 }
 
 impl Caught {
     /// The one-line message: `not written yet: open learner/lesson3.rs (perspective_weights, line 31)`.
     pub fn message(&self) -> String {
         match self {
-            Caught::NotWritten { file, line } => {
-                let function = function_at(&repository().join(file), *line)
+            Caught::NotWritten { file, path, line } => {
+                let function = function_at(path, *line)
                     .map(|f| format!("{f}, line {line}"))
                     .unwrap_or_else(|| format!("line {line}"));
                 format!("not written yet: open {file} ({function})")
             }
             Caught::Panicked { message, location } => format!("your code panicked at {location}: {message}"),
+            Caught::NotRun { because } => format!("not run: {because}"),
+            Caught::TimedOut { function, limit } => {
+                let secs = format_seconds(*limit);
+                match function {
+                    Some(f) => format!("your `{f}` did not return within {secs} (an endless loop?); --time-limit SECS changes the limit"),
+                    None => format!("the check with your code did not finish within {secs}; --time-limit SECS changes the limit"),
+                }
+            }
         }
     }
 }
@@ -168,10 +128,17 @@ fn install_hook() {
             if !capturing {
                 return previous(info);
             }
-            let message = info.payload_as_str().unwrap_or("(no message)").to_string();
+            let payload = info.payload();
+            let message = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "(no message)".to_string());
             let (file, line) = info.location().map(|l| (l.file().to_string(), l.line())).unwrap_or_default();
             let caught = match learner_relative(&file) {
-                Some(file) if message.starts_with("not yet implemented") => Caught::NotWritten { file, line },
+                Some(shown) if message.starts_with("not yet implemented") => {
+                    Caught::NotWritten { file: shown, path: PathBuf::from(&file), line }
+                }
                 _ => Caught::Panicked { message, location: format!("{}:{line}", tidy_path(&file)) },
             };
             CAPTURE.with(|c| *c.borrow_mut() = Some(Some(caught)));
@@ -190,14 +157,55 @@ pub fn attempt<T>(f: impl FnOnce() -> T) -> Result<T, Caught> {
     })
 }
 
-/// `learner/lesson3.rs` from a compiled path such as `src/../learner/lesson3.rs`.
+/// How messages name a learner's file, from the path the compiler recorded: `learner/lesson3.rs`
+/// (or the file's full path when `TUTOR_LEARNER_DIR` points elsewhere); `None` for any other file.
 fn learner_relative(file: &str) -> Option<String> {
+    let path = Path::new(file);
+    let dir = crate::runner::learner_dir();
+    let dir = dir.canonicalize().unwrap_or(dir);
+    if let Ok(rest) = path.strip_prefix(&dir) {
+        return Some(if std::env::var_os(crate::runner::LEARNER_DIR_VAR).is_some() {
+            path.display().to_string()
+        } else {
+            format!("learner/{}", rest.display())
+        });
+    }
     let file = file.replace('\\', "/");
     file.find("learner/").map(|k| file[k..].to_string())
 }
 
 fn tidy_path(file: &str) -> String {
     learner_relative(file).unwrap_or_else(|| file.replace("src/../", ""))
+}
+
+/// "10 s", "2.5 s".
+pub fn format_seconds(d: Duration) -> String {
+    let s = d.as_secs_f64();
+    if s.fract() == 0.0 {
+        format!("{s:.0} s")
+    } else {
+        format!("{s} s")
+    }
+}
+
+/// Runs `job` on a thread of its own and waits at most `limit` for it: its value, a caught
+/// panic, or [`Caught::TimedOut`] naming the learner's function that was running. A job past
+/// its limit is left running; the process ends it when it exits.
+pub fn within<T: Send + 'static>(
+    limit: Duration,
+    job: impl FnOnce() -> T + Send + 'static,
+) -> Result<T, Caught> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    let spawned = std::thread::Builder::new().name("your code".into()).spawn(move || {
+        let _ = tx.send(attempt(job));
+    });
+    if spawned.is_err() {
+        return Err(Caught::Panicked { message: "could not start a thread".into(), location: "?".into() });
+    }
+    match rx.recv_timeout(limit) {
+        Ok(result) => result,
+        Err(_) => Err(Caught::TimedOut { function: crate::learner::running().map(|s| s.function()), limit }),
+    }
 }
 
 /// The repository the tutor was built from (where `learner/` is).
@@ -208,7 +216,7 @@ pub fn repository() -> PathBuf {
 /// The name of the function whose body holds `line` in the source file `path`.
 pub fn function_at(path: &Path, line: u32) -> Option<String> {
     let source = std::fs::read_to_string(path).ok()?;
-    source.lines().take(line as usize).filter_map(|l| fn_name(l)).last()
+    source.lines().take(line as usize).filter_map(fn_name).last()
 }
 
 fn fn_name(line: &str) -> Option<String> {
@@ -236,11 +244,16 @@ impl Verdict {
     pub fn not_written(&self) -> bool {
         matches!(self, Verdict::Stopped(Caught::NotWritten { .. }))
     }
+
+    /// Whether the learner's code did not return (here or in an earlier check).
+    pub fn timed_out(&self) -> bool {
+        matches!(self, Verdict::Stopped(Caught::TimedOut { .. } | Caught::NotRun { .. }))
+    }
 }
 
-/// Runs one check on `imp`.
-pub fn run_check(check: &PracticeCheck, imp: &Implementation) -> Verdict {
-    match attempt(|| (check.check)(imp)) {
+/// Runs one check on `stages`.
+pub fn run_check(check: &PracticeCheck, stages: &dyn Stages) -> Verdict {
+    match attempt(|| (check.check)(stages)) {
         Ok(outcome) => Verdict::Ran(outcome),
         Err(caught) => Verdict::Stopped(caught),
     }
@@ -256,6 +269,8 @@ pub enum State {
     Failing,
     /// Every check passes.
     Passing,
+    /// The lesson's file does not compile.
+    NotCompiling,
 }
 
 impl State {
@@ -265,6 +280,7 @@ impl State {
             State::NotStarted => "not started",
             State::Failing => "failing",
             State::Passing => "passing",
+            State::NotCompiling => "does not compile",
         }
     }
 }
@@ -276,9 +292,35 @@ pub struct Report {
 }
 
 impl Report {
-    /// Runs every check of `exercise` on `imp`.
-    pub fn run(exercise: &Exercise, imp: &Implementation) -> Report {
-        Report { results: (exercise.checks)().into_iter().map(|c| (c, run_check(&c, imp))).collect() }
+    /// Runs every check of `exercise` on `stages`.
+    pub fn run(exercise: &Exercise, stages: &dyn Stages) -> Report {
+        Report { results: (exercise.checks)().into_iter().map(|c| (c, run_check(&c, stages))).collect() }
+    }
+
+    /// Runs every check of `exercise` on `mine`, each on a thread of its own within `limit`.
+    pub fn run_within(exercise: &Exercise, mine: crate::learner::Mine, limit: Duration) -> Report {
+        // After a call that never returns, the next checks would only wait as long again.
+        let mut stuck: Option<String> = None;
+        let results = (exercise.checks)()
+            .into_iter()
+            .map(|c| {
+                if let Some(because) = &stuck {
+                    return (c, Verdict::Stopped(Caught::NotRun { because: because.clone() }));
+                }
+                let verdict = match within(limit, move || (c.check)(&mine)) {
+                    Ok(outcome) => Verdict::Ran(outcome),
+                    Err(caught) => {
+                        if let Caught::TimedOut { function, .. } = &caught {
+                            let who = function.map_or("your code".to_string(), |f| format!("`{f}`"));
+                            stuck = Some(format!("{who} did not return in {}", c.name));
+                        }
+                        Verdict::Stopped(caught)
+                    }
+                };
+                (c, verdict)
+            })
+            .collect();
+        Report { results }
     }
 
     /// Checks passed.
@@ -323,10 +365,13 @@ impl Report {
                 Verdict::Stopped(caught) => {
                     let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about);
                     let _ = writeln!(s, "        {}", caught.message());
-                    let _ = writeln!(
-                        s,
-                        "        hint:     a panic is a bug in your function; the line above says where"
-                    );
+                    let hint = match caught {
+                        Caught::TimedOut { .. } | Caught::NotRun { .. } => {
+                            "a loop whose condition never changes, or one that counts the wrong way, is the usual cause"
+                        }
+                        _ => "a panic is a bug in your function; the line above says where",
+                    };
+                    let _ = writeln!(s, "        hint:     {hint}");
                 }
             }
         }
@@ -334,19 +379,33 @@ impl Report {
     }
 }
 
-/// The picture drawn with `imp` (the learner's functions) beside the reference's and their
-/// difference, as one figure; and whether `imp`'s picture stopped (not written, or a panic).
+/// The lesson's picture drawn through the pipeline with `mine`, on a thread of its own within
+/// `limit`: the image, an error of the inputs, or what stopped their code.
+pub fn picture_within(
+    lesson: &dyn Lesson,
+    mine: crate::learner::Mine,
+    ctx: &RunContext,
+    limit: Duration,
+) -> anyhow::Result<Result<image::RgbImage, Caught>> {
+    let (picture, ctx) = (lesson.exercise().picture, ctx.clone());
+    match within(limit, move || picture(&mine, &ctx).map_err(|e| e.to_string())) {
+        Ok(Ok(img)) => Ok(Ok(img)),
+        Ok(Err(e)) => Err(anyhow::anyhow!(e)),
+        Err(caught) => Ok(Err(caught)),
+    }
+}
+
+/// The lesson's picture drawn with somebody's stages (called `label`) — `theirs`, or what
+/// stopped it — beside the reference's and their difference, as one figure.
 pub fn comparison_figure(
     lesson: &dyn Lesson,
-    imp: &Implementation,
+    theirs: Result<image::RgbImage, Caught>,
+    label: &str,
     ctx: &RunContext,
 ) -> anyhow::Result<(Figure, Result<(), Caught>)> {
     let exercise = lesson.exercise();
-    let reference = (exercise.picture)(&Implementation::reference(), ctx)?;
-    let mine = match attempt(|| (exercise.picture)(imp, ctx)) {
-        Ok(picture) => Ok(picture?),
-        Err(caught) => Err(caught),
-    };
+    let reference = (exercise.picture)(&Reference, ctx)?;
+    let mine = theirs;
     let file = format!("{}_yours_vs_reference.png", lesson.id());
     let title = "Your functions against the reference";
     let (panel, diff, numbers, stopped) = match mine {
@@ -359,7 +418,7 @@ pub fn comparison_figure(
                 Number::new("pixels that differ at all", differing),
             ];
             let diff = with_colorbar(&diff_image(&img, &reference), (0.0, 32.0), "|Δ| /255");
-            (Panel::rgb(&img, caption_of(imp, &exercise)), diff, numbers, Ok(()))
+            (Panel::rgb(&img, caption_of(label, &exercise)), diff, numbers, Ok(()))
         }
         Err(caught) => {
             let blank = image::RgbImage::from_pixel(
@@ -381,11 +440,11 @@ pub fn comparison_figure(
 }
 
 /// "yours (learner/lesson3.rs)", or a test's label.
-fn caption_of(imp: &Implementation, exercise: &Exercise) -> String {
-    if imp.label == "yours" {
+fn caption_of(label: &str, exercise: &Exercise) -> String {
+    if label == "yours" {
         format!("yours ({})", exercise.file)
     } else {
-        imp.label.to_string()
+        label.to_string()
     }
 }
 

@@ -1,13 +1,16 @@
 //! `tutor render`: one whole frame with one shader, in the GAMES101 Assignment 3 scene.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use anyhow::Context;
 
-use crate::games101::{render, Frame, Inputs, Shader};
+use crate::games101::{render, render_with, Frame, Inputs, Shader};
+use crate::learner::{Functions, Mine};
 use crate::mesh::Mesh;
+use crate::practice::within;
 use crate::report::{png_bytes_rgb, write_atomic};
+use crate::stages::Stage;
 use crate::texture::Texture;
 use crate::varyings::Interpolation;
 
@@ -53,8 +56,46 @@ fn pick(given: &Option<PathBuf>, data: &Option<PathBuf>, in_data: &str, asset: &
     })
 }
 
-/// Loads the inputs, renders and writes the PNG.
-pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
+/// The one line `render --mine` says first: which stages were the learner's and which the
+/// reference's.
+pub fn stages_line(mine: &Mine) -> String {
+    let name = |s: Stage| match s.tag() {
+        Some(tag) => format!("{} ({tag})", s.function()),
+        None => s.function().to_string(),
+    };
+    let theirs: Vec<String> = mine.theirs().iter().map(name).collect();
+    let reference: Vec<String> = mine.theirs().complement().iter().map(name).collect();
+    let not_compiling = std::env::var(crate::runner::NOT_COMPILING_VAR).unwrap_or_default();
+    let broken = if not_compiling.is_empty() {
+        String::new()
+    } else {
+        let files: Vec<String> = not_compiling
+            .split(',')
+            .filter_map(|n| n.parse().ok())
+            .map(crate::runner::learner_file)
+            .collect();
+        format!(" ({} do not compile)", files.join(", "))
+    };
+    if theirs.is_empty() {
+        format!("stages        none of yours yet{broken}: every stage is the reference's, so this is the reference image")
+    } else if reference.is_empty() {
+        format!("stages        every stage is yours: {}", theirs.join(", "))
+    } else {
+        format!(
+            "stages        yours: {}; the reference's: {}{broken}",
+            theirs.join(", "),
+            reference.join(", ")
+        )
+    }
+}
+
+/// Loads the inputs, renders with the reference's stages — or with the learner's `functions`
+/// where they have written them, within `limit` — and writes the PNG.
+pub fn run(
+    args: &RenderArgs,
+    functions: Option<Functions>,
+    limit: Duration,
+) -> anyhow::Result<RenderSummary> {
     let started = Instant::now();
     let model = pick(&args.model, &args.data, SPOT_MODEL, "sphere.obj");
     let mesh = Mesh::load(&model)?;
@@ -71,12 +112,31 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
     };
     let inputs = Inputs { mesh: &mesh, texture: texture.as_ref(), height_map: height_map.as_ref() };
     let loaded = started.elapsed();
-    let rendered = render(args.shader, inputs, &args.frame)?;
+    let mut lines = Vec::new();
+    let rendered = match functions {
+        None => render(args.shader, inputs, &args.frame)?,
+        Some(functions) => {
+            let mine =
+                within(limit, move || Mine::written(functions)).map_err(|c| anyhow::anyhow!(c.message()))?;
+            lines.push(stages_line(&mine));
+            let (shader, frame) = (args.shader, args.frame);
+            let owned = (mesh.clone(), texture.clone(), height_map.clone());
+            let job = move || {
+                let inputs =
+                    Inputs { mesh: &owned.0, texture: owned.1.as_ref(), height_map: owned.2.as_ref() };
+                render_with(&mine, shader, inputs, &frame).map_err(|e| e.to_string())
+            };
+            match within(limit, job) {
+                Ok(result) => result.map_err(|e| anyhow::anyhow!(e))?,
+                Err(caught) => anyhow::bail!("{}", caught.message()),
+            }
+        }
+    };
     let drawn = started.elapsed() - loaded;
     let img = rendered.framebuffer.to_image();
     write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| "the image was not written")?;
     let s = &rendered.stats;
-    let mut lines = vec![
+    lines.extend([
         format!("shader        {}", args.shader.name()),
         format!("model         {} ({} triangles)", model.display(), mesh.triangles.len()),
         format!(
@@ -91,7 +151,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
         ),
         format!("covered       {} pixels", rendered.framebuffer.covered_count()),
         format!("time          load {:.1} ms, render {:.1} ms", ms(loaded), ms(drawn)),
-    ];
+    ]);
     if s.skipped() > 0 || s.clipped > 0 {
         lines.push(format!(
             "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane), {} clipped",

@@ -1,11 +1,12 @@
 //! `tutor watch LESSON`: checks your own versions of a lesson's functions every time you save
 //! one, like rustlings' watch mode.
 //!
-//! The check runs as a child process (`cargo run --bin tutor -- check LESSON --mine` in the
-//! tutor's folder), so a compile error in your code is shown like any other output and the
-//! watch goes on. Saves are debounced: an editor's burst of writes makes one check.
+//! The check runs as a child process (this tutor's `check LESSON --mine`, which builds only
+//! your code), so a compile error in your code is shown like any other output, a hang ends at
+//! the time limit, and the watch goes on. Saves are debounced: an editor's burst of writes
+//! makes one check.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::sync::mpsc::{channel, Receiver};
 use std::time::Duration;
@@ -23,14 +24,14 @@ pub const DEBOUNCE: Duration = Duration::from_millis(300);
 /// word becomes the lesson's id.
 pub const COMMAND_VAR: &str = "TUTOR_WATCH_COMMAND";
 
-/// Overrides the folder watched (default: `learner/` in the tutor's folder).
-pub const LEARNER_DIR_VAR: &str = "TUTOR_LEARNER_DIR";
+pub use crate::runner::{learner_dir, LEARNER_DIR_VAR};
 
 /// The arguments of `tutor watch`.
 #[derive(Clone, Debug, clap::Args)]
 #[command(
-    after_help = "The check is `cargo run --quiet --bin tutor -- check LESSON --mine` in the tutor's folder; \
-it runs at the start and after every save of a .rs file under learner/ (editors' temporary files are ignored). \
+    after_help = "The check is this tutor's `check LESSON --mine`, which builds your code in learner/ and runs the \
+lesson's checks on it; it runs at the start and after every save of a .rs file under learner/ (editors' temporary \
+files are ignored). \
 TUTOR_LEARNER_DIR watches another folder; TUTOR_WATCH_COMMAND runs another command \
 (split on whitespace, no shell; {lesson} becomes the lesson's id)."
 )]
@@ -50,13 +51,8 @@ fn tutor_dir() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The folder watched: `$TUTOR_LEARNER_DIR`, else `learner/` in the tutor's folder.
-pub fn learner_dir() -> PathBuf {
-    std::env::var_os(LEARNER_DIR_VAR).map(PathBuf::from).unwrap_or_else(|| tutor_dir().join("learner"))
-}
-
-/// The check's command line: `override_` (see [`COMMAND_VAR`]) if given, else `cargo run` of
-/// `tutor check LESSON --mine`, with `--release` when this tutor was built for release.
+/// The check's command line: `override_` (see [`COMMAND_VAR`]) if given, else this tutor's
+/// `check LESSON --mine`.
 ///
 /// ```
 /// let argv = tutor::watch::check_command("lesson3", Some("echo checked {lesson}")).unwrap();
@@ -72,12 +68,8 @@ pub fn check_command(lesson_id: &str, override_: Option<&str>) -> anyhow::Result
         }
         return Ok(argv);
     }
-    let mut argv = vec!["cargo", "run", "--quiet"];
-    if !cfg!(debug_assertions) {
-        argv.push("--release");
-    }
-    argv.extend(["--bin", "tutor", "--", "check", lesson_id, "--mine"]);
-    Ok(argv.into_iter().map(String::from).collect())
+    let tutor = std::env::current_exe().map_err(|e| anyhow!("cannot find this tutor's own program: {e}"))?;
+    Ok(vec![tutor.display().to_string(), "check".into(), lesson_id.into(), "--mine".into()])
 }
 
 /// Whether a change to `path` should run the check: a `.rs` file, not an editor's backup, swap
@@ -186,11 +178,15 @@ fn next_change(rx: &Receiver<notify::Result<Event>>, dir: &Path) -> anyhow::Resu
 
 /// Runs the check now and after every save under the learner folder; returns whether the last
 /// check passed (with `--once` or `--max-runs`; otherwise it runs until Ctrl-C).
-pub fn run(args: &WatchArgs) -> anyhow::Result<bool> {
+pub fn run(args: &WatchArgs, limit: Duration) -> anyhow::Result<bool> {
     let lesson =
         lessons::find(&args.lesson).ok_or_else(|| anyhow!(lessons::unknown_lesson_message(&args.lesson)))?;
     let id = lesson.id();
-    let argv = check_command(id, std::env::var(COMMAND_VAR).ok().as_deref())?;
+    let overridden = std::env::var(COMMAND_VAR).ok();
+    let mut argv = check_command(id, overridden.as_deref())?;
+    if overridden.is_none() {
+        argv.extend(["--time-limit".to_string(), limit.as_secs_f64().to_string()]);
+    }
     let max_runs = if args.once { Some(1) } else { args.max_runs };
     let dir = learner_dir();
     let shown = if std::env::var_os(LEARNER_DIR_VAR).is_some() {

@@ -5,9 +5,10 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
+use tutor::learner::{Functions, Mine};
 use tutor::lesson::{Figure, Picture, RunContext};
 use tutor::lessons;
-use tutor::practice::{comparison_figure, Implementation};
+use tutor::practice::{comparison_figure, picture_within};
 
 /// The README's learner-mode picture: lesson 3 with the first attempt its walkthrough makes,
 /// α/w0, β/w1, γ/w2 without dividing by their sum.
@@ -17,13 +18,12 @@ fn first_attempt(bary_screen: glam::Vec3, w: glam::Vec3) -> glam::Vec3 {
 
 fn practice_figure(file: &str) -> Figure {
     assert_eq!(file, "practice_lesson3_first_attempt.png", "the README's learner picture");
-    let imp = Implementation {
-        label: "yours: bary_screen / w",
-        perspective_weights: first_attempt,
-        ..Implementation::reference()
-    };
-    let mut fig =
-        comparison_figure(lessons::find("lesson3").unwrap(), &imp, &RunContext::default()).unwrap().0;
+    let functions =
+        Functions { perspective_weights: Some(first_attempt), ..Functions::none("yours: bary_screen / w") };
+    let (lesson, ctx) = (lessons::find("lesson3").unwrap(), RunContext::default());
+    let theirs =
+        picture_within(lesson, Mine::lesson(functions, 3), &ctx, std::time::Duration::from_secs(60)).unwrap();
+    let mut fig = comparison_figure(lesson, theirs, functions.label, &ctx).unwrap().0;
     fig.file = file.to_string();
     fig
 }

@@ -7,8 +7,9 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
+use tutor::learner::{Functions, Mine};
 use tutor::lesson::RunContext;
-use tutor::practice::{attempt, comparison_figure, Caught, Implementation, Report, State, Verdict};
+use tutor::practice::{attempt, comparison_figure, picture_within, Caught, Report, State, Verdict};
 use tutor::shading::Light;
 use tutor::{lessons, Lesson};
 
@@ -16,13 +17,15 @@ fn lesson(id: &str) -> &'static dyn Lesson {
     lessons::find(id).unwrap()
 }
 
-fn report(id: &str, imp: &Implementation) -> Report {
-    Report::run(&lesson(id).exercise(), imp)
+/// The checks of lesson `id` with `functions` for that lesson's stages.
+fn report(id: &str, functions: Functions) -> Report {
+    let l = lesson(id);
+    Report::run(&l.exercise(), &Mine::lesson(functions, l.number()))
 }
 
 /// `imp` fails at least one check of `id`, and the first failing check's hint contains `phrase`.
-fn assert_caught(id: &str, imp: Implementation, phrase: &str) {
-    let r = report(id, &imp);
+fn assert_caught(id: &str, imp: Functions, phrase: &str) {
+    let r = report(id, imp);
     let (check, verdict) =
         r.first_failure().unwrap_or_else(|| panic!("{id}: {} passes every check", imp.label));
     match verdict {
@@ -37,14 +40,15 @@ fn assert_caught(id: &str, imp: Implementation, phrase: &str) {
     }
 }
 
-fn wrong(label: &'static str) -> Implementation {
-    Implementation { label, ..Implementation::reference() }
+/// The reference's functions, to replace one of them with a mistake.
+fn wrong(label: &'static str) -> Functions {
+    Functions::reference(label)
 }
 
 #[test]
 fn the_reference_passes_every_exercise_check() {
     for l in lessons::all() {
-        let r = Report::run(&l.exercise(), &Implementation::reference());
+        let r = Report::run(&l.exercise(), &tutor::Reference);
         assert!(r.results.len() >= 3, "{}: only {} exercise checks", l.id(), r.results.len());
         if let Some((c, v)) = r.first_failure() {
             panic!("{}: the reference fails {}: {v:?}", l.id(), c.name);
@@ -107,7 +111,7 @@ fn perspective_fov_in_degrees(fov: f32, aspect: f32, n: f32, f: f32) -> Mat4 {
 fn lesson1_catches_an_upside_down_viewport() {
     assert_caught(
         "lesson1",
-        Implementation { viewport: viewport_upside_down, ..wrong("upside-down") },
+        Functions { viewport: Some(viewport_upside_down), ..wrong("upside-down") },
         "upside-down image",
     );
 }
@@ -116,7 +120,7 @@ fn lesson1_catches_an_upside_down_viewport() {
 fn lesson1_catches_a_viewport_typed_row_by_row() {
     assert_caught(
         "lesson1",
-        Implementation { viewport: viewport_typed_as_rows, ..wrong("rows") },
+        Functions { viewport: Some(viewport_typed_as_rows), ..wrong("rows") },
         "transposed",
     );
 }
@@ -125,7 +129,7 @@ fn lesson1_catches_a_viewport_typed_row_by_row() {
 fn lesson1_catches_a_reversed_depth_projection() {
     assert_caught(
         "lesson1",
-        Implementation { perspective: perspective_reversed_depth, ..wrong("reversed depth") },
+        Functions { perspective: Some(perspective_reversed_depth), ..wrong("reversed depth") },
         "depth is reversed",
     );
 }
@@ -134,7 +138,7 @@ fn lesson1_catches_a_reversed_depth_projection() {
 fn lesson1_catches_w_forced_to_one() {
     assert_caught(
         "lesson1",
-        Implementation { perspective: perspective_w_forced_to_one, ..wrong("w = 1") },
+        Functions { perspective: Some(perspective_w_forced_to_one), ..wrong("w = 1") },
         "w is 1",
     );
 }
@@ -143,7 +147,7 @@ fn lesson1_catches_w_forced_to_one() {
 fn lesson1_catches_the_field_of_view_in_degrees() {
     assert_caught(
         "lesson1",
-        Implementation { perspective: perspective_fov_in_degrees, ..wrong("degrees") },
+        Functions { perspective: Some(perspective_fov_in_degrees), ..wrong("degrees") },
         "in degrees",
     );
 }
@@ -180,21 +184,21 @@ fn depth_reversed(z: f32, stored: f32) -> bool {
 fn lesson2_catches_barycentrics_not_divided_by_the_area() {
     assert_caught(
         "lesson2",
-        Implementation { barycentric: bary_not_divided, ..wrong("no area") },
+        Functions { barycentric: Some(bary_not_divided), ..wrong("no area") },
         "doubled area",
     );
 }
 
 #[test]
 fn lesson2_catches_ties_on_every_edge() {
-    assert_caught("lesson2", Implementation { inside: inside_inclusive, ..wrong(">= 0") }, "double hits");
+    assert_caught("lesson2", Functions { inside: Some(inside_inclusive), ..wrong(">= 0") }, "double hits");
 }
 
 #[test]
 fn lesson2_catches_counter_clockwise_only_coverage() {
     assert_caught(
         "lesson2",
-        Implementation { inside: inside_counter_clockwise_only, ..wrong("ccw only") },
+        Functions { inside: Some(inside_counter_clockwise_only), ..wrong("ccw only") },
         "only counter-clockwise",
     );
 }
@@ -203,7 +207,7 @@ fn lesson2_catches_counter_clockwise_only_coverage() {
 fn lesson2_catches_a_reversed_depth_test() {
     assert_caught(
         "lesson2",
-        Implementation { depth_test: depth_reversed, ..wrong("reversed") },
+        Functions { depth_test: Some(depth_reversed), ..wrong("reversed") },
         "reversed depth test",
     );
 }
@@ -230,7 +234,7 @@ fn weights_times_w(b: Vec3, w: Vec3) -> Vec3 {
 fn lesson3_catches_w_forced_to_one() {
     assert_caught(
         "lesson3",
-        Implementation { perspective_weights: weights_w_forced_to_one, ..wrong("w = 1") },
+        Functions { perspective_weights: Some(weights_w_forced_to_one), ..wrong("w = 1") },
         "w was forced to 1",
     );
 }
@@ -239,7 +243,7 @@ fn lesson3_catches_w_forced_to_one() {
 fn lesson3_catches_weights_that_are_not_normalized() {
     assert_caught(
         "lesson3",
-        Implementation { perspective_weights: weights_not_normalized, ..wrong("not normalized") },
+        Functions { perspective_weights: Some(weights_not_normalized), ..wrong("not normalized") },
         "divide them by their sum",
     );
 }
@@ -248,7 +252,7 @@ fn lesson3_catches_weights_that_are_not_normalized() {
 fn lesson3_catches_weights_multiplied_by_w() {
     assert_caught(
         "lesson3",
-        Implementation { perspective_weights: weights_times_w, ..wrong("× w") },
+        Functions { perspective_weights: Some(weights_times_w), ..wrong("× w") },
         "multiplied by w",
     );
 }
@@ -282,7 +286,7 @@ fn specular_phong(ks: Vec3, e: f32, light: &Light, p: Vec3, n: Vec3, eye: Vec3) 
 fn lesson4_catches_a_missing_max() {
     assert_caught(
         "lesson4",
-        Implementation { diffuse: diffuse_no_clamp, ..wrong("no max") },
+        Functions { diffuse: Some(diffuse_no_clamp), ..wrong("no max") },
         "missing max(0, ·)",
     );
 }
@@ -291,7 +295,7 @@ fn lesson4_catches_a_missing_max() {
 fn lesson4_catches_r_instead_of_r_squared() {
     assert_caught(
         "lesson4",
-        Implementation { diffuse: diffuse_over_r, ..wrong("I/r") },
+        Functions { diffuse: Some(diffuse_over_r), ..wrong("I/r") },
         "divided by r instead of r²",
     );
 }
@@ -300,14 +304,18 @@ fn lesson4_catches_r_instead_of_r_squared() {
 fn lesson4_catches_an_unnormalized_half_vector() {
     assert_caught(
         "lesson4",
-        Implementation { specular: specular_half_not_normalized, ..wrong("l + v") },
+        Functions { specular: Some(specular_half_not_normalized), ..wrong("l + v") },
         "not normalized",
     );
 }
 
 #[test]
 fn lesson4_catches_phong_instead_of_blinn_phong() {
-    assert_caught("lesson4", Implementation { specular: specular_phong, ..wrong("phong") }, "reflect vector");
+    assert_caught(
+        "lesson4",
+        Functions { specular: Some(specular_phong), ..wrong("phong") },
+        "reflect vector",
+    );
 }
 
 // Lesson 5 ------------------------------------------------------------------------------
@@ -330,7 +338,7 @@ fn index_rounded(uv: Vec2, w: u32, h: u32) -> (u32, u32) {
 fn lesson5_catches_v_not_flipped() {
     assert_caught(
         "lesson5",
-        Implementation { texel_index: index_v_not_flipped, ..wrong("v") },
+        Functions { texel_index: Some(index_v_not_flipped), ..wrong("v") },
         "v is not flipped",
     );
 }
@@ -339,7 +347,7 @@ fn lesson5_catches_v_not_flipped() {
 fn lesson5_catches_uv_not_clamped() {
     assert_caught(
         "lesson5",
-        Implementation { texel_index: index_not_clamped, ..wrong("clamp") },
+        Functions { texel_index: Some(index_not_clamped), ..wrong("clamp") },
         "uv is not clamped",
     );
 }
@@ -348,7 +356,7 @@ fn lesson5_catches_uv_not_clamped() {
 fn lesson5_catches_rounding_instead_of_floor() {
     assert_caught(
         "lesson5",
-        Implementation { texel_index: index_rounded, ..wrong("round") },
+        Functions { texel_index: Some(index_rounded), ..wrong("round") },
         "rounded instead of floor",
     );
 }
@@ -382,19 +390,19 @@ fn normal_signs_flipped(tbn: Mat3, d_u: f32, d_v: f32) -> Vec3 {
 
 #[test]
 fn lesson6_catches_the_tbn_filled_as_rows() {
-    assert_caught("lesson6", Implementation { tbn: tbn_as_rows, ..wrong("rows") }, "filled as rows");
+    assert_caught("lesson6", Functions { tbn: Some(tbn_as_rows), ..wrong("rows") }, "filled as rows");
 }
 
 #[test]
 fn lesson6_catches_b_equals_t_cross_n() {
-    assert_caught("lesson6", Implementation { tbn: tbn_t_cross_n, ..wrong("t × n") }, "b = t × n");
+    assert_caught("lesson6", Functions { tbn: Some(tbn_t_cross_n), ..wrong("t × n") }, "b = t × n");
 }
 
 #[test]
 fn lesson6_catches_nan_at_the_poles() {
     assert_caught(
         "lesson6",
-        Implementation { tbn: tbn_without_the_pole_guard, ..wrong("pole") },
+        Functions { tbn: Some(tbn_without_the_pole_guard), ..wrong("pole") },
         "NaN at the pole",
     );
 }
@@ -403,7 +411,7 @@ fn lesson6_catches_nan_at_the_poles() {
 fn lesson6_catches_ln_without_minus_signs() {
     assert_caught(
         "lesson6",
-        Implementation { perturbed_normal: normal_signs_flipped, ..wrong("signs") },
+        Functions { perturbed_normal: Some(normal_signs_flipped), ..wrong("signs") },
         "with minus signs",
     );
 }
@@ -422,7 +430,7 @@ fn displaced_without_kn(p: Vec3, n: Vec3, _n_bumped: Vec3, _kn: f32, h: f32) -> 
 fn lesson7_catches_the_displacement_along_the_perturbed_normal() {
     assert_caught(
         "lesson7",
-        Implementation { displaced_point: displaced_along_the_bumped_normal, ..wrong("n'") },
+        Functions { displaced_point: Some(displaced_along_the_bumped_normal), ..wrong("n'") },
         "uses the perturbed normal",
     );
 }
@@ -431,40 +439,12 @@ fn lesson7_catches_the_displacement_along_the_perturbed_normal() {
 fn lesson7_catches_a_missing_kn() {
     assert_caught(
         "lesson7",
-        Implementation { displaced_point: displaced_without_kn, ..wrong("no kn") },
+        Functions { displaced_point: Some(displaced_without_kn), ..wrong("no kn") },
         "kn is missing",
     );
 }
 
 // The stubs, panics and pictures --------------------------------------------------------
-
-/// Whether every function of `lesson`'s learner file is still the shipped `todo!()`.
-fn still_a_stub(l: &dyn Lesson) -> bool {
-    let ex = l.exercise();
-    let source = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(ex.file)).unwrap();
-    source.matches("todo!(").count() == ex.tasks.len()
-}
-
-#[test]
-fn shipped_stubs_report_not_written_yet_with_the_file_and_function() {
-    for l in lessons::all() {
-        if !still_a_stub(l) {
-            continue; // the learner has started this lesson
-        }
-        let ex = l.exercise();
-        let r = Report::run(&ex, &Implementation::mine());
-        assert_eq!(r.state(), State::NotStarted, "{}", l.id());
-        for (c, v) in &r.results {
-            let Verdict::Stopped(caught @ Caught::NotWritten { file, .. }) = v else {
-                panic!("{} {}: {v:?} instead of not written", l.id(), c.name)
-            };
-            assert_eq!(file, ex.file);
-            let msg = caught.message();
-            assert!(msg.starts_with(&format!("not written yet: open {}", ex.file)), "{msg}");
-            assert!(ex.tasks.iter().any(|t| msg.contains(&format!("({}, line ", t.function))), "{msg}");
-        }
-    }
-}
 
 fn panics(_: Vec3, _: Vec3) -> Vec3 {
     let v: Vec<f32> = Vec::new();
@@ -473,8 +453,8 @@ fn panics(_: Vec3, _: Vec3) -> Vec3 {
 
 #[test]
 fn a_panic_in_the_code_under_test_is_caught_with_its_place() {
-    let imp = Implementation { perspective_weights: panics, ..wrong("panics") };
-    let r = report("lesson3", &imp);
+    let imp = Functions { perspective_weights: Some(panics), ..wrong("panics") };
+    let r = report("lesson3", imp);
     let Some((_, Verdict::Stopped(Caught::Panicked { message, location }))) = r.first_failure() else {
         panic!("expected a caught panic, got {:?}", r.first_failure().map(|f| &f.1))
     };
@@ -492,18 +472,20 @@ fn the_comparison_figure_shows_where_a_mistake_differs() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("practice");
     std::fs::create_dir_all(&dir).unwrap();
     let ctx = RunContext { size: Some((160, 120)), ..RunContext::default() };
-    let cases: [(&str, Implementation); 7] = [
-        ("lesson1", Implementation { viewport: viewport_upside_down, ..wrong("upside-down") }),
-        ("lesson2", Implementation { inside: inside_counter_clockwise_only, ..wrong("ccw only") }),
-        ("lesson3", Implementation { perspective_weights: weights_w_forced_to_one, ..wrong("w = 1") }),
-        ("lesson4", Implementation { diffuse: diffuse_over_r, ..wrong("I/r") }),
-        ("lesson5", Implementation { texel_index: index_v_not_flipped, ..wrong("v") }),
-        ("lesson6", Implementation { tbn: tbn_as_rows, ..wrong("rows") }),
-        ("lesson7", Implementation { displaced_point: displaced_along_the_bumped_normal, ..wrong("n'") }),
+    let cases: [(&str, Functions); 7] = [
+        ("lesson1", Functions { viewport: Some(viewport_upside_down), ..wrong("upside-down") }),
+        ("lesson2", Functions { inside: Some(inside_counter_clockwise_only), ..wrong("ccw only") }),
+        ("lesson3", Functions { perspective_weights: Some(weights_w_forced_to_one), ..wrong("w = 1") }),
+        ("lesson4", Functions { diffuse: Some(diffuse_over_r), ..wrong("I/r") }),
+        ("lesson5", Functions { texel_index: Some(index_v_not_flipped), ..wrong("v") }),
+        ("lesson6", Functions { tbn: Some(tbn_as_rows), ..wrong("rows") }),
+        ("lesson7", Functions { displaced_point: Some(displaced_along_the_bumped_normal), ..wrong("n'") }),
     ];
     for (id, imp) in cases {
         let l = lesson(id);
-        let (fig, stopped) = comparison_figure(l, &imp, &ctx).unwrap();
+        let limit = std::time::Duration::from_secs(60);
+        let theirs = picture_within(l, Mine::lesson(imp, l.number()), &ctx, limit).unwrap();
+        let (fig, stopped) = comparison_figure(l, theirs, imp.label, &ctx).unwrap();
         assert!(stopped.is_ok());
         if let tutor::lesson::Picture::Png(img) = &fig.picture {
             img.save(dir.join(format!("{id}_{}.png", imp.label.replace(['/', ' ', '\''], "_")))).unwrap();
@@ -511,7 +493,9 @@ fn the_comparison_figure_shows_where_a_mistake_differs() {
         let differing = fig.numbers.iter().find(|n| n.name == "pixels that differ at all").unwrap();
         let count: usize = differing.value.parse().unwrap();
         assert!(count >= 20, "{id}: {} differs from the reference in only {count} pixels", imp.label);
-        let (same, _) = comparison_figure(l, &Implementation::reference(), &ctx).unwrap();
+        let reference =
+            picture_within(l, Mine::lesson(Functions::reference("reference"), l.number()), &ctx, limit);
+        let (same, _) = comparison_figure(l, reference.unwrap(), "reference", &ctx).unwrap();
         let psnr = same.numbers.iter().find(|n| n.name == "PSNR yours vs reference").unwrap();
         assert!(psnr.value.starts_with('∞'), "{id}: the reference against itself gives {}", psnr.value);
     }
@@ -519,32 +503,6 @@ fn the_comparison_figure_shows_where_a_mistake_differs() {
 
 fn tutor(args: &[&str], state: &std::path::Path) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_tutor")).args(args).env("TUTOR_STATE", state).output().unwrap()
-}
-
-#[test]
-fn check_mine_on_a_stub_says_not_written_yet_without_a_trace_and_records_it() {
-    let l = lesson("lesson3");
-    if !still_a_stub(l) {
-        return; // the learner has written lesson 3; the other tests cover their code
-    }
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("practice-cli");
-    std::fs::create_dir_all(&dir).unwrap();
-    let state = dir.join("progress.json");
-    let _ = std::fs::remove_file(&state);
-    let out = tutor(&["check", "lesson3", "--mine"], &state);
-    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    assert!(!out.status.success());
-    assert!(
-        stdout.contains("not written yet: open learner/lesson3.rs (perspective_weights, line "),
-        "{stdout}"
-    );
-    assert!(!stderr.contains("panicked") && !stdout.contains("panicked"), "{stderr}");
-    let saved: serde_json::Value = serde_json::from_slice(&std::fs::read(&state).unwrap()).unwrap();
-    assert_eq!(saved["lesson3"]["state"], "not_started");
-    assert_eq!(saved["lesson3"]["total"], 4);
-    let hint = tutor(&["hint", "3"], &state);
-    let hint = String::from_utf8_lossy(&hint.stdout);
-    assert!(hint.contains("How to start:") && hint.contains("perspective_weights"), "{hint}");
 }
 
 #[test]
@@ -605,21 +563,21 @@ fn displaced_inward(p: Vec3, n: Vec3, _n_bumped: Vec3, kn: f32, h: f32) -> Vec3 
 fn lesson1_catches_a_viewport_without_its_translation() {
     assert_caught(
         "lesson1",
-        Implementation { viewport: viewport_without_offset, ..wrong("no offset") },
+        Functions { viewport: Some(viewport_without_offset), ..wrong("no offset") },
         "translation",
     );
 }
 
 #[test]
 fn lesson2_catches_rotated_barycentrics() {
-    assert_caught("lesson2", Implementation { barycentric: bary_rotated, ..wrong("rotated") }, "rotated");
+    assert_caught("lesson2", Functions { barycentric: Some(bary_rotated), ..wrong("rotated") }, "rotated");
 }
 
 #[test]
 fn lesson4_catches_the_view_vector_pointing_away_from_the_eye() {
     assert_caught(
         "lesson4",
-        Implementation { specular: specular_view_flipped, ..wrong("p − eye") },
+        Functions { specular: Some(specular_view_flipped), ..wrong("p − eye") },
         "toward the eye",
     );
 }
@@ -628,7 +586,7 @@ fn lesson4_catches_the_view_vector_pointing_away_from_the_eye() {
 fn lesson5_catches_scaling_by_w_minus_one() {
     assert_caught(
         "lesson5",
-        Implementation { texel_index: index_scaled_by_w_minus_one, ..wrong("W − 1") },
+        Functions { texel_index: Some(index_scaled_by_w_minus_one), ..wrong("W − 1") },
         "scaled by W − 1",
     );
 }
@@ -637,7 +595,7 @@ fn lesson5_catches_scaling_by_w_minus_one() {
 fn lesson6_catches_a_perturbed_normal_that_is_not_normalized() {
     assert_caught(
         "lesson6",
-        Implementation { perturbed_normal: normal_not_normalized, ..wrong("not unit") },
+        Functions { perturbed_normal: Some(normal_not_normalized), ..wrong("not unit") },
         "not normalized",
     );
 }
@@ -646,7 +604,7 @@ fn lesson6_catches_a_perturbed_normal_that_is_not_normalized() {
 fn lesson7_catches_a_move_against_the_normal() {
     assert_caught(
         "lesson7",
-        Implementation { displaced_point: displaced_inward, ..wrong("inward") },
+        Functions { displaced_point: Some(displaced_inward), ..wrong("inward") },
         "against n",
     );
 }

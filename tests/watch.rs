@@ -239,14 +239,10 @@ fn only_rust_files_run_the_check_not_editors_temporary_files() {
 }
 
 #[test]
-fn the_default_check_is_tutor_check_mine_through_cargo() {
+fn the_default_check_is_this_tutors_check_mine() {
     let argv = check_command("lesson3", None).unwrap();
-    let mut expected = vec!["cargo", "run", "--quiet"];
-    if !cfg!(debug_assertions) {
-        expected.push("--release");
-    }
-    expected.extend(["--bin", "tutor", "--", "check", "lesson3", "--mine"]);
-    assert_eq!(argv, expected);
+    let me = std::env::current_exe().unwrap().display().to_string();
+    assert_eq!(argv, [me.as_str(), "check", "lesson3", "--mine"]);
     assert_eq!(
         check_command("lesson2", Some("cargo  test --test {lesson}")).unwrap(),
         ["cargo", "test", "--test", "lesson2"]

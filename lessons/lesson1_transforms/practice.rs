@@ -7,8 +7,9 @@ use glam::{Mat4, Vec3, Vec4};
 use super::scene::{frustum_corners, Projection, Scene, BACKGROUND, FAR, FOV_Y, NEAR};
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{mat4_rows, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{mat4_rows, v3, Exercise, PracticeCheck, Task};
 use crate::raster::ScreenTriangle;
+use crate::stages::Stages;
 use crate::transform::Frustum;
 use crate::viewport::image_row;
 
@@ -119,9 +120,9 @@ fn viewport_hint(m: &Mat4, w: f32, h: f32) -> String {
     "the viewport is x_s = (x + 1)·W/2, y_s = (y + 1)·H/2, z_s = z (1.6)".into()
 }
 
-fn viewport_maps_ndc_corners_to_the_screen_corners(imp: &Implementation) -> Outcome {
+fn viewport_maps_ndc_corners_to_the_screen_corners(stages: &dyn Stages) -> Outcome {
     let (w, h) = (640u32, 480u32);
-    let m = (imp.viewport)(w, h);
+    let m = stages.viewport(w, h);
     let points = [Vec3::new(-1.0, -1.0, 0.25), Vec3::new(1.0, 1.0, -0.5), Vec3::new(0.0, 0.0, 0.0)];
     let expected = [Vec3::new(0.0, 0.0, 0.25), Vec3::new(640.0, 480.0, -0.5), Vec3::new(320.0, 240.0, 0.0)];
     let got: Vec<Vec3> = points.iter().map(|&p| m.transform_point3(p)).collect();
@@ -202,9 +203,9 @@ fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) -> Str
     "compare your matrix with ortho · persp→ortho (1.3)–(1.5); the expected NDC of each corner is listed above".into()
 }
 
-fn perspective_maps_the_frustum_corners_onto_the_cube(imp: &Implementation) -> Outcome {
+fn perspective_maps_the_frustum_corners_onto_the_cube(stages: &dyn Stages) -> Outcome {
     let (fov, aspect, near, far) = (45.0, 4.0 / 3.0, 0.1, 50.0);
-    let m = (imp.perspective)(fov, aspect, near, far);
+    let m = stages.perspective(fov, aspect, near, far);
     let f = Frustum::from_fov(fov, aspect, near, far);
     let mut worst = (0.0f32, Vec3::ZERO, Vec3::ZERO, Vec3::ZERO);
     // The scene's corner order: (l, b), (r, b), (r, t), (l, t) on the near plane, then the far.
@@ -229,9 +230,9 @@ fn perspective_maps_the_frustum_corners_onto_the_cube(imp: &Implementation) -> O
     )
 }
 
-fn clip_w_is_the_distance_in_front_of_the_camera(imp: &Implementation) -> Outcome {
+fn clip_w_is_the_distance_in_front_of_the_camera(stages: &dyn Stages) -> Outcome {
     let (fov, aspect, near, far) = (45.0, 4.0 / 3.0, 0.1, 50.0);
-    let m = (imp.perspective)(fov, aspect, near, far);
+    let m = stages.perspective(fov, aspect, near, far);
     let p = Vec3::new(0.3, -0.2, -7.0);
     let w = (m * p.extend(1.0)).w;
     let passed = (w - 7.0).abs() <= 1e-4;
@@ -244,9 +245,9 @@ fn clip_w_is_the_distance_in_front_of_the_camera(imp: &Implementation) -> Outcom
     )
 }
 
-fn nearer_points_get_smaller_depth(imp: &Implementation) -> Outcome {
+fn nearer_points_get_smaller_depth(stages: &dyn Stages) -> Outcome {
     let (fov, aspect, near, far) = (45.0, 1.0, 0.5, 20.0);
-    let m = (imp.perspective)(fov, aspect, near, far);
+    let m = stages.perspective(fov, aspect, near, far);
     let z = |d: f32| {
         let c = m * Vec4::new(0.0, 0.0, -d, 1.0);
         c.z / c.w
@@ -266,10 +267,10 @@ fn nearer_points_get_smaller_depth(imp: &Implementation) -> Outcome {
     )
 }
 
-fn upright_triangle_is_upright_in_the_image(imp: &Implementation) -> Outcome {
+fn upright_triangle_is_upright_in_the_image(stages: &dyn Stages) -> Outcome {
     let (w, h) = (64u32, 48u32);
-    let clip_from_view = (imp.perspective)(45.0, w as f32 / h as f32, 0.5, 10.0);
-    let screen_from_ndc = (imp.viewport)(w, h);
+    let clip_from_view = stages.perspective(45.0, w as f32 / h as f32, 0.5, 10.0);
+    let screen_from_ndc = stages.viewport(w, h);
     let row = |p: Vec3| {
         let c = clip_from_view * p.extend(1.0);
         let s = screen_from_ndc.transform_point3(c.truncate() / c.w);
@@ -298,14 +299,14 @@ fn upright_triangle_is_upright_in_the_image(imp: &Implementation) -> Outcome {
 
 /// The lesson's model through `imp`'s projection and viewport, rasterized with the shared
 /// triangle setup and shaded by the view-space normal.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("torus.obj")?;
     let (width, height) = ctx.size_or((480, 360));
     let scene = Scene::new(mesh, (width, height));
     let m = &scene.matrices;
     let view_from_model = m.view_from_model();
-    let clip_from_view = (imp.perspective)(FOV_Y, width as f32 / height as f32, NEAR, FAR);
-    let screen_from_ndc = (imp.viewport)(width, height);
+    let clip_from_view = stages.perspective(FOV_Y, width as f32 / height as f32, NEAR, FAR);
+    let screen_from_ndc = stages.viewport(width, height);
     let normals = crate::transform::normal_matrix(view_from_model);
     let mut fb = Framebuffer::new(width, height);
     fb.clear_color(BACKGROUND);

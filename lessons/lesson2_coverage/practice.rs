@@ -6,8 +6,9 @@
 use glam::{Vec2, Vec3};
 
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, suspect, v2, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{close3, suspect, v2, v3, Exercise, PracticeCheck, Task};
 use crate::raster::ScreenTriangle;
+use crate::stages::Stages;
 
 fn setup(tri: [Vec2; 3]) -> Option<ScreenTriangle> {
     ScreenTriangle::new(tri.map(|v| v.extend(0.0)))
@@ -117,10 +118,10 @@ fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3) -> String {
     })
 }
 
-fn compare_bary(tri: [Vec2; 3], points: &[Vec2], imp: &Implementation) -> Outcome {
+fn compare_bary(tri: [Vec2; 3], points: &[Vec2], stages: &dyn Stages) -> Outcome {
     Outcome::all(points.iter().map(|&p| {
         let expected = barycentric(tri, p);
-        let actual = (imp.barycentric)(tri, p);
+        let actual = stages.barycentric(tri, p);
         let passed = close3(actual, expected, 1e-5);
         Outcome::check(
             passed,
@@ -132,24 +133,24 @@ fn compare_bary(tri: [Vec2; 3], points: &[Vec2], imp: &Implementation) -> Outcom
     }))
 }
 
-fn barycentrics_at_the_vertices_centroid_and_a_point(imp: &Implementation) -> Outcome {
+fn barycentrics_at_the_vertices_centroid_and_a_point(stages: &dyn Stages) -> Outcome {
     let centroid = (TRIANGLE[0] + TRIANGLE[1] + TRIANGLE[2]) / 3.0;
-    compare_bary(TRIANGLE, &[TRIANGLE[0], TRIANGLE[1], centroid, Vec2::new(5.0, 4.0)], imp)
+    compare_bary(TRIANGLE, &[TRIANGLE[0], TRIANGLE[1], centroid, Vec2::new(5.0, 4.0)], stages)
 }
 
-fn barycentrics_of_a_clockwise_triangle_are_positive_inside(imp: &Implementation) -> Outcome {
+fn barycentrics_of_a_clockwise_triangle_are_positive_inside(stages: &dyn Stages) -> Outcome {
     let cw = [TRIANGLE[0], TRIANGLE[2], TRIANGLE[1]];
-    compare_bary(cw, &[Vec2::new(5.0, 4.0), Vec2::new(4.0, 3.0)], imp)
+    compare_bary(cw, &[Vec2::new(5.0, 4.0), Vec2::new(4.0, 3.0)], stages)
 }
 
-fn inside_covers_both_windings(imp: &Implementation) -> Outcome {
+fn inside_covers_both_windings(stages: &dyn Stages) -> Outcome {
     let cw = [TRIANGLE[0], TRIANGLE[2], TRIANGLE[1]];
     let centroid = (TRIANGLE[0] + TRIANGLE[1] + TRIANGLE[2]) / 3.0;
     let outside = Vec2::new(8.0, 6.0);
     let cases =
         [(TRIANGLE, centroid, true), (cw, centroid, true), (TRIANGLE, outside, false), (cw, outside, false)];
     Outcome::all(cases.into_iter().map(|(tri, p, expected)| {
-        let actual = (imp.inside)(tri, p);
+        let actual = stages.inside(tri, p);
         let clockwise = tri == cw;
         let hint = match (expected, actual, clockwise) {
             (true, false, true) => {
@@ -205,7 +206,7 @@ fn fan() -> Vec<[Vec2; 3]> {
         .collect()
 }
 
-fn shared_edges_are_covered_exactly_once(imp: &Implementation) -> Outcome {
+fn shared_edges_are_covered_exactly_once(stages: &dyn Stages) -> Outcome {
     let tris = fan();
     let (mut twice, mut none, mut on_edges) = (Vec::new(), Vec::new(), 0);
     for j in 0..40 {
@@ -214,7 +215,7 @@ fn shared_edges_are_covered_exactly_once(imp: &Implementation) -> Outcome {
             let in_square = (10.5..=38.5).contains(&p.x) && (4.5..=32.5).contains(&p.y);
             // The reference covers the square's interior and its bottom and left sides.
             let expected = tris.iter().filter(|&&t| inside(t, p)).count();
-            let got = tris.iter().filter(|&&t| (imp.inside)(t, p)).count();
+            let got = tris.iter().filter(|&&t| stages.inside(t, p)).count();
             let on_edge = tris.iter().any(|&t| barycentric(t, p).min_element() == 0.0) && in_square;
             on_edges += on_edge as usize;
             if got > expected {
@@ -262,9 +263,9 @@ fn shared_edges_are_covered_exactly_once(imp: &Implementation) -> Outcome {
     )
 }
 
-fn depth_test_keeps_the_nearer_fragment(imp: &Implementation) -> Outcome {
+fn depth_test_keeps_the_nearer_fragment(stages: &dyn Stages) -> Outcome {
     let cases = [(-0.5, 0.3, true), (0.3, -0.5, false), (0.2, 0.2, false), (0.999, f32::INFINITY, true)];
-    let got: Vec<bool> = cases.iter().map(|&(z, s, _)| (imp.depth_test)(z, s)).collect();
+    let got: Vec<bool> = cases.iter().map(|&(z, s, _)| stages.depth_test(z, s)).collect();
     let passed = cases.iter().zip(&got).all(|(c, g)| c.2 == *g);
     let hint = if passed {
         String::new()
@@ -292,7 +293,7 @@ fn depth_test_keeps_the_nearer_fragment(imp: &Implementation) -> Outcome {
 
 /// The fan (z = 0.5), a triangle in front (z = 0.2) and one behind (z = 0.8), drawn with `imp`,
 /// each pixel enlarged to 8×8.
-pub fn picture(imp: &Implementation, _ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, _ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let (w, h) = (48u32, 40u32);
     let mut scene: Vec<([Vec2; 3], f32, bool)> = fan().into_iter().map(|t| (t, 0.5, true)).collect();
     scene.push(([Vec2::new(30.0, 12.0), Vec2::new(46.0, 20.0), Vec2::new(28.0, 38.0)], 0.2, false));
@@ -304,14 +305,14 @@ pub fn picture(imp: &Implementation, _ctx: &RunContext) -> anyhow::Result<image:
         for j in 0..h {
             for i in 0..w {
                 let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
-                if !(imp.inside)(*tri, p) {
+                if !stages.inside(*tri, p) {
                     continue;
                 }
                 let k = (j * w + i) as usize;
                 fan_hits[k] += *in_fan as u8;
-                if (imp.depth_test)(*z, depth[k]) {
+                if stages.depth_test(*z, depth[k]) {
                     depth[k] = *z;
-                    let b = (imp.barycentric)(*tri, p);
+                    let b = stages.barycentric(*tri, p);
                     let shade = if *in_fan { 1.0 } else { 0.55 };
                     color[k] = b.clamp(Vec3::ZERO, Vec3::ONE) * shade;
                 }

@@ -1,13 +1,13 @@
 //! Learner mode for lesson 3: the function the learner writes (`learner/lesson3.rs`), its
 //! reference version, the checks with the mistakes they recognise, and the stage's picture.
 
-use crate::stages::Reference;
+use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
 use super::scene::{ground_quad, PlaneScene, SKY};
 use crate::framebuffer::{buffer_to_image, Framebuffer};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, suspect, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, Cull, RasterSettings};
 use crate::varyings::{Interpolation, Varyings};
 
@@ -100,12 +100,12 @@ fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
     })
 }
 
-fn compare(b: Vec3, w: Vec3, imp: &Implementation) -> Outcome {
-    compare_with(b, w, perspective_weights(b, w), imp)
+fn compare(b: Vec3, w: Vec3, stages: &dyn Stages) -> Outcome {
+    compare_with(b, w, perspective_weights(b, w), stages)
 }
 
-fn compare_with(b: Vec3, w: Vec3, expected: Vec3, imp: &Implementation) -> Outcome {
-    let actual = (imp.perspective_weights)(b, w);
+fn compare_with(b: Vec3, w: Vec3, expected: Vec3, stages: &dyn Stages) -> Outcome {
+    let actual = stages.perspective_weights(b, w);
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
         passed,
@@ -116,24 +116,24 @@ fn compare_with(b: Vec3, w: Vec3, expected: Vec3, imp: &Implementation) -> Outco
     )
 }
 
-fn weights_match_hand_computed_values(imp: &Implementation) -> Outcome {
+fn weights_match_hand_computed_values(stages: &dyn Stages) -> Outcome {
     // q = (0.2/1, 0.3/2, 0.5/4) = (0.2, 0.15, 0.125), sum 0.475.
     let b = Vec3::new(0.2, 0.3, 0.5);
     let w = Vec3::new(1.0, 2.0, 4.0);
-    compare_with(b, w, Vec3::new(0.2, 0.15, 0.125) / 0.475, imp)
+    compare_with(b, w, Vec3::new(0.2, 0.15, 0.125) / 0.475, stages)
 }
 
-fn weights_sum_to_one(imp: &Implementation) -> Outcome {
+fn weights_sum_to_one(stages: &dyn Stages) -> Outcome {
     let cases = [
         (Vec3::new(0.1, 0.6, 0.3), Vec3::new(0.5, 7.0, 30.0)),
         (Vec3::new(0.45, 0.45, 0.1), Vec3::new(12.0, 2.5, 0.2)),
         (Vec3::new(0.0, 0.25, 0.75), Vec3::new(3.0, 3.5, 49.0)),
     ];
     Outcome::all(cases.into_iter().map(|(b, w)| {
-        let actual = (imp.perspective_weights)(b, w);
+        let actual = stages.perspective_weights(b, w);
         let sum = actual.x + actual.y + actual.z;
         let passed = sum.is_finite() && (sum - 1.0).abs() <= 1e-5;
-        let o = compare(b, w, imp);
+        let o = compare(b, w, stages);
         Outcome::check(
             passed && o.passed,
             o.input,
@@ -144,12 +144,12 @@ fn weights_sum_to_one(imp: &Implementation) -> Outcome {
     }))
 }
 
-fn equal_w_leaves_the_screen_weights(imp: &Implementation) -> Outcome {
+fn equal_w_leaves_the_screen_weights(stages: &dyn Stages) -> Outcome {
     let b = Vec3::new(0.25, 0.35, 0.4);
-    compare(b, Vec3::splat(3.0), imp)
+    compare(b, Vec3::splat(3.0), stages)
 }
 
-fn grazing_quad_uv_matches_the_ray_plane_value(imp: &Implementation) -> Outcome {
+fn grazing_quad_uv_matches_the_ray_plane_value(stages: &dyn Stages) -> Outcome {
     let (width, height) = (200, 150);
     let scene = PlaneScene::grazing(ground_quad(), width, height);
     let mut fb = Framebuffer::new(width, height);
@@ -159,7 +159,7 @@ fn grazing_quad_uv_matches_the_ray_plane_value(imp: &Implementation) -> Outcome 
     let mut covered = 0usize;
     draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let w = frag.inv_w.recip();
-        let weights = (imp.perspective_weights)(frag.bary_screen, w);
+        let weights = stages.perspective_weights(frag.bary_screen, w);
         let uv = Varyings::weighted(frag.vertices, weights).uv;
         if let Some(exact) = scene.exact(frag.x, frag.y) {
             covered += 1;
@@ -184,7 +184,7 @@ fn grazing_quad_uv_matches_the_ray_plane_value(imp: &Implementation) -> Outcome 
             "at that pixel (α, β, γ) = {}, w = {}: {}",
             v3(b),
             v3(w),
-            hint(b, w, (imp.perspective_weights)(b, w))
+            hint(b, w, stages.perspective_weights(b, w))
         )
     };
     Outcome::check(
@@ -197,14 +197,14 @@ fn grazing_quad_uv_matches_the_ray_plane_value(imp: &Implementation) -> Outcome 
 }
 
 /// The grazing quad with the checker texture, uv interpolated with `imp`'s weights.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let texture = ctx.load_texture("checker.png")?;
     let (width, height) = ctx.size_or((400, 300));
     let scene = PlaneScene::grazing(ground_quad(), width, height);
     let mut fb = Framebuffer::new(width, height);
     let settings = RasterSettings { interpolation: Interpolation::Naive, cull: Cull::None };
     draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
-        let weights = (imp.perspective_weights)(frag.bary_screen, frag.inv_w.recip());
+        let weights = stages.perspective_weights(frag.bary_screen, frag.inv_w.recip());
         let uv = Varyings::weighted(frag.vertices, weights).uv;
         texture.bilinear(uv).truncate()
     });

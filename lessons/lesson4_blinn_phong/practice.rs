@@ -2,14 +2,14 @@
 //! (`learner/lesson4.rs`), their reference versions, the checks — whose hints name the mistake
 //! of `mistakes.rs` that the learner's numbers reproduce — and the stage's picture.
 
-use crate::stages::Reference;
+use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
 use super::mistakes::Mistake;
 use super::scene::Scene;
 use crate::games101::{AMBIENT, EYE, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, course_picture, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
 use crate::shading::{blinn_phong_terms, Light, Material};
 
 fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
@@ -194,16 +194,16 @@ fn hint(which: Which, pt: &Point, actual: Vec3) -> String {
         })
 }
 
-fn compare(which: Which, pt: &Point, imp: &Implementation) -> Outcome {
+fn compare(which: Which, pt: &Point, stages: &dyn Stages) -> Outcome {
     let (expected, actual, call) = match which {
         Which::Diffuse => (
             diffuse(KD, &pt.light, pt.p, pt.n),
-            (imp.diffuse)(KD, &pt.light, pt.p, pt.n),
+            stages.diffuse(KD, &pt.light, pt.p, pt.n),
             format!("diffuse(kd = {}, …) at {}", v3(KD), pt.name),
         ),
         Which::Specular => (
             specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
-            (imp.specular)(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
+            stages.specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
             format!("specular(ks = 0.5, …) at {}", pt.name),
         ),
     };
@@ -217,10 +217,10 @@ fn compare(which: Which, pt: &Point, imp: &Implementation) -> Outcome {
     )
 }
 
-fn ambient_is_ka_times_ia(imp: &Implementation) -> Outcome {
+fn ambient_is_ka_times_ia(stages: &dyn Stages) -> Outcome {
     let (ka, ia) = (Vec3::new(0.1, 0.2, 0.3), Vec3::splat(2.0));
     let expected = ambient(ka, ia);
-    let actual = (imp.ambient)(ka, ia);
+    let actual = stages.ambient(ka, ia);
     let passed = close3(actual, expected, 1e-6);
     let hint = if passed {
         ""
@@ -242,15 +242,15 @@ fn ambient_is_ka_times_ia(imp: &Implementation) -> Outcome {
     )
 }
 
-fn diffuse_matches_hand_computed_values(imp: &Implementation) -> Outcome {
-    Outcome::all(points().iter().map(|pt| compare(Which::Diffuse, pt, imp)))
+fn diffuse_matches_hand_computed_values(stages: &dyn Stages) -> Outcome {
+    Outcome::all(points().iter().map(|pt| compare(Which::Diffuse, pt, stages)))
 }
 
-fn specular_matches_hand_computed_values(imp: &Implementation) -> Outcome {
-    Outcome::all(points().iter().map(|pt| compare(Which::Specular, pt, imp)))
+fn specular_matches_hand_computed_values(stages: &dyn Stages) -> Outcome {
+    Outcome::all(points().iter().map(|pt| compare(Which::Specular, pt, stages)))
 }
 
-fn light_behind_gives_no_diffuse_or_specular(imp: &Implementation) -> Outcome {
+fn light_behind_gives_no_diffuse_or_specular(stages: &dyn Stages) -> Outcome {
     let pt = Point {
         name: "p = 0, n = +z, light (1, 0, −3) below the surface, I = 10, eye (−1, 0.5, 1), exponent 2",
         p: Vec3::ZERO,
@@ -259,8 +259,8 @@ fn light_behind_gives_no_diffuse_or_specular(imp: &Implementation) -> Outcome {
         light: Light { position: Vec3::new(1.0, 0.0, -3.0), intensity: Vec3::splat(10.0) },
         exponent: 2.0,
     };
-    let d = (imp.diffuse)(KD, &pt.light, pt.p, pt.n);
-    let s = (imp.specular)(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye);
+    let d = stages.diffuse(KD, &pt.light, pt.p, pt.n);
+    let s = stages.specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye);
     let passed = d == Vec3::ZERO && s == Vec3::ZERO;
     let hint = if passed {
         String::new()
@@ -284,10 +284,10 @@ fn light_behind_gives_no_diffuse_or_specular(imp: &Implementation) -> Outcome {
     )
 }
 
-fn light_falls_off_as_one_over_r_squared(imp: &Implementation) -> Outcome {
+fn light_falls_off_as_one_over_r_squared(stages: &dyn Stages) -> Outcome {
     let light = |d: f32| Light { position: Vec3::new(0.0, 0.0, d), intensity: Vec3::splat(16.0) };
-    let near = (imp.diffuse)(KD, &light(2.0), Vec3::ZERO, Vec3::Z);
-    let far = (imp.diffuse)(KD, &light(4.0), Vec3::ZERO, Vec3::Z);
+    let near = stages.diffuse(KD, &light(2.0), Vec3::ZERO, Vec3::Z);
+    let far = stages.diffuse(KD, &light(4.0), Vec3::ZERO, Vec3::Z);
     let ratio = near.z / far.z;
     let passed =
         near.is_finite() && far.is_finite() && (ratio - 4.0).abs() <= 1e-4 && close3(near, KD * 4.0, 1e-5);
@@ -310,7 +310,7 @@ fn light_falls_off_as_one_over_r_squared(imp: &Implementation) -> Outcome {
 }
 
 /// The lesson's model in the course's scene, lit with `imp`'s three terms over both lights.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
     let size = ctx.size_or((400, 400));
     let scene = Scene::course(mesh, size);
@@ -320,9 +320,9 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
         LIGHTS
             .iter()
             .map(|light| {
-                (imp.ambient)(m.ka, AMBIENT)
-                    + (imp.diffuse)(m.kd, light, p, n)
-                    + (imp.specular)(m.ks, m.p, light, p, n, EYE)
+                stages.ambient(m.ka, AMBIENT)
+                    + stages.diffuse(m.kd, light, p, n)
+                    + stages.specular(m.ks, m.p, light, p, n, EYE)
             })
             .sum()
     }))

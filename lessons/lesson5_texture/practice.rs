@@ -1,14 +1,14 @@
 //! Learner mode for lesson 5: the texel lookup the learner writes (`learner/lesson5.rs`), its
 //! reference version, the checks with the mistakes they recognise, and the stage's picture.
 
-use crate::stages::Reference;
+use crate::stages::{Reference, Stages};
 use glam::{Vec2, Vec3};
 
 use super::{DEFAULT_MODEL, DEFAULT_TEXTURE};
 use crate::games101::{AMBIENT, EYE, LIGHTS};
 use crate::lesson::{assets_dir, Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{course_picture, v2, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{course_picture, v2, Exercise, PracticeCheck, Task};
 use crate::shading::blinn_phong;
 use crate::texture::Texture;
 
@@ -100,10 +100,10 @@ fn hint(uv: Vec2, w: u32, h: u32, actual: (u32, u32)) -> String {
     )
 }
 
-fn compare(cases: &[(Vec2, u32, u32)], imp: &Implementation) -> Outcome {
+fn compare(cases: &[(Vec2, u32, u32)], stages: &dyn Stages) -> Outcome {
     Outcome::all(cases.iter().map(|&(uv, w, h)| {
         let expected = texel_index(uv, w, h);
-        let actual = (imp.texel_index)(uv, w, h);
+        let actual = stages.texel_index(uv, w, h);
         Outcome::check(
             actual == expected,
             format!("texel_index(uv = {}, {w}, {h})", v2(uv)),
@@ -114,11 +114,11 @@ fn compare(cases: &[(Vec2, u32, u32)], imp: &Implementation) -> Outcome {
     }))
 }
 
-fn v_is_flipped(imp: &Implementation) -> Outcome {
-    compare(&[(Vec2::new(0.3, 0.8), 8, 4), (Vec2::new(0.3, 0.1), 8, 4)], imp)
+fn v_is_flipped(stages: &dyn Stages) -> Outcome {
+    compare(&[(Vec2::new(0.3, 0.8), 8, 4), (Vec2::new(0.3, 0.1), 8, 4)], stages)
 }
 
-fn texel_centres_give_their_own_texel(imp: &Implementation) -> Outcome {
+fn texel_centres_give_their_own_texel(stages: &dyn Stages) -> Outcome {
     let (w, h) = (8u32, 4u32);
     let cases: Vec<(Vec2, u32, u32)> = (0..h)
         .flat_map(|j| {
@@ -127,17 +127,17 @@ fn texel_centres_give_their_own_texel(imp: &Implementation) -> Outcome {
             })
         })
         .collect();
-    compare(&cases, imp)
+    compare(&cases, stages)
 }
 
-fn uv_is_clamped_to_the_texture(imp: &Implementation) -> Outcome {
+fn uv_is_clamped_to_the_texture(stages: &dyn Stages) -> Outcome {
     let values = [-0.05, 0.0, 1.0, 1.0007];
     let cases: Vec<(Vec2, u32, u32)> =
         values.iter().flat_map(|&u| values.iter().map(move |&v| (Vec2::new(u, v), 8, 4))).collect();
-    compare(&cases, imp)
+    compare(&cases, stages)
 }
 
-fn known_texels_of_the_uv_grid_have_their_colours(imp: &Implementation) -> Outcome {
+fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcome {
     let path = assets_dir().join(DEFAULT_TEXTURE);
     let texture = match Texture::load(&path) {
         Ok(t) => t,
@@ -154,7 +154,7 @@ fn known_texels_of_the_uv_grid_have_their_colours(imp: &Implementation) -> Outco
     Outcome::all([Vec2::new(0.05, 0.05), Vec2::new(0.5, 0.5), Vec2::new(0.95, 0.95)].map(|uv| {
         let (w, h) = (texture.width, texture.height);
         let expected = texel_index(uv, w, h);
-        let actual = (imp.texel_index)(uv, w, h);
+        let actual = stages.texel_index(uv, w, h);
         let colour = |(i, j): (u32, u32)| texture.texel(i as i64, j as i64).truncate() * 255.0;
         let (ce, ca) = (colour(expected), colour(actual));
         let passed = ce == ca;
@@ -169,7 +169,7 @@ fn known_texels_of_the_uv_grid_have_their_colours(imp: &Implementation) -> Outco
 }
 
 /// The lesson's model and texture, lit in the course's scene with kd from `imp`'s texel.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model(DEFAULT_MODEL)?;
     mesh.require_uvs("lesson 5's texture lookup")?;
     let texture = ctx.load_texture(DEFAULT_TEXTURE)?;
@@ -177,7 +177,7 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
     let scene = Scene::course(mesh, size);
     let m = scene.material;
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
-        let (i, j) = (imp.texel_index)(frag.varyings.uv, texture.width, texture.height);
+        let (i, j) = stages.texel_index(frag.varyings.uv, texture.width, texture.height);
         let kd: Vec3 = texture.texel(i as i64, j as i64).truncate();
         blinn_phong(
             &Reference,

@@ -7,9 +7,8 @@ use glam::{Mat3, Vec3};
 use crate::games101::{KH, KN};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{
-    close3, close_mat3, course_picture, mat3_cols, v3, Exercise, Implementation, PracticeCheck, Task,
-};
+use crate::practice::{close3, close_mat3, course_picture, mat3_cols, v3, Exercise, PracticeCheck, Task};
+use crate::stages::Stages;
 use crate::tangent::height_differences;
 
 /// (6.4) The reference frame: the course's, with t = +x where x = z = 0.
@@ -91,10 +90,10 @@ fn tbn_hint(n: Vec3, actual: &Mat3) -> String {
         .unwrap_or_else(|| "compute t from (6.4), b = n × t, and return Mat3::from_cols(t, b, n)".into())
 }
 
-fn tbn_has_t_b_n_as_its_columns(imp: &Implementation) -> Outcome {
+fn tbn_has_t_b_n_as_its_columns(stages: &dyn Stages) -> Outcome {
     let n = tilted();
     let expected = tbn(n);
-    let actual = (imp.tbn)(n);
+    let actual = stages.tbn(n);
     let passed = close_mat3(&actual, &expected, 1e-5);
     Outcome::check(
         passed,
@@ -105,9 +104,9 @@ fn tbn_has_t_b_n_as_its_columns(imp: &Implementation) -> Outcome {
     )
 }
 
-fn tbn_has_no_nan_where_x_and_z_are_zero(imp: &Implementation) -> Outcome {
+fn tbn_has_no_nan_where_x_and_z_are_zero(stages: &dyn Stages) -> Outcome {
     Outcome::all([Vec3::Y, Vec3::NEG_Y].map(|n| {
-        let actual = (imp.tbn)(n);
+        let actual = stages.tbn(n);
         let finite = actual.is_finite();
         let passed = finite && close3(actual.z_axis, n, 1e-6);
         Outcome::check(
@@ -141,9 +140,9 @@ fn normal_hint(frame: &Mat3, d_u: f32, d_v: f32, actual: Vec3) -> String {
         .unwrap_or_else(|| "n' = normalize(TBN · (−dU, −dV, 1)) (6.3)".into())
 }
 
-fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, imp: &Implementation) -> Outcome {
+fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stages) -> Outcome {
     let expected = perturbed_normal(frame, d_u, d_v);
-    let actual = (imp.perturbed_normal)(frame, d_u, d_v);
+    let actual = stages.perturbed_normal(frame, d_u, d_v);
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
         passed,
@@ -154,21 +153,21 @@ fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, imp: &Implementat
     )
 }
 
-fn flat_heights_leave_the_normal_unchanged(imp: &Implementation) -> Outcome {
+fn flat_heights_leave_the_normal_unchanged(stages: &dyn Stages) -> Outcome {
     let n = tilted();
-    compare_normal(tbn(n), 0.0, 0.0, &format!("the course frame at n = {}", v3(n)), imp)
+    compare_normal(tbn(n), 0.0, 0.0, &format!("the course frame at n = {}", v3(n)), stages)
 }
 
-fn known_slope_gives_a_known_normal(imp: &Implementation) -> Outcome {
+fn known_slope_gives_a_known_normal(stages: &dyn Stages) -> Outcome {
     let n = tilted();
     Outcome::all([
-        compare_normal(Mat3::IDENTITY, 0.5, -0.25, "the frame [x y z]", imp),
-        compare_normal(tbn(n), 0.3, 0.7, &format!("the course frame at n = {}", v3(n)), imp),
+        compare_normal(Mat3::IDENTITY, 0.5, -0.25, "the frame [x y z]", stages),
+        compare_normal(tbn(n), 0.3, 0.7, &format!("the course frame at n = {}", v3(n)), stages),
     ])
 }
 
 /// The lesson's model with its height map: `imp`'s bumped normals as colours.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
     mesh.require_uvs("lesson 6's bump mapping")?;
     let map = ctx.load_height_map("bricks_height.png")?;
@@ -177,7 +176,7 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
         // (6.1), (6.2) The course's height differences, then your (6.4) and (6.3).
         let (d_u, d_v) = height_differences(&map, frag.varyings.uv, KH, KN);
-        let bumped = (imp.perturbed_normal)((imp.tbn)(n), d_u, d_v);
+        let bumped = stages.perturbed_normal(stages.tbn(n), d_u, d_v);
         (bumped + Vec3::ONE) * 0.5
     }))
 }

@@ -2,14 +2,14 @@
 //! (`learner/lesson7.rs`), its reference version, the checks with the mistakes they recognise,
 //! and the stage's picture: the course's displacement shader with the learner's point.
 
-use crate::stages::Reference;
+use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
 use super::shade::course_height;
 use crate::games101::{AMBIENT, EYE, KH, KN, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, course_picture, v3, Exercise, Implementation, PracticeCheck, Task};
+use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
 use crate::shading::blinn_phong;
 use crate::tangent::{course_tbn, height_differences, perturbed_normal};
 
@@ -74,9 +74,9 @@ fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> Stri
         .unwrap_or_else(|| "p' = p + kn·n·h(u, v) along the unperturbed n (7.1)".into())
 }
 
-fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, imp: &Implementation) -> Outcome {
+fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, stages: &dyn Stages) -> Outcome {
     let expected = displaced_point(p, n, n_bumped, kn, h);
-    let actual = (imp.displaced_point)(p, n, n_bumped, kn, h);
+    let actual = stages.displaced_point(p, n, n_bumped, kn, h);
     let tol = 1e-5 * (1.0 + expected.abs().max_element());
     let passed = close3(actual, expected, tol);
     Outcome::check(
@@ -93,11 +93,11 @@ fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, imp: &Implementati
     )
 }
 
-fn zero_height_leaves_the_point_where_it_is(imp: &Implementation) -> Outcome {
+fn zero_height_leaves_the_point_where_it_is(stages: &dyn Stages) -> Outcome {
     let p = Vec3::new(1.0, 2.0, 3.0);
     let n = Vec3::new(1.0, 1.0, 0.0).normalize();
     let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
-    let actual = (imp.displaced_point)(p, n, n_bumped, 0.1, 0.0);
+    let actual = stages.displaced_point(p, n, n_bumped, 0.1, 0.0);
     let passed = actual == p;
     Outcome::check(
         passed,
@@ -108,14 +108,14 @@ fn zero_height_leaves_the_point_where_it_is(imp: &Implementation) -> Outcome {
     )
 }
 
-fn point_moves_along_n_by_kn_times_h(imp: &Implementation) -> Outcome {
+fn point_moves_along_n_by_kn_times_h(stages: &dyn Stages) -> Outcome {
     let p = Vec3::new(1.0, 2.0, 3.0);
     let n = Vec3::new(1.0, 1.0, 0.0).normalize();
     let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
-    compare(p, n, n_bumped, 0.1, 2.5, imp)
+    compare(p, n, n_bumped, 0.1, 2.5, stages)
 }
 
-fn move_is_kn_h_long_at_the_course_scale(imp: &Implementation) -> Outcome {
+fn move_is_kn_h_long_at_the_course_scale(stages: &dyn Stages) -> Outcome {
     let cases = [
         (Vec3::new(0.5, -0.2, 1.1), Vec3::new(0.0, 0.0, 1.0), 0.0),
         (Vec3::new(-1.0, 0.3, 0.2), Vec3::new(-0.6, 0.0, 0.8), 120.0),
@@ -125,12 +125,12 @@ fn move_is_kn_h_long_at_the_course_scale(imp: &Implementation) -> Outcome {
     ];
     Outcome::all(cases.into_iter().map(|(p, n, h)| {
         let n_bumped = perturbed_normal(course_tbn(n), 3.0, -2.0);
-        compare(p, n, n_bumped, KN, h, imp)
+        compare(p, n, n_bumped, KN, h, stages)
     }))
 }
 
 /// The course's displacement shader on the lesson's model, with `imp`'s displaced point.
-pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
+pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
     mesh.require_uvs("lesson 7's displacement")?;
     let map = ctx.load_height_map("bricks_height.png")?;
@@ -141,7 +141,7 @@ pub fn picture(imp: &Implementation, ctx: &RunContext) -> anyhow::Result<image::
         let uv = frag.varyings.uv;
         let (d_u, d_v) = height_differences(&map, uv, KH, KN);
         let n_bumped = perturbed_normal(course_tbn(n), d_u, d_v);
-        let p = (imp.displaced_point)(frag.varyings.p_view, n, n_bumped, KN, course_height(&map, uv));
+        let p = stages.displaced_point(frag.varyings.p_view, n, n_bumped, KN, course_height(&map, uv));
         blinn_phong(&Reference, p, n_bumped, EYE, &LIGHTS, AMBIENT, &m)
     }))
 }

@@ -1,0 +1,391 @@
+//! The `tutor` command line: list, run, explain and check lessons, render and rasterize. The
+//! same command line runs in the tutor and in the learner's programs (`learner/`), which hand
+//! it their functions: in the tutor, a command with `--mine` builds the learner's program and
+//! passes the command on to it (see [`crate::delegate`]); in a learner program it runs here.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+
+use crate::games101::{Frame, Shader};
+use crate::learner::Functions;
+use crate::lesson::Outcome;
+use crate::lesson::{check_size, Lesson, RunContext};
+use crate::practice::{Report, State, Verdict};
+use crate::render_cmd::{self, RenderArgs};
+use crate::stages::Reference;
+use crate::{delegate, learn_cmd, lessons, report, Interpolation};
+
+/// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
+#[derive(Parser)]
+#[command(name = "tutor", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    /// With --mine: how long your code may run (each check, a render, a trace) before it is
+    /// stopped, in seconds.
+    #[arg(long, global = true, value_name = "SECS", default_value_t = 10.0, value_parser = parse_limit)]
+    time_limit: f64,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the lessons with their titles and where your own functions stand.
+    List,
+    /// Run a lesson (or `all`): print it and write its images and index.html.
+    Run {
+        /// A lesson by id, number or name (`lesson3`, `3`, `interpolation`), or `all`.
+        lesson: String,
+        /// Output folder [default: out/<lesson>]; with `all`, each lesson gets DIR/<lesson>.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Your own model (OBJ) instead of the lesson's.
+        #[arg(long, value_name = "OBJ")]
+        model: Option<PathBuf>,
+        /// Your own texture (PNG, JPEG) instead of the lesson's.
+        #[arg(long, value_name = "IMG")]
+        texture: Option<PathBuf>,
+        /// Your own height map (lessons 6 and 7) instead of the lesson's.
+        #[arg(long, value_name = "IMG")]
+        height_map: Option<PathBuf>,
+        /// Your own clip-space triangles (lesson 2; the format is in CONVENTIONS.md).
+        #[arg(long, value_name = "FILE")]
+        scene: Option<PathBuf>,
+        /// Image size of the renders, e.g. 640x480 (each side 1 to 8192).
+        #[arg(long, value_name = "WxH", value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        /// Draw the lesson's picture with your functions from learner/, beside the reference's
+        /// [default output: out/<lesson>-mine].
+        #[arg(long)]
+        mine: bool,
+    },
+    /// Print a lesson's explanation: summary, formulas, steps and what to look at.
+    Explain {
+        /// A lesson by id, number or name.
+        lesson: String,
+    },
+    /// Run a lesson's checkpoints (or `all`), each pass or fail with expected and actual values.
+    Check {
+        /// A lesson by id, number or name, or `all`.
+        lesson: String,
+        /// Check your own functions in learner/ instead of the tutor's.
+        #[arg(long)]
+        mine: bool,
+    },
+    /// What to do next in a lesson's exercise: how to start, or what your first failing check
+    /// means.
+    Hint {
+        /// A lesson by id, number or name.
+        lesson: String,
+    },
+    /// Render one whole frame of the GAMES101 Assignment 3 scene with one shader.
+    Render {
+        /// The fragment shader.
+        #[arg(long, value_enum)]
+        shader: Shader,
+        /// The scene and constants (the assignment's is the one there is).
+        #[arg(long, value_enum, default_value = "games101")]
+        preset: Preset,
+        /// The model [default: DATA/spot_triangulated_good.obj, else assets/sphere.obj].
+        #[arg(long, value_name = "OBJ")]
+        model: Option<PathBuf>,
+        /// The colour texture of the texture shader [default: DATA/spot_texture.png].
+        #[arg(long, value_name = "IMG")]
+        texture: Option<PathBuf>,
+        /// The height map of bump and displacement [default: DATA/hmap.jpg].
+        #[arg(long, value_name = "IMG")]
+        height_map: Option<PathBuf>,
+        /// A folder with the assignment's files [default: $TUTOR_GAMES101_DIR].
+        #[arg(long, value_name = "DIR")]
+        data: Option<PathBuf>,
+        /// The model's rotation about y, in degrees.
+        #[arg(long, default_value_t = 140.0, allow_negative_numbers = true)]
+        angle: f32,
+        /// How attributes are interpolated; the course's reference images are naive.
+        #[arg(long, value_enum, default_value = "correct")]
+        interp: Interp,
+        /// Image size.
+        #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
+        size: (u32, u32),
+        /// The PNG to write.
+        #[arg(short, long, value_name = "OUT.png")]
+        out: PathBuf,
+        /// Draw the frame through your own stages from learner/ (the reference's where you
+        /// have not written one yet).
+        #[arg(long)]
+        mine: bool,
+    },
+    /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
+    /// annotated images.
+    Raster {
+        /// The scene file.
+        scene: PathBuf,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Compare two images: PSNR, the share of pixels within a tolerance, the largest difference,
+    /// and a heat map of where they differ.
+    Diff(crate::diff_cmd::DiffArgs),
+    /// Check your own versions of a lesson's functions (in learner/) every time you save one.
+    Watch(crate::watch::WatchArgs),
+}
+
+/// The scene presets of `tutor render`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Preset {
+    /// GAMES101 Assignment 3: Spot, its camera, lights and constants.
+    Games101,
+}
+
+/// `--interp`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Interp {
+    /// Perspective-correct (divide by w).
+    Correct,
+    /// Screen-space weights, as the course's framework does.
+    Naive,
+}
+
+/// Prints a line to stdout; when stdout is closed (`tutor list | head`), stops quietly
+/// instead of panicking on the broken pipe.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if writeln!(std::io::stdout(), $($arg)*).is_err() {
+            std::process::exit(0);
+        }
+    }};
+}
+
+fn parse_limit(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 3600.0 => Ok(v),
+        _ => Err(format!("'{s}' is not a time limit; give seconds between 0 and 3600, e.g. --time-limit 30")),
+    }
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
+    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
+    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
+}
+
+fn lesson(key: &str) -> anyhow::Result<&'static dyn Lesson> {
+    lessons::find(key).ok_or_else(|| anyhow::anyhow!(lessons::unknown_lesson_message(key)))
+}
+
+fn selection(key: &str) -> anyhow::Result<Vec<&'static dyn Lesson>> {
+    if key == "all" {
+        Ok(lessons::all())
+    } else {
+        Ok(vec![lesson(key)?])
+    }
+}
+
+fn run(
+    key: &str,
+    out: Option<PathBuf>,
+    ctx: RunContext,
+    mine: Option<(Functions, Duration)>,
+) -> anyhow::Result<()> {
+    let chosen = selection(key)?;
+    let many = chosen.len() > 1;
+    for l in chosen {
+        let name = if mine.is_some() { format!("{}-mine", l.id()) } else { l.id().to_string() };
+        let dir = match &out {
+            Some(d) if many => d.join(&name),
+            Some(d) => d.clone(),
+            None => PathBuf::from("out").join(&name),
+        };
+        if mine.is_some() {
+            say!("{}", report::explanation_text_with(l, &learn_cmd::MINE_LOOK_FOR.map(String::from)));
+        } else {
+            say!("{}", report::explanation_text(l));
+        }
+        let started = std::time::Instant::now();
+        let result = match mine {
+            Some((functions, limit)) => learn_cmd::run_mine(l, functions, &ctx, limit),
+            None => l.run(&ctx),
+        }
+        .with_context(|| format!("{} could not run", l.id()))?;
+        let written = report::write_lesson(&dir, l, &result)?;
+        say!("{}", report::run_text(&result, &written));
+        say!(
+            "{} done in {:.2} s; open {}\n",
+            l.id(),
+            started.elapsed().as_secs_f64(),
+            dir.join("index.html").display()
+        );
+    }
+    Ok(())
+}
+
+fn check(key: &str, mine: Option<(Functions, Duration)>) -> anyhow::Result<bool> {
+    if let Some((functions, limit)) = mine {
+        let mut all_pass = true;
+        for l in selection(key)? {
+            let report = learn_cmd::check_mine(l, functions, limit);
+            all_pass &= report.state() == State::Passing;
+            say!("{}", learn_cmd::check_text(l, &report));
+            let stuck = report.results.iter().any(|(_, v)| v.timed_out());
+            if stuck {
+                say!("  picture: not drawn, since your code did not return");
+            } else if report.state() != State::NotStarted {
+                let dir = PathBuf::from("out").join(format!("{}-mine", l.id()));
+                match learn_cmd::write_comparison(l, functions, &dir, limit) {
+                    Ok(path) => say!("  picture: {} (yours | reference | difference)", path.display()),
+                    Err(e) => say!("  picture: not written ({})", one_line(&e)),
+                }
+            }
+            say!("");
+        }
+        return Ok(all_pass);
+    }
+    let (mut passed, mut failed) = (0, 0);
+    for l in selection(key)? {
+        say!("{}  {}", l.id(), l.title());
+        let reference = Report::run(&l.exercise(), &Reference);
+        let exercise = reference.results.iter().map(|(c, v)| {
+            let o = match v {
+                Verdict::Ran(o) => o.clone(),
+                Verdict::Stopped(caught) => Outcome::check(false, "", "", caught.message(), ""),
+            };
+            (c.name, c.about, o)
+        });
+        for (name, about, o) in
+            l.checkpoints().into_iter().map(|c| (c.name, c.about, (c.check)())).chain(exercise)
+        {
+            if o.passed {
+                passed += 1;
+                say!("  PASS  {}  ({}: {})", name, o.actual, about);
+            } else {
+                failed += 1;
+                say!("  FAIL  {}  — {}", name, about);
+                say!("        input:    {}", o.input);
+                say!("        expected: {}", o.expected);
+                say!("        actual:   {}", o.actual);
+                say!("        hint:     {}", o.hint);
+            }
+        }
+    }
+    say!("{passed} passed, {failed} failed");
+    Ok(failed == 0)
+}
+
+/// The error and its causes on one line, leaving out a cause its message already quotes.
+fn one_line(e: &anyhow::Error) -> String {
+    let mut line = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !line.contains(&text) {
+            if !line.is_empty() {
+                line.push_str(": ");
+            }
+            line.push_str(&text);
+        }
+    }
+    line
+}
+
+/// Runs the command line: in the tutor with `yours` = `None`, in a learner program with the
+/// learner's functions.
+pub fn main(yours: Option<Functions>) -> ExitCode {
+    let cli = Cli::parse();
+    let limit = Duration::from_secs_f64(cli.time_limit);
+    let mine = |asked: bool| yours.filter(|_| asked).map(|f| (f, limit));
+    let result = match cli.command {
+        Command::List => {
+            let titles: Vec<String> = lessons::all().iter().map(|l| l.title().to_string()).collect();
+            let width = titles.iter().map(|t| t.chars().count()).max().unwrap_or(0);
+            say!("{:<7}  {:<14} {:<width$}  yours (learner/)", "lesson", "name", "title");
+            for (l, title) in lessons::all().into_iter().zip(&titles) {
+                say!("{}  {:<14} {:<width$}  {}", l.id(), l.name(), title, learn_cmd::state_word(l));
+            }
+            say!("\n`tutor check lessonN --mine` checks your functions and updates the last column.");
+            Ok(true)
+        }
+        Command::Check { lesson: key, mine: true } if yours.is_none() => {
+            selection(&key).and_then(|ls| delegate::lessons(&ls, &delegate::LessonCommand::Check, limit))
+        }
+        Command::Hint { lesson: key } if yours.is_none() => {
+            lesson(&key).and_then(|l| delegate::lessons(&[l], &delegate::LessonCommand::Hint, limit))
+        }
+        Command::Render { mine: true, .. } if yours.is_none() => delegate::whole(limit),
+        Command::Run { lesson, out, model, texture, height_map, scene, size, mine: asked } => {
+            let ctx = RunContext { model, texture, height_map, scene, size, ..RunContext::default() };
+            if asked && yours.is_none() {
+                let many = lesson == "all";
+                selection(&lesson).and_then(|ls| {
+                    delegate::lessons(&ls, &delegate::LessonCommand::Run { out, many, ctx }, limit)
+                })
+            } else {
+                run(&lesson, out, ctx, mine(asked)).map(|_| true)
+            }
+        }
+        Command::Hint { lesson: key } => lesson(&key).map(|l| {
+            let functions = yours.expect("a learner program runs hints");
+            say!("{}", learn_cmd::hint_text(l, functions, limit));
+            true
+        }),
+        Command::Explain { lesson: key } => lesson(&key).map(|l| {
+            say!("{}", report::explanation_text(l));
+            true
+        }),
+        Command::Check { lesson, mine: asked } => check(&lesson, mine(asked)),
+        Command::Render {
+            shader,
+            preset: Preset::Games101,
+            model,
+            texture,
+            height_map,
+            data,
+            angle,
+            interp,
+            size,
+            out,
+            mine: asked,
+        } => {
+            let frame = Frame {
+                width: size.0,
+                height: size.1,
+                angle,
+                interpolation: match interp {
+                    Interp::Correct => Interpolation::PerspectiveCorrect,
+                    Interp::Naive => Interpolation::Naive,
+                },
+            };
+            let data = data.or_else(render_cmd::data_from_env);
+            let args = RenderArgs { shader, model, texture, height_map, data, frame, out };
+            render_cmd::run(&args, mine(asked).map(|(f, _)| f), limit).map(|summary| {
+                for line in &summary.lines {
+                    say!("{line}");
+                }
+                say!("wrote         {}", summary.out.display());
+                true
+            })
+        }
+        Command::Raster { scene, out } => crate::raster_cmd::run(&scene, &out).map(|written| {
+            for p in written {
+                say!("wrote {}", p.display());
+            }
+            true
+        }),
+        Command::Diff(args) => crate::diff_cmd::run(&args).map(|report| {
+            report.lines.iter().for_each(|line| say!("{line}"));
+            true
+        }),
+        Command::Watch(args) => crate::watch::run(&args, limit),
+    };
+    match result {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            ExitCode::FAILURE
+        }
+    }
+}
