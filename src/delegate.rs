@@ -103,6 +103,13 @@ pub fn lessons(
             continue;
         };
         let ended = runner::run(program, &command.args(l, limit), limit, &[])?;
+        if !matches!(ended, Ended::Exited(_)) {
+            let file = runner::learner_file(n);
+            println!("{}  {} — your functions in {file}", l.id(), l.title());
+            if command.records() {
+                learn_cmd::record_failing(l);
+            }
+        }
         all_pass &= ended_well(ended, &format!("{}'s check", l.id()), limit);
     }
     Ok(all_pass)

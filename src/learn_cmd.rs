@@ -20,8 +20,17 @@ pub fn check_mine(lesson: &dyn Lesson, functions: Functions, limit: Duration) ->
 
 /// Records that `lesson`'s file does not compile.
 pub fn record_not_compiling(lesson: &dyn Lesson) {
+    record_state(lesson, State::NotCompiling);
+}
+
+/// Records that `lesson`'s check crashed or was stopped: failing, nothing passed.
+pub fn record_failing(lesson: &dyn Lesson) {
+    record_state(lesson, State::Failing);
+}
+
+fn record_state(lesson: &dyn Lesson, state: State) {
     let total = (lesson.exercise().checks)().len();
-    let entry = progress::Entry { state: State::NotCompiling, passed: 0, total };
+    let entry = progress::Entry { state, passed: 0, total };
     if let Err(e) = progress::record(lesson.id(), entry) {
         eprintln!("note: could not record progress in {} ({e})", progress::path().display());
     }

@@ -214,3 +214,19 @@ fn render_mine_is_the_reference_image_until_a_stage_is_written_and_a_wrong_stage
     assert!(differing > 500, "a wrong perspective_weights changed only {differing} pixels");
     let _ = std::fs::remove_file(&reference);
 }
+
+#[test]
+fn a_stack_overflow_ends_only_that_lessons_check() {
+    let _one = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    let recursing = lesson3_with("fn deeper(b: Vec3, k: u64) -> Vec3 { if k == u64::MAX { b } else { deeper(b * 1.5, k + 1) * 0.5 } }\n        deeper(bary_screen / w, 0)");
+    let dir = learner_folder("overflow", &[(3, recursing)]);
+    let out = tutor(&["check", "all", "--mine"], &dir);
+    let (stdout, _) = text(&out);
+    assert!(!out.status.success());
+    assert!(stdout.contains("lesson3's check did not finish: it aborted"), "{stdout}");
+    // Lessons 1 and 2 before it and lessons 4–7 after it were still checked.
+    assert_eq!(stdout.matches("5/5 passed").count(), 2, "{stdout}");
+    assert!(stdout.contains("lesson7  "), "{stdout}");
+    let (list, _) = text(&tutor(&["list"], &dir));
+    assert!(list.lines().any(|l| l.starts_with("lesson3") && l.ends_with("failing 0/4")), "{list}");
+}
