@@ -2,17 +2,17 @@
 //! `games101/README.md` gives them, so `tutor render --preset games101` reproduces the
 //! assignment's images.
 
-use glam::{Vec2, Vec3};
+use glam::{Mat3, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
-use crate::raster::{draw_with, DrawScratch, DrawStats, Fragment, RasterSettings};
-use crate::shading::{blinn_phong, Light, Material};
+use crate::raster::{draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, RasterSettings};
+use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
-use crate::tangent::{height_differences_with, height_with};
-use crate::texture::Texture;
+use crate::tangent::{height_differences_seen, height_with};
+use crate::texture::{TexelRead, Texture};
 use crate::transform::{rotate_y, scale, translate};
 use crate::varyings::Interpolation;
 
@@ -133,16 +133,162 @@ pub struct Rendered {
 }
 
 /// The material of the assignment with diffuse colour `kd`.
-fn material(kd: Vec3) -> Material {
+pub fn material(kd: Vec3) -> Material {
     Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
 }
 
-/// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`, and
+/// What the shader reads besides the fragment: which shader, and the textures it needs.
+#[derive(Clone, Copy)]
+pub struct Shading<'a> {
+    /// The shader.
+    pub shader: Shader,
+    /// The colour texture (texture shader only).
+    pub texture: Option<&'a Texture>,
+    /// The height map (bump and displacement only).
+    pub height_map: Option<&'a Texture>,
+}
+
+/// One frame's scene ready to draw: the shading, the matrices, the clip-space vertices after
+/// the vertex stage (1.1) and the raster settings.
+pub struct Scene<'a> {
+    /// What the shader reads.
+    pub shading: Shading<'a>,
+    /// Model, view and projection.
+    pub matrices: Matrices,
+    /// The mesh drawn.
+    pub mesh: &'a Mesh,
+    /// Its vertices in clip space, with their attributes.
+    pub vertices: Vec<ClipVertex>,
+    /// The interpolation of the frame.
+    pub settings: RasterSettings,
+}
+
+impl Scene<'_> {
+    /// The triangles as the draw takes them, in file order.
+    pub fn triangles(&self) -> impl Iterator<Item = [ClipVertex; 3]> + '_ {
+        triangles(self.mesh, &self.vertices)
+    }
+}
+
+/// The scene of one frame with the stages of `stages`: checks that the shader has what it
+/// needs (uvs, a texture, a height map), then runs the vertex stage.
+pub fn scene<'a, S: Stages + ?Sized>(
+    stages: &S,
+    shader: Shader,
+    inputs: Inputs<'a>,
+    frame: &Frame,
+) -> Result<Scene<'a>> {
+    if shader.needs_uvs() {
+        inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
+    }
+    let texture = match shader {
+        Shader::Texture => Some(inputs.texture.ok_or_else(|| missing("texture", "--texture IMG"))?),
+        _ => None,
+    };
+    let height_map = match shader {
+        Shader::Bump | Shader::Displacement => {
+            Some(inputs.height_map.ok_or_else(|| missing("height map", "--height-map IMG"))?)
+        }
+        _ => None,
+    };
+    let matrices = matrices_with(stages, frame);
+    let mut vertices = vertex_stage(inputs.mesh, &matrices);
+    for v in &mut vertices {
+        v.varyings.color = VERTEX_COLOR;
+    }
+    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
+    Ok(Scene {
+        shading: Shading { shader, texture, height_map },
+        matrices,
+        mesh: inputs.mesh,
+        vertices,
+        settings,
+    })
+}
+
+/// What [`shade`] tells on its way through one fragment, for `tutor trace`. Every method does
+/// nothing by default, so that shading with [`NoRecord`] compiles to the plain shader.
+pub trait Recorder {
+    /// The interpolated normal and the unit n shaded with (not finite: the pixel is black).
+    fn normal(&mut self, _interpolated: Vec3, _n: Vec3) {}
+    /// A texel read; `height` is (6.1)'s h(u, v) when the texel is a height map's.
+    fn texel(&mut self, _read: &TexelRead, _height: Option<f32>) {}
+    /// (6.2)–(6.4) The course's frame at n, the height differences and the bumped normal.
+    fn bump(&mut self, _tbn: Mat3, _d_u: f32, _d_v: f32, _n_bumped: Vec3) {}
+    /// (7.1) The point `p` moved along `n` by `kn·h` to `p_displaced`.
+    fn displaced(&mut self, _p: Vec3, _n: Vec3, _h: f32, _p_displaced: Vec3) {}
+    /// Blinn-Phong's inputs: the shading point, the unit normal and the material.
+    fn shading(&mut self, _p: Vec3, _n: Vec3, _m: &Material) {}
+    /// One light's three terms (4.1)–(4.3).
+    fn light(&mut self, _light: &Light, _terms: &Terms) {}
+}
+
+/// The recorder of a render: records nothing.
+pub struct NoRecord;
+
+impl Recorder for NoRecord {}
+
+/// (6.1)–(6.4) The bumped normal at `uv` from the course's frame at unit normal `n`, and
 /// the height there.
-#[inline]
-fn bumped<S: Stages + ?Sized>(stages: &S, map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
-    let (d_u, d_v) = height_differences_with(stages, map, uv, KH, KN);
-    (stages.perturbed_normal(stages.tbn(n), d_u, d_v), height_with(stages, map, uv))
+#[inline(always)]
+fn bumped<S: Stages + ?Sized, R: Recorder>(
+    stages: &S,
+    map: &Texture,
+    n: Vec3,
+    uv: Vec2,
+    rec: &mut R,
+) -> (Vec3, f32) {
+    let (d_u, d_v) = height_differences_seen(stages, map, uv, (KH, KN), |read, h| rec.texel(read, Some(h)));
+    let tbn = stages.tbn(n);
+    let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
+    rec.bump(tbn, d_u, d_v, n_bumped);
+    (n_bumped, height_with(stages, map, uv))
+}
+
+/// Blinn-Phong of the assignment's lights at `p` with unit normal `n` and diffuse colour `kd`.
+#[inline(always)]
+fn lit<S: Stages + ?Sized, R: Recorder>(stages: &S, p: Vec3, n: Vec3, kd: Vec3, rec: &mut R) -> Vec3 {
+    let m = material(kd);
+    rec.shading(p, n, &m);
+    blinn_phong_seen(stages, (p, n, EYE), &LIGHTS, AMBIENT, &m, |light, terms| rec.light(light, terms))
+}
+
+/// The fragment shader of the assignment: the colour of one fragment, telling `rec` the
+/// steps. `None` when the interpolated normal is zero or not finite (the render draws it
+/// black and counts it). Rendering and `tutor trace` both call this one function.
+#[inline(always)]
+pub fn shade<S: Stages + ?Sized, R: Recorder>(
+    stages: &S,
+    shading: &Shading,
+    frag: &Fragment,
+    rec: &mut R,
+) -> Option<Vec3> {
+    let n = frag.varyings.normal.normalize();
+    rec.normal(frag.varyings.normal, n);
+    if !n.is_finite() {
+        return None;
+    }
+    let p = frag.varyings.p_view;
+    let uv = frag.varyings.uv;
+    Some(match shading.shader {
+        Shader::Normal => (n + Vec3::ONE) / 2.0,
+        Shader::Phong => lit(stages, p, n, frag.varyings.color, rec),
+        Shader::Texture => {
+            let kd = shading
+                .texture
+                .map_or(Vec3::ZERO, |t| t.nearest_seen(stages, uv, |read| rec.texel(read, None)).truncate());
+            lit(stages, p, n, kd, rec)
+        }
+        Shader::Bump => shading.height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv, rec).0),
+        Shader::Displacement => {
+            let Some(map) = shading.height_map else { return Some(Vec3::ZERO) };
+            let (n_bumped, h) = bumped(stages, map, n, uv, rec);
+            // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
+            let p_displaced = stages.displaced_point(p, n, n_bumped, KN, h);
+            rec.displaced(p, n, h, p_displaced);
+            lit(stages, p_displaced, n_bumped, frag.varyings.color, rec)
+        }
+    })
 }
 
 /// Renders one frame with one shader.
@@ -183,58 +329,22 @@ pub fn render_into_with<S: Stages + ?Sized>(
     frame: &Frame,
     target: &mut Rendered,
 ) -> Result<()> {
-    if shader.needs_uvs() {
-        inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
-    }
-    let texture = match shader {
-        Shader::Texture => Some(inputs.texture.ok_or_else(|| missing("texture", "--texture IMG"))?),
-        _ => None,
-    };
-    let height_map = match shader {
-        Shader::Bump | Shader::Displacement => {
-            Some(inputs.height_map.ok_or_else(|| missing("height map", "--height-map IMG"))?)
-        }
-        _ => None,
-    };
-    let m = matrices_with(stages, frame);
-    let mut vertices = vertex_stage(inputs.mesh, &m);
-    for v in &mut vertices {
-        v.varyings.color = VERTEX_COLOR;
-    }
+    let scene = scene(stages, shader, inputs, frame)?;
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
         fb.clear();
     } else {
         *fb = Framebuffer::new(frame.width, frame.height);
     }
-    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
-    let tris = triangles(inputs.mesh, &vertices);
-    let stats = draw_with(stages, fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
-        let n = frag.varyings.normal.normalize();
-        if !n.is_finite() {
-            bad_normals += 1;
-            return Vec3::ZERO;
-        }
-        let p = frag.varyings.p_view;
-        let uv = frag.varyings.uv;
-        match shader {
-            Shader::Normal => (n + Vec3::ONE) / 2.0,
-            Shader::Phong => blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color)),
-            Shader::Texture => {
-                let kd = texture.map_or(Vec3::ZERO, |t| t.nearest_with(stages, uv).truncate());
-                blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(kd))
-            }
-            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv).0),
-            Shader::Displacement => {
-                let Some(map) = height_map else { return Vec3::ZERO };
-                let (n_bumped, h) = bumped(stages, map, n, uv);
-                // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
-                let p = stages.displaced_point(p, n, n_bumped, KN, h);
-                blinn_phong(stages, p, n_bumped, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
-            }
-        }
-    });
+    let shading = &scene.shading;
+    let stats =
+        draw_with(stages, fb, &mut target.scratch, scene.triangles(), &scene.settings, |frag: &Fragment| {
+            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
+                bad_normals += 1;
+                Vec3::ZERO
+            })
+        });
     target.stats = stats;
     target.bad_normals = bad_normals;
     Ok(())

@@ -124,9 +124,24 @@ pub fn blinn_phong<S: Stages + ?Sized>(
     ambient_intensity: Vec3,
     m: &Material,
 ) -> Vec3 {
+    blinn_phong_seen(stages, (p, n, eye), lights, ambient_intensity, m, |_, _| {})
+}
+
+/// [`blinn_phong`] at `(p, n, eye)`, telling `seen` each light's terms (for `tutor trace`).
+#[inline(always)]
+pub fn blinn_phong_seen<S: Stages + ?Sized>(
+    stages: &S,
+    (p, n, eye): (Vec3, Vec3, Vec3),
+    lights: &[Light],
+    ambient_intensity: Vec3,
+    m: &Material,
+    mut seen: impl FnMut(&Light, &Terms),
+) -> Vec3 {
     let mut sum = Vec3::ZERO;
     for light in lights {
-        sum += blinn_phong_terms(stages, p, n, eye, light, ambient_intensity, m).sum();
+        let terms = blinn_phong_terms(stages, p, n, eye, light, ambient_intensity, m);
+        seen(light, &terms);
+        sum += terms.sum();
     }
     sum
 }

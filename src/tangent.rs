@@ -6,7 +6,7 @@ use glam::{Mat3, Vec2, Vec3, Vec4};
 
 use crate::mesh::Mesh;
 use crate::stages::{Reference, Stages};
-use crate::texture::Texture;
+use crate::texture::{TexelRead, Texture};
 
 /// (6.4) The course's frame from the normal n = (x, y, z):
 /// `t = (x·y/√(x²+z²), √(x²+z²), z·y/√(x²+z²))`, `b = n × t`, `TBN = [t b n]` (columns),
@@ -60,8 +60,24 @@ pub fn height(map: &Texture, uv: Vec2) -> f32 {
 /// [`height`] with the texel lookup of `stages`.
 #[inline]
 pub fn height_with<S: Stages + ?Sized>(stages: &S, map: &Texture, uv: Vec2) -> f32 {
-    // (6.1) h(u, v) = |(R, G, B)|, each channel 0–255.
-    map.nearest_with(stages, uv).truncate().length() * 255.0
+    height_seen(stages, map, uv, |_, _| {})
+}
+
+/// [`height_with`], telling `seen` the texel it read and the height it made of it.
+#[inline]
+pub fn height_seen<S: Stages + ?Sized>(
+    stages: &S,
+    map: &Texture,
+    uv: Vec2,
+    mut seen: impl FnMut(&TexelRead, f32),
+) -> f32 {
+    let mut h = 0.0;
+    map.nearest_seen(stages, uv, |read| {
+        // (6.1) h(u, v) = |(R, G, B)|, each channel 0–255.
+        h = read.value.truncate().length() * 255.0;
+        seen(read, h);
+    });
+    h
 }
 
 /// (6.2) The course's height differences `(dU, dV)` at `uv`: one texel further along u and
@@ -80,11 +96,26 @@ pub fn height_differences_with<S: Stages + ?Sized>(
     kh: f32,
     kn: f32,
 ) -> (f32, f32) {
+    height_differences_seen(stages, map, uv, (kh, kn), |_, _| {})
+}
+
+/// [`height_differences_with`] with the scales `(kh, kn)`, telling `seen` each of its three
+/// reads in turn — h(u, v), h(u + 1/w, v), h(u, v + 1/h) — and the height of each.
+#[inline]
+pub fn height_differences_seen<S: Stages + ?Sized>(
+    stages: &S,
+    map: &Texture,
+    uv: Vec2,
+    (kh, kn): (f32, f32),
+    mut seen: impl FnMut(&TexelRead, f32),
+) -> (f32, f32) {
     let (w, h) = (map.width as f32, map.height as f32);
-    let h0 = height_with(stages, map, uv);
+    let h0 = height_seen(stages, map, uv, &mut seen);
+    let h_u = height_seen(stages, map, uv + Vec2::new(1.0 / w, 0.0), &mut seen);
+    let h_v = height_seen(stages, map, uv + Vec2::new(0.0, 1.0 / h), &mut seen);
     // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
-    let d_u = kh * kn * (height_with(stages, map, uv + Vec2::new(1.0 / w, 0.0)) - h0);
-    let d_v = kh * kn * (height_with(stages, map, uv + Vec2::new(0.0, 1.0 / h)) - h0);
+    let d_u = kh * kn * (h_u - h0);
+    let d_v = kh * kn * (h_v - h0);
     (d_u, d_v)
 }
 

@@ -36,6 +36,18 @@ pub fn texel_index(uv: Vec2, width: u32, height: u32) -> (u32, u32) {
     (col.min(width as i64 - 1).max(0) as u32, row.min(height as i64 - 1).max(0) as u32)
 }
 
+/// One nearest-texel read: where it looked, the texel (column, row; row 0 at the top) and what
+/// it holds ([`OUT_OF_RANGE`] for an index outside the texture).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexelRead {
+    /// The texture coordinates looked up.
+    pub uv: Vec2,
+    /// The texel index the lookup's [`Stages::texel_index`] gave.
+    pub index: (u32, u32),
+    /// The texel's RGBA.
+    pub value: Vec4,
+}
+
 /// How a texture is filtered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Filter {
@@ -85,11 +97,25 @@ impl Texture {
     /// the texture (a learner's, say) reads magenta, [`OUT_OF_RANGE`], instead of a texel.
     #[inline]
     pub fn nearest_with<S: Stages + ?Sized>(&self, stages: &S, uv: Vec2) -> Vec4 {
+        self.nearest_seen(stages, uv, |_| {})
+    }
+
+    /// [`Texture::nearest_with`], telling `seen` which texel it read (for `tutor trace`).
+    #[inline]
+    pub fn nearest_seen<S: Stages + ?Sized>(
+        &self,
+        stages: &S,
+        uv: Vec2,
+        mut seen: impl FnMut(&TexelRead),
+    ) -> Vec4 {
         let (i, j) = stages.texel_index(uv, self.width, self.height);
-        if i >= self.width || j >= self.height {
-            return OUT_OF_RANGE;
-        }
-        self.texels[j as usize * self.width as usize + i as usize]
+        let value = if i >= self.width || j >= self.height {
+            OUT_OF_RANGE
+        } else {
+            self.texels[j as usize * self.width as usize + i as usize]
+        };
+        seen(&TexelRead { uv, index: (i, j), value });
+        value
     }
 
     /// (5.3) Bilinear lookup: texel centres at +0.5, clamped to the edge.

@@ -162,20 +162,110 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
     (bary, view_depth)
 }
 
+/// What the depth test made of one fragment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthStep {
+    /// The fragment's NDC depth (3.4).
+    pub z_ndc: f32,
+    /// The depth stored at the pixel before it (+∞ when none).
+    pub stored: f32,
+    /// Whether it replaced the stored fragment.
+    pub passed: bool,
+}
+
+/// The depth test of one fragment with screen weights `bary_screen` of a piece whose vertices
+/// have NDC depths `z`: its depth, and on a pass it becomes the `stored` one.
+#[inline(always)]
+pub(crate) fn depth_step<S: Stages + ?Sized>(
+    stages: &S,
+    bary_screen: Vec3,
+    z: Vec3,
+    stored: &mut f32,
+) -> DepthStep {
+    // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
+    let z_ndc = bary_screen.dot(z);
+    let before = *stored;
+    let passed = stages.depth_test(z_ndc, before);
+    if passed {
+        *stored = z_ndc;
+    }
+    DepthStep { z_ndc, stored: before, passed }
+}
+
+/// Which of the vectorized paths a draw with some stages may take.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Paths {
+    /// The scan for coverage and barycentrics ([`Coverage::fast`]).
+    pub(crate) fast_scan: bool,
+    /// The corrected weights computed here, not by [`Stages::perspective_weights`].
+    pub(crate) fast_weights: bool,
+    /// Whether pass 2 needs a piece's points and w ([`PieceStages`]).
+    pub(crate) keep_stages: bool,
+}
+
+impl Paths {
+    #[inline]
+    pub(crate) fn new<S: Stages + ?Sized>(stages: &S) -> Paths {
+        let fast_scan = Coverage::fast(stages);
+        let fast_weights = stages.reference_stages().contains(Stage::PerspectiveWeights);
+        Paths { fast_scan, fast_weights, keep_stages: !(fast_scan && fast_weights) }
+    }
+
+    /// Pass 2 at pixel `(x, y)` of the piece that won it, whose depth is `z_ndc`: the
+    /// barycentrics again (the same bits pass 1 saw), the weights of `mode` and the
+    /// interpolated attributes. `own` is the piece's points and w when `keep_stages`.
+    #[inline(always)]
+    pub(crate) fn fragment<'p, S: Stages + ?Sized>(
+        self,
+        stages: &S,
+        mode: Interpolation,
+        piece: &'p Piece,
+        own: Option<&PieceStages>,
+        (x, y): (u32, u32),
+        z_ndc: f32,
+    ) -> Fragment<'p> {
+        let (bary_screen, w) = match own {
+            Some(own) => {
+                let bary_screen = if self.fast_scan {
+                    piece.scan.barycentric_at(x, y)
+                } else {
+                    stages.barycentric(own.points, pixel_centre(x, y))
+                };
+                (bary_screen, own.w)
+            }
+            // The same bits as pass 1 computed for this pixel.
+            None => (piece.scan.barycentric_at(x, y), Vec3::ZERO),
+        };
+        let (bary, view_depth) = stage_weights(stages, self.fast_weights, mode, bary_screen, w, piece.inv_w);
+        Fragment {
+            x,
+            y,
+            z_ndc,
+            bary_screen,
+            bary,
+            view_depth,
+            varyings: Varyings::weighted(&piece.varyings, bary),
+            triangle: piece.triangle,
+            vertices: &piece.varyings,
+            inv_w: piece.inv_w,
+        }
+    }
+}
+
 /// What pass 2 of [`draw`] keeps of a piece: its scan setup, to recompute a pixel's
 /// barycentrics to the same bits, its 1/w and attributes, and its triangle's index.
-struct Piece {
-    scan: Scan,
-    inv_w: Vec3,
-    varyings: [Varyings; 3],
-    triangle: usize,
+pub(crate) struct Piece {
+    pub(crate) scan: Scan,
+    pub(crate) inv_w: Vec3,
+    pub(crate) varyings: [Varyings; 3],
+    pub(crate) triangle: usize,
 }
 
 /// What pass 2 needs of a piece besides [`Piece`] when the stages are not all the reference's:
 /// its screen points (for their `barycentric`) and clip w (for their `perspective_weights`).
-struct PieceStages {
-    points: [Vec2; 3],
-    w: Vec3,
+pub(crate) struct PieceStages {
+    pub(crate) points: [Vec2; 3],
+    pub(crate) w: Vec3,
 }
 
 /// The memory [`draw_with`] needs besides the framebuffer, kept from one draw to the next so
@@ -235,9 +325,8 @@ where
     let mut stats = DrawStats::default();
     let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
-    let fast_scan = Coverage::fast(stages);
-    let fast_weights = stages.reference_stages().contains(Stage::PerspectiveWeights);
-    let keep_stages = !(fast_scan && fast_weights);
+    let paths = Paths::new(stages);
+    let (fast_scan, keep_stages) = (paths.fast_scan, paths.keep_stages);
     let DrawScratch { pieces, piece_stages, winner } = scratch;
     let triangles = triangles.into_iter();
     pieces.clear();
@@ -259,11 +348,8 @@ where
             let coverage = Coverage::new(stages, fast_scan, &piece.screen);
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 stats.fragments += 1;
-                // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
-                let z_ndc = bary_screen.dot(z);
                 let i = fb.index(x, y);
-                if stages.depth_test(z_ndc, fb.depth[i]) {
-                    fb.depth[i] = z_ndc;
+                if depth_step(stages, bary_screen, z, &mut fb.depth[i]).passed {
                     fb.id[i] = id as i32;
                     winner[i] = k;
                 }
@@ -289,32 +375,8 @@ where
             let i = fb.index(x, y);
             let k = std::mem::replace(&mut winner[i], NO_WINNER);
             let Some(piece) = pieces.get(k as usize) else { continue };
-            let (bary_screen, w) = if keep_stages {
-                let own = &piece_stages[k as usize];
-                let bary_screen = if fast_scan {
-                    piece.scan.barycentric_at(x, y)
-                } else {
-                    stages.barycentric(own.points, pixel_centre(x, y))
-                };
-                (bary_screen, own.w)
-            } else {
-                // The same bits as pass 1 computed for this pixel.
-                (piece.scan.barycentric_at(x, y), Vec3::ZERO)
-            };
-            let (bary, view_depth) =
-                stage_weights(stages, fast_weights, settings.interpolation, bary_screen, w, piece.inv_w);
-            let fragment = Fragment {
-                x,
-                y,
-                z_ndc: fb.depth[i],
-                bary_screen,
-                bary,
-                view_depth,
-                varyings: Varyings::weighted(&piece.varyings, bary),
-                triangle: piece.triangle,
-                vertices: &piece.varyings,
-                inv_w: piece.inv_w,
-            };
+            let own = if paths.keep_stages { Some(&piece_stages[k as usize]) } else { None };
+            let fragment = paths.fragment(stages, settings.interpolation, piece, own, (x, y), fb.depth[i]);
             fb.color[i] = shade(&fragment);
             stats.shaded += 1;
         }

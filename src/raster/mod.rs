@@ -1,7 +1,8 @@
 //! Triangles: near-plane clipping in clip space, the perspective divide and the viewport
 //! (`clip.rs`); edge functions at pixel centres, the top-left rule and the bounding box as
 //! lesson 2 writes them (`coverage.rs`) and the same test vectorized, a row at a time
-//! (`scan.rs`); the depth test and the shader (`draw.rs`).
+//! (`scan.rs`); the depth test and the shader (`draw.rs`); the same draw at one pixel, kept
+//! step by step for `tutor trace` (`probe.rs`).
 //!
 //! The pipeline of one triangle is [`prepare`] (clip, divide, viewport, set up edges), then
 //! the bounding-box scan, then the depth test and the shader in [`draw`], all with the stages
@@ -10,8 +11,10 @@
 mod clip;
 mod coverage;
 mod draw;
+mod probe;
 mod scan;
 
 pub use clip::{prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
-pub use draw::{draw, draw_with, weights, DrawScratch, DrawStats, Fragment, RasterSettings};
+pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
+pub use probe::{probe, Candidate, PixelProbe};
