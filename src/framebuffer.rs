@@ -5,6 +5,9 @@ use glam::Vec3;
 
 use crate::viewport::image_row_of_pixel;
 
+/// The colour of a pixel nothing was drawn on: black, as in the course.
+pub const CLEAR_COLOUR: Vec3 = Vec3::ZERO;
+
 /// Colour (linear floats in [0, 1]), depth (NDC z, cleared to +∞) and triangle id (−1 for none).
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
@@ -27,7 +30,7 @@ impl Framebuffer {
         Framebuffer {
             width,
             height,
-            color: vec![Vec3::ZERO; n],
+            color: vec![CLEAR_COLOUR; n],
             depth: vec![f32::INFINITY; n],
             id: vec![-1; n],
         }
@@ -35,7 +38,7 @@ impl Framebuffer {
 
     /// Clears to what [`Framebuffer::new`] makes (black, depth +∞, id −1) without allocating.
     pub fn clear(&mut self) {
-        self.color.fill(Vec3::ZERO);
+        self.color.fill(CLEAR_COLOUR);
         self.depth.fill(f32::INFINITY);
         self.id.fill(-1);
     }

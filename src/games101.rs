@@ -74,6 +74,8 @@ pub const EXPONENT: f32 = 150.0;
 pub const KH: f32 = 0.2;
 /// Normal / displacement scale kn.
 pub const KN: f32 = 0.1;
+/// The colour of a fragment whose interpolated normal is zero or not finite.
+pub const BAD_NORMAL: Vec3 = Vec3::ZERO;
 
 /// The frame to render.
 #[derive(Clone, Copy, Debug)]

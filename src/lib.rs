@@ -29,6 +29,8 @@ pub mod subdivide;
 pub mod tangent;
 pub mod text;
 pub mod texture;
+pub mod trace;
+pub mod trace_cmd;
 pub mod transform;
 pub mod varyings;
 pub mod viewport;

@@ -7,12 +7,11 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 
-use tutor::games101::{Frame, Shader};
 use tutor::lesson::Outcome;
-use tutor::lesson::{check_size, Lesson, RunContext};
+use tutor::lesson::{Lesson, RunContext};
 use tutor::practice::{Implementation, Report, State, Verdict};
-use tutor::render_cmd::{self, RenderArgs};
-use tutor::{learn_cmd, lessons, report, Interpolation};
+use tutor::render_cmd::{self, parse_size};
+use tutor::{learn_cmd, lessons, report};
 
 /// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
 #[derive(Parser)]
@@ -73,38 +72,10 @@ enum Command {
         lesson: String,
     },
     /// Render one whole frame of the GAMES101 Assignment 3 scene with one shader.
-    Render {
-        /// The fragment shader.
-        #[arg(long, value_enum)]
-        shader: Shader,
-        /// The scene and constants (the assignment's is the one there is).
-        #[arg(long, value_enum, default_value = "games101")]
-        preset: Preset,
-        /// The model [default: DATA/spot_triangulated_good.obj, else assets/sphere.obj].
-        #[arg(long, value_name = "OBJ")]
-        model: Option<PathBuf>,
-        /// The colour texture of the texture shader [default: DATA/spot_texture.png].
-        #[arg(long, value_name = "IMG")]
-        texture: Option<PathBuf>,
-        /// The height map of bump and displacement [default: DATA/hmap.jpg].
-        #[arg(long, value_name = "IMG")]
-        height_map: Option<PathBuf>,
-        /// A folder with the assignment's files [default: $TUTOR_GAMES101_DIR].
-        #[arg(long, value_name = "DIR")]
-        data: Option<PathBuf>,
-        /// The model's rotation about y, in degrees.
-        #[arg(long, default_value_t = 140.0, allow_negative_numbers = true)]
-        angle: f32,
-        /// How attributes are interpolated; the course's reference images are naive.
-        #[arg(long, value_enum, default_value = "correct")]
-        interp: Interp,
-        /// Image size.
-        #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
-        size: (u32, u32),
-        /// The PNG to write.
-        #[arg(short, long, value_name = "OUT.png")]
-        out: PathBuf,
-    },
+    Render(render_cmd::RenderArgs),
+    /// One pixel's story: every stage of the frame `render` draws with the same flags, at
+    /// pixel X (column) Y (row, 0 at the top), with its formula tag and numbers.
+    Trace(tutor::trace_cmd::TraceArgs),
     /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
     /// annotated images.
     Raster {
@@ -121,22 +92,6 @@ enum Command {
     Watch(tutor::watch::WatchArgs),
 }
 
-/// The scene presets of `tutor render`.
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum Preset {
-    /// GAMES101 Assignment 3: Spot, its camera, lights and constants.
-    Games101,
-}
-
-/// `--interp`.
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum Interp {
-    /// Perspective-correct (divide by w).
-    Correct,
-    /// Screen-space weights, as the course's framework does.
-    Naive,
-}
-
 /// Prints a line to stdout; when stdout is closed (`tutor list | head`), stops quietly
 /// instead of panicking on the broken pipe.
 macro_rules! say {
@@ -146,12 +101,6 @@ macro_rules! say {
             std::process::exit(0);
         }
     }};
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
-    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
-    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
 }
 
 fn lesson(key: &str) -> anyhow::Result<&'static dyn Lesson> {
@@ -286,37 +235,17 @@ fn main() -> ExitCode {
             true
         }),
         Command::Check { lesson, mine } => check(&lesson, mine),
-        Command::Render {
-            shader,
-            preset: Preset::Games101,
-            model,
-            texture,
-            height_map,
-            data,
-            angle,
-            interp,
-            size,
-            out,
-        } => {
-            let frame = Frame {
-                width: size.0,
-                height: size.1,
-                angle,
-                interpolation: match interp {
-                    Interp::Correct => Interpolation::PerspectiveCorrect,
-                    Interp::Naive => Interpolation::Naive,
-                },
-            };
-            let data = data.or_else(render_cmd::data_from_env);
-            let args = RenderArgs { shader, model, texture, height_map, data, frame, out };
-            render_cmd::run(&args).map(|summary| {
-                for line in &summary.lines {
-                    say!("{line}");
-                }
-                say!("wrote         {}", summary.out.display());
-                true
-            })
-        }
+        Command::Render(args) => render_cmd::run(&args).map(|summary| {
+            for line in &summary.lines {
+                say!("{line}");
+            }
+            say!("wrote         {}", summary.out.display());
+            true
+        }),
+        Command::Trace(args) => tutor::trace_cmd::run(&args).map(|output| {
+            say!("{}", output.text);
+            true
+        }),
         Command::Raster { scene, out } => tutor::raster_cmd::run(&scene, &out).map(|written| {
             for p in written {
                 say!("wrote {}", p.display());

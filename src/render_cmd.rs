@@ -6,6 +6,7 @@ use std::time::Instant;
 use anyhow::Context;
 
 use crate::games101::{render, Frame, Inputs, Shader};
+use crate::lesson::check_size;
 use crate::mesh::Mesh;
 use crate::report::{png_bytes_rgb, write_atomic};
 use crate::texture::Texture;
@@ -18,23 +19,130 @@ pub const SPOT_TEXTURE: &str = "spot_texture.png";
 /// The height map.
 pub const SPOT_HEIGHT_MAP: &str = "hmap.jpg";
 
-/// What to render.
-#[derive(Clone, Debug)]
-pub struct RenderArgs {
-    /// The shader.
+/// The scene presets of `tutor render`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Preset {
+    /// GAMES101 Assignment 3: Spot, its camera, lights and constants.
+    Games101,
+}
+
+/// `--interp`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Interp {
+    /// Perspective-correct (divide by w).
+    Correct,
+    /// Screen-space weights, as the course's framework does.
+    Naive,
+}
+
+/// Parses `--size WxH` (each side 1 to 8192).
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
+    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
+    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
+}
+
+/// The flags that say which frame to draw, shared by `tutor render` and `tutor trace` so that
+/// a trace is always of the frame the same flags render.
+#[derive(Clone, Debug, clap::Args)]
+pub struct RenderFlags {
+    /// The fragment shader.
+    #[arg(long, value_enum)]
     pub shader: Shader,
-    /// The model (default: `--data`'s Spot, else the tutor's sphere).
+    /// The scene and constants (the assignment's is the one there is).
+    #[arg(long, value_enum, default_value = "games101")]
+    pub preset: Preset,
+    /// The model [default: DATA/spot_triangulated_good.obj, else assets/sphere.obj].
+    #[arg(long, value_name = "OBJ")]
     pub model: Option<PathBuf>,
-    /// The colour texture.
+    /// The colour texture of the texture shader [default: DATA/spot_texture.png].
+    #[arg(long, value_name = "IMG")]
     pub texture: Option<PathBuf>,
-    /// The height map.
+    /// The height map of bump and displacement [default: DATA/hmap.jpg].
+    #[arg(long, value_name = "IMG")]
     pub height_map: Option<PathBuf>,
-    /// A folder with the assignment's files (model, texture, height map).
+    /// A folder with the assignment's files [default: $TUTOR_GAMES101_DIR].
+    #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
+    /// The model's rotation about y, in degrees.
+    #[arg(long, default_value_t = 140.0, allow_negative_numbers = true)]
+    pub angle: f32,
+    /// How attributes are interpolated; the course's reference images are naive.
+    #[arg(long, value_enum, default_value = "correct")]
+    pub interp: Interp,
+    /// Image size.
+    #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
+    pub size: (u32, u32),
+}
+
+impl RenderFlags {
     /// The frame: size, angle, interpolation.
-    pub frame: Frame,
+    pub fn frame(&self) -> Frame {
+        Frame {
+            width: self.size.0,
+            height: self.size.1,
+            angle: self.angle,
+            interpolation: match self.interp {
+                Interp::Correct => Interpolation::PerspectiveCorrect,
+                Interp::Naive => Interpolation::Naive,
+            },
+        }
+    }
+
+    /// `--data`, else `$TUTOR_GAMES101_DIR`.
+    pub fn data_dir(&self) -> Option<PathBuf> {
+        self.data.clone().or_else(data_from_env)
+    }
+}
+
+/// What to render.
+#[derive(Clone, Debug, clap::Args)]
+pub struct RenderArgs {
+    /// Which frame.
+    #[command(flatten)]
+    pub flags: RenderFlags,
     /// The PNG to write.
+    #[arg(short, long, value_name = "OUT.png")]
     pub out: PathBuf,
+}
+
+/// The files a frame reads, loaded.
+pub struct Loaded {
+    /// The model's path.
+    pub model: PathBuf,
+    /// The model.
+    pub mesh: Mesh,
+    /// The colour texture, for the texture shader.
+    pub texture: Option<Texture>,
+    /// The height map, for bump and displacement.
+    pub height_map: Option<Texture>,
+}
+
+impl Loaded {
+    /// The inputs of [`crate::games101::render`].
+    pub fn inputs(&self) -> Inputs<'_> {
+        Inputs { mesh: &self.mesh, texture: self.texture.as_ref(), height_map: self.height_map.as_ref() }
+    }
+}
+
+/// Loads the model and the textures the shader of `flags` needs: the given files, else the
+/// data folder's, else the tutor's own assets.
+pub fn load(flags: &RenderFlags) -> anyhow::Result<Loaded> {
+    let data = flags.data_dir();
+    let model = pick(&flags.model, &data, SPOT_MODEL, "sphere.obj");
+    let mesh = Mesh::load(&model)?;
+    let load = |p: PathBuf| Texture::load(&p);
+    let texture = match flags.shader {
+        Shader::Texture => Some(load(pick(&flags.texture, &data, SPOT_TEXTURE, "bricks.png"))?),
+        _ => None,
+    };
+    let height_map = match flags.shader {
+        Shader::Bump | Shader::Displacement => {
+            Some(load(pick(&flags.height_map, &data, SPOT_HEIGHT_MAP, "bricks_height.png"))?)
+        }
+        _ => None,
+    };
+    Ok(Loaded { model, mesh, texture, height_map })
 }
 
 /// What a render did, for the terminal.
@@ -56,41 +164,29 @@ fn pick(given: &Option<PathBuf>, data: &Option<PathBuf>, in_data: &str, asset: &
 /// Loads the inputs, renders and writes the PNG.
 pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
     let started = Instant::now();
-    let model = pick(&args.model, &args.data, SPOT_MODEL, "sphere.obj");
-    let mesh = Mesh::load(&model)?;
-    let load = |p: PathBuf| Texture::load(&p);
-    let texture = match args.shader {
-        Shader::Texture => Some(load(pick(&args.texture, &args.data, SPOT_TEXTURE, "bricks.png"))?),
-        _ => None,
-    };
-    let height_map = match args.shader {
-        Shader::Bump | Shader::Displacement => {
-            Some(load(pick(&args.height_map, &args.data, SPOT_HEIGHT_MAP, "bricks_height.png"))?)
-        }
-        _ => None,
-    };
-    let inputs = Inputs { mesh: &mesh, texture: texture.as_ref(), height_map: height_map.as_ref() };
-    let loaded = started.elapsed();
-    let rendered = render(args.shader, inputs, &args.frame)?;
-    let drawn = started.elapsed() - loaded;
+    let loaded = load(&args.flags)?;
+    let (shader, frame, model, mesh) = (args.flags.shader, args.flags.frame(), &loaded.model, &loaded.mesh);
+    let load_time = started.elapsed();
+    let rendered = render(shader, loaded.inputs(), &frame)?;
+    let drawn = started.elapsed() - load_time;
     let img = rendered.framebuffer.to_image();
     write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| "the image was not written")?;
     let s = &rendered.stats;
     let mut lines = vec![
-        format!("shader        {}", args.shader.name()),
+        format!("shader        {}", shader.name()),
         format!("model         {} ({} triangles)", model.display(), mesh.triangles.len()),
         format!(
             "frame         {}x{}, angle {}°, {} interpolation",
-            args.frame.width,
-            args.frame.height,
-            args.frame.angle,
-            match args.frame.interpolation {
+            frame.width,
+            frame.height,
+            frame.angle,
+            match frame.interpolation {
                 Interpolation::Naive => "naive",
                 Interpolation::PerspectiveCorrect => "perspective-correct",
             }
         ),
         format!("covered       {} pixels", rendered.framebuffer.covered_count()),
-        format!("time          load {:.1} ms, render {:.1} ms", ms(loaded), ms(drawn)),
+        format!("time          load {:.1} ms, render {:.1} ms", ms(load_time), ms(drawn)),
     ];
     if s.skipped() > 0 || s.clipped > 0 {
         lines.push(format!(

@@ -28,3 +28,9 @@ pub fn image_row(y_screen: f32, height: u32) -> i64 {
 pub fn image_row_of_pixel(j: u32, height: u32) -> u32 {
     height - 1 - j
 }
+
+/// The pixel row counted from the bottom (screen y) of image row `row`: the same flip read
+/// the other way, `j = H − 1 − row`.
+pub fn pixel_row_of_image_row(row: u32, height: u32) -> u32 {
+    image_row_of_pixel(row, height)
+}

@@ -1,0 +1,78 @@
+//! `tutor trace X Y`: one pixel's story — every stage of the frame `tutor render` draws with
+//! the same flags, at one pixel — as text, as JSON, or as an annotated close-up.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+
+use crate::games101::render;
+use crate::render_cmd::{load, RenderFlags};
+use crate::report::{png_bytes, write_atomic};
+use crate::stages::Reference;
+use crate::trace::{closeup, json, outside, text, trace, Trace};
+
+/// What to trace.
+#[derive(Clone, Debug, clap::Args)]
+pub struct TraceArgs {
+    /// The pixel's column, 0 at the left.
+    #[arg(value_name = "X", allow_negative_numbers = true)]
+    pub x: String,
+    /// The pixel's row, 0 at the top (as the written PNG and `tutor diff` count rows).
+    #[arg(value_name = "Y", allow_negative_numbers = true)]
+    pub y: String,
+    /// Which frame: the flags of `tutor render`.
+    #[command(flatten)]
+    pub flags: RenderFlags,
+    /// Print the trace as one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write an annotated close-up of the pixel: the frame around it enlarged, the
+    /// triangles, the pixel centre and the shading vectors.
+    #[arg(short, long, value_name = "CLOSEUP.png")]
+    pub out: Option<PathBuf>,
+}
+
+/// What a trace printed and wrote.
+pub struct TraceOutput {
+    /// The trace.
+    pub trace: Trace,
+    /// What to print: the text, or the JSON.
+    pub text: String,
+    /// The close-up written, if one was asked for.
+    pub written: Option<PathBuf>,
+}
+
+/// A pixel coordinate as typed: a whole number, or a one-line error saying what it is.
+fn coordinate(name: &str, typed: &str, what: &str) -> anyhow::Result<i64> {
+    typed.trim().parse::<i64>().map_err(|_| {
+        anyhow::anyhow!("{name} must be a whole number of pixels ({what}), not '{typed}'; e.g. `tutor trace 350 300 --shader phong`")
+    })
+}
+
+/// Loads the inputs, traces the pixel, and writes the close-up if asked.
+pub fn run(args: &TraceArgs) -> anyhow::Result<TraceOutput> {
+    let x = coordinate("X", &args.x, "a column, 0 at the left")?;
+    let y = coordinate("Y", &args.y, "a row, 0 at the top")?;
+    let frame = args.flags.frame();
+    let size = (frame.width, frame.height);
+    if !(0..size.0 as i64).contains(&x) || !(0..size.1 as i64).contains(&y) {
+        return Err(outside(x, y, size).into());
+    }
+    let loaded = load(&args.flags)?;
+    let shader = args.flags.shader;
+    let t = trace(&Reference, shader, loaded.inputs(), &frame, (x as u32, y as u32))?;
+    let written = match &args.out {
+        Some(out) => {
+            let rendered = render(shader, loaded.inputs(), &frame)?;
+            let img = closeup(&t, &rendered.framebuffer.to_image());
+            write_atomic(out, &png_bytes(&img)).context("the close-up was not written")?;
+            Some(out.clone())
+        }
+        None => None,
+    };
+    let mut printed = if args.json { json(&t) } else { text(&t) };
+    if let (Some(out), false) = (&written, args.json) {
+        printed.push_str(&format!("\n\nwrote close-up {}", out.display()));
+    }
+    Ok(TraceOutput { trace: t, text: printed, written })
+}
