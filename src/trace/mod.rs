@@ -8,15 +8,19 @@
 //! colour from [`crate::games101::shade`], the one shader the render calls, here with a
 //! recorder that keeps what it is told. So the colour is the rendered pixel by construction.
 //!
-//! ```no_run
-//! use tutor::games101::{Frame, Inputs, Shader};
-//! use tutor::{Mesh, Reference};
+//! ```
+//! use tutor::games101::{render, Frame, Inputs, Shader};
+//! use tutor::{Interpolation, Mesh, Reference};
 //!
-//! let mesh = Mesh::load("assets/sphere.obj".as_ref()).unwrap();
+//! let mesh = Mesh::load(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/sphere.obj").as_ref()).unwrap();
 //! let inputs = Inputs { mesh: &mesh, texture: None, height_map: None };
-//! let t = tutor::trace::trace(&Reference, Shader::Phong, inputs, &Frame::default(), (350, 350)).unwrap();
+//! let frame = Frame { width: 80, height: 60, interpolation: Interpolation::PerspectiveCorrect, ..Frame::default() };
+//! let t = tutor::trace::trace(&Reference, Shader::Phong, inputs, &frame, (40, 30)).unwrap();
 //! assert!(t.covered);
-//! println!("{}", tutor::trace::text(&t));
+//! // The colour is the pixel the render writes.
+//! let img = render(Shader::Phong, inputs, &frame).unwrap().framebuffer.to_image();
+//! assert_eq!(t.colour, img.get_pixel(40, 30).0);
+//! assert!(tutor::trace::text(&t).contains("perspective weights (3.2)"));
 //! ```
 
 mod closeup;
@@ -32,7 +36,7 @@ pub use report::{json, text};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::{to_rgb8, CLEAR_COLOUR};
-use crate::games101::{matrices_with, scene, shade, Frame, Inputs, Shader, BAD_NORMAL};
+use crate::games101::{matrices_with, scene, shade, Frame, Inputs, Scene, Shader, BAD_NORMAL};
 use crate::raster::{probe, Candidate, ScreenTriangle};
 use crate::stages::{Stage, Stages};
 use crate::varyings::Interpolation;
@@ -235,60 +239,7 @@ pub fn trace<S: Stages + ?Sized>(
                 .with("missed because", Value::Text("no triangle's bounding box holds this pixel".into())),
         );
     }
-    let mut each = |make: &dyn Fn(&Candidate) -> Option<Step>| {
-        steps.extend(probe.candidates.iter().filter_map(make));
-    };
-    each(&|c| Some(vertex_step(&scene, c)));
-    each(&|c| {
-        let p = c.piece.screen.v;
-        Some(
-            Step::new("screen vertices", Some("1.7"), None)
-                .with("triangle", Value::Int(c.triangle as i64))
-                .with("p_screen", Value::Rows(p.iter().map(|v| v.to_array().to_vec()).collect()))
-                .with("w", c.piece.w),
-        )
-    });
-    each(&|c| {
-        let r = c.rect;
-        Some(
-            Step::new("bounding box", Some("2.5"), None)
-                .with("triangle", Value::Int(c.triangle as i64))
-                .with("columns", Value::Ints(vec![r.x0 as i64, r.x1 as i64]))
-                .with("screen rows", Value::Ints(vec![r.y0 as i64, r.y1 as i64])),
-        )
-    });
-    each(&|c| {
-        Some(
-            Step::new("edge functions", Some("2.1"), None)
-                .with("triangle", Value::Int(c.triangle as i64))
-                .with("E12 E20 E01", c.piece.screen.edge_values(centre))
-                .with("2A", c.piece.screen.area2),
-        )
-    });
-    each(&|c| {
-        let bary = c.covered.unwrap_or_else(|| stages.barycentric(c.piece.screen.points(), centre));
-        Some(Step::of(Stage::Barycentric).with("triangle", Value::Int(c.triangle as i64)).with("α β γ", bary))
-    });
-    each(&|c| {
-        let mut step = Step::of(Stage::Inside)
-            .with("triangle", Value::Int(c.triangle as i64))
-            .with("top or left", Value::Bools(c.piece.screen.top_left().to_vec()))
-            .with("covered", c.covered.is_some());
-        if c.covered.is_none() {
-            step = step.with("missed because", Value::Text(why_missed(&c.piece.screen, centre)));
-        }
-        Some(step)
-    });
-    each(&|c| {
-        let d = c.depth?;
-        Some(
-            Step::of(Stage::DepthTest)
-                .with("triangle", Value::Int(c.triangle as i64))
-                .with("z_ndc", d.z_ndc)
-                .with("stored", d.stored)
-                .with("passes", d.passed),
-        )
-    });
+    steps.extend(candidate_steps(stages, &scene, centre, &probe.candidates));
     let mut recorder = record::StepRecorder::default();
     let shaded = probe.with_fragment(stages, |frag| {
         let w = probe.winner().map_or(Vec3::NAN, |c| c.piece.w);
@@ -351,13 +302,71 @@ pub fn outside(x: i64, y: i64, (width, height): (u32, u32)) -> TutorError {
     ))
 }
 
-fn vertex_step(scene: &crate::games101::Scene, c: &Candidate) -> Step {
-    let indices = scene.mesh.triangles[c.triangle];
-    Step::new("vertex stage", Some("1.1"), None)
-        .with("triangle", Value::Int(c.triangle as i64))
-        .with("vertices", Value::Ints(indices.iter().map(|&i| i as i64).collect()))
-        .with("p_clip", Value::Rows(c.clip.iter().map(|v| v.p_clip.to_array().to_vec()).collect()))
-        .with("clipped", c.clipped)
+/// The candidates' steps, grouped by stage in the draw's order: every candidate's vertex stage,
+/// then every candidate's screen vertices, and so on to the depth tests of those that cover it.
+fn candidate_steps<S: Stages + ?Sized>(
+    stages: &S,
+    scene: &Scene,
+    centre: Vec2,
+    candidates: &[Candidate],
+) -> Vec<Step> {
+    let about = |step: Step, c: &Candidate| step.with("triangle", Value::Int(c.triangle as i64));
+    let points = |p: &[Vec3; 3]| Value::Rows(p.iter().map(|v| v.to_array().to_vec()).collect());
+    let groups: [&dyn Fn(&Candidate) -> Option<Step>; 7] = [
+        &|c| {
+            let indices = scene.mesh.triangles[c.triangle].iter().map(|&i| i as i64).collect();
+            let p_clip = c.clip.iter().map(|v| v.p_clip.to_array().to_vec()).collect();
+            Some(
+                about(Step::new("vertex stage", Some("1.1"), None), c)
+                    .with("vertices", Value::Ints(indices))
+                    .with("p_clip", Value::Rows(p_clip))
+                    .with("clipped", c.clipped),
+            )
+        },
+        &|c| {
+            let step = about(Step::new("screen vertices", Some("1.7"), None), c);
+            Some(step.with("p_screen", points(&c.piece.screen.v)).with("w", c.piece.w))
+        },
+        &|c| {
+            let r = c.rect;
+            Some(
+                about(Step::new("bounding box", Some("2.5"), None), c)
+                    .with("columns", Value::Ints(vec![r.x0 as i64, r.x1 as i64]))
+                    .with("screen rows", Value::Ints(vec![r.y0 as i64, r.y1 as i64])),
+            )
+        },
+        &|c| {
+            Some(
+                about(Step::new("edge functions", Some("2.1"), None), c)
+                    .with("E12 E20 E01", c.piece.screen.edge_values(centre))
+                    .with("2A", c.piece.screen.area2),
+            )
+        },
+        &|c| {
+            // What the draw's coverage handed out where it covers, else the stage's own answer.
+            let bary = c.covered.unwrap_or_else(|| stages.barycentric(c.piece.screen.points(), centre));
+            Some(about(Step::of(Stage::Barycentric), c).with("α β γ", bary))
+        },
+        &|c| {
+            let step = about(Step::of(Stage::Inside), c)
+                .with("top or left", Value::Bools(c.piece.screen.top_left().to_vec()))
+                .with("covered", c.covered.is_some());
+            Some(match c.covered {
+                Some(_) => step,
+                None => step.with("missed because", Value::Text(why_missed(&c.piece.screen, centre))),
+            })
+        },
+        &|c| {
+            let d = c.depth?;
+            Some(
+                about(Step::of(Stage::DepthTest), c)
+                    .with("z_ndc", d.z_ndc)
+                    .with("stored", d.stored)
+                    .with("passes", d.passed),
+            )
+        },
+    ];
+    groups.iter().flat_map(|make| candidates.iter().filter_map(make)).collect()
 }
 
 fn interpolation_tag(mode: Interpolation) -> &'static str {
