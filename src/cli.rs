@@ -10,14 +10,13 @@ use std::time::Duration;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 
-use crate::games101::{Frame, Shader};
 use crate::learner::Functions;
 use crate::lesson::Outcome;
-use crate::lesson::{check_size, Lesson, RunContext};
+use crate::lesson::{Lesson, RunContext};
 use crate::practice::{Report, State, Verdict};
-use crate::render_cmd::{self, RenderArgs};
+use crate::render_cmd;
 use crate::stages::Reference;
-use crate::{delegate, learn_cmd, lessons, report, Interpolation};
+use crate::{delegate, learn_cmd, lessons, report};
 
 /// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
 #[derive(Parser)]
@@ -55,7 +54,7 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         scene: Option<PathBuf>,
         /// Image size of the renders, e.g. 640x480 (each side 1 to 8192).
-        #[arg(long, value_name = "WxH", value_parser = parse_size)]
+        #[arg(long, value_name = "WxH", value_parser = render_cmd::parse_size)]
         size: Option<(u32, u32)>,
         /// Draw the lesson's picture with your functions from learner/, beside the reference's
         /// [default output: out/<lesson>-mine].
@@ -82,42 +81,10 @@ enum Command {
         lesson: String,
     },
     /// Render one whole frame of the GAMES101 Assignment 3 scene with one shader.
-    Render {
-        /// The fragment shader.
-        #[arg(long, value_enum)]
-        shader: Shader,
-        /// The scene and constants (the assignment's is the one there is).
-        #[arg(long, value_enum, default_value = "games101")]
-        preset: Preset,
-        /// The model [default: DATA/spot_triangulated_good.obj, else assets/sphere.obj].
-        #[arg(long, value_name = "OBJ")]
-        model: Option<PathBuf>,
-        /// The colour texture of the texture shader [default: DATA/spot_texture.png].
-        #[arg(long, value_name = "IMG")]
-        texture: Option<PathBuf>,
-        /// The height map of bump and displacement [default: DATA/hmap.jpg].
-        #[arg(long, value_name = "IMG")]
-        height_map: Option<PathBuf>,
-        /// A folder with the assignment's files [default: $TUTOR_GAMES101_DIR].
-        #[arg(long, value_name = "DIR")]
-        data: Option<PathBuf>,
-        /// The model's rotation about y, in degrees.
-        #[arg(long, default_value_t = 140.0, allow_negative_numbers = true)]
-        angle: f32,
-        /// How attributes are interpolated; the course's reference images are naive.
-        #[arg(long, value_enum, default_value = "correct")]
-        interp: Interp,
-        /// Image size.
-        #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
-        size: (u32, u32),
-        /// The PNG to write.
-        #[arg(short, long, value_name = "OUT.png")]
-        out: PathBuf,
-        /// Draw the frame through your own stages from learner/ (the reference's where you
-        /// have not written one yet).
-        #[arg(long)]
-        mine: bool,
-    },
+    Render(render_cmd::RenderArgs),
+    /// One pixel's story: every stage of the frame `render` draws with the same flags, at
+    /// pixel X (column) Y (row, 0 at the top), with its formula tag and numbers.
+    Trace(crate::trace_cmd::TraceArgs),
     /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
     /// annotated images.
     Raster {
@@ -132,22 +99,6 @@ enum Command {
     Diff(crate::diff_cmd::DiffArgs),
     /// Check your own versions of a lesson's functions (in learner/) every time you save one.
     Watch(crate::watch::WatchArgs),
-}
-
-/// The scene presets of `tutor render`.
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum Preset {
-    /// GAMES101 Assignment 3: Spot, its camera, lights and constants.
-    Games101,
-}
-
-/// `--interp`.
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum Interp {
-    /// Perspective-correct (divide by w).
-    Correct,
-    /// Screen-space weights, as the course's framework does.
-    Naive,
 }
 
 /// Prints a line to stdout; when stdout is closed (`tutor list | head`), stops quietly
@@ -166,12 +117,6 @@ fn parse_limit(s: &str) -> Result<f64, String> {
         Ok(v) if v > 0.0 && v <= 3600.0 => Ok(v),
         _ => Err(format!("'{s}' is not a time limit; give seconds between 0 and 3600, e.g. --time-limit 30")),
     }
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
-    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
-    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
 }
 
 fn lesson(key: &str) -> anyhow::Result<&'static dyn Lesson> {
@@ -314,7 +259,8 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
         Command::Hint { lesson: key } if yours.is_none() => {
             lesson(&key).and_then(|l| delegate::lessons(&[l], &delegate::LessonCommand::Hint, limit))
         }
-        Command::Render { mine: true, .. } if yours.is_none() => delegate::whole(limit),
+        Command::Render(args) if args.mine && yours.is_none() => delegate::whole(limit),
+        Command::Trace(args) if args.mine && yours.is_none() => delegate::whole(limit),
         Command::Run { lesson, out, model, texture, height_map, scene, size, mine: asked } => {
             let ctx = RunContext { model, texture, height_map, scene, size, ..RunContext::default() };
             if asked && yours.is_none() {
@@ -336,35 +282,18 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
             true
         }),
         Command::Check { lesson, mine: asked } => check(&lesson, mine(asked)),
-        Command::Render {
-            shader,
-            preset: Preset::Games101,
-            model,
-            texture,
-            height_map,
-            data,
-            angle,
-            interp,
-            size,
-            out,
-            mine: asked,
-        } => {
-            let frame = Frame {
-                width: size.0,
-                height: size.1,
-                angle,
-                interpolation: match interp {
-                    Interp::Correct => Interpolation::PerspectiveCorrect,
-                    Interp::Naive => Interpolation::Naive,
-                },
-            };
-            let data = data.or_else(render_cmd::data_from_env);
-            let args = RenderArgs { shader, model, texture, height_map, data, frame, out };
-            render_cmd::run(&args, mine(asked).map(|(f, _)| f), limit).map(|summary| {
+        Command::Render(args) => {
+            render_cmd::run(&args, mine(args.mine).map(|(f, _)| f), limit).map(|summary| {
                 for line in &summary.lines {
                     say!("{line}");
                 }
                 say!("wrote         {}", summary.out.display());
+                true
+            })
+        }
+        Command::Trace(args) => {
+            crate::trace_cmd::run(&args, mine(args.mine).map(|(f, _)| f), limit).map(|output| {
+                say!("{}", output.text);
                 true
             })
         }

@@ -230,3 +230,35 @@ fn a_stack_overflow_ends_only_that_lessons_check() {
     let (list, _) = text(&tutor(&["list"], &dir));
     assert!(list.lines().any(|l| l.starts_with("lesson3") && l.ends_with("failing 0/4")), "{list}");
 }
+
+#[test]
+fn trace_mine_names_the_first_stage_that_differs_and_its_colour_is_the_render_mine_pixel() {
+    let _one = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = learner_folder("trace", &[(3, lesson3_with("bary_screen / w"))]);
+    let frame = ["--shader", "texture", "--size", "160x120", "--angle", "60"];
+    let run = |extra: &[&str]| {
+        let mut args = extra.to_vec();
+        args.extend(frame);
+        args.push("--mine");
+        let out = tutor(&args, &dir);
+        let (stdout, stderr) = text(&out);
+        assert!(out.status.success(), "{args:?}:\n{stdout}\n{stderr}");
+        stdout
+    };
+    let png = dir.join("frame.png");
+    run(&["render", "-o", png.to_str().unwrap()]);
+    let img = image::open(&png).unwrap().to_rgb8();
+    // The centre of the sphere is covered; the corner is not.
+    let said = run(&["trace", "80", "60"]);
+    assert!(said.contains("first difference: perspective weights (3.2) — yours ("), "{said}");
+    let json: serde_json::Value = serde_json::from_str(&run(&["trace", "80", "60", "--json"])).unwrap();
+    assert_eq!(json["first_difference"]["function"], "perspective_weights");
+    assert_eq!(json["yours"]["covered"], true);
+    let colour: Vec<u64> =
+        json["yours"]["colour"].as_array().unwrap().iter().map(|c| c.as_u64().unwrap()).collect();
+    let pixel = img.get_pixel(80, 60).0.map(u64::from);
+    assert_eq!(colour, pixel, "trace --mine's colour is not the pixel render --mine wrote");
+    let corner: serde_json::Value = serde_json::from_str(&run(&["trace", "0", "0", "--json"])).unwrap();
+    assert_eq!(corner["yours"]["covered"], false);
+    assert!(corner["first_difference"].is_null(), "{corner}");
+}
