@@ -146,12 +146,13 @@ fn install_hook() {
     });
 }
 
-/// Runs `f`, catching a panic (a `todo!()` or any other) without printing it.
+/// Runs `f`, catching a panic (a `todo!()` or any other) without printing it. It nests: a hint
+/// may try another of the learner's functions inside a check that is itself attempted.
 pub fn attempt<T>(f: impl FnOnce() -> T) -> Result<T, Caught> {
     install_hook();
-    CAPTURE.with(|c| *c.borrow_mut() = Some(None));
+    let outer = CAPTURE.with(|c| c.replace(Some(None)));
     let result = panic::catch_unwind(AssertUnwindSafe(f));
-    let caught = CAPTURE.with(|c| c.borrow_mut().take()).flatten();
+    let caught = CAPTURE.with(|c| c.replace(outer)).flatten();
     result.map_err(|_| {
         caught.unwrap_or(Caught::Panicked { message: "(unknown panic)".into(), location: "?".into() })
     })
@@ -463,6 +464,17 @@ pub fn suspect<'a, T>(
     same: impl Fn(&T, &T) -> bool,
 ) -> Option<&'a str> {
     suspects.iter().find(|(value, _)| same(actual, value)).map(|(_, hint)| *hint)
+}
+
+/// The first suspect whose value matches the learner's `actual` and differs from `expected`:
+/// a mistake that gives the right value for this input says nothing about it.
+pub fn suspect_unlike<'a, T>(
+    actual: &T,
+    expected: &T,
+    suspects: &[(T, &'a str)],
+    same: impl Fn(&T, &T) -> bool,
+) -> Option<&'a str> {
+    suspects.iter().find(|(value, _)| same(actual, value) && !same(expected, value)).map(|(_, hint)| *hint)
 }
 
 /// Whether two vectors agree to `tol` on every component (and are finite).

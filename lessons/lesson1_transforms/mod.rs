@@ -8,6 +8,7 @@ mod checkpoints;
 mod figures;
 mod figures_depth;
 mod figures_viewport;
+mod mistakes;
 mod plot;
 pub mod practice;
 pub mod scene;

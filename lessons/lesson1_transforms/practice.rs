@@ -1,9 +1,10 @@
 //! Learner mode for lesson 1: the viewport and projection matrices the learner writes
-//! (`learner/lesson1.rs`), their reference versions, the checks with the mistakes they
-//! recognise, and the stage's picture: the model through the learner's chain.
+//! (`learner/lesson1.rs`), the checks with the mistakes they recognise (`mistakes.rs`), and the
+//! stage's picture: the model through the learner's chain.
 
 use glam::{Mat4, Vec3, Vec4};
 
+use super::mistakes::{perspective_hint, viewport_hint, UPSIDE_DOWN};
 use super::scene::{frustum_corners, Projection, Scene, BACKGROUND, FAR, FOV_Y, NEAR};
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
@@ -12,16 +13,6 @@ use crate::raster::ScreenTriangle;
 use crate::stages::Stages;
 use crate::transform::Frustum;
 use crate::viewport::image_row;
-
-/// (1.6) The reference viewport: the seed's matrix.
-pub fn viewport(width: u32, height: u32) -> Mat4 {
-    crate::viewport::viewport(width, height)
-}
-
-/// (1.5) The reference projection: `ortho · persp→ortho` of the symmetric frustum.
-pub fn perspective(fov_y_degrees: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
-    crate::transform::perspective(&Frustum::from_fov(fov_y_degrees, aspect, near, far))
-}
 
 const TASKS: &[Task] = &[
     Task {
@@ -55,18 +46,18 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "viewport_maps_ndc_corners_to_the_screen_corners",
-            about: "(1.6) on 640×480, NDC (−1, −1) → (0, 0), (1, 1) → (640, 480), (0, 0) → (320, 240), z kept",
+            about: "(1.6) on 640×480 and on 90×300, NDC (−1, −1) → (0, 0), (1, 1) → (W, H), (0, 0) → (W/2, H/2), z kept",
             check: viewport_maps_ndc_corners_to_the_screen_corners,
         },
         PracticeCheck {
             name: "perspective_maps_the_frustum_corners_onto_the_cube",
-            about: "(1.5) fov 45°, aspect 4/3, near 0.1, far 50: the 8 frustum corners land on (±1, ±1, ±1), near at z = −1",
+            about: "(1.5) for fov 45°, aspect 4/3, near 0.1, far 50 and two other cameras (60°, 16/9, 0.5, 20; 90°, 3/4, 2, 7): the 8 frustum corners land on (±1, ±1, ±1), near at z = −1",
             check: perspective_maps_the_frustum_corners_onto_the_cube,
         },
         PracticeCheck {
-            name: "clip_w_is_the_distance_in_front_of_the_camera",
-            about: "(1.4) w = −z_view: the point (0.3, −0.2, −7) gets w = 7",
-            check: clip_w_is_the_distance_in_front_of_the_camera,
+            name: "clip_w_is_the_depth_in_front_of_the_camera",
+            about: "(1.4) w = −z_view, the depth along the view axis: (0.3, −0.2, −7) gets w = 7 and (−1, 2, −3.5) gets w = 3.5",
+            check: clip_w_is_the_depth_in_front_of_the_camera,
         },
         PracticeCheck {
             name: "nearer_points_get_smaller_depth",
@@ -81,130 +72,66 @@ pub fn checks() -> Vec<PracticeCheck> {
     ]
 }
 
-const UPSIDE_DOWN: &str = "upside-down image: NDC y = +1 must go to screen y = H (screen y is up here); the one flip \
-     to image rows, row = H − 1 − y, happens when the PNG is written (viewport.rs image_row), so the viewport \
-     itself has +H/2, not −H/2";
-
-/// What is wrong with a viewport matrix, judged by where it sends the NDC corners.
-fn viewport_hint(m: &Mat4, w: f32, h: f32) -> String {
-    let lo = m.transform_point3(Vec3::new(-1.0, -1.0, 0.25));
-    let hi = m.transform_point3(Vec3::new(1.0, 1.0, -0.5));
-    let near = |a: f32, b: f32| (a - b).abs() <= 1e-3 * w.max(h);
-    if !m.row(3).abs_diff_eq(Vec4::W, 1e-6) {
-        return "the bottom row of the viewport matrix must be (0, 0, 0, 1); the translation (W/2, H/2, 0) goes in \
-                the last column — glam's from_cols_array_2d takes columns, so a matrix typed row by row comes out \
-                transposed"
-            .into();
-    }
-    if near(lo.x, 0.0) && near(lo.y, h) && near(hi.y, 0.0) {
-        return UPSIDE_DOWN.into();
-    }
-    if near(lo.x, -w / 2.0) && near(lo.y, -h / 2.0) {
-        return "the translation (W/2, H/2) is missing: NDC (0, 0) must land on the image centre, not the \
-                corner, or three quarters of the picture falls off the image"
-            .into();
-    }
-    if near(lo.x, 0.0) && near(hi.x, h) && near(hi.y, w) {
-        return "W and H are swapped: x spans the width W, y the height H".into();
-    }
-    if near(hi.x, w - 1.0) || near(hi.y, h - 1.0) {
-        return "scaled by (W − 1)/2: NDC ±1 are the outer edges of the image, x = 0 and x = W, not the centres of \
-                the end pixels (the centres are at i + ½)"
-            .into();
-    }
-    if (lo.z - 0.25).abs() > 1e-5 || (hi.z + 0.5).abs() > 1e-5 {
-        return "z must pass through unchanged: the depth test compares NDC z (−1 near, +1 far); this tutor's \
-                viewport does not remap it (the course's framework maps it to [0.1, 50], which the test does not need)"
-            .into();
-    }
-    "the viewport is x_s = (x + 1)·W/2, y_s = (y + 1)·H/2, z_s = z (1.6)".into()
-}
-
-fn viewport_maps_ndc_corners_to_the_screen_corners(stages: &dyn Stages) -> Outcome {
-    let (w, h) = (640u32, 480u32);
+fn viewport_case(w: u32, h: u32, stages: &dyn Stages) -> Outcome {
     let m = stages.viewport(w, h);
+    let (wf, hf) = (w as f32, h as f32);
     let points = [Vec3::new(-1.0, -1.0, 0.25), Vec3::new(1.0, 1.0, -0.5), Vec3::new(0.0, 0.0, 0.0)];
-    let expected = [Vec3::new(0.0, 0.0, 0.25), Vec3::new(640.0, 480.0, -0.5), Vec3::new(320.0, 240.0, 0.0)];
+    let expected = [Vec3::new(0.0, 0.0, 0.25), Vec3::new(wf, hf, -0.5), Vec3::new(wf / 2.0, hf / 2.0, 0.0)];
     let got: Vec<Vec3> = points.iter().map(|&p| m.transform_point3(p)).collect();
     let passed = got.iter().zip(expected).all(|(g, e)| g.is_finite() && (*g - e).abs().max_element() <= 1e-3)
         && m.row(3).abs_diff_eq(Vec4::W, 1e-6);
     let show = |v: &[Vec3]| v.iter().map(|p| v3(*p)).collect::<Vec<_>>().join(", ");
+    let hint = if passed {
+        String::new()
+    } else {
+        let hint = viewport_hint(&m, w, h);
+        if hint.is_empty() {
+            "the matrix is the reference's, yet the points land elsewhere: is it non-finite?".into()
+        } else {
+            hint
+        }
+    };
     Outcome::check(
         passed,
-        format!("viewport(640, 480) applied to NDC {}", show(&points)),
+        format!("viewport({w}, {h}) applied to NDC {}", show(&points)),
         format!("{} (± 0.001)", show(&expected)),
         format!("{}; matrix rows {}", show(&got), mat4_rows(&m)),
-        if passed { String::new() } else { viewport_hint(&m, w as f32, h as f32) },
+        hint,
     )
 }
 
-/// What is wrong with a projection matrix, judged by where it sends a few view-space points.
-fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) -> String {
-    let f = Frustum::from_fov(fov, aspect, near, far);
-    let clip = |p: Vec3| *m * p.extend(1.0);
-    let ndc = |p: Vec3| {
-        let c = clip(p);
-        c.truncate() / c.w
-    };
-    let (a, b) = (clip(Vec3::new(0.1, 0.1, -2.0)), clip(Vec3::new(0.1, 0.1, -9.0)));
-    if (a.w - 1.0).abs() < 1e-4 && (b.w - 1.0).abs() < 1e-4 {
-        return "w is 1 for every point, so the divide by w does nothing and there is no perspective: the bottom \
-                row of the squish persp→ortho must be (0, 0, −1, 0), giving w = −z (forcing w to 1 is the course \
-                framework's toVector4() trap)"
-            .into();
-    }
-    if (a.w + 2.0).abs() < 1e-3 && (b.w + 9.0).abs() < 1e-3 {
-        return "w = z_view, which is negative in front of the camera: the bottom row must be (0, 0, −1, 0) so that \
-                w = −z is the (positive) distance; with negative w the divide turns the image by 180° (the \
-                course's upside-down cow) and clipping (−w ≤ z ≤ w) throws everything away"
-            .into();
-    }
-    let near_corner = ndc(Vec3::new(f.r, f.t, -near));
-    let (z_near, z_far) = (ndc(Vec3::new(0.0, 0.0, -near)).z, ndc(Vec3::new(0.0, 0.0, -far)).z);
-    if (z_near - 1.0).abs() < 1e-3 && (z_far + 1.0).abs() < 1e-3 {
-        return "near lands on NDC z = +1 and far on −1: depth is reversed, so the depth test (smaller z wins) keeps \
-                the far side of the model and hides the near side. The box's z runs from −near to −far (negative \
-                numbers): z = −near must map to −1"
-            .into();
-    }
-    if (near_corner.x + 1.0).abs() < 1e-3 && (near_corner.y + 1.0).abs() < 1e-3 {
-        return "x and y come out negated: the image is turned by 180° — check the signs of the squish's bottom row \
-                (0, 0, −1, 0) and of the near and far distances (positive numbers here)"
-            .into();
-    }
-    if (near_corner.x - 1.0).abs() < 1e-3 && (near_corner.y + 1.0).abs() < 1e-3 {
-        return UPSIDE_DOWN.replace("the viewport itself", "the projection, like the viewport,");
-    }
-    let half = (fov / 2.0).to_radians().tan();
-    let ratios: [(f32, &str); 2] = [
-        (
-            half / (fov / 2.0).tan(),
-            "the field of view went into tan in degrees: convert it with to_radians() first",
-        ),
-        (
-            half / fov.to_radians().tan(),
-            "tan(fov) instead of tan(fov/2): t = near·tan(fov/2) is half the height of the near plane",
-        ),
-    ];
-    for (k, hint) in ratios {
-        if (near_corner.y - k).abs() < 1e-3 {
-            return hint.to_string();
-        }
-    }
-    if (near_corner.y - 1.0).abs() < 1e-3 && (near_corner.x - aspect * aspect).abs() < 1e-3 {
-        return "the aspect is inverted: the frustum is wider than high by W/H, r = t·aspect with aspect = W/H".into();
-    }
-    if (z_near + 1.0).abs() > 1e-3 || (z_far - 1.0).abs() > 1e-3 {
-        return format!(
-            "x and y look right but z does not: near should land on z = −1 and far on +1, yours give {z_near:.4} and \
-             {z_far:.4}; the squish's z row is (0, 0, near + far, near·far) and the box's z scale 2/(−far + near)"
-        );
-    }
-    "compare your matrix with ortho · persp→ortho (1.3)–(1.5); the expected NDC of each corner is listed above".into()
+fn viewport_maps_ndc_corners_to_the_screen_corners(stages: &dyn Stages) -> Outcome {
+    Outcome::all([(640, 480), (90, 300)].map(|(w, h)| viewport_case(w, h, stages)))
 }
 
-fn perspective_maps_the_frustum_corners_onto_the_cube(stages: &dyn Stages) -> Outcome {
-    let (fov, aspect, near, far) = (45.0, 4.0 / 3.0, 0.1, 50.0);
+/// The cameras the projection checks use: (fov, aspect, near, far). Not only the course's 45°,
+/// 0.1 and 50 and its square image, so that no constant passes by luck.
+const CAMERAS: [(f32, f32, f32, f32); 3] =
+    [(45.0, 4.0 / 3.0, 0.1, 50.0), (60.0, 16.0 / 9.0, 0.5, 20.0), (90.0, 0.75, 2.0, 7.0)];
+
+fn camera_text((fov, aspect, near, far): (f32, f32, f32, f32)) -> String {
+    let aspect = match aspect {
+        a if a == 4.0 / 3.0 => "4/3".to_string(),
+        a if a == 16.0 / 9.0 => "16/9".to_string(),
+        a if a == 0.75 => "3/4".to_string(),
+        a => format!("{a}"),
+    };
+    format!("perspective({fov}, {aspect}, {near}, {far})")
+}
+
+/// The hint for a failing projection check: the mistake the matrix shows.
+fn projection_hint(m: &Mat4, (fov, aspect, near, far): (f32, f32, f32, f32)) -> String {
+    let hint = perspective_hint(m, fov, aspect, near, far);
+    if hint.is_empty() {
+        "the matrix is the reference's to 1e-4 of each entry, yet the check fails: is an entry non-finite?"
+            .into()
+    } else {
+        hint
+    }
+}
+
+fn corners_case(camera: (f32, f32, f32, f32), stages: &dyn Stages) -> Outcome {
+    let (fov, aspect, near, far) = camera;
     let m = stages.perspective(fov, aspect, near, far);
     let f = Frustum::from_fov(fov, aspect, near, far);
     let mut worst = (0.0f32, Vec3::ZERO, Vec3::ZERO, Vec3::ZERO);
@@ -223,30 +150,37 @@ fn perspective_maps_the_frustum_corners_onto_the_cube(stages: &dyn Stages) -> Ou
     let passed = err <= 2e-3;
     Outcome::check(
         passed,
-        format!("perspective(45, 4/3, 0.1, 50); the worst of the 8 frustum corners is view-space {}", v3(p)),
+        format!("{}; the worst of the 8 frustum corners is view-space {}", camera_text(camera), v3(p)),
         format!("NDC {} ± 0.002", v3(expected)),
         format!("NDC {}; your matrix, rows: {}", v3(got), mat4_rows(&m)),
-        if passed { String::new() } else { perspective_hint(&m, fov, aspect, near, far) },
+        if passed { String::new() } else { projection_hint(&m, camera) },
     )
 }
 
-fn clip_w_is_the_distance_in_front_of_the_camera(stages: &dyn Stages) -> Outcome {
-    let (fov, aspect, near, far) = (45.0, 4.0 / 3.0, 0.1, 50.0);
-    let m = stages.perspective(fov, aspect, near, far);
-    let p = Vec3::new(0.3, -0.2, -7.0);
-    let w = (m * p.extend(1.0)).w;
-    let passed = (w - 7.0).abs() <= 1e-4;
-    Outcome::check(
-        passed,
-        format!("perspective(45, 4/3, 0.1, 50) · {}", v3(p)),
-        "w = 7 (± 1e-4)",
-        format!("w = {w:.6}"),
-        if passed { String::new() } else { perspective_hint(&m, fov, aspect, near, far) },
-    )
+fn perspective_maps_the_frustum_corners_onto_the_cube(stages: &dyn Stages) -> Outcome {
+    Outcome::all(CAMERAS.map(|camera| corners_case(camera, stages)))
+}
+
+fn clip_w_is_the_depth_in_front_of_the_camera(stages: &dyn Stages) -> Outcome {
+    let cases = [(CAMERAS[0], Vec3::new(0.3, -0.2, -7.0)), (CAMERAS[1], Vec3::new(-1.0, 2.0, -3.5))];
+    Outcome::all(cases.map(|(camera, p)| {
+        let (fov, aspect, near, far) = camera;
+        let m = stages.perspective(fov, aspect, near, far);
+        let w = (m * p.extend(1.0)).w;
+        let passed = (w + p.z).abs() <= 1e-4;
+        Outcome::check(
+            passed,
+            format!("{} · {}", camera_text(camera), v3(p)),
+            format!("w = {} (± 1e-4)", -p.z),
+            format!("w = {w:.6}"),
+            if passed { String::new() } else { projection_hint(&m, camera) },
+        )
+    }))
 }
 
 fn nearer_points_get_smaller_depth(stages: &dyn Stages) -> Outcome {
-    let (fov, aspect, near, far) = (45.0, 1.0, 0.5, 20.0);
+    let camera = CAMERAS[1];
+    let (fov, aspect, near, far) = camera;
     let m = stages.perspective(fov, aspect, near, far);
     let z = |d: f32| {
         let c = m * Vec4::new(0.0, 0.0, -d, 1.0);
@@ -260,16 +194,17 @@ fn nearer_points_get_smaller_depth(stages: &dyn Stages) -> Outcome {
     let list = |v: &[f32]| v.iter().map(|x| format!("{x:.5}")).collect::<Vec<_>>().join(", ");
     Outcome::check(
         passed,
-        "perspective(45, 1, 0.5, 20): NDC z of the points at distances 0.5, 2, 5, 20 straight ahead",
+        format!("{}: NDC z of the points at distances 0.5, 2, 5, 20 straight ahead", camera_text(camera)),
         "increasing from −1 (near) to +1 (far)",
         list(&got),
-        if passed { String::new() } else { perspective_hint(&m, fov, aspect, near, far) },
+        if passed { String::new() } else { projection_hint(&m, camera) },
     )
 }
 
 fn upright_triangle_is_upright_in_the_image(stages: &dyn Stages) -> Outcome {
     let (w, h) = (64u32, 48u32);
-    let clip_from_view = stages.perspective(45.0, w as f32 / h as f32, 0.5, 10.0);
+    let camera = (45.0, w as f32 / h as f32, 0.5, 10.0);
+    let clip_from_view = stages.perspective(camera.0, camera.1, camera.2, camera.3);
     let screen_from_ndc = stages.viewport(w, h);
     let row = |p: Vec3| {
         let c = clip_from_view * p.extend(1.0);
@@ -280,20 +215,29 @@ fn upright_triangle_is_upright_in_the_image(stages: &dyn Stages) -> Outcome {
     let (base, base_row) = row(Vec3::new(-0.6, -0.6, -3.0));
     let passed =
         apex.is_finite() && base.is_finite() && apex_row < base_row && (0..h as i64).contains(&apex_row);
+    // Which of the two matrices is wrong for this image, and how.
+    let hint = || {
+        let viewport = viewport_hint(&screen_from_ndc, w, h);
+        if !viewport.is_empty() {
+            return viewport;
+        }
+        let projection = perspective_hint(&clip_from_view, camera.0, camera.1, camera.2, camera.3);
+        if !projection.is_empty() {
+            return projection;
+        }
+        if apex_row > base_row {
+            UPSIDE_DOWN.to_string()
+        } else {
+            "both matrices are the reference's for this image, so the rows should be right: is a value non-finite?"
+                .to_string()
+        }
+    };
     Outcome::check(
         passed,
         format!("{w}×{h} image, view-space apex (0, 0.6, −3) and base corner (−0.6, −0.6, −3) through your matrices"),
         "the apex in a row above the base's (rows count down from the top), inside the image",
         format!("apex at screen {} → row {apex_row}; base at {} → row {base_row}", v3(apex), v3(base)),
-        if passed {
-            String::new()
-        } else if apex_row > base_row {
-            UPSIDE_DOWN.to_string()
-        } else {
-            "the apex is not where a correct chain puts it: check viewport_maps_ndc_corners_to_the_screen_corners \
-             and perspective_maps_the_frustum_corners_onto_the_cube first"
-                .to_string()
-        },
+        if passed { String::new() } else { hint() },
     )
 }
 

@@ -17,6 +17,7 @@ use crate::raster::ClipVertex;
 
 pub mod checkpoints;
 pub mod grid;
+mod mistakes;
 pub mod practice;
 pub mod scan;
 pub mod scene;

@@ -1,33 +1,14 @@
 //! Learner mode for lesson 2: the inside test, the barycentric coordinates and the depth test
-//! the learner writes (`learner/lesson2.rs`), their reference versions, the checks with the
-//! mistakes they recognise, and the stage's picture: a fan of triangles whose edges run
-//! through pixel centres, drawn with the learner's functions.
+//! the learner writes (`learner/lesson2.rs`), the checks with the mistakes they recognise
+//! (`mistakes.rs`), and the stage's picture: a fan of triangles whose edges run through pixel
+//! centres, drawn with the learner's functions.
 
 use glam::{Vec2, Vec3};
 
+use super::mistakes::{bary_hint, depth_hint, fan_hint, inside_hint, DEPTH_CASES};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, suspect, v2, v3, Exercise, PracticeCheck, Task};
-use crate::raster::ScreenTriangle;
-use crate::stages::Stages;
-
-fn setup(tri: [Vec2; 3]) -> Option<ScreenTriangle> {
-    ScreenTriangle::new(tri.map(|v| v.extend(0.0)))
-}
-
-/// (2.3) The reference inside test: the rasterizer's, with the top-left rule.
-pub fn inside(tri: [Vec2; 3], p: Vec2) -> bool {
-    setup(tri).is_some_and(|t| t.covers(p))
-}
-
-/// (2.2) The reference barycentric coordinates (NaN for a degenerate triangle).
-pub fn barycentric(tri: [Vec2; 3], p: Vec2) -> Vec3 {
-    setup(tri).map_or(Vec3::NAN, |t| t.barycentric(p))
-}
-
-/// The reference depth test: smaller NDC z wins; ties keep the fragment already stored.
-pub fn depth_test(z: f32, stored_z: f32) -> bool {
-    z < stored_z
-}
+use crate::practice::{close3, v2, v3, Exercise, PracticeCheck, Task};
+use crate::stages::{Reference, Stages};
 
 const TASKS: &[Task] = &[
     Task {
@@ -89,38 +70,9 @@ pub fn checks() -> Vec<PracticeCheck> {
 
 const TRIANGLE: [Vec2; 3] = [Vec2::new(1.0, 1.0), Vec2::new(9.0, 2.0), Vec2::new(4.0, 8.0)];
 
-fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3) -> String {
-    let e = setup(tri).map_or(Vec3::NAN, |t| t.edge_values(p));
-    let good = barycentric(tri, p);
-    let suspects = [
-        (e, "the edge functions were not divided by the doubled area: α, β, γ = E/A must sum to 1 (2.2)"),
-        (
-            Vec3::new(good.y, good.z, good.x),
-            "the weights are rotated: α belongs to vertex a and comes from the edge opposite it, E(b, c, p) (2.1)",
-        ),
-        (
-            Vec3::new(good.z, good.x, good.y),
-            "the weights are rotated: α belongs to vertex a and comes from the edge opposite it, E(b, c, p) (2.1)",
-        ),
-        (
-            Vec3::new(good.x, good.z, good.y),
-            "β and γ are swapped: β = E(c, a, p)/A belongs to b, γ = E(a, b, p)/A to c",
-        ),
-        (
-            -good,
-            "the signs are flipped: divide by the signed doubled area A = E(a, b, c), not |A| or −A — for a clockwise \
-             triangle the edge functions and A are both negative, so α, β, γ stay positive inside",
-        ),
-        (e.abs() / e.abs().element_sum(), "absolute values were taken: the weights are signed (negative outside the triangle), divide by the signed area"),
-    ];
-    suspect(&actual, &suspects, |a, s| close3(*a, *s, 1e-4)).map(str::to_string).unwrap_or_else(|| {
-        "compute E(a, b, p) = (b − a) × (p − a) for the three edges and divide by A = E(a, b, c) (2.1), (2.2)".into()
-    })
-}
-
 fn compare_bary(tri: [Vec2; 3], points: &[Vec2], stages: &dyn Stages) -> Outcome {
     Outcome::all(points.iter().map(|&p| {
-        let expected = barycentric(tri, p);
+        let expected = Reference.barycentric(tri, p);
         let actual = stages.barycentric(tri, p);
         let passed = close3(actual, expected, 1e-5);
         Outcome::check(
@@ -128,7 +80,7 @@ fn compare_bary(tri: [Vec2; 3], points: &[Vec2], stages: &dyn Stages) -> Outcome
             format!("barycentric([{}, {}, {}], p = {})", v2(tri[0]), v2(tri[1]), v2(tri[2]), v2(p)),
             format!("{} ± 1e-5", v3(expected)),
             v3(actual),
-            if passed { String::new() } else { bary_hint(tri, p, actual) },
+            if passed { String::new() } else { bary_hint(tri, p, actual, stages) },
         )
     }))
 }
@@ -149,20 +101,9 @@ fn inside_covers_both_windings(stages: &dyn Stages) -> Outcome {
     let outside = Vec2::new(8.0, 6.0);
     let cases =
         [(TRIANGLE, centroid, true), (cw, centroid, true), (TRIANGLE, outside, false), (cw, outside, false)];
-    Outcome::all(cases.into_iter().map(|(tri, p, expected)| {
-        let actual = stages.inside(tri, p);
-        let clockwise = tri == cw;
-        let hint = match (expected, actual, clockwise) {
-            (true, false, true) => {
-                "only counter-clockwise triangles are covered: when the doubled area A is negative (clockwise), \
-                 flip the edge functions' signs before testing them — a model seen from behind is clockwise"
-            }
-            (true, false, false) => {
-                "a centroid is not covered: inside means all three edge functions have the sign of A (2.3)"
-            }
-            (false, true, _) => "a point beyond the edge b–c is covered: all three edge functions must pass, not one or two",
-            _ => "",
-        };
+    let got = cases.map(|(tri, p, _)| stages.inside(tri, p));
+    let hint = inside_hint(got);
+    Outcome::all(cases.into_iter().zip(got).map(|((tri, p, expected), actual)| {
         Outcome::check(
             actual == expected,
             format!(
@@ -170,12 +111,12 @@ fn inside_covers_both_windings(stages: &dyn Stages) -> Outcome {
                 v2(tri[0]),
                 v2(tri[1]),
                 v2(tri[2]),
-                if clockwise { "clockwise" } else { "counter-clockwise" },
+                if tri == cw { "clockwise" } else { "counter-clockwise" },
                 v2(p)
             ),
             expected.to_string(),
             actual.to_string(),
-            hint,
+            hint.clone(),
         )
     }))
 }
@@ -207,16 +148,16 @@ fn fan() -> Vec<[Vec2; 3]> {
 }
 
 fn shared_edges_are_covered_exactly_once(stages: &dyn Stages) -> Outcome {
-    let tris = fan();
+    let (tris, size) = (fan(), (48, 40));
     let (mut twice, mut none, mut on_edges) = (Vec::new(), Vec::new(), 0);
-    for j in 0..40 {
-        for i in 0..48 {
+    for j in 0..size.1 {
+        for i in 0..size.0 {
             let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
             let in_square = (10.5..=38.5).contains(&p.x) && (4.5..=32.5).contains(&p.y);
             // The reference covers the square's interior and its bottom and left sides.
-            let expected = tris.iter().filter(|&&t| inside(t, p)).count();
+            let expected = tris.iter().filter(|&&t| Reference.inside(t, p)).count();
             let got = tris.iter().filter(|&&t| stages.inside(t, p)).count();
-            let on_edge = tris.iter().any(|&t| barycentric(t, p).min_element() == 0.0) && in_square;
+            let on_edge = tris.iter().any(|&t| Reference.barycentric(t, p).min_element() == 0.0) && in_square;
             on_edges += on_edge as usize;
             if got > expected {
                 twice.push((i, j, on_edge));
@@ -230,24 +171,7 @@ fn shared_edges_are_covered_exactly_once(stages: &dyn Stages) -> Outcome {
         v.iter().take(4).map(|(i, j, _)| format!("({i}, {j})")).collect::<Vec<_>>().join(", ")
             + if v.len() > 4 { ", …" } else { "" }
     };
-    let hint = if passed {
-        String::new()
-    } else if !twice.is_empty() && none.is_empty() && twice.iter().all(|t| t.2) {
-        "centres exactly on a shared edge are covered by both triangles (double hits): a tie, an edge function of \
-         exactly 0, counts only on a top or left edge (2.3) — `>= 0` on every edge is the usual cause"
-            .into()
-    } else if twice.is_empty() && !none.is_empty() && none.iter().all(|t| t.2) {
-        "centres exactly on an edge are covered by no triangle (gaps): a tie, an edge function of exactly 0, must \
-         count on a top or left edge (2.3) — `> 0` on every edge is the usual cause"
-            .into()
-    } else if twice.iter().chain(&none).all(|t| t.2) {
-        "ties go to the wrong triangle: walking a counter-clockwise triangle's edge a → b, a left edge goes down \
-         (b.y < a.y) and a top edge is horizontal going left (b.y = a.y, b.x < a.x), screen y up (2.3); flip \
-         the edge's direction together with its sign for clockwise triangles"
-            .into()
-    } else {
-        "centres away from the edges are wrong too: check inside_covers_both_windings first".into()
-    };
+    let all_on_edges = twice.iter().chain(&none).all(|t| t.2);
     Outcome::check(
         passed,
         format!("the 8-triangle fan on [10.5, 38.5] × [4.5, 32.5], 4 of them clockwise; {on_edges} centres lie on edges"),
@@ -259,35 +183,20 @@ fn shared_edges_are_covered_exactly_once(stages: &dyn Stages) -> Outcome {
             none.len(),
             show(&none)
         ),
-        hint,
+        if passed { String::new() } else { fan_hint(&tris, size, stages, all_on_edges) },
     )
 }
 
 fn depth_test_keeps_the_nearer_fragment(stages: &dyn Stages) -> Outcome {
-    let cases = [(-0.5, 0.3, true), (0.3, -0.5, false), (0.2, 0.2, false), (0.999, f32::INFINITY, true)];
-    let got: Vec<bool> = cases.iter().map(|&(z, s, _)| stages.depth_test(z, s)).collect();
-    let passed = cases.iter().zip(&got).all(|(c, g)| c.2 == *g);
-    let hint = if passed {
-        String::new()
-    } else if !got[0] && got[1] {
-        "reversed depth test: the smaller NDC z is nearer (near plane → −1, far → +1), so `z < stored` wins; \
-         `z > stored` keeps the farthest surface and the model is drawn inside out"
-            .into()
-    } else if got[0] && !got[1] && got[2] {
-        "a tie replaced the stored fragment: use z < stored, not ≤, so the earlier triangle keeps a pixel of equal depth"
-            .into()
-    } else if !got[3] {
-        "nothing beats the cleared buffer: the depth buffer starts at +∞ and any finite z is nearer".into()
-    } else {
-        "the depth test is one comparison: z < stored_z".into()
-    };
+    let got: Vec<bool> = DEPTH_CASES.iter().map(|&(z, s, _)| stages.depth_test(z, s)).collect();
+    let passed = DEPTH_CASES.iter().zip(&got).all(|(c, g)| c.2 == *g);
     let show = |v: Vec<String>| v.join(", ");
     Outcome::check(
         passed,
-        "depth_test(z, stored) for (−0.5, 0.3), (0.3, −0.5), (0.2, 0.2), (0.999, +∞)",
-        show(cases.iter().map(|c| c.2.to_string()).collect()),
+        "depth_test(z, stored) for (−0.5, 0.3), (0.3, −0.5), (0.2, 0.2), (0.999, +∞), (−0.2, 0.6)",
+        show(DEPTH_CASES.iter().map(|c| c.2.to_string()).collect()),
         show(got.iter().map(|g| g.to_string()).collect()),
-        hint,
+        if passed { String::new() } else { depth_hint(&got) },
     )
 }
 
