@@ -69,7 +69,7 @@ const FORMULAS: &[Formula] = &[
         tag: "1.7",
         text: "p_ndc = (x_c/w_c, y_c/w_c, z_c/w_c),  w_c = −z_view",
         tex: r"p_{\mathrm{ndc}} = \left( \frac{x_c}{w_c}, \frac{y_c}{w_c}, \frac{z_c}{w_c} \right), \qquad w_c = -z_{\mathrm{view}}",
-        meaning: "Dividing by w, the distance in front of the camera, is what makes far things small; it is not a matrix and comes after P, before the viewport.",
+        meaning: "Dividing by w = −z_view, the depth in front of the camera, is what makes far things small; it is not a matrix and comes after P, before the viewport.",
     },
 ];
 

@@ -85,8 +85,8 @@ pub fn checkers(run: &PlaneRun) -> Figure {
         "lesson3_checkers.png",
         "The checkerboard at a grazing angle, naive and perspective-correct",
         format!(
-            "The same two triangles (dashed: their edges; dots: the corners with their clip w, the \
-             distance in front of the camera) textured with uv interpolated by (3.1) and by (3.2). \
+            "The same two triangles (dashed: their edges; dots: the corners with their clip w = −z_view, \
+             the depth in front of the camera) textured with uv interpolated by (3.1) and by (3.2). \
              Naively each triangle is mapped affinely: the checker lines stay straight inside a \
              triangle and kink where they cross the diagonal, and the squares do not shrink with \
              distance. Divided by w, the lines run straight across both triangles. Right: naive \

@@ -38,7 +38,7 @@ const FORMULAS: &[Formula] = &[
         tag: "3.2",
         text: "f = (α·f0/w0 + β·f1/w1 + γ·f2/w2) / (α/w0 + β/w1 + γ/w2)",
         tex: r"f = \frac{\alpha f_0 / w_0 + \beta f_1 / w_1 + \gamma f_2 / w_2}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}",
-        meaning: "Perspective-correct interpolation: interpolate f/w and 1/w with the screen weights, then divide. wi is vertex i's clip-space w, its distance in front of the camera.",
+        meaning: "Perspective-correct interpolation: interpolate f/w and 1/w with the screen weights, then divide. wi is vertex i's clip-space w, its view-space depth −z_view: how far in front of the camera it lies along the view axis (not its distance from the eye).",
     },
     Formula {
         tag: "3.3",

@@ -1,5 +1,5 @@
-//! Learner mode for lesson 3: the function the learner writes (`learner/lesson3.rs`), its
-//! reference version, the checks with the mistakes they recognise, and the stage's picture.
+//! Learner mode for lesson 3: the function the learner writes (`learner/lesson3.rs`), the
+//! checks with the mistakes they recognise, and the stage's picture.
 
 use crate::stages::{Reference, Stages};
 use glam::Vec3;
@@ -7,14 +7,9 @@ use glam::Vec3;
 use super::scene::{ground_quad, PlaneScene, SKY};
 use crate::framebuffer::{buffer_to_image, Framebuffer};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, suspect_unlike, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, Cull, RasterSettings};
 use crate::varyings::{Interpolation, Varyings};
-
-/// (3.2) The reference: the rasterizer's own corrected weights, given the clip w (not 1/w).
-pub fn perspective_weights(bary_screen: Vec3, w: Vec3) -> Vec3 {
-    crate::varyings::perspective_weights(bary_screen, w.recip()).0
-}
 
 const TASKS: &[Task] = &[Task {
     function: "perspective_weights",
@@ -88,20 +83,38 @@ fn suspects(b: Vec3, w: Vec3) -> Vec<(Vec3, &'static str)> {
             "divided by w twice: the screen weights already went through one divide by w (the \
              projection); divide by w once more, not twice",
         ),
+        (
+            b / w / (w.x + w.y + w.z),
+            "divided by the sum of the w's: the sum to divide by is that of the quotients, \
+             α/w0 + β/w1 + γ/w2 (it is 1/Z, (3.3))",
+        ),
+        (
+            b / w * b.dot(w),
+            "Z was interpolated linearly, as α·w0 + β·w1 + γ·w2: on screen 1/w is affine, not w, so \
+             Z = 1/(α/w0 + β/w1 + γ/w2) (3.3), (3.5)",
+        ),
     ]
 }
 
-/// The hint for a wrong value at (b, w): the suspect it matches, or the general one.
+/// The hint for a wrong value at (b, w): the suspect it matches, or what (3.2) gives there.
 fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
-    suspect(&actual, &suspects(b, w), |a, s| close3(*a, *s, 1e-5)).map(str::to_string).unwrap_or_else(|| {
-        "the weights are neither (3.2) nor a known mistake: compute q = bary_screen / w, then return \
-             q / (q.x + q.y + q.z)"
-            .to_string()
-    })
+    let expected = Reference.perspective_weights(b, w);
+    suspect_unlike(&actual, &expected, &suspects(b, w), |a, s| close3(*a, *s, 1e-5))
+        .map(str::to_string)
+        .unwrap_or_else(|| {
+            let q = b / w;
+            format!(
+                "the weights are neither (3.2) nor a known mistake: here q = bary_screen / w = {}, their sum \
+                 {:.6}, and q over that sum is {}",
+                v3(q),
+                q.x + q.y + q.z,
+                v3(expected)
+            )
+        })
 }
 
 fn compare(b: Vec3, w: Vec3, stages: &dyn Stages) -> Outcome {
-    compare_with(b, w, perspective_weights(b, w), stages)
+    compare_with(b, w, Reference.perspective_weights(b, w), stages)
 }
 
 fn compare_with(b: Vec3, w: Vec3, expected: Vec3, stages: &dyn Stages) -> Outcome {
