@@ -26,11 +26,23 @@ pub enum Mistake {
     ViewFlipped,
     /// The ambient multiplied by `max(0, n·l)`, as if it came from the light.
     AmbientFromLight,
+    /// `l = light − p` used as it is, not normalized: in `n·l` and in the half vector.
+    UnnormalizedLight,
+    /// `v = eye − p` used as it is in the half vector, not normalized.
+    UnnormalizedView,
+    /// `l = p − light`, pointing from the light to the point.
+    LightFlipped,
+    /// l, r and v measured from the origin (`light`, `eye`) instead of from the point `p`.
+    FromOrigin,
+    /// `max(0, n·h)` without the power `p`.
+    NoExponent,
+    /// The course's exponent 150 written in place of the material's `p`.
+    CourseExponent,
 }
 
 impl Mistake {
     /// Every mistake, in the order the hints try them.
-    pub const ALL: [Mistake; 8] = [
+    pub const ALL: [Mistake; 14] = [
         Mistake::NoClamp,
         Mistake::OverR,
         Mistake::NoFalloff,
@@ -39,6 +51,12 @@ impl Mistake {
         Mistake::HalfIsLight,
         Mistake::ViewFlipped,
         Mistake::AmbientFromLight,
+        Mistake::UnnormalizedLight,
+        Mistake::UnnormalizedView,
+        Mistake::LightFlipped,
+        Mistake::FromOrigin,
+        Mistake::NoExponent,
+        Mistake::CourseExponent,
     ];
 
     /// The hint a checkpoint prints when the code reproduces this mistake.
@@ -54,6 +72,27 @@ impl Mistake {
             Mistake::HalfIsLight => "h built from l alone: h = normalize(l + v) needs the view direction too (4.4)",
             Mistake::ViewFlipped => "v points from the eye to the point: v = normalize(eye − p), toward the eye (4.4)",
             Mistake::AmbientFromLight => "ambient scaled by n·l: La = ka·Ia does not depend on the light (4.1)",
+            Mistake::UnnormalizedLight => {
+                "l is not normalized: l = (light − p)/r is a unit vector; used as it is, n·l carries a factor r and \
+                 tilts h toward the light (4.2, 4.4)"
+            }
+            Mistake::UnnormalizedView => {
+                "v is not normalized: v = (eye − p)/|eye − p| is a unit vector; used as it is, h leans toward the \
+                 eye (4.4)"
+            }
+            Mistake::LightFlipped => {
+                "l points from the light to the point: l = normalize(light − p), from p toward the light (4.2)"
+            }
+            Mistake::FromOrigin => {
+                "l, r and v were measured from the origin: they start at the shading point, l = normalize(light − p), \
+                 r = |light − p|, v = normalize(eye − p) (4.2, 4.4)"
+            }
+            Mistake::NoExponent => {
+                "the exponent p is missing: Ls = ks·(I/r²)·max(0, n·h)^p — the power makes the highlight small (4.3)"
+            }
+            Mistake::CourseExponent => {
+                "the exponent is fixed to 150, the course's value: raise max(0, n·h) to the exponent passed in (4.3)"
+            }
         }
     }
 
@@ -68,6 +107,12 @@ impl Mistake {
             Mistake::HalfIsLight => "h = l",
             Mistake::ViewFlipped => "v = p − eye",
             Mistake::AmbientFromLight => "ambient × n·l",
+            Mistake::UnnormalizedLight => "l = light − p, not normalized",
+            Mistake::UnnormalizedView => "v = eye − p, not normalized",
+            Mistake::LightFlipped => "l = p − light",
+            Mistake::FromOrigin => "l, r, v from the origin",
+            Mistake::NoExponent => "no exponent",
+            Mistake::CourseExponent => "exponent 150",
         }
     }
 
@@ -82,9 +127,21 @@ impl Mistake {
         ambient_intensity: Vec3,
         m: &Material,
     ) -> Terms {
-        let r2 = (light.position - p).length_squared();
-        let l = (light.position - p) / r2.sqrt();
+        let to_light = light.position - p;
+        let mut r2 = to_light.length_squared();
+        let mut l = to_light / r2.sqrt();
         let mut v = (eye - p).normalize();
+        match self {
+            Mistake::UnnormalizedLight => l = to_light,
+            Mistake::UnnormalizedView => v = eye - p,
+            Mistake::LightFlipped => l = -l,
+            Mistake::FromOrigin => {
+                r2 = light.position.length_squared();
+                l = light.position.normalize();
+                v = eye.normalize();
+            }
+            _ => {}
+        }
         let mut h = (l + v).normalize();
         let mut falloff = light.intensity / r2;
         let clamp = |x: f32| if self == Mistake::NoClamp { x } else { x.max(0.0) };
@@ -99,6 +156,11 @@ impl Mistake {
             }
             _ => {}
         }
+        let exponent = match self {
+            Mistake::NoExponent => 1.0,
+            Mistake::CourseExponent => 150.0,
+            _ => m.p,
+        };
         let specular_cos = if self == Mistake::PhongReflect {
             let r = 2.0 * n.dot(l) * n - l;
             r.dot(v)
@@ -113,7 +175,7 @@ impl Mistake {
         Terms {
             ambient,
             diffuse: m.kd * falloff * clamp(n.dot(l)),
-            specular: m.ks * falloff * clamp(specular_cos).powf(m.p),
+            specular: m.ks * falloff * clamp(specular_cos).powf(exponent),
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Learner mode for lesson 4: the three Blinn-Phong terms the learner writes
-//! (`learner/lesson4.rs`), their reference versions, the checks — whose hints name the mistake
-//! of `mistakes.rs` that the learner's numbers reproduce — and the stage's picture.
+//! (`learner/lesson4.rs`), the checks — whose hints name the mistake of `mistakes.rs` that the
+//! learner's numbers reproduce — and the stage's picture.
 
 use crate::stages::{Reference, Stages};
 use glam::Vec3;
@@ -9,45 +9,11 @@ use super::mistakes::Mistake;
 use super::scene::Scene;
 use crate::games101::{AMBIENT, EYE, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
-use crate::shading::{blinn_phong_terms, Light, Material};
+use crate::practice::{attempt, close3, course_picture, suspect_unlike, v3, Exercise, PracticeCheck, Task};
+use crate::shading::{Light, Material};
 
 fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
     Material { ka, kd, ks, p }
-}
-
-/// (4.1) The reference ambient term `La = ka·Ia`.
-pub fn ambient(ka: Vec3, ambient_intensity: Vec3) -> Vec3 {
-    blinn_phong_terms(
-        &Reference,
-        Vec3::ZERO,
-        Vec3::Z,
-        Vec3::Z,
-        &LIGHTS[0],
-        ambient_intensity,
-        &material(ka, Vec3::ZERO, Vec3::ZERO, 1.0),
-    )
-    .ambient
-}
-
-/// (4.2) The reference diffuse term `Ld = kd·(I/r²)·max(0, n·l)` (the eye does not matter).
-pub fn diffuse(kd: Vec3, light: &Light, p: Vec3, n: Vec3) -> Vec3 {
-    blinn_phong_terms(&Reference, p, n, p + n, light, Vec3::ZERO, &material(Vec3::ZERO, kd, Vec3::ZERO, 1.0))
-        .diffuse
-}
-
-/// (4.3) The reference specular term `Ls = ks·(I/r²)·max(0, n·h)^p`.
-pub fn specular(ks: Vec3, exponent: f32, light: &Light, p: Vec3, n: Vec3, eye: Vec3) -> Vec3 {
-    blinn_phong_terms(
-        &Reference,
-        p,
-        n,
-        eye,
-        light,
-        Vec3::ZERO,
-        &material(Vec3::ZERO, Vec3::ZERO, ks, exponent),
-    )
-    .specular
 }
 
 const TASKS: &[Task] = &[
@@ -79,7 +45,7 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "ambient_is_ka_times_ia",
-            about: "(4.1) ka = (0.1, 0.2, 0.3), Ia = (2, 2, 2) give La = (0.2, 0.4, 0.6)",
+            about: "(4.1) ka = (0.1, 0.2, 0.3), Ia = (2, 4, 0.5) give La = (0.2, 0.8, 0.15)",
             check: ambient_is_ka_times_ia,
         },
         PracticeCheck {
@@ -154,58 +120,125 @@ enum Which {
     Specular,
 }
 
-/// The hint for a wrong term: the mistake of `mistakes.rs` that gives the learner's value, or
-/// one of two more that the list there does not have.
-fn hint(which: Which, pt: &Point, actual: Vec3) -> String {
-    let m = material(Vec3::ZERO, KD, KS, pt.exponent);
-    let mut suspects: Vec<(Vec3, String)> = Mistake::ALL
-        .iter()
-        .map(|mistake| {
-            let t = mistake.terms(pt.p, pt.n, pt.eye, &pt.light, Vec3::ZERO, &m);
-            (if which == Which::Diffuse { t.diffuse } else { t.specular }, mistake.hint().to_string())
+impl Which {
+    fn name(self) -> &'static str {
+        match self {
+            Which::Diffuse => "diffuse",
+            Which::Specular => "specular",
+        }
+    }
+
+    fn other(self) -> Which {
+        match self {
+            Which::Diffuse => Which::Specular,
+            Which::Specular => Which::Diffuse,
+        }
+    }
+
+    /// This term of `stages` at `pt`.
+    fn of(self, stages: &dyn Stages, pt: &Point) -> Vec3 {
+        match self {
+            Which::Diffuse => stages.diffuse(KD, &pt.light, pt.p, pt.n),
+            Which::Specular => stages.specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
+        }
+    }
+
+    /// This term at `pt` with `mistake`.
+    fn with(self, mistake: Mistake, pt: &Point) -> Vec3 {
+        let t = mistake.terms(
+            pt.p,
+            pt.n,
+            pt.eye,
+            &pt.light,
+            Vec3::ZERO,
+            &material(Vec3::ZERO, KD, KS, pt.exponent),
+        );
+        match self {
+            Which::Diffuse => t.diffuse,
+            Which::Specular => t.specular,
+        }
+    }
+}
+
+/// Equal to a relative 1e-5.
+fn same(a: Vec3, b: Vec3) -> bool {
+    close3(a, b, 1e-5 * (1.0 + b.abs().max_element()))
+}
+
+/// The hint for a wrong term: the mistake of `mistakes.rs` that gives the learner's value at
+/// `pt`. Where several mistakes give that value (Phong's r·v and h = l agree when v = n; I/r and
+/// an unnormalized l give the same diffuse everywhere), the learner's two terms at the worked
+/// points tell them apart.
+fn hint(which: Which, pt: &Point, actual: Vec3, stages: &dyn Stages) -> String {
+    let expected = which.of(&Reference, pt);
+    let mut found: Vec<Mistake> = Mistake::ALL
+        .into_iter()
+        .filter(|&m| {
+            let value = which.with(m, pt);
+            same(actual, value) && !same(expected, value)
         })
         .collect();
+    for term in [which, which.other()] {
+        if found.len() < 2 {
+            break;
+        }
+        // A todo!() or a panic there only means that term cannot tell.
+        if let Ok(theirs) = attempt(|| points().map(|q| term.of(stages, &q))) {
+            let agree = |m: &Mistake| points().iter().zip(theirs).all(|(q, t)| same(t, term.with(*m, q)));
+            let narrowed: Vec<Mistake> = found.iter().copied().filter(agree).collect();
+            if !narrowed.is_empty() {
+                found = narrowed;
+            }
+        }
+    }
+    match found.as_slice() {
+        [one] => one.hint().to_string(),
+        [] => expected_text(which, pt),
+        several => format!(
+            "your {} equals that of {} mistakes, which give the same {} here (your {} does not tell them apart): {}",
+            which.name(),
+            several.len(),
+            which.name(),
+            which.other().name(),
+            several.iter().map(|m| m.hint()).collect::<Vec<_>>().join("; or ")
+        ),
+    }
+}
+
+/// What the term is at `pt`, step by step.
+fn expected_text(which: Which, pt: &Point) -> String {
     let to_light = pt.light.position - pt.p;
     let r2 = to_light.length_squared();
-    if which == Which::Diffuse {
-        suspects.push((
-            KD * pt.light.intensity / r2 * pt.n.dot(to_light).max(0.0),
-            "l is not normalized: l = (light − p)/r, a unit vector, or n·l is scaled by the distance (4.2)"
-                .into(),
-        ));
-    } else {
-        suspects.push((
-            KS * pt.light.intensity / r2 * pt.n.dot((to_light / r2.sqrt() + (pt.eye - pt.p).normalize()).normalize()).max(0.0),
-            "the exponent p is missing: Ls = ks·(I/r²)·max(0, n·h)^p — the power makes the highlight small (4.3)".into(),
-        ));
+    let l = to_light / r2.sqrt();
+    match which {
+        Which::Diffuse => format!(
+            "at this point l = normalize(light − p) = {}, r² = |light − p|² = {r2}, n·l = {:.6}: \
+             kd·(I/r²)·max(0, n·l) = {} (4.2)",
+            v3(l),
+            pt.n.dot(l),
+            v3(which.of(&Reference, pt))
+        ),
+        Which::Specular => {
+            let v = (pt.eye - pt.p).normalize();
+            let h = (l + v).normalize();
+            format!(
+                "at this point l = {}, v = normalize(eye − p) = {}, h = normalize(l + v) = {}, n·h = {:.6}, \
+                 r² = {r2}: ks·(I/r²)·max(0, n·h)^p = {} (4.3), (4.4)",
+                v3(l),
+                v3(v),
+                v3(h),
+                pt.n.dot(h),
+                v3(which.of(&Reference, pt))
+            )
+        }
     }
-    let expected = if which == Which::Diffuse {
-        diffuse(KD, &pt.light, pt.p, pt.n)
-    } else {
-        specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye)
-    };
-    suspects
-        .into_iter()
-        .find(|(value, _)| close3(*value, actual, 1e-5) && !close3(*value, expected, 1e-5))
-        .map(|(_, h)| h)
-        .unwrap_or_else(|| match which {
-            Which::Diffuse => "recompute by hand: l = (light − p)/|light − p|, I/r² with r² = |light − p|², kd·(I/r²)·max(0, n·l)".into(),
-            Which::Specular => "recompute by hand: v = normalize(eye − p), h = normalize(l + v), ks·(I/r²)·max(0, n·h)^p".into(),
-        })
 }
 
 fn compare(which: Which, pt: &Point, stages: &dyn Stages) -> Outcome {
-    let (expected, actual, call) = match which {
-        Which::Diffuse => (
-            diffuse(KD, &pt.light, pt.p, pt.n),
-            stages.diffuse(KD, &pt.light, pt.p, pt.n),
-            format!("diffuse(kd = {}, …) at {}", v3(KD), pt.name),
-        ),
-        Which::Specular => (
-            specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
-            stages.specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye),
-            format!("specular(ks = 0.5, …) at {}", pt.name),
-        ),
+    let (expected, actual) = (which.of(&Reference, pt), which.of(stages, pt));
+    let call = match which {
+        Which::Diffuse => format!("diffuse(kd = {}, …) at {}", v3(KD), pt.name),
+        Which::Specular => format!("specular(ks = 0.5, …) at {}", pt.name),
     };
     let passed = close3(actual, expected, 1e-5 * expected.max_element().max(1.0));
     Outcome::check(
@@ -213,25 +246,35 @@ fn compare(which: Which, pt: &Point, stages: &dyn Stages) -> Outcome {
         call,
         format!("{} ± 1e-5", v3(expected)),
         v3(actual),
-        if passed { String::new() } else { hint(which, pt, actual) },
+        if passed { String::new() } else { hint(which, pt, actual, stages) },
     )
 }
 
 fn ambient_is_ka_times_ia(stages: &dyn Stages) -> Outcome {
-    let (ka, ia) = (Vec3::new(0.1, 0.2, 0.3), Vec3::splat(2.0));
-    let expected = ambient(ka, ia);
+    let (ka, ia) = (Vec3::new(0.1, 0.2, 0.3), Vec3::new(2.0, 4.0, 0.5));
+    let expected = Reference.ambient(ka, ia);
     let actual = stages.ambient(ka, ia);
     let passed = close3(actual, expected, 1e-6);
+    let suspects = [
+        (ka, "Ia is missing: La = ka·Ia (4.1)"),
+        (ia, "ka is missing: La = ka·Ia (4.1)"),
+        (ka + ia, "added instead of multiplied: La = ka·Ia, component by component (4.1)"),
+        (
+            ka * 10.0,
+            "the course's Ia = (10, 10, 10) is written in: use the ambient intensity passed in, La = ka·Ia (4.1)",
+        ),
+    ];
     let hint = if passed {
-        ""
-    } else if close3(actual, ka, 1e-6) {
-        "Ia is missing: La = ka·Ia (4.1)"
-    } else if close3(actual, ia, 1e-6) {
-        "ka is missing: La = ka·Ia (4.1)"
-    } else if close3(actual, ka + ia, 1e-6) {
-        "added instead of multiplied: La = ka·Ia, component by component (4.1)"
+        String::new()
     } else {
-        "La = ka·Ia, the product of two colours, component by component (4.1)"
+        suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-6))
+            .map(str::to_string)
+            .unwrap_or_else(|| {
+                format!(
+                    "La = ka·Ia, the product of two colours, component by component (4.1): here {}",
+                    v3(expected)
+                )
+            })
     };
     Outcome::check(
         passed,
@@ -259,21 +302,17 @@ fn light_behind_gives_no_diffuse_or_specular(stages: &dyn Stages) -> Outcome {
         light: Light { position: Vec3::new(1.0, 0.0, -3.0), intensity: Vec3::splat(10.0) },
         exponent: 2.0,
     };
-    let d = stages.diffuse(KD, &pt.light, pt.p, pt.n);
-    let s = stages.specular(KS, pt.exponent, &pt.light, pt.p, pt.n, pt.eye);
+    let d = Which::Diffuse.of(stages, &pt);
+    let s = Which::Specular.of(stages, &pt);
     let passed = d == Vec3::ZERO && s == Vec3::ZERO;
+    // (n·h) can be positive with the light behind: only max(0, ·) of a negative n·h, or an
+    // even power of it, gives a wrong positive value here.
     let hint = if passed {
         String::new()
-    } else if d.min_element() < 0.0 || s.min_element() < 0.0 {
-        Mistake::NoClamp.hint().to_string()
     } else if d != Vec3::ZERO {
-        hint(Which::Diffuse, &pt, d)
+        hint(Which::Diffuse, &pt, d, stages)
     } else {
-        // (n·h) can be positive with the light behind: only max(0, ·) of a negative n·h, or an
-        // even power of it, gives a wrong positive value here.
-        "the specular term must be zero when n·h ≤ 0; a negative n·h raised to an even power turns positive — clamp \
-         with max(0, ·) before the power (4.3)"
-            .into()
+        hint(Which::Specular, &pt, s, stages)
     };
     Outcome::check(
         passed,
@@ -285,20 +324,26 @@ fn light_behind_gives_no_diffuse_or_specular(stages: &dyn Stages) -> Outcome {
 }
 
 fn light_falls_off_as_one_over_r_squared(stages: &dyn Stages) -> Outcome {
-    let light = |d: f32| Light { position: Vec3::new(0.0, 0.0, d), intensity: Vec3::splat(16.0) };
-    let near = stages.diffuse(KD, &light(2.0), Vec3::ZERO, Vec3::Z);
-    let far = stages.diffuse(KD, &light(4.0), Vec3::ZERO, Vec3::Z);
+    let above = |d: f32| Point {
+        name: "p = 0, n = +z, light I = 16 straight above",
+        p: Vec3::ZERO,
+        n: Vec3::Z,
+        eye: Vec3::new(0.0, 0.0, 10.0),
+        light: Light { position: Vec3::new(0.0, 0.0, d), intensity: Vec3::splat(16.0) },
+        exponent: 10.0,
+    };
+    let (near_pt, far_pt) = (above(2.0), above(4.0));
+    let near = Which::Diffuse.of(stages, &near_pt);
+    let far = Which::Diffuse.of(stages, &far_pt);
     let ratio = near.z / far.z;
     let passed =
         near.is_finite() && far.is_finite() && (ratio - 4.0).abs() <= 1e-4 && close3(near, KD * 4.0, 1e-5);
     let hint = if passed {
-        ""
-    } else if (ratio - 2.0).abs() <= 1e-4 {
-        Mistake::OverR.hint()
-    } else if (ratio - 1.0).abs() <= 1e-4 {
-        Mistake::NoFalloff.hint()
+        String::new()
+    } else if !close3(near, KD * 4.0, 1e-5) {
+        hint(Which::Diffuse, &near_pt, near, stages)
     } else {
-        "the light arriving is I/r² with r² = |light − p|² (4.2)"
+        hint(Which::Diffuse, &far_pt, far, stages)
     };
     Outcome::check(
         passed,
