@@ -1,25 +1,17 @@
 //! Learner mode for lesson 6: the course's TBN frame and the perturbed normal the learner
-//! writes (`learner/lesson6.rs`), their reference versions, the checks with the mistakes they
-//! recognise, and the stage's picture: the bumped normals of the model as colours.
+//! writes (`learner/lesson6.rs`), the checks with the mistakes they recognise, and the stage's
+//! picture: the bumped normals of the model as colours.
 
 use glam::{Mat3, Vec3};
 
 use crate::games101::{KH, KN};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, close_mat3, course_picture, mat3_cols, v3, Exercise, PracticeCheck, Task};
-use crate::stages::Stages;
+use crate::practice::{
+    close3, close_mat3, course_picture, mat3_cols, suspect_unlike, v3, Exercise, PracticeCheck, Task,
+};
+use crate::stages::{Reference, Stages};
 use crate::tangent::height_differences;
-
-/// (6.4) The reference frame: the course's, with t = +x where x = z = 0.
-pub fn tbn(n: Vec3) -> Mat3 {
-    crate::tangent::course_tbn(n)
-}
-
-/// (6.3) The reference perturbed normal `normalize(TBN · (−dU, −dV, 1))`.
-pub fn perturbed_normal(tbn: Mat3, d_u: f32, d_v: f32) -> Vec3 {
-    crate::tangent::perturbed_normal(tbn, d_u, d_v)
-}
 
 const TASKS: &[Task] = &[
     Task {
@@ -48,7 +40,7 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "tbn_has_t_b_n_as_its_columns",
-            about: "(6.4) for n = normalize(0.3, 0.5, 0.8), TBN·x = t, TBN·y = n × t and TBN·z = n",
+            about: "(6.4) for n = normalize(0.3, 0.5, 0.8) and normalize(−0.6, −0.3, 0.2), TBN·x = t, TBN·y = n × t and TBN·z = n",
             check: tbn_has_t_b_n_as_its_columns,
         },
         PracticeCheck {
@@ -73,8 +65,13 @@ fn tilted() -> Vec3 {
     Vec3::new(0.3, 0.5, 0.8).normalize()
 }
 
+/// A second normal, facing down and to the left, so that no sign or order passes by luck.
+fn tilted_down() -> Vec3 {
+    Vec3::new(-0.6, -0.3, 0.2).normalize()
+}
+
 fn tbn_hint(n: Vec3, actual: &Mat3) -> String {
-    let good = tbn(n);
+    let good = Reference.tbn(n);
     let (t, b) = (good.x_axis, good.y_axis);
     let suspects = [
         (good.transpose(), "TBN filled as rows instead of columns: Mat3::from_cols(t, b, n) puts t, b, n in the columns, so that TBN·ln = ln.x·t + ln.y·b + ln.z·n; from_cols_array_2d also takes columns"),
@@ -83,16 +80,19 @@ fn tbn_hint(n: Vec3, actual: &Mat3) -> String {
         (Mat3::from_cols(n, t, b), "the columns are in the wrong order: TBN = [t b n], the normal last, so ln = (0, 0, 1) maps to n"),
         (Mat3::from_cols(b, t, n), "t and b are swapped: t comes first — dU (the u slope) goes with t"),
     ];
-    suspects
-        .iter()
-        .find(|(m, _)| close_mat3(m, actual, 1e-5))
-        .map(|(_, h)| h.to_string())
-        .unwrap_or_else(|| "compute t from (6.4), b = n × t, and return Mat3::from_cols(t, b, n)".into())
+    suspect_unlike(actual, &good, &suspects, |a, b| close_mat3(a, b, 1e-5))
+        .map(str::to_string)
+        .unwrap_or_else(|| {
+            format!(
+                "compute t from (6.4), b = n × t, and return Mat3::from_cols(t, b, n): here t = {}, b = {}",
+                v3(t),
+                v3(b)
+            )
+        })
 }
 
-fn tbn_has_t_b_n_as_its_columns(stages: &dyn Stages) -> Outcome {
-    let n = tilted();
-    let expected = tbn(n);
+fn compare_tbn(n: Vec3, stages: &dyn Stages) -> Outcome {
+    let expected = Reference.tbn(n);
     let actual = stages.tbn(n);
     let passed = close_mat3(&actual, &expected, 1e-5);
     Outcome::check(
@@ -102,6 +102,10 @@ fn tbn_has_t_b_n_as_its_columns(stages: &dyn Stages) -> Outcome {
         mat3_cols(&actual),
         if passed { String::new() } else { tbn_hint(n, &actual) },
     )
+}
+
+fn tbn_has_t_b_n_as_its_columns(stages: &dyn Stages) -> Outcome {
+    Outcome::all([tilted(), tilted_down()].map(|n| compare_tbn(n, stages)))
 }
 
 fn tbn_has_no_nan_where_x_and_z_are_zero(stages: &dyn Stages) -> Outcome {
@@ -126,22 +130,31 @@ fn tbn_has_no_nan_where_x_and_z_are_zero(stages: &dyn Stages) -> Outcome {
 }
 
 fn normal_hint(frame: &Mat3, d_u: f32, d_v: f32, actual: Vec3) -> String {
+    let expected = Reference.perturbed_normal(*frame, d_u, d_v);
+    let twice = KH * KN;
     let suspects = [
         ((*frame * Vec3::new(d_u, d_v, 1.0)).normalize(), "ln = (−dU, −dV, 1), with minus signs: the normal leans away from the uphill direction (6.3)"),
         (*frame * Vec3::new(-d_u, -d_v, 1.0), "not normalized: TBN·ln is longer than 1 on a slope; shading needs normalize(TBN·ln)"),
         ((*frame * Vec3::new(-d_v, -d_u, 1.0)).normalize(), "dU and dV are swapped: dU goes with t (the first column), dV with b"),
         ((frame.transpose() * Vec3::new(-d_u, -d_v, 1.0)).normalize(), "multiplied by the transpose of TBN (ln·TBN, or the frame as rows): it is TBN·ln = −dU·t − dV·b + n"),
         (Vec3::new(-d_u, -d_v, 1.0).normalize(), "ln was not taken to the frame: n' = normalize(TBN·ln), ln is in tangent space"),
+        (
+            (*frame * Vec3::new(-twice * d_u, -twice * d_v, 1.0)).normalize(),
+            "the slopes were scaled by kh·kn again: dU and dV arrive with kh·kn already in them (6.2); use them as they are",
+        ),
     ];
-    suspects
-        .iter()
-        .find(|(s, _)| close3(*s, actual, 1e-5))
-        .map(|(_, h)| h.to_string())
-        .unwrap_or_else(|| "n' = normalize(TBN · (−dU, −dV, 1)) (6.3)".into())
+    suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-5))
+        .map(str::to_string)
+        .unwrap_or_else(|| {
+            format!(
+                "n' = normalize(TBN · (−dU, −dV, 1)) (6.3): here TBN·ln = {}",
+                v3(*frame * Vec3::new(-d_u, -d_v, 1.0))
+            )
+        })
 }
 
 fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stages) -> Outcome {
-    let expected = perturbed_normal(frame, d_u, d_v);
+    let expected = Reference.perturbed_normal(frame, d_u, d_v);
     let actual = stages.perturbed_normal(frame, d_u, d_v);
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
@@ -155,14 +168,14 @@ fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stag
 
 fn flat_heights_leave_the_normal_unchanged(stages: &dyn Stages) -> Outcome {
     let n = tilted();
-    compare_normal(tbn(n), 0.0, 0.0, &format!("the course frame at n = {}", v3(n)), stages)
+    compare_normal(Reference.tbn(n), 0.0, 0.0, &format!("the course frame at n = {}", v3(n)), stages)
 }
 
 fn known_slope_gives_a_known_normal(stages: &dyn Stages) -> Outcome {
     let n = tilted();
     Outcome::all([
         compare_normal(Mat3::IDENTITY, 0.5, -0.25, "the frame [x y z]", stages),
-        compare_normal(tbn(n), 0.3, 0.7, &format!("the course frame at n = {}", v3(n)), stages),
+        compare_normal(Reference.tbn(n), 0.3, 0.7, &format!("the course frame at n = {}", v3(n)), stages),
     ])
 }
 
