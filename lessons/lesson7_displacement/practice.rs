@@ -1,6 +1,6 @@
 //! Learner mode for lesson 7: the displaced shading point the learner writes
-//! (`learner/lesson7.rs`), its reference version, the checks with the mistakes they recognise,
-//! and the stage's picture: the course's displacement shader with the learner's point.
+//! (`learner/lesson7.rs`), the checks with the mistakes they recognise, and the stage's
+//! picture: the course's displacement shader with the learner's point.
 
 use crate::stages::{Reference, Stages};
 use glam::Vec3;
@@ -9,15 +9,9 @@ use super::shade::course_height;
 use crate::games101::{AMBIENT, EYE, KH, KN, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, course_picture, suspect_unlike, v3, Exercise, PracticeCheck, Task};
 use crate::shading::blinn_phong;
 use crate::tangent::{course_tbn, height_differences, perturbed_normal};
-
-/// (7.1) The reference: `p + kn·n·h` along the unperturbed normal; the bumped normal is for
-/// shading only.
-pub fn displaced_point(p: Vec3, n: Vec3, _n_bumped: Vec3, kn: f32, h: f32) -> Vec3 {
-    crate::subdivide::displace_point(p, n, kn, h)
-}
 
 const TASKS: &[Task] = &[Task {
     function: "displaced_point",
@@ -42,23 +36,24 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "zero_height_leaves_the_point_where_it_is",
-            about: "(7.1) h = 0 gives p' = p exactly",
+            about: "(7.1) h = 0 gives p' = p exactly, with kn = 0.1 and with kn = 0.35",
             check: zero_height_leaves_the_point_where_it_is,
         },
         PracticeCheck {
             name: "point_moves_along_n_by_kn_times_h",
-            about: "(7.1) p = (1, 2, 3), n = normalize(1, 1, 0), kn = 0.1, h = 2.5: p' = p + 0.25·n, whatever n_bumped is",
+            about: "(7.1) p = (1, 2, 3), n = normalize(1, 1, 0): kn = 0.1, h = 2.5 give p' = p + 0.25·n and kn = 0.4, h = 1.5 give p + 0.6·n, whatever n_bumped is",
             check: point_moves_along_n_by_kn_times_h,
         },
         PracticeCheck {
             name: "move_is_kn_h_long_at_the_course_scale",
-            about: "(7.1) with the course's kn = 0.1 and heights up to 441, |p' − p| = kn·h along n at five points",
+            about: "(7.1) with heights up to 441 as in the course, |p' − p| = kn·h along n at five points, for the course's kn = 0.1 and for kn = 0.02 and 0.25",
             check: move_is_kn_h_long_at_the_course_scale,
         },
     ]
 }
 
 fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> String {
+    let expected = Reference.displaced_point(p, n, n_bumped, kn, h);
     let suspects = [
         (p + kn * h * n_bumped, "the displacement uses the perturbed normal: move p along the surface normal n (interpolated, unperturbed) — n_bumped is only for lighting the moved point (7.1)"),
         (p + h * n, "kn is missing: p' = p + kn·n·h; without it the point jumps h units (the course's heights go up to 441)"),
@@ -66,16 +61,24 @@ fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> Stri
         (p - kn * h * n, "moved against n: p' = p + kn·n·h goes outward for a positive height"),
         (kn * h * n, "returned the offset, not the moved point: p' = p + kn·n·h"),
         (p + KH * kn * h * n, "kh does not belong here: kh·kn scales the bump slopes (6.2); the displacement is kn·h (7.1)"),
+        (p + KN * h * n, "kn is fixed to 0.1, the course's value: use the kn passed in, p' = p + kn·n·h"),
+        (p + KH * h * n, "kh took kn's place: kh = 0.2 scales the height differences of the bump (6.2); the point moves by kn·h (7.1)"),
+        (p + kn * h / 255.0 * n, "the height was divided by 255: h is used as the course reads it, the norm of the texel's colour in 0 … 255 units (up to 441)"),
     ];
-    suspects
-        .iter()
-        .find(|(s, _)| close3(*s, actual, 1e-4))
-        .map(|(_, h)| h.to_string())
-        .unwrap_or_else(|| "p' = p + kn·n·h(u, v) along the unperturbed n (7.1)".into())
+    let tol = 1e-5 * (1.0 + expected.abs().max_element());
+    suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, tol))
+        .map(str::to_string)
+        .unwrap_or_else(|| {
+            format!(
+            "p' = p + kn·n·h(u, v) along the unperturbed n (7.1): here kn·h = {} and the move kn·h·n = {}",
+            kn * h,
+            v3(kn * h * n)
+        )
+        })
 }
 
 fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, stages: &dyn Stages) -> Outcome {
-    let expected = displaced_point(p, n, n_bumped, kn, h);
+    let expected = Reference.displaced_point(p, n, n_bumped, kn, h);
     let actual = stages.displaced_point(p, n, n_bumped, kn, h);
     let tol = 1e-5 * (1.0 + expected.abs().max_element());
     let passed = close3(actual, expected, tol);
@@ -97,35 +100,37 @@ fn zero_height_leaves_the_point_where_it_is(stages: &dyn Stages) -> Outcome {
     let p = Vec3::new(1.0, 2.0, 3.0);
     let n = Vec3::new(1.0, 1.0, 0.0).normalize();
     let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
-    let actual = stages.displaced_point(p, n, n_bumped, 0.1, 0.0);
-    let passed = actual == p;
-    Outcome::check(
-        passed,
-        format!("displaced_point(p = {}, n, n_bumped, kn = 0.1, h = 0)", v3(p)),
-        v3(p),
-        v3(actual),
-        if passed { String::new() } else { hint(p, n, n_bumped, 0.1, 0.0, actual) },
-    )
+    Outcome::all([0.1, 0.35].map(|kn| {
+        let actual = stages.displaced_point(p, n, n_bumped, kn, 0.0);
+        let passed = actual == p;
+        Outcome::check(
+            passed,
+            format!("displaced_point(p = {}, n, n_bumped, kn = {kn}, h = 0)", v3(p)),
+            v3(p),
+            v3(actual),
+            if passed { String::new() } else { hint(p, n, n_bumped, kn, 0.0, actual) },
+        )
+    }))
 }
 
 fn point_moves_along_n_by_kn_times_h(stages: &dyn Stages) -> Outcome {
     let p = Vec3::new(1.0, 2.0, 3.0);
     let n = Vec3::new(1.0, 1.0, 0.0).normalize();
     let n_bumped = Vec3::new(0.2, 1.0, 0.3).normalize();
-    compare(p, n, n_bumped, 0.1, 2.5, stages)
+    Outcome::all([(0.1, 2.5), (0.4, 1.5)].map(|(kn, h)| compare(p, n, n_bumped, kn, h, stages)))
 }
 
 fn move_is_kn_h_long_at_the_course_scale(stages: &dyn Stages) -> Outcome {
     let cases = [
-        (Vec3::new(0.5, -0.2, 1.1), Vec3::new(0.0, 0.0, 1.0), 0.0),
-        (Vec3::new(-1.0, 0.3, 0.2), Vec3::new(-0.6, 0.0, 0.8), 120.0),
-        (Vec3::new(0.1, 2.0, -0.4), Vec3::new(0.0, 1.0, 0.0), 255.0),
-        (Vec3::new(1.5, 1.5, 1.5), Vec3::new(1.0, 1.0, 1.0).normalize(), 441.0),
-        (Vec3::new(0.0, -2.0, 0.0), Vec3::new(0.0, -1.0, 0.0), 33.0),
+        (Vec3::new(0.5, -0.2, 1.1), Vec3::new(0.0, 0.0, 1.0), KN, 0.0),
+        (Vec3::new(-1.0, 0.3, 0.2), Vec3::new(-0.6, 0.0, 0.8), KN, 120.0),
+        (Vec3::new(0.1, 2.0, -0.4), Vec3::new(0.0, 1.0, 0.0), KN, 255.0),
+        (Vec3::new(1.5, 1.5, 1.5), Vec3::new(1.0, 1.0, 1.0).normalize(), 0.02, 441.0),
+        (Vec3::new(0.0, -2.0, 0.0), Vec3::new(0.0, -1.0, 0.0), 0.25, 33.0),
     ];
-    Outcome::all(cases.into_iter().map(|(p, n, h)| {
+    Outcome::all(cases.into_iter().map(|(p, n, kn, h)| {
         let n_bumped = perturbed_normal(course_tbn(n), 3.0, -2.0);
-        compare(p, n, n_bumped, KN, h, stages)
+        compare(p, n, n_bumped, kn, h, stages)
     }))
 }
 
