@@ -457,18 +457,10 @@ fn format_psnr(psnr: f64) -> String {
     }
 }
 
-/// What a hint search found: the first suspect whose value matches the learner's.
+/// What a hint search found: the first suspect whose value matches the learner's `actual` and
+/// differs from `expected` — a mistake that gives the right value for this input says nothing
+/// about it.
 pub fn suspect<'a, T>(
-    actual: &T,
-    suspects: &[(T, &'a str)],
-    same: impl Fn(&T, &T) -> bool,
-) -> Option<&'a str> {
-    suspects.iter().find(|(value, _)| same(actual, value)).map(|(_, hint)| *hint)
-}
-
-/// The first suspect whose value matches the learner's `actual` and differs from `expected`:
-/// a mistake that gives the right value for this input says nothing about it.
-pub fn suspect_unlike<'a, T>(
     actual: &T,
     expected: &T,
     suspects: &[(T, &'a str)],

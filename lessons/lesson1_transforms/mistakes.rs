@@ -5,7 +5,7 @@
 
 use glam::{Mat4, Vec4};
 
-use crate::practice::suspect_unlike;
+use crate::practice::suspect;
 use crate::stages::{Reference, Stages};
 use crate::transform::{orthographic, persp_to_ortho, scale, translate, Frustum};
 
@@ -78,7 +78,7 @@ pub fn viewport_hint(m: &Mat4, w: u32, h: u32) -> String {
                 "the factor ½ is missing: NDC x runs over [−1, 1], a width of 2, so x_s = (x + 1)·W/2 spans [0, W]",
             ),
         ];
-        return suspect_unlike(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
+        return suspect(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
             format!(
                 "x_s = (x + 1)·W/2 and y_s = (y + 1)·H/2 (1.6): the first two rows should be {} and {}; yours are {} \
                  and {}",
@@ -150,7 +150,7 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
              applies right to left)",
         ),
     ];
-    if let Some(hint) = suspect_unlike(m, &r.p, &whole, same_matrix) {
+    if let Some(hint) = suspect(m, &r.p, &whole, same_matrix) {
         return hint.into();
     }
     let w_row = m.row(3);
@@ -169,14 +169,12 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
                  upside-down cow) and clipping (−w ≤ z ≤ w) throws everything away",
             ),
         ];
-        return suspect_unlike(&w_row, &r.p.row(3), &suspects, same_row).map(str::to_string).unwrap_or_else(
-            || {
-                format!(
-                    "the bottom row, which makes w, must be (0, 0, −1, 0) so that w = −z_view; yours is {}",
-                    row(w_row)
-                )
-            },
-        );
+        return suspect(&w_row, &r.p.row(3), &suspects, same_row).map(str::to_string).unwrap_or_else(|| {
+            format!(
+                "the bottom row, which makes w, must be (0, 0, −1, 0) so that w = −z_view; yours is {}",
+                row(w_row)
+            )
+        });
     }
     let rows = (m.row(0), m.row(1));
     let expected = (r.p.row(0), r.p.row(1));
@@ -223,7 +221,7 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
             ),
             (d(-c / aspect, c), "x comes out negated, the image mirrored left to right: x is scaled by +near/r"),
         ];
-        return suspect_unlike(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
+        return suspect(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
             format!(
                 "x or y is scaled wrong: the first two rows should be {} and {} (cot(fov/2)/aspect and cot(fov/2)); \
                  yours are {} and {}",
@@ -268,7 +266,7 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
         let c = *m * Vec4::new(0.0, 0.0, -d, 1.0);
         c.z / c.w
     };
-    suspect_unlike(&z_row, &r.p.row(2), &suspects, same_row).map(str::to_string).unwrap_or_else(|| {
+    suspect(&z_row, &r.p.row(2), &suspects, same_row).map(str::to_string).unwrap_or_else(|| {
         format!(
             "x, y and w are right but z is not: near should land on NDC z = −1 and far on +1, yours give {:.4} and \
              {:.4}; the third row should be {}, yours is {}",

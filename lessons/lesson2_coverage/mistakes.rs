@@ -5,7 +5,7 @@
 
 use glam::{Vec2, Vec3};
 
-use crate::practice::{close3, suspect_unlike, v3};
+use crate::practice::{close3, suspect, v3};
 use crate::raster::ScreenTriangle;
 use crate::stages::{Reference, Stages};
 
@@ -111,8 +111,8 @@ pub fn inside_hint(got: [bool; 4]) -> String {
 /// edge walked counter-clockwise (`ccw`, screen y up) and walked as listed (`listed`).
 type TieRule = fn(ccw: Vec2, listed: Vec2) -> bool;
 
-/// Coverage with the edge functions turned positive inside, `strict` ties refused (`>`),
-/// kept (`>=`), or decided by `rule`.
+/// Coverage with the edge functions turned positive inside and ties (E = 0) decided by `rule`,
+/// or without one all kept (`>= 0`, `keep_ties`) or all refused (`> 0`).
 fn covers(tri: [Vec2; 3], p: Vec2, rule: Option<TieRule>, keep_ties: bool) -> bool {
     let Some(t) = ScreenTriangle::flat(tri) else { return false };
     let sign = t.area2.signum();
@@ -181,7 +181,7 @@ pub fn fan_hint(tris: &[[Vec2; 3]], (w, h): (u32, u32), stages: &dyn Stages, all
         .into_iter()
         .map(|(rule, keep, hint)| (counts(&|t, p| covers(t, p, rule, keep)), hint))
         .collect();
-    suspect_unlike(&theirs, &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
+    suspect(&theirs, &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
         if all_on_edges {
             "ties go to the wrong triangle: walking a counter-clockwise triangle's edge a → b, a left edge goes down \
              (b.y < a.y) and a top edge is horizontal going left (b.y = a.y, b.x < a.x), screen y up (2.3); flip \
@@ -230,7 +230,7 @@ pub fn depth_hint(got: &[bool]) -> String {
     let answers = |f: fn(f32, f32) -> bool| DEPTH_CASES.iter().map(|&(z, s, _)| f(z, s)).collect::<Vec<_>>();
     let expected: Vec<bool> = DEPTH_CASES.iter().map(|c| c.2).collect();
     let suspects: Vec<(Vec<bool>, &str)> = suspects.iter().map(|(f, h)| (answers(*f), *h)).collect();
-    suspect_unlike(&got.to_vec(), &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
+    suspect(&got.to_vec(), &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
         "the depth test is one comparison, z < stored_z: true when the fragment is nearer (smaller z), false on a \
          tie, true against the cleared +∞"
             .into()

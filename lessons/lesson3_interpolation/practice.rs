@@ -7,7 +7,7 @@ use glam::Vec3;
 use super::scene::{ground_quad, PlaneScene, SKY};
 use crate::framebuffer::{buffer_to_image, Framebuffer};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, suspect_unlike, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, Cull, RasterSettings};
 use crate::varyings::{Interpolation, Varyings};
 
@@ -99,7 +99,7 @@ fn suspects(b: Vec3, w: Vec3) -> Vec<(Vec3, &'static str)> {
 /// The hint for a wrong value at (b, w): the suspect it matches, or what (3.2) gives there.
 fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
     let expected = Reference.perspective_weights(b, w);
-    suspect_unlike(&actual, &expected, &suspects(b, w), |a, s| close3(*a, *s, 1e-5))
+    suspect(&actual, &expected, &suspects(b, w), |a, s| close3(*a, *s, 1e-5))
         .map(str::to_string)
         .unwrap_or_else(|| {
             let q = b / w;

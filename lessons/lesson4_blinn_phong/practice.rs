@@ -9,7 +9,7 @@ use super::mistakes::Mistake;
 use super::scene::Scene;
 use crate::games101::{AMBIENT, EYE, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{attempt, close3, course_picture, suspect_unlike, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{attempt, close3, course_picture, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::shading::{Light, Material};
 
 fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
@@ -267,7 +267,7 @@ fn ambient_is_ka_times_ia(stages: &dyn Stages) -> Outcome {
     let hint = if passed {
         String::new()
     } else {
-        suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-6))
+        suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-6))
             .map(str::to_string)
             .unwrap_or_else(|| {
                 format!(

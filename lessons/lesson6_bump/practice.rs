@@ -8,7 +8,7 @@ use crate::games101::{KH, KN};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
 use crate::practice::{
-    close3, close_mat3, course_picture, mat3_cols, suspect_unlike, v3, Exercise, PracticeCheck, Task,
+    close3, close_mat3, course_picture, mat3_cols, suspect, v3, Exercise, PracticeCheck, Task,
 };
 use crate::stages::{Reference, Stages};
 use crate::tangent::height_differences;
@@ -80,15 +80,15 @@ fn tbn_hint(n: Vec3, actual: &Mat3) -> String {
         (Mat3::from_cols(n, t, b), "the columns are in the wrong order: TBN = [t b n], the normal last, so ln = (0, 0, 1) maps to n"),
         (Mat3::from_cols(b, t, n), "t and b are swapped: t comes first — dU (the u slope) goes with t"),
     ];
-    suspect_unlike(actual, &good, &suspects, |a, b| close_mat3(a, b, 1e-5))
-        .map(str::to_string)
-        .unwrap_or_else(|| {
+    suspect(actual, &good, &suspects, |a, b| close_mat3(a, b, 1e-5)).map(str::to_string).unwrap_or_else(
+        || {
             format!(
                 "compute t from (6.4), b = n × t, and return Mat3::from_cols(t, b, n): here t = {}, b = {}",
                 v3(t),
                 v3(b)
             )
-        })
+        },
+    )
 }
 
 fn compare_tbn(n: Vec3, stages: &dyn Stages) -> Outcome {
@@ -143,14 +143,14 @@ fn normal_hint(frame: &Mat3, d_u: f32, d_v: f32, actual: Vec3) -> String {
             "the slopes were scaled by kh·kn again: dU and dV arrive with kh·kn already in them (6.2); use them as they are",
         ),
     ];
-    suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-5))
-        .map(str::to_string)
-        .unwrap_or_else(|| {
+    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-5)).map(str::to_string).unwrap_or_else(
+        || {
             format!(
                 "n' = normalize(TBN · (−dU, −dV, 1)) (6.3): here TBN·ln = {}",
                 v3(*frame * Vec3::new(-d_u, -d_v, 1.0))
             )
-        })
+        },
+    )
 }
 
 fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stages) -> Outcome {

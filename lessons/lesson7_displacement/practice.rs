@@ -9,7 +9,7 @@ use super::shade::course_height;
 use crate::games101::{AMBIENT, EYE, KH, KN, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, course_picture, suspect_unlike, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, course_picture, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::shading::blinn_phong;
 use crate::tangent::{course_tbn, height_differences, perturbed_normal};
 
@@ -66,15 +66,15 @@ fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> Stri
         (p + kn * h / 255.0 * n, "the height was divided by 255: h is used as the course reads it, the norm of the texel's colour in 0 … 255 units (up to 441)"),
     ];
     let tol = 1e-5 * (1.0 + expected.abs().max_element());
-    suspect_unlike(&actual, &expected, &suspects, |a, b| close3(*a, *b, tol))
-        .map(str::to_string)
-        .unwrap_or_else(|| {
+    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, tol)).map(str::to_string).unwrap_or_else(
+        || {
             format!(
             "p' = p + kn·n·h(u, v) along the unperturbed n (7.1): here kn·h = {} and the move kn·h·n = {}",
             kn * h,
             v3(kn * h * n)
         )
-        })
+        },
+    )
 }
 
 fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, stages: &dyn Stages) -> Outcome {
