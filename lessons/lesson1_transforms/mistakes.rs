@@ -3,7 +3,7 @@
 //! transposed one, else the one row it changes (the bottom row is w, the first two x and y, the
 //! third z), so a hint names a mistake only when the learner's matrix has exactly that row.
 
-use glam::{Mat4, Vec4};
+use glam::{Mat4, Vec3, Vec4};
 
 use crate::practice::suspect;
 use crate::stages::{Reference, Stages};
@@ -279,8 +279,8 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
 }
 
 /// The scale of the orthographic part and the box's centre: `M_ortho = scale(s) · translate(−centre)`.
-fn ortho_parts(f: &Frustum) -> (glam::Vec3, glam::Vec3) {
-    let centre = glam::Vec3::new(0.0, 0.0, -(f.near + f.far) / 2.0);
-    let s = glam::Vec3::new(2.0 / (f.r - f.l), 2.0 / (f.t - f.b), -2.0 / (f.far - f.near));
+fn ortho_parts(f: &Frustum) -> (Vec3, Vec3) {
+    let centre = Vec3::new(0.0, 0.0, -(f.near + f.far) / 2.0);
+    let s = Vec3::new(2.0 / (f.r - f.l), 2.0 / (f.t - f.b), -2.0 / (f.far - f.near));
     (s, centre)
 }

@@ -5,7 +5,7 @@
 
 use glam::{Vec2, Vec3};
 
-use crate::practice::{close3, suspect, v3};
+use crate::practice::{attempt, close3, suspect, v3};
 use crate::raster::ScreenTriangle;
 use crate::stages::{Reference, Stages};
 
@@ -55,11 +55,12 @@ fn bary_suspects(tri: [Vec2; 3], p: Vec2) -> Vec<(Vec3, &'static str)> {
 /// function gives both at `p` and at a second point of the triangle with weights (0.2, 0.3, 0.5).
 pub fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3, stages: &dyn Stages) -> String {
     let q = tri[0] * 0.2 + tri[1] * 0.3 + tri[2] * 0.5;
-    let at_q = stages.barycentric(tri, q);
+    // A panic there leaves only the failing point to judge by.
+    let at_q = attempt(|| stages.barycentric(tri, q)).ok();
     let same = |a: Vec3, b: Vec3| close3(a, b, 1e-4);
     let (good_p, good_q) = (Reference.barycentric(tri, p), Reference.barycentric(tri, q));
     let found = bary_suspects(tri, p).into_iter().zip(bary_suspects(tri, q)).find(|((sp, _), (sq, _))| {
-        same(actual, *sp) && same(at_q, *sq) && !(same(good_p, *sp) && same(good_q, *sq))
+        same(actual, *sp) && at_q.is_none_or(|t| same(t, *sq)) && !(same(good_p, *sp) && same(good_q, *sq))
     });
     match found {
         Some(((_, hint), _)) => hint.into(),

@@ -127,6 +127,20 @@ fn a_panic_in_the_code_under_test_is_caught_with_its_place() {
     assert_eq!(attempt(|| 7), Ok(7));
 }
 
+#[test]
+fn a_panic_caught_inside_a_caught_call_leaves_the_outer_call_caught() {
+    // A hint may try another of the learner's functions inside a check that is itself attempted.
+    let outer = attempt(|| {
+        let inner = attempt(|| -> u8 { panic!("inner") });
+        assert!(matches!(inner, Err(Caught::Panicked { ref message, .. }) if message == "inner"));
+        panic!("outer")
+    });
+    let Err(Caught::Panicked { message, .. }) = outer else {
+        panic!("expected the outer panic, got {outer:?}")
+    };
+    assert_eq!(message, "outer");
+}
+
 /// The comparison figure of a wrong implementation shows the mistake; of the reference, none.
 #[test]
 fn the_comparison_figure_shows_where_a_mistake_differs() {
