@@ -46,7 +46,8 @@ pub use framebuffer::Framebuffer;
 pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
 pub use mesh::Mesh;
 pub use raster::{
-    draw, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, RasterSettings, ScreenTriangle,
+    draw, draw_capture, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, PixelMap,
+    RasterSettings, ScreenTriangle,
 };
 pub use stages::{Reference, Stage, StageSet, Stages};
 pub use texture::{Filter, Texture};

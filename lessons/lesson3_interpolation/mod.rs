@@ -125,10 +125,8 @@ impl Lesson for InterpolationLesson {
             column: measure::chart_line(&correct, false),
         };
         // A lamp just above the quad, for figure 7.
-        let lamp = model::Light {
-            p_view: scene.matrices.view_from_world.transform_point3(glam::Vec3::new(0.4, 0.8, 0.6)),
-            intensity: 1.3,
-        };
+        let lamp =
+            model::lamp(scene.matrices.view_from_world.transform_point3(glam::Vec3::new(0.4, 0.8, 0.6)), 1.3);
         let quad_shading = model::shade_both_ways(&scene.mesh, &scene.matrices, &lamp, width, height);
         let mut run = LessonRun::default();
         run.figures = vec![

@@ -2,13 +2,14 @@
 //! position (and normal) interpolated naively and perspective-correctly, and measure how far
 //! the naive shading point is from the pixel's ray — on a model, and on the two big triangles.
 
-use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw, Cull, DrawStats, RasterSettings};
+use crate::raster::{draw_capture, Cull, DrawStats, PixelMap, RasterSettings};
+use crate::shading::{blinn_phong, Light, Material};
+use crate::stages::Reference;
 use crate::transform::rotate_y;
 use crate::varyings::{Interpolation, Varyings};
 use crate::viewport::screen_from_ndc;
@@ -18,37 +19,33 @@ pub fn model_camera() -> Camera {
     Camera::looking_at_origin(Vec3::new(0.0, 0.85, 1.8))
 }
 
-/// A point light in view space; it falls off as 1/r².
-#[derive(Clone, Copy, Debug)]
-pub struct Light {
-    /// Position in view space.
-    pub p_view: Vec3,
-    /// Intensity.
-    pub intensity: f32,
+/// A point light in view space of the given intensity (white); it falls off as 1/r².
+pub fn lamp(p_view: Vec3, intensity: f32) -> Light {
+    Light { position: p_view, intensity: Vec3::splat(intensity) }
 }
 
 /// The model's light: above and to the right of the camera.
-pub const MODEL_LIGHT: Light = Light { p_view: Vec3::new(2.5, 3.0, 1.0), intensity: 14.0 };
+pub const MODEL_LIGHT: Light = Light { position: Vec3::new(2.5, 3.0, 1.0), intensity: Vec3::splat(14.0) };
 
-/// Diffuse colour (the course's cow colour), ambient, specular and exponent.
+/// Diffuse colour (the course's cow colour).
 const KD: Vec3 = Vec3::new(0.58, 0.47, 0.36);
-const KA: f32 = 0.06;
-const KS: f32 = 0.6;
-const EXPONENT: f32 = 80.0;
+/// The material: kd above, an ambient share of 0.06 of it (ka = 0.06·kd under Ia = 1), a white
+/// highlight ks = 0.6 with exponent 80.
+const MATERIAL: Material =
+    Material { ka: Vec3::new(0.06 * KD.x, 0.06 * KD.y, 0.06 * KD.z), kd: KD, ks: Vec3::splat(0.6), p: 80.0 };
 
-/// Blinn-Phong at the view-space point `p` with normal `n` (normalized here), viewer at the
-/// origin of view space.
-pub fn blinn_phong(light: &Light, p: Vec3, n: Vec3) -> Vec3 {
-    let n = n.normalize_or_zero();
-    let to_light = light.p_view - p;
-    let r2 = to_light.length_squared();
-    let l = to_light / r2.sqrt();
-    let v = (-p).normalize_or_zero();
-    let h = (l + v).normalize_or_zero();
-    let irradiance = light.intensity / r2;
-    let diffuse = KD * irradiance * n.dot(l).max(0.0);
-    let specular = Vec3::splat(KS * irradiance * n.dot(h).max(0.0).powf(EXPONENT));
-    KD * KA + diffuse + specular
+/// Lesson 4's Blinn-Phong (4.1)–(4.4) at the view-space point `p` with normal `n` (normalized
+/// here), the viewer at the origin of view space, ambient intensity 1.
+pub fn shade(light: &Light, p: Vec3, n: Vec3) -> Vec3 {
+    blinn_phong(
+        &Reference,
+        p,
+        n.normalize_or_zero(),
+        Vec3::ZERO,
+        std::slice::from_ref(light),
+        Vec3::ONE,
+        &MATERIAL,
+    )
 }
 
 /// Per pixel of the model render: both shadings and how far each shading point is from
@@ -71,8 +68,8 @@ pub struct ModelSample {
 pub struct ModelRender {
     /// The frame (coloured perspective-correctly).
     pub fb: Framebuffer,
-    /// `samples[fb.index(x, y)]`.
-    pub samples: Vec<Option<ModelSample>>,
+    /// Both shadings at every covered pixel.
+    pub samples: PixelMap<ModelSample>,
     /// What the rasterizer did.
     pub stats: DrawStats,
 }
@@ -80,12 +77,12 @@ pub struct ModelRender {
 impl ModelRender {
     /// The sample at screen pixel (x, y).
     pub fn at(&self, x: u32, y: u32) -> Option<&ModelSample> {
-        self.samples[self.fb.index(x, y)].as_ref()
+        self.samples.at(x, y)
     }
 
     /// Every sample of a covered pixel.
     pub fn covered(&self) -> impl Iterator<Item = &ModelSample> + '_ {
-        self.samples.iter().flatten()
+        self.samples.values()
     }
 }
 
@@ -99,9 +96,8 @@ pub fn model_matrices(mesh: &Mesh, width: u32, height: u32) -> Matrices {
 pub fn shade_both_ways(mesh: &Mesh, m: &Matrices, light: &Light, width: u32, height: u32) -> ModelRender {
     let vertices = vertex_stage(mesh, m);
     let mut fb = Framebuffer::new(width, height);
-    let mut samples = vec![None; fb.color.len()];
     let settings = RasterSettings { interpolation: Interpolation::PerspectiveCorrect, cull: Cull::None };
-    let stats = draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag| {
+    let (stats, samples) = draw_capture(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag| {
         let centre = Vec2::new(frag.x as f32 + 0.5, frag.y as f32 + 0.5);
         // Where a view-space point lands on screen: projection, (1.7) divide, (1.6) viewport.
         let offset = |v: &Varyings| {
@@ -114,14 +110,13 @@ pub fn shade_both_ways(mesh: &Mesh, m: &Matrices, light: &Light, width: u32, hei
         // (3.2)
         let correct = frag.varyings;
         let sample = ModelSample {
-            naive: blinn_phong(light, naive.p_view, naive.normal),
-            correct: blinn_phong(light, correct.p_view, correct.normal),
+            naive: shade(light, naive.p_view, naive.normal),
+            correct: shade(light, correct.p_view, correct.normal),
             p_difference: (naive.p_view - correct.p_view).length(),
             naive_offset_px: offset(&naive),
             correct_offset_px: offset(&correct),
         };
-        samples[frag.y as usize * width as usize + frag.x as usize] = Some(sample);
-        sample.correct
+        (sample.correct, Some(sample))
     });
     ModelRender { fb, samples, stats }
 }

@@ -7,7 +7,7 @@ use glam::{DVec2, DVec3, DVec4, Vec2, Vec3};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw, prepare, ClipVertex, Cull, DrawStats, RasterSettings};
+use crate::raster::{draw_capture, prepare, ClipVertex, Cull, DrawStats, PixelMap, RasterSettings};
 use crate::texture::Texture;
 use crate::transform::{orthographic, rotate_y, scale, Frustum};
 use crate::varyings::Interpolation;
@@ -176,12 +176,12 @@ pub struct Sample {
     pub triangle: usize,
 }
 
-/// A rendered plane: the frame, and per pixel (screen order) the sample of the winner.
+/// A rendered plane: the frame, and per pixel the sample of the winner.
 pub struct PlaneRender {
     /// Colour, depth and ids.
     pub fb: Framebuffer,
-    /// `samples[fb.index(x, y)]`.
-    pub samples: Vec<Option<Sample>>,
+    /// The sample of every covered pixel.
+    pub samples: PixelMap<Sample>,
     /// What the rasterizer did.
     pub stats: DrawStats,
 }
@@ -189,16 +189,12 @@ pub struct PlaneRender {
 impl PlaneRender {
     /// The sample at screen pixel (x, y).
     pub fn at(&self, x: u32, y: u32) -> Option<&Sample> {
-        self.samples[self.fb.index(x, y)].as_ref()
+        self.samples.at(x, y)
     }
 
     /// Every covered pixel with its sample.
     pub fn covered(&self) -> impl Iterator<Item = (u32, u32, &Sample)> + '_ {
-        let w = self.fb.width;
-        self.samples
-            .iter()
-            .enumerate()
-            .filter_map(move |(i, s)| s.as_ref().map(|s| (i as u32 % w, i as u32 / w, s)))
+        self.samples.iter()
     }
 }
 
@@ -211,12 +207,10 @@ fn uv_colour(uv: Vec2) -> Vec3 {
 /// showing uv as colour), and records both modes' values at every pixel.
 pub fn render(scene: &PlaneScene, texture: Option<&Texture>, mode: Interpolation) -> PlaneRender {
     let mut fb = Framebuffer::new(scene.width, scene.height);
-    let mut samples: Vec<Option<Sample>> = vec![None; fb.color.len()];
     let settings = RasterSettings { interpolation: mode, cull: Cull::None };
-    let width = scene.width as usize;
-    let stats = draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
+    let (stats, samples) = draw_capture(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let w = Vec3::ONE / frag.inv_w;
-        samples[frag.y as usize * width + frag.x as usize] = Some(Sample {
+        let sample = Sample {
             uv: frag.varyings.uv,
             // (3.1)
             uv_naive: frag.interpolate(Interpolation::Naive).uv,
@@ -230,11 +224,12 @@ pub fn render(scene: &PlaneScene, texture: Option<&Texture>, mode: Interpolation
             weight_sum: frag.bary.x + frag.bary.y + frag.bary.z,
             bary_screen: frag.bary_screen,
             triangle: frag.triangle,
-        });
-        match texture {
+        };
+        let colour = match texture {
             Some(t) => t.bilinear(frag.varyings.uv).truncate(),
             None => uv_colour(frag.varyings.uv),
-        }
+        };
+        (colour, Some(sample))
     });
     PlaneRender { fb, samples, stats }
 }

@@ -5,10 +5,9 @@ use glam::{Vec2, Vec3};
 
 use super::scene::{GBuffer, Probe, ProbeKind, Projector, Scene, Surface};
 use crate::figure::{format_number, panels, Panel, BACKGROUND};
-use crate::framebuffer::buffer_to_image;
 use crate::lesson::{Figure, Number, Picture};
 use crate::overlay::{Anchor, Overlay, Style};
-use crate::raster::PixelRect;
+use crate::raster::{PixelMap, PixelRect};
 use crate::shading::{shading_vectors, Material, Terms};
 use crate::text;
 
@@ -17,37 +16,29 @@ fn background() -> Vec3 {
     Vec3::from(BACKGROUND.map(|c| c as f32 / 255.0))
 }
 
-/// One value per pixel (screen order), `None` where the model was not drawn: a term evaluated
-/// once, then shown, measured and compared.
-pub struct Values {
-    width: u32,
-    height: u32,
-    v: Vec<Option<Vec3>>,
-}
+/// One value per drawn pixel: a term evaluated once, then shown, measured and compared.
+pub struct Values(PixelMap<Vec3>);
 
 impl Values {
     /// `f(surface)` at every drawn pixel of `g`.
     pub fn of(g: &GBuffer, f: impl Fn(Surface) -> Vec3) -> Values {
-        Values { width: g.width, height: g.height, v: g.surface.iter().map(|s| s.map(&f)).collect() }
+        Values(g.surface.map(|s| f(*s)))
     }
 
     /// `f(terms)` from terms already evaluated per pixel.
-    pub fn of_terms(g: &GBuffer, terms: &[Option<Terms>], f: impl Fn(&Terms) -> Vec3) -> Values {
-        Values { width: g.width, height: g.height, v: terms.iter().map(|t| t.as_ref().map(&f)).collect() }
+    pub fn of_terms(terms: &PixelMap<Terms>, f: impl Fn(&Terms) -> Vec3) -> Values {
+        Values(terms.map(f))
     }
 
     /// The image of the values multiplied by `k`, the background where nothing was drawn.
     pub fn image(&self, k: f32) -> image::RgbImage {
-        let w = self.width as usize;
-        buffer_to_image(self.width, self.height, |x, y| {
-            self.v[y as usize * w + x as usize].map_or(background(), |v| v * k)
-        })
+        self.0.to_image(background(), |v| *v * k)
     }
 
     /// Min and max of the red channel, and the max over all channels.
     pub fn range(&self) -> Range {
         let mut r = Range { min: f32::INFINITY, max: f32::NEG_INFINITY, peak: 0.0 };
-        for v in self.v.iter().flatten() {
+        for v in self.0.values() {
             r.min = r.min.min(v.x);
             r.max = r.max.max(v.x);
             r.peak = r.peak.max(v.max_element());
@@ -58,13 +49,17 @@ impl Values {
     /// How many pixels differ from `other` once both are written as 8-bit colours.
     pub fn changed_from(&self, other: &Values) -> usize {
         let q = crate::framebuffer::to_rgb8;
-        self.v.iter().zip(&other.v).filter(|(a, b)| a.map(q) != b.map(q)).count()
+        let (w, h) = (self.0.width(), self.0.height());
+        (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| self.0.at(x, y).copied().map(q) != other.0.at(x, y).copied().map(q))
+            .count()
     }
 }
 
 /// The terms of the scene's lights, summed, at every drawn pixel, with `m`.
-pub fn terms_per_pixel(scene: &Scene, g: &GBuffer, m: &Material) -> Vec<Option<Terms>> {
-    g.surface.iter().map(|s| s.map(|s| scene.terms_with(s, m))).collect()
+pub fn terms_per_pixel(scene: &Scene, g: &GBuffer, m: &Material) -> PixelMap<Terms> {
+    g.surface.map(|s| scene.terms_with(*s, m))
 }
 
 /// The spread of one term over the model.
@@ -111,13 +106,13 @@ pub fn vec_text(v: Vec3) -> String {
 pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
     let terms = terms_per_pixel(scene, g, &scene.material);
     let values = [
-        Values::of_terms(g, &terms, |t| t.ambient),
-        Values::of_terms(g, &terms, |t| t.diffuse),
-        Values::of_terms(g, &terms, |t| t.specular),
-        Values::of_terms(g, &terms, |t| t.sum()),
+        Values::of_terms(&terms, |t| t.ambient),
+        Values::of_terms(&terms, |t| t.diffuse),
+        Values::of_terms(&terms, |t| t.specular),
+        Values::of_terms(&terms, |t| t.sum()),
     ];
     let [ambient, diffuse, specular, sum] = [0, 1, 2, 3].map(|k| values[k].range());
-    let clamped = terms.iter().flatten().filter(|t| t.sum().max_element() > 1.0).count();
+    let clamped = terms.values().filter(|t| t.sum().max_element() > 1.0).count();
     let panel = |tag: &str, name: &str, values: &Values, r: &Range, k: f32| {
         let k_text = if k == 1.0 { "1".to_string() } else { format_number(k) };
         let caption = format!("{tag} {name}, shown ×{k_text}: red {}", r.text());
@@ -395,7 +390,7 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
         .iter()
         .map(|m| {
             let terms = terms_per_pixel(scene, g, m);
-            (Values::of_terms(g, &terms, |t| t.sum()), Values::of_terms(g, &terms, |t| t.specular))
+            (Values::of_terms(&terms, |t| t.sum()), Values::of_terms(&terms, |t| t.specular))
         })
         .collect();
     let peak = per_exponent.iter().map(|(_, spec)| spec.range().peak).fold(0.0, f32::max);

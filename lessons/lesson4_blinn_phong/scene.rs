@@ -10,7 +10,7 @@ use crate::framebuffer::Framebuffer;
 use crate::games101::{self, Frame, AMBIENT, EXPONENT, EYE, KA, KS, LIGHTS, VERTEX_COLOR};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
-use crate::raster::{draw, ClipVertex, DrawStats, RasterSettings};
+use crate::raster::{draw_capture, ClipVertex, DrawStats, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, blinn_phong_terms, Light, Material, Terms};
 use crate::transform::{look_at, orthographic, Frustum};
 use crate::varyings::Interpolation;
@@ -35,15 +35,10 @@ pub struct Surface {
     pub n_interpolated: Vec3,
 }
 
-/// Per pixel (screen order, row 0 at the bottom), the surface that won the depth test, and the
-/// frame the fragment shader wrote.
+/// Per pixel, the surface that won the depth test, and the frame the fragment shader wrote.
 pub struct GBuffer {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// The winning surface per pixel; `None` where nothing was drawn.
-    pub surface: Vec<Option<Surface>>,
+    /// The winning surface of every drawn pixel (none where the normal was degenerate).
+    pub surface: PixelMap<Surface>,
     /// The shaded frame (colour = what the shader returned).
     pub framebuffer: Framebuffer,
     /// Triangle and fragment counts.
@@ -62,38 +57,41 @@ impl GBuffer {
         shade: impl Fn(Surface) -> Vec3,
     ) -> GBuffer {
         let mut framebuffer = Framebuffer::new(width, height);
-        let mut surface = vec![None; width as usize * height as usize];
         let mut bad_normals = 0;
         let settings = RasterSettings { interpolation, ..Default::default() };
-        let stats = draw(&Reference, &mut framebuffer, triangles(mesh, vertices), &settings, |frag| {
-            let i = frag.y as usize * width as usize + frag.x as usize;
+        let tris = triangles(mesh, vertices);
+        let (stats, surface) = draw_capture(&Reference, &mut framebuffer, tris, &settings, |frag| {
             let n_interpolated = frag.varyings.normal;
             // Interpolated unit normals are shorter than 1 between vertices: re-normalize.
             let n = n_interpolated.normalize();
             if !n.is_finite() {
                 bad_normals += 1;
-                surface[i] = None;
-                return Vec3::ZERO;
+                return (Vec3::ZERO, None);
             }
             let s = Surface { p: frag.varyings.p_view, n, n_interpolated };
-            surface[i] = Some(s);
-            shade(s)
+            (shade(s), Some(s))
         });
-        GBuffer { width, height, surface, framebuffer, stats, bad_normals }
+        GBuffer { surface, framebuffer, stats, bad_normals }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.surface.width()
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.surface.height()
     }
 
     /// The surface at screen pixel (x, y), y counted from the bottom.
     pub fn at(&self, x: u32, y: u32) -> Option<Surface> {
-        self.surface[y as usize * self.width as usize + x as usize]
+        self.surface.at(x, y).copied()
     }
 
     /// Every drawn pixel with its surface: (x, y, surface).
     pub fn pixels(&self) -> impl Iterator<Item = (u32, u32, Surface)> + '_ {
-        let w = self.width as usize;
-        self.surface
-            .iter()
-            .enumerate()
-            .filter_map(move |(i, s)| s.map(|s| ((i % w) as u32, (i / w) as u32, s)))
+        self.surface.iter().map(|(x, y, s)| (x, y, *s))
     }
 }
 
@@ -306,7 +304,11 @@ pub fn choose_probe(scene: &Scene, g: &GBuffer) -> Option<Probe> {
         (s.n.dot(sv.l), s.n.dot(sv.h).max(0.0).powf(scene.material.p))
     };
     let drawn = |x: i64, y: i64| {
-        x >= 0 && y >= 0 && x < g.width as i64 && y < g.height as i64 && g.at(x as u32, y as u32).is_some()
+        x >= 0
+            && y >= 0
+            && x < g.width() as i64
+            && y < g.height() as i64
+            && g.at(x as u32, y as u32).is_some()
     };
     let inside = |x: u32, y: u32| {
         let (x, y) = (x as i64, y as i64);

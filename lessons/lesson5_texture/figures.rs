@@ -93,7 +93,7 @@ pub fn footprint(mesh: &Mesh, texture: &Texture, size: (u32, u32)) -> Option<(Fi
             };
             d(a).total_cmp(&d(b))
         })?;
-    let p_uv = render.uv[fb.index(px, py)];
+    let p_uv = *render.uv.at(px, py)?;
     // (5.1) The texel the pixel read.
     let p_texel = texture.texel_index(p_uv);
     let texels = tri_uv.map(|uv| texture.texel_index(uv));

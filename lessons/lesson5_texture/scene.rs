@@ -11,7 +11,7 @@ use glam::{Mat4, Vec2, Vec3, Vec4};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw, DrawStats, Fragment, RasterSettings};
+use crate::raster::{draw_capture, DrawStats, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
 use crate::texture::{Filter, Texture};
 use crate::transform::{rotate_y, scale};
@@ -134,13 +134,13 @@ pub fn quad(uv_min: Vec2, uv_max: Vec2) -> Mesh {
     }
 }
 
-/// A finished render: the frame, the perspective-correct uv of each shaded pixel (screen
-/// order, like the framebuffer), and the draw's counts.
+/// A finished render: the frame, the perspective-correct uv of each shaded pixel, and the
+/// draw's counts.
 pub struct Render {
     /// Colour, depth and triangle id.
     pub framebuffer: Framebuffer,
-    /// The uv each pixel's fragment looked up (zero where nothing was drawn).
-    pub uv: Vec<Vec2>,
+    /// The uv each drawn pixel's fragment looked up.
+    pub uv: PixelMap<Vec2>,
     /// Triangle and fragment counts.
     pub stats: DrawStats,
 }
@@ -157,16 +157,14 @@ pub fn render(
 ) -> Render {
     let vertices = vertex_stage(mesh, m);
     let mut fb = Framebuffer::new(size.0, size.1);
-    let mut uv_buffer = vec![Vec2::ZERO; size.0 as usize * size.1 as usize];
     // The default settings interpolate perspective-correctly, (3.2) of lesson 3.
     let settings = RasterSettings::default();
-    let width = size.0 as usize;
-    let stats = draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
+    let tris = triangles(mesh, &vertices);
+    let (stats, uv) = draw_capture(&Reference, &mut fb, tris, &settings, |frag: &Fragment| {
         let uv = frag.varyings.uv;
-        uv_buffer[frag.y as usize * width + frag.x as usize] = uv;
         let n = frag.varyings.normal.normalize_or_zero();
         let p = frag.varyings.p_view;
-        match look {
+        let colour = match look {
             Look::PlainBlinnPhong => shade(p, n, GREY),
             Look::TextureOnly => sample(texture, uv, lookup),
             Look::TexturedBlinnPhong => {
@@ -174,9 +172,10 @@ pub fn render(
                 let kd = sample(texture, uv, lookup);
                 shade(p, n, kd)
             }
-        }
+        };
+        (colour, Some(uv))
     });
-    Render { framebuffer: fb, uv: uv_buffer, stats }
+    Render { framebuffer: fb, uv, stats }
 }
 
 /// The lesson's textured model: Blinn-Phong with kd from `texture` at the perspective-correct

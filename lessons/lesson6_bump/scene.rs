@@ -6,15 +6,16 @@
 use crate::stages::Reference;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
-use crate::framebuffer::{buffer_to_image, Framebuffer};
+use crate::framebuffer::Framebuffer;
 use crate::games101::{AMBIENT, EXPONENT, KA, KS, LIGHTS, VERTEX_COLOR};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw, DrawStats, Fragment, RasterSettings};
+use crate::raster::{draw_capture, DrawStats, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, Material};
 use crate::tangent::{course_tbn, height_differences, orthonormal_frame, perturbed_normal, vertex_tangents};
 use crate::texture::Texture;
 use crate::transform::{rotate_x, rotate_y};
+use crate::viewport::screen_from_ndc;
 
 /// Bump scale kh, the course's.
 pub const KH: f32 = crate::games101::KH;
@@ -91,14 +92,14 @@ impl Sample {
     }
 }
 
-/// The visible samples of one render, in screen order (row 0 at the bottom).
+/// The visible samples of one render.
 pub struct Samples {
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
-    /// One per pixel; `None` where nothing was drawn.
-    pub samples: Vec<Option<Sample>>,
+    /// The sample of every visible pixel.
+    pub samples: PixelMap<Sample>,
     /// The projection, to put view-space points on the screen.
     pub clip_from_view: Mat4,
     /// The render's triangle and fragment counts.
@@ -110,36 +111,33 @@ pub struct Samples {
 impl Samples {
     /// The sample at screen pixel (x, y), y up.
     pub fn at(&self, x: u32, y: u32) -> Option<&Sample> {
-        self.samples[(y * self.width + x) as usize].as_ref()
+        self.samples.at(x, y)
     }
 
     /// Every visible pixel with its sample.
     pub fn iter(&self) -> impl Iterator<Item = (u32, u32, &Sample)> + '_ {
-        self.samples
-            .iter()
-            .enumerate()
-            .filter_map(move |(i, s)| s.as_ref().map(|s| (i as u32 % self.width, i as u32 / self.width, s)))
+        self.samples.iter()
     }
 
     /// Number of visible pixels.
     pub fn covered(&self) -> usize {
-        self.samples.iter().filter(|s| s.is_some()).count()
+        self.samples.len()
     }
 
     /// Where the view-space point `p_view` lands on the screen (x, y in pixels, y up), by the
-    /// same projection, divide and viewport the rasterizer used.
+    /// same projection, (1.7) divide and (1.6) viewport the rasterizer used.
     pub fn project(&self, p_view: Vec3) -> Option<Vec2> {
         let p_clip = self.clip_from_view * p_view.extend(1.0);
         if p_clip.w <= 0.0 {
             return None;
         }
         let p_ndc = p_clip.truncate() / p_clip.w;
-        Some(Vec2::new((p_ndc.x + 1.0) * 0.5 * self.width as f32, (p_ndc.y + 1.0) * 0.5 * self.height as f32))
+        Some(screen_from_ndc(p_ndc, self.width, self.height).truncate())
     }
 
     /// An image of `colour(sample)` over the visible pixels, `background` elsewhere.
     pub fn image(&self, background: Vec3, colour: impl Fn(&Sample) -> Vec3) -> image::RgbImage {
-        buffer_to_image(self.width, self.height, |x, y| self.at(x, y).map_or(background, &colour))
+        self.samples.to_image(background, colour)
     }
 }
 
@@ -170,23 +168,15 @@ pub fn rasterize(mesh: &Mesh, uvs: &[Vec2], size: (u32, u32)) -> Samples {
     }
     let (width, height) = size;
     let mut fb = Framebuffer::new(width, height);
-    let mut samples = vec![None; (width * height) as usize];
-    let stats = draw(
-        &Reference,
-        &mut fb,
-        triangles(mesh, &vertices),
-        &RasterSettings::default(),
-        |frag: &Fragment| {
+    let tris = triangles(mesh, &vertices);
+    let (stats, samples) =
+        draw_capture(&Reference, &mut fb, tris, &RasterSettings::default(), |frag: &Fragment| {
             let v = frag.varyings;
             let n = v.normal.normalize_or_zero();
-            let i = (frag.y * width + frag.x) as usize;
-            // A fragment is shaded only when it passes the depth test, so the last one kept per
-            // pixel is the visible one.
-            samples[i] =
+            let sample =
                 (n != Vec3::ZERO).then_some(Sample { p_view: v.p_view, n, uv: v.uv, tangent: v.attr });
-            Vec3::ZERO
-        },
-    );
+            (Vec3::ZERO, sample)
+        });
     Samples {
         width,
         height,

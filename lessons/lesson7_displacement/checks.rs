@@ -142,7 +142,7 @@ fn zero_height_map_changes_nothing() -> Outcome {
     let bump = render_mapped(&mesh, &zero, &f, tutor, Mode::Bump);
     let shader = render_mapped(&mesh, &zero, &f, tutor, Mode::ShaderDisplacement);
     let colour = max_colour_difference(&bump.framebuffer, &shader.framebuffer);
-    let shader_move = shader.moved.iter().copied().fold(0.0, f32::max);
+    let shader_move = shader.moved.values().copied().fold(0.0, f32::max);
     let sub = subdivide(&mesh);
     let moved = match displace(&sub, 0.1, Seams::Shared, |uv| tutor_height(&zero, uv)) {
         Ok(d) => d.mesh.positions.iter().zip(&sub.positions).map(|(a, b)| a.distance(*b)).fold(0.0, f32::max),

@@ -17,6 +17,7 @@ use crate::framebuffer::{to_rgb8, Framebuffer};
 use crate::lesson::{Figure, LessonRun, Number, Picture, TextBlock};
 use crate::mesh::Mesh;
 use crate::overlay::{Overlay, Style};
+use crate::raster::PixelMap;
 use crate::subdivide::{edge_sharing, levels_within, weld, Displaced};
 use crate::texture::Texture;
 
@@ -27,7 +28,7 @@ pub const MAX_LEVELS: u32 = 6;
 
 /// How two renders differ, in 8-bit steps of the largest channel, over pixels either covers.
 struct Difference {
-    per_pixel: Vec<Option<f32>>,
+    per_pixel: PixelMap<f32>,
     mean: f64,
     max: f32,
     changed: usize,
@@ -35,22 +36,21 @@ struct Difference {
 }
 
 fn difference(a: &Framebuffer, b: &Framebuffer) -> Difference {
-    let mut per_pixel = vec![None; a.color.len()];
     let (mut sum, mut n, mut max, mut changed, mut coverage_changed) = (0.0, 0usize, 0.0f32, 0, 0);
-    for i in 0..a.color.len() {
-        let (ca, cb) = (a.id[i] >= 0, b.id[i] >= 0);
+    let per_pixel = PixelMap::from_fn(a.width, a.height, |x, y| {
+        let (ca, cb) = (a.covered(x, y), b.covered(x, y));
         coverage_changed += (ca != cb) as usize;
         if !(ca || cb) {
-            continue;
+            return None;
         }
-        let (p, q) = (to_rgb8(a.color[i]), to_rgb8(b.color[i]));
+        let (p, q) = (to_rgb8(a.get(x, y)), to_rgb8(b.get(x, y)));
         let d = (0..3).map(|k| (p[k] as i32 - q[k] as i32).unsigned_abs()).max().unwrap_or(0) as f32;
-        per_pixel[i] = Some(d);
         sum += d as f64;
         n += 1;
         max = max.max(d);
         changed += (d > 0.0) as usize;
-    }
+        Some(d)
+    });
     Difference { per_pixel, mean: sum / n.max(1) as f64, max, changed, coverage_changed }
 }
 
@@ -66,7 +66,7 @@ fn shader_figure(
     let fb = &bump.framebuffer;
     let d = difference(fb, &shader.framebuffer);
     let range = (0.0, d.max.max(1.0));
-    let heat = heatmap(fb.width, fb.height, range, |x, y| d.per_pixel[fb.index(x, y)]);
+    let heat = heatmap(fb.width, fb.height, range, |x, y| d.per_pixel.at(x, y).copied());
     let picture = panels(
         &[
             Panel::rgb(&fb.to_image(), "bump: n' at p"),
@@ -94,7 +94,7 @@ fn shader_figure(
 
 /// The largest move (7.1) over the drawn pixels.
 fn max_move(m: &Mapped) -> f32 {
-    m.moved.iter().copied().fold(0.0, f32::max)
+    m.moved.values().copied().fold(0.0, f32::max)
 }
 
 /// The level table as text.

@@ -11,7 +11,7 @@ use crate::games101::{
 };
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage};
-use crate::raster::{draw, Fragment, RasterSettings};
+use crate::raster::{draw_capture, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, Material};
 use crate::subdivide::{displace, displace_point, edges_in_order, subdivide, Displaced, Seams};
 use crate::tangent::{course_tbn, orthonormal_frame, perturbed_normal, triangle_tangents};
@@ -163,8 +163,8 @@ pub fn view_units_per_model_unit(frame: &Frame) -> f32 {
 pub struct Mapped {
     /// The frame.
     pub framebuffer: Framebuffer,
-    /// |p' − p| per pixel (screen order), 0 where nothing was drawn.
-    pub moved: Vec<f32>,
+    /// |p' − p| at every shaded pixel.
+    pub moved: PixelMap<f32>,
 }
 
 /// Renders `mesh` (with uvs) with the bump or the shader-displacement fragment shader.
@@ -175,22 +175,29 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
         v.varyings.color = VERTEX_COLOR;
     }
     let mut fb = Framebuffer::new(frame.width, frame.height);
-    let mut moved = vec![0.0; fb.color.len()];
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
-    let width = frame.width as usize;
-    draw(&Reference, &mut fb, triangles(mesh, &vertices), &settings, |frag: &Fragment| {
+    let tris = triangles(mesh, &vertices);
+    let (_, moved) = draw_capture(&Reference, &mut fb, tris, &settings, |frag: &Fragment| {
         let n = frag.varyings.normal.normalize();
         if !n.is_finite() {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, None);
         }
         let corners = frag.vertices;
         let (dp_du, dp_dv) = triangle_tangents(corners.map(|v| v.p_view), corners.map(|v| v.uv))
             .unwrap_or((Vec3::ZERO, Vec3::ZERO));
         let s = SurfacePoint { p: frag.varyings.p_view, n, uv: frag.varyings.uv, dp_du, dp_dv };
         let shaded = shading_point(&s, map, scale, mode);
-        moved[frag.y as usize * width + frag.x as usize] = shaded.p.distance(s.p);
         // (7.2) Blinn-Phong at the (moved) point p' with the bump normal n'
-        blinn_phong(&Reference, shaded.p, shaded.n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
+        let colour = blinn_phong(
+            &Reference,
+            shaded.p,
+            shaded.n,
+            EYE,
+            &LIGHTS,
+            AMBIENT,
+            &material(frag.varyings.color),
+        );
+        (colour, Some(shaded.p.distance(s.p)))
     });
     Mapped { framebuffer: fb, moved }
 }

@@ -5,13 +5,16 @@
 //!
 //! The pipeline of one triangle is [`prepare`] (clip, divide, viewport, set up edges), then
 //! the bounding-box scan, then the depth test and the shader in [`draw`], all with the stages
-//! of a [`crate::stages::Stages`].
+//! of a [`crate::stages::Stages`]; [`draw_capture`] keeps a value per shaded pixel besides the
+//! colour, in a [`PixelMap`] (`capture.rs`).
 
+mod capture;
 mod clip;
 mod coverage;
 mod draw;
 mod scan;
 
+pub use capture::{draw_capture, PixelMap};
 pub use clip::{prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DrawScratch, DrawStats, Fragment, RasterSettings};
