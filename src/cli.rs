@@ -357,6 +357,7 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
                     Interp::Correct => Interpolation::PerspectiveCorrect,
                     Interp::Naive => Interpolation::Naive,
                 },
+                fit: None,
             };
             let data = data.or_else(render_cmd::data_from_env);
             let args = RenderArgs { shader, model, texture, height_map, data, frame, out };

@@ -2,12 +2,12 @@
 //! `games101/README.md` gives them, so `tutor render --preset games101` reproduces the
 //! assignment's images.
 
-use glam::{Vec2, Vec3};
+use glam::{Mat4, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
-use crate::pipeline::{triangles, vertex_stage, Matrices};
+use crate::pipeline::{triangles, vertex_stage, Camera, Matrices};
 use crate::raster::{draw_with, DrawScratch, DrawStats, Fragment, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
 use crate::stages::{Reference, Stages};
@@ -53,27 +53,105 @@ impl Shader {
     }
 }
 
-/// The eye, at (0, 0, 10) looking down −z.
-pub const EYE: Vec3 = Vec3::new(0.0, 0.0, 10.0);
-/// The two lights, used as given against view-space points (the framework's quirk).
-pub const LIGHTS: [Light; 2] = [
-    Light { position: Vec3::new(20.0, 20.0, 20.0), intensity: Vec3::splat(500.0) },
-    Light { position: Vec3::new(-20.0, 20.0, 0.0), intensity: Vec3::splat(500.0) },
-];
-/// Ambient intensity.
-pub const AMBIENT: Vec3 = Vec3::splat(10.0);
-/// Every vertex's colour, kd of phong, bump and displacement: (148, 121, 92)/255.
-pub const VERTEX_COLOR: Vec3 = Vec3::new(148.0 / 255.0, 121.0 / 255.0, 92.0 / 255.0);
-/// ka.
-pub const KA: f32 = 0.005;
-/// ks.
-pub const KS: f32 = 0.7937;
-/// The specular exponent.
-pub const EXPONENT: f32 = 150.0;
-/// Bump scale kh.
-pub const KH: f32 = 0.2;
-/// Normal / displacement scale kn.
-pub const KN: f32 = 0.1;
+/// The GAMES101 scene: the camera, the two lights, the ambient light, the material and the
+/// bump and displacement scales. One value, [`COURSE`], that `tutor render`, lessons 4–7 and
+/// their practice pictures all read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scene {
+    /// The eye in world space, looking at the origin down −z, y up.
+    pub eye: Vec3,
+    /// Vertical field of view in degrees.
+    pub fov_y: f32,
+    /// Near distance (positive).
+    pub near: f32,
+    /// Far distance.
+    pub far: f32,
+    /// The point lights, used as given against view-space points (the framework's quirk).
+    pub lights: [Light; 2],
+    /// Ambient intensity Ia.
+    pub ambient: Vec3,
+    /// ka, kd, ks and the exponent p; kd is every vertex's colour, and the texture's where
+    /// there is one.
+    pub material: Material,
+    /// Bump scale kh.
+    pub kh: f32,
+    /// Normal / displacement scale kn.
+    pub kn: f32,
+}
+
+/// The assignment's scene, with the course's numbers exactly as `games101/README.md` gives
+/// them: eye (0, 0, 10), fov 45°, near 0.1, far 50; lights at (20, 20, 20) and (−20, 20, 0) of
+/// intensity 500; Ia = 10; ka = 0.005, kd = (148, 121, 92)/255, ks = 0.7937, p = 150; kh = 0.2,
+/// kn = 0.1.
+pub const COURSE: Scene = Scene {
+    eye: Vec3::new(0.0, 0.0, 10.0),
+    fov_y: 45.0,
+    near: 0.1,
+    far: 50.0,
+    lights: [
+        Light { position: Vec3::new(20.0, 20.0, 20.0), intensity: Vec3::splat(500.0) },
+        Light { position: Vec3::new(-20.0, 20.0, 0.0), intensity: Vec3::splat(500.0) },
+    ],
+    ambient: Vec3::splat(10.0),
+    material: Material {
+        ka: Vec3::splat(0.005),
+        kd: Vec3::new(148.0 / 255.0, 121.0 / 255.0, 92.0 / 255.0),
+        ks: Vec3::splat(0.7937),
+        p: 150.0,
+    },
+    kh: 0.2,
+    kn: 0.1,
+};
+
+/// [`COURSE`]'s lights, by the name the exercise checks use.
+pub const LIGHTS: [Light; 2] = COURSE.lights;
+/// [`COURSE`]'s bump scale kh, by the name the exercise checks use.
+pub const KH: f32 = COURSE.kh;
+/// [`COURSE`]'s normal / displacement scale kn, by the name the exercise checks use.
+pub const KN: f32 = COURSE.kn;
+
+impl Scene {
+    /// The material with diffuse colour `kd` (a texel, or the interpolated vertex colour).
+    #[inline]
+    pub fn with_kd(&self, kd: Vec3) -> Material {
+        Material { kd, ..self.material }
+    }
+
+    /// The camera: at the eye, looking at the origin, y up.
+    pub fn camera(&self) -> Camera {
+        Camera {
+            eye: self.eye,
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fov_y: self.fov_y,
+            near: self.near,
+            far: self.far,
+        }
+    }
+
+    /// The framework's view matrix: the eye moved to the origin. The camera already looks down
+    /// −z with y up, so this is [`Scene::camera`]'s `look_at` without its (identity) rotation.
+    pub fn view_from_world(&self) -> Mat4 {
+        translate(-self.eye)
+    }
+
+    /// (4.1)–(4.4) Blinn-Phong of the scene's lights at `p` with unit normal `n` and diffuse
+    /// colour `kd`, each term from its stage of `stages`; v toward the eye's world position
+    /// taken as a view-space point, as the framework does.
+    // Always inlined, like `blinn_phong`: with COURSE's constants the products fold away.
+    #[inline(always)]
+    pub fn blinn_phong<S: Stages + ?Sized>(&self, stages: &S, p: Vec3, n: Vec3, kd: Vec3) -> Vec3 {
+        blinn_phong(stages, p, n, self.eye, &self.lights, self.ambient, &self.with_kd(kd))
+    }
+
+    /// (6.1)–(6.3) The bumped normal at `uv` of the height map `map` in the course's frame
+    /// (6.4) at unit normal `n`, with this scene's kh and kn, and the height there.
+    #[inline]
+    pub fn bumped<S: Stages + ?Sized>(&self, stages: &S, map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
+        let (d_u, d_v) = height_differences_with(stages, map, uv, self.kh, self.kn);
+        (stages.perturbed_normal(stages.tbn(n), d_u, d_v), height_with(stages, map, uv))
+    }
+}
 
 /// The frame to render.
 #[derive(Clone, Copy, Debug)]
@@ -86,11 +164,14 @@ pub struct Frame {
     pub angle: f32,
     /// How attributes are interpolated (the reference interpolates naively).
     pub interpolation: Interpolation,
+    /// A transform applied to the model before the course's model matrix, e.g. one that fits a
+    /// model that is not near the unit sphere into it; `None` (the course): the model as loaded.
+    pub fit: Option<Mat4>,
 }
 
 impl Default for Frame {
     fn default() -> Self {
-        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive }
+        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive, fit: None }
     }
 }
 
@@ -102,10 +183,14 @@ pub fn matrices(frame: &Frame) -> Matrices {
 /// [`matrices`] with the projection of `stages` ([`Stages::perspective`]).
 pub fn matrices_with<S: Stages + ?Sized>(stages: &S, frame: &Frame) -> Matrices {
     let aspect = frame.width as f32 / frame.height as f32;
+    let mut world_from_model = rotate_y(frame.angle) * scale(Vec3::splat(2.5));
+    if let Some(fit) = frame.fit {
+        world_from_model *= fit;
+    }
     Matrices {
-        world_from_model: rotate_y(frame.angle) * scale(Vec3::splat(2.5)),
-        view_from_world: translate(-EYE),
-        clip_from_view: stages.perspective(45.0, aspect, 0.1, 50.0),
+        world_from_model,
+        view_from_world: COURSE.view_from_world(),
+        clip_from_view: COURSE.camera().clip_from_view_with(stages, aspect),
     }
 }
 
@@ -130,19 +215,6 @@ pub struct Rendered {
     pub bad_normals: usize,
     /// The draw's memory, kept for [`render_into`] to reuse.
     scratch: DrawScratch,
-}
-
-/// The material of the assignment with diffuse colour `kd`.
-fn material(kd: Vec3) -> Material {
-    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
-}
-
-/// (6.1)–(6.3) The bumped normal at `uv` from the course's frame at unit normal `n`, and
-/// the height there.
-#[inline]
-fn bumped<S: Stages + ?Sized>(stages: &S, map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
-    let (d_u, d_v) = height_differences_with(stages, map, uv, KH, KN);
-    (stages.perturbed_normal(stages.tbn(n), d_u, d_v), height_with(stages, map, uv))
 }
 
 /// Renders one frame with one shader.
@@ -199,7 +271,7 @@ pub fn render_into_with<S: Stages + ?Sized>(
     let m = matrices_with(stages, frame);
     let mut vertices = vertex_stage(inputs.mesh, &m);
     for v in &mut vertices {
-        v.varyings.color = VERTEX_COLOR;
+        v.varyings.color = COURSE.material.kd;
     }
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
@@ -218,20 +290,21 @@ pub fn render_into_with<S: Stages + ?Sized>(
         }
         let p = frag.varyings.p_view;
         let uv = frag.varyings.uv;
+        let scene = &COURSE;
         match shader {
             Shader::Normal => (n + Vec3::ONE) / 2.0,
-            Shader::Phong => blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color)),
+            Shader::Phong => scene.blinn_phong(stages, p, n, frag.varyings.color),
             Shader::Texture => {
                 let kd = texture.map_or(Vec3::ZERO, |t| t.nearest_with(stages, uv).truncate());
-                blinn_phong(stages, p, n, EYE, &LIGHTS, AMBIENT, &material(kd))
+                scene.blinn_phong(stages, p, n, kd)
             }
-            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv).0),
+            Shader::Bump => height_map.map_or(Vec3::ZERO, |map| scene.bumped(stages, map, n, uv).0),
             Shader::Displacement => {
                 let Some(map) = height_map else { return Vec3::ZERO };
-                let (n_bumped, h) = bumped(stages, map, n, uv);
+                let (n_bumped, h) = scene.bumped(stages, map, n, uv);
                 // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
-                let p = stages.displaced_point(p, n, n_bumped, KN, h);
-                blinn_phong(stages, p, n_bumped, EYE, &LIGHTS, AMBIENT, &material(frag.varyings.color))
+                let p = stages.displaced_point(p, n, n_bumped, scene.kn, h);
+                scene.blinn_phong(stages, p, n_bumped, frag.varyings.color)
             }
         }
     });

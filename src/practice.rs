@@ -557,7 +557,7 @@ pub fn course_picture(
 ) -> image::RgbImage {
     let mut vertices = crate::pipeline::vertex_stage(mesh, m);
     for v in &mut vertices {
-        v.varyings.color = crate::games101::VERTEX_COLOR;
+        v.varyings.color = crate::games101::COURSE.material.kd;
     }
     let mut fb = crate::framebuffer::Framebuffer::new(width, height);
     let settings = crate::raster::RasterSettings::default();

@@ -452,7 +452,15 @@ pub fn rendered_sphere_matches_the_formulas_on_the_true_sphere() -> Outcome {
         }
         let p = dir * (b - disc.sqrt());
         let n = (p - centre) / radius;
-        let exact = blinn_phong(&Reference, p, n, scene.eye, &scene.lights, scene.ambient, &scene.material);
+        let exact = blinn_phong(
+            &Reference,
+            p,
+            n,
+            scene.course.eye,
+            &scene.course.lights,
+            scene.course.ambient,
+            &scene.course.material,
+        );
         let shaded = g.framebuffer.get(x, y);
         let err = (shaded - exact).abs().max_element();
         count += 1;

@@ -104,7 +104,7 @@ pub fn vec_text(v: Vec3) -> String {
 /// Figure (a): La, Ld, Ls and their sum over the model, each scaled so its largest channel
 /// shows as full brightness (the sum as it is written: ×1, clamped).
 pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
-    let terms = terms_per_pixel(scene, g, &scene.material);
+    let terms = terms_per_pixel(scene, g, &scene.course.material);
     let values = [
         Values::of_terms(&terms, |t| t.ambient),
         Values::of_terms(&terms, |t| t.diffuse),
@@ -231,8 +231,8 @@ fn draw_arrows(ov: &mut Overlay, proj: &Projector, p: Vec3, arrows: &Arrows, ord
 /// side view, with the numbers of each term.
 pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     let s = probe.surface;
-    let light = scene.lights[0];
-    let sv = shading_vectors(s.p, light.position, scene.eye);
+    let light = scene.course.lights[0];
+    let sv = shading_vectors(s.p, light.position, scene.course.eye);
     let t = scene.light_terms(s, 0);
     let (n_dot_l, n_dot_h) = (s.n.dot(sv.l), s.n.dot(sv.h));
     let arrows: Arrows = vec![
@@ -303,7 +303,11 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
         (format!("r² = {:.1},  I/r² = {:.4}", sv.r2, light.intensity.x / sv.r2), white),
         (format!("n·l = {n_dot_l:.4},  n·h = {n_dot_h:.5}"), white),
         (
-            format!("(n·h)^p = {:.4}  (p = {})", n_dot_h.max(0.0).powf(scene.material.p), scene.material.p),
+            format!(
+                "(n·h)^p = {:.4}  (p = {})",
+                n_dot_h.max(0.0).powf(scene.course.material.p),
+                scene.course.material.p
+            ),
             white,
         ),
         (format!("(4.1) La = ka·Ia = {}", format_number(t.ambient.x)), white),
@@ -331,7 +335,7 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
             "light 1's brightest specular pixel (this model shows no clear highlight at this p)"
         }
     };
-    let factor = n_dot_h.max(0.0).powf(scene.material.p);
+    let factor = n_dot_h.max(0.0).powf(scene.course.material.p);
     let bright = if factor > 0.05 {
         "which is why this pixel is bright in the specular term"
     } else {
@@ -350,7 +354,7 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
         probe.x,
         probe.y,
         n_dot_h.clamp(-1.0, 1.0).acos().to_degrees(),
-        scene.material.p
+        scene.course.material.p
     );
     Figure {
         file: "lesson4_probe.png".into(),
@@ -385,7 +389,8 @@ pub fn half_angle(p: f32) -> f32 {
 
 /// Figure (c): the sum and the specular term for p = 10, 50 and 150.
 pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
-    let materials: Vec<Material> = EXPONENTS.iter().map(|&p| Material { p, ..scene.material }).collect();
+    let materials: Vec<Material> =
+        EXPONENTS.iter().map(|&p| Material { p, ..scene.course.material }).collect();
     let per_exponent: Vec<(Values, Values)> = materials
         .iter()
         .map(|m| {
@@ -395,7 +400,7 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
         .collect();
     let peak = per_exponent.iter().map(|(_, spec)| spec.range().peak).fold(0.0, f32::max);
     let k = if peak > 0.0 { 1.0 / peak } else { 1.0 };
-    let light = scene.lights[0];
+    let light = scene.course.lights[0];
     let mut sums = Vec::new();
     let mut speculars = Vec::new();
     let mut numbers = Vec::new();
@@ -404,7 +409,7 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
         let area = g
             .pixels()
             .filter(|(_, _, s)| {
-                let sv = shading_vectors(s.p, light.position, scene.eye);
+                let sv = shading_vectors(s.p, light.position, scene.course.eye);
                 s.n.dot(sv.h).max(0.0).powf(m.p) >= 0.5
             })
             .count();

@@ -180,14 +180,18 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     use crate::lesson::{Figure, Number, Picture};
 
     let wrong = |mistake: Mistake, s: super::scene::Surface| -> Vec3 {
-        let lights = &scene.lights;
+        let lights = &scene.course.lights;
         lights
             .iter()
-            .map(|l| mistake.terms(s.p, s.n, scene.eye, l, scene.ambient, &scene.material).sum())
+            .map(|l| {
+                mistake
+                    .terms(s.p, s.n, scene.course.eye, l, scene.course.ambient, &scene.course.material)
+                    .sum()
+            })
             .sum()
     };
     let not_renormalized = |s: super::scene::Surface| -> Vec3 {
-        let lights = &scene.lights;
+        let lights = &scene.course.lights;
         lights
             .iter()
             .map(|l| {
@@ -195,10 +199,10 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
                     &Reference,
                     s.p,
                     s.n_interpolated,
-                    scene.eye,
+                    scene.course.eye,
                     l,
-                    scene.ambient,
-                    &scene.material,
+                    scene.course.ambient,
+                    &scene.course.material,
                 )
                 .sum()
             })

@@ -19,7 +19,7 @@ pub mod scene;
 use anyhow::Context;
 use glam::Vec3;
 
-pub use scene::{course_material, GBuffer, Probe, Scene, Surface};
+pub use scene::{course_frame, GBuffer, Probe, Scene, Surface};
 
 use crate::figure::format_number;
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
@@ -186,7 +186,7 @@ impl Lesson for BlinnPhong {
             numbers.push(Number::new(format!("{name}: red min … max"), r.text()));
         }
         let s = probe.surface;
-        let sv = shading_vectors(s.p, scene.lights[0].position, scene.eye);
+        let sv = shading_vectors(s.p, scene.course.lights[0].position, scene.course.eye);
         let t = scene.light_terms(s, 0);
         numbers.extend([
             Number::new("probe pixel (x, y from the bottom)", format!("({}, {})", probe.x, probe.y)),
@@ -220,11 +220,12 @@ impl Lesson for BlinnPhong {
 /// The probe's arithmetic for each light, as a student would write it out.
 fn worked_probe(scene: &Scene, probe: &Probe) -> String {
     let s = probe.surface;
-    let m = scene.material;
-    let mut out = format!("p = {}   n = {}   eye = {}\n", vec_text(s.p), vec_text(s.n), vec_text(scene.eye));
+    let m = scene.course.material;
+    let mut out =
+        format!("p = {}   n = {}   eye = {}\n", vec_text(s.p), vec_text(s.n), vec_text(scene.course.eye));
     let mut total = Vec3::ZERO;
-    for (k, light) in scene.lights.iter().enumerate() {
-        let sv = shading_vectors(s.p, light.position, scene.eye);
+    for (k, light) in scene.course.lights.iter().enumerate() {
+        let sv = shading_vectors(s.p, light.position, scene.course.eye);
         let t = scene.light_terms(s, k);
         let (nl, nh) = (s.n.dot(sv.l), s.n.dot(sv.h));
         let falloff = light.intensity.x / sv.r2;
@@ -242,7 +243,7 @@ fn worked_probe(scene: &Scene, probe: &Probe) -> String {
             vec_text(sv.v),
             vec_text(sv.h),
             m.ka.x,
-            scene.ambient.x,
+            scene.course.ambient.x,
             vec_text(t.ambient),
             nl,
             vec_text(m.kd),

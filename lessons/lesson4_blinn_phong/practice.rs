@@ -7,7 +7,7 @@ use glam::Vec3;
 
 use super::mistakes::Mistake;
 use super::scene::Scene;
-use crate::games101::{AMBIENT, EYE, LIGHTS};
+use crate::games101::{COURSE, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
 use crate::shading::{blinn_phong_terms, Light, Material};
@@ -314,15 +314,15 @@ pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::R
     let mesh = ctx.load_model("sphere.obj")?;
     let size = ctx.size_or((400, 400));
     let scene = Scene::course(mesh, size);
-    let m = scene.material;
+    let m = scene.course.material;
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
         let p = frag.varyings.p_view;
         LIGHTS
             .iter()
             .map(|light| {
-                stages.ambient(m.ka, AMBIENT)
+                stages.ambient(m.ka, COURSE.ambient)
                     + stages.diffuse(m.kd, light, p, n)
-                    + stages.specular(m.ks, m.p, light, p, n, EYE)
+                    + stages.specular(m.ks, m.p, light, p, n, COURSE.eye)
             })
             .sum()
     }))

@@ -7,20 +7,14 @@ use crate::stages::Reference;
 use glam::{Mat4, Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
-use crate::games101::{self, Frame, AMBIENT, EXPONENT, EYE, KA, KS, LIGHTS, VERTEX_COLOR};
+use crate::games101::{self, Frame, COURSE};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
 use crate::raster::{draw_capture, ClipVertex, DrawStats, PixelMap, RasterSettings};
-use crate::shading::{blinn_phong, blinn_phong_terms, Light, Material, Terms};
+use crate::shading::{blinn_phong_terms, Material, Terms};
 use crate::transform::{look_at, orthographic, Frustum};
 use crate::varyings::Interpolation;
 use crate::viewport::screen_from_ndc;
-
-/// The course's material: ka = 0.005, kd = the vertex colour (148, 121, 92)/255,
-/// ks = 0.7937, p = 150.
-pub fn course_material() -> Material {
-    Material { ka: Vec3::splat(KA), kd: VERTEX_COLOR, ks: Vec3::splat(KS), p: EXPONENT }
-}
 
 /// What the fragment shader shades: the interpolated view-space position `p`, the
 /// re-normalized normal `n`, and the interpolated normal before normalizing (for the figure of
@@ -121,22 +115,37 @@ impl Projector {
     }
 }
 
-/// The scene of the lesson: the model, its matrices, the lights, the eye and the material.
+/// The course's frame for `mesh` on an image of `size`: model `rotate_y(140°)·scale(2.5)`, eye
+/// (0, 0, 10), fov 45°, perspective-correct. A model that does not already lie in a ball of
+/// radius 2 around its origin (with a radius of at least 0.5) is first fitted into the unit
+/// sphere; the sphere, the torus and Spot are used as they are.
+pub fn course_frame(mesh: &Mesh, size: (u32, u32)) -> Frame {
+    let (centre, radius) = mesh.bounds();
+    let fitted = !(radius >= 0.5 && centre.length() + radius <= 2.0);
+    Frame {
+        width: size.0,
+        height: size.1,
+        angle: 140.0,
+        interpolation: Interpolation::PerspectiveCorrect,
+        fit: fitted.then(|| fit_to_radius(mesh, 1.0)),
+    }
+}
+
+/// The scene of the lesson: the model, its frame and matrices, and the course's lights, eye and
+/// material.
 pub struct Scene {
     /// The model.
     pub mesh: Mesh,
+    /// Size, angle, fit and interpolation, as `tutor render` takes them.
+    pub frame: Frame,
     /// Model, view and projection.
     pub matrices: Matrices,
     /// Image size.
     pub size: (u32, u32),
-    /// Point lights, in view-space numbers (as the course gives them).
-    pub lights: Vec<Light>,
-    /// The eye point used for v, in view-space numbers (the course's (0, 0, 10)).
-    pub eye: Vec3,
-    /// Ambient intensity Ia.
-    pub ambient: Vec3,
-    /// ka, kd, ks, p.
-    pub material: Material,
+    /// The course's camera, point lights (in view-space numbers, as the course gives them),
+    /// the eye used for v (the course's (0, 0, 10) in view-space numbers), ambient intensity Ia
+    /// and the material ka, kd, ks, p.
+    pub course: games101::Scene,
     /// Whether the model was first fitted into the unit sphere (it did not already lie near it).
     pub fitted: bool,
     /// How attributes are interpolated (perspective-correct in this lesson).
@@ -144,47 +153,32 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// The course's scene for `mesh`: model `rotate_y(140°)·scale(2.5)`, eye (0, 0, 10),
-    /// fov 45°, the two lights and the material. A model that does not already lie in a ball of
-    /// radius 2 around its origin (with a radius of at least 0.5) is first fitted into the unit
-    /// sphere; the sphere, the torus and Spot are used as they are.
+    /// The course's scene for `mesh`, in the frame of [`course_frame`].
     pub fn course(mesh: Mesh, size: (u32, u32)) -> Scene {
-        let (centre, radius) = mesh.bounds();
-        let fitted = !(radius >= 0.5 && centre.length() + radius <= 2.0);
-        let frame = Frame {
-            width: size.0,
-            height: size.1,
-            angle: 140.0,
-            interpolation: Interpolation::PerspectiveCorrect,
-        };
-        let mut matrices = games101::matrices(&frame);
-        if fitted {
-            matrices.world_from_model *= fit_to_radius(&mesh, 1.0);
-        }
+        let frame = course_frame(&mesh, size);
         Scene {
+            matrices: games101::matrices(&frame),
             mesh,
-            matrices,
+            frame,
             size,
-            lights: LIGHTS.to_vec(),
-            eye: EYE,
-            ambient: AMBIENT,
-            material: course_material(),
-            fitted,
-            interpolation: Interpolation::PerspectiveCorrect,
+            course: COURSE,
+            fitted: frame.fit.is_some(),
+            interpolation: frame.interpolation,
         }
     }
 
     /// The three terms at surface `s`, each summed over the lights (so the ambient is counted
     /// once per light, as the course does).
     pub fn terms(&self, s: Surface) -> Terms {
-        self.terms_with(s, &self.material)
+        self.terms_with(s, &self.course.material)
     }
 
     /// [`Scene::terms`] with another material (another exponent, say).
     pub fn terms_with(&self, s: Surface, m: &Material) -> Terms {
         let mut sum = Terms::default();
-        for light in &self.lights {
-            let t = blinn_phong_terms(&Reference, s.p, s.n, self.eye, light, self.ambient, m);
+        let c = &self.course;
+        for light in &c.lights {
+            let t = blinn_phong_terms(&Reference, s.p, s.n, c.eye, light, c.ambient, m);
             sum.ambient += t.ambient;
             sum.diffuse += t.diffuse;
             sum.specular += t.specular;
@@ -194,12 +188,13 @@ impl Scene {
 
     /// The terms of one light at surface `s`.
     pub fn light_terms(&self, s: Surface, light: usize) -> Terms {
-        blinn_phong_terms(&Reference, s.p, s.n, self.eye, &self.lights[light], self.ambient, &self.material)
+        let c = &self.course;
+        blinn_phong_terms(&Reference, s.p, s.n, c.eye, &c.lights[light], c.ambient, &c.material)
     }
 
     /// The shaded colour at `s`: Blinn-Phong summed over the lights (what the frame shows).
     pub fn shade(&self, s: Surface) -> Vec3 {
-        blinn_phong(&Reference, s.p, s.n, self.eye, &self.lights, self.ambient, &self.material)
+        self.course.blinn_phong(&Reference, s.p, s.n, self.course.material.kd)
     }
 
     /// The vertex stage of the model: clip-space positions and view-space varyings.
@@ -298,10 +293,10 @@ impl Probe {
 /// the highlight's peak if it can (so n and l do not line up on screen), to the left of it, as
 /// near the peak as possible; failing that the peak itself; failing that any drawn pixel.
 pub fn choose_probe(scene: &Scene, g: &GBuffer) -> Option<Probe> {
-    let light = scene.lights.first()?;
+    let light = scene.course.lights.first()?;
     let factor = |s: &Surface| {
-        let sv = crate::shading::shading_vectors(s.p, light.position, scene.eye);
-        (s.n.dot(sv.l), s.n.dot(sv.h).max(0.0).powf(scene.material.p))
+        let sv = crate::shading::shading_vectors(s.p, light.position, scene.course.eye);
+        (s.n.dot(sv.l), s.n.dot(sv.h).max(0.0).powf(scene.course.material.p))
     };
     let drawn = |x: i64, y: i64| {
         x >= 0

@@ -5,7 +5,7 @@ use crate::stages::{Reference, Stages};
 use glam::{Vec2, Vec3};
 
 use super::{DEFAULT_MODEL, DEFAULT_TEXTURE};
-use crate::games101::{AMBIENT, EYE, LIGHTS};
+use crate::games101::{COURSE, LIGHTS};
 use crate::lesson::{assets_dir, Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
 use crate::practice::{course_picture, v2, Exercise, PracticeCheck, Task};
@@ -175,7 +175,7 @@ pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::R
     let texture = ctx.load_texture(DEFAULT_TEXTURE)?;
     let size = ctx.size_or((400, 400));
     let scene = Scene::course(mesh, size);
-    let m = scene.material;
+    let m = scene.course.material;
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
         let (i, j) = stages.texel_index(frag.varyings.uv, texture.width, texture.height);
         let kd: Vec3 = texture.texel(i as i64, j as i64).truncate();
@@ -183,9 +183,9 @@ pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::R
             &Reference,
             frag.varyings.p_view,
             n,
-            EYE,
+            COURSE.eye,
             &LIGHTS,
-            AMBIENT,
+            COURSE.ambient,
             &crate::shading::Material { kd, ..m },
         )
     }))

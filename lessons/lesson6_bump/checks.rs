@@ -13,7 +13,8 @@ use crate::texture::Texture;
 use crate::transform::{normal_matrix, scale};
 
 use super::figures::v3;
-use super::scene::{rasterize, tangent_to_view, Sample, TangentFrame, KH, KN};
+use super::scene::{rasterize, tangent_to_view, Sample, TangentFrame};
+use crate::games101::COURSE;
 
 /// The lesson's checkpoints, in teaching order.
 pub fn all() -> Vec<Checkpoint> {
@@ -111,7 +112,7 @@ fn flat_height_map_leaves_the_normal_unchanged() -> Outcome {
     let t = n.any_orthonormal_vector();
     let mut worst = (0.0f32, String::new());
     for uv in [Vec2::new(0.5, 0.5), Vec2::ZERO, Vec2::new(0.999, 0.999), Vec2::new(1.0, 0.3)] {
-        let (d_u, d_v) = height_differences(&map, uv, KH, KN);
+        let (d_u, d_v) = height_differences(&map, uv, COURSE.kh, COURSE.kn);
         for frame in [TangentFrame::Course, TangentFrame::UvDerivatives] {
             let n2 = sample(n, t, uv).bumped_normal(&map, frame);
             let err =
@@ -136,7 +137,7 @@ fn known_slope_gives_a_known_normal() -> Outcome {
     let ramp_u = texture(64, 8, |x, _| [2 * x as u8; 3]);
     // Row j (0 at the top) has grey 2·(63 − j): the height grows upward, with v.
     let ramp_v = texture(8, 64, |_, y| [2 * (63 - y) as u8; 3]);
-    let step = KH * KN * 2.0 * 3f32.sqrt();
+    let step = COURSE.kh * COURSE.kn * 2.0 * 3f32.sqrt();
     let n = Vec3::Z;
     let s_u = sample(n, Vec3::X, Vec2::new(10.5 / 64.0, 0.5));
     let s_v = sample(n, Vec3::X, Vec2::new(0.5, 20.5 / 64.0));
@@ -146,7 +147,7 @@ fn known_slope_gives_a_known_normal() -> Outcome {
     let n_v = s_v.bumped_normal(&ramp_v, TangentFrame::UvDerivatives);
     let want_u = Vec3::new(-step, 0.0, 1.0).normalize();
     let want_v = Vec3::new(0.0, -step, 1.0).normalize();
-    let wrong_step = KH * KN * (height(&ramp_u, s_u.uv + Vec2::X) - height(&ramp_u, s_u.uv));
+    let wrong_step = COURSE.kh * COURSE.kn * (height(&ramp_u, s_u.uv + Vec2::X) - height(&ramp_u, s_u.uv));
     let hint = format!(
         "dU = kh·kn·(h(u + 1/w, v) − h(u, v)) = 0.02·2√3 = {step:.5}; stepping by 1 instead of 1/w, h(u + 1, v) clamps to the last column and gives dU = {wrong_step:.3}. ln = (−dU, −dV, 1): the normal leans away from the uphill side, so with t = +x, b = +y it is (−{step:.4}, 0, 1) normalized (without normalizing, n'.z stays 1)"
     );

@@ -12,7 +12,8 @@ use crate::raster::PixelRect;
 use crate::tangent::height;
 use crate::texture::Texture;
 
-use super::scene::{angle_degrees, normal_image, shade, NormalShown, Sample, Samples, TangentFrame, KH, KN};
+use super::scene::{angle_degrees, normal_image, shade, NormalShown, Sample, Samples, TangentFrame};
+use crate::games101::COURSE;
 
 /// The background colour of renders, as a linear colour.
 pub fn background() -> Vec3 {
@@ -69,7 +70,7 @@ pub fn height_map_figure(map: &Texture, probe_uv: Option<Vec2>) -> Figure {
     };
     let (lo, hi) = height_range(map);
     let slopes: Vec<(f32, f32)> = (0..dw * dh)
-        .map(|i| crate::tangent::height_differences(map, texel(i % dw, i / dw), KH, KN))
+        .map(|i| crate::tangent::height_differences(map, texel(i % dw, i / dw), COURSE.kh, COURSE.kn))
         .collect();
     let m = slopes.iter().fold(0.0_f32, |m, d| m.max(d.0.abs()).max(d.1.abs())).max(1e-6);
     let mark = |img: image::RgbImage| {
@@ -95,12 +96,15 @@ pub fn height_map_figure(map: &Texture, probe_uv: Option<Vec2>) -> Figure {
         "The height map ({}×{} texels, shown at {dw}×{dh}, nearest texel; u to the right, v up). Left: h(u, v) = |RGB| on the 0–255 scale, as the course reads it. Middle and right: the differences dU and dV of (6.2), kh·kn = {} times the height one texel further minus the height here; they are zero where the map is flat and large on slopes. The red ring is the probe pixel's uv.",
         map.width,
         map.height,
-        format_number(KH * KN)
+        format_number(COURSE.kh * COURSE.kn)
     );
     let numbers = vec![
         Number::new("size", format!("{}×{} texels", map.width, map.height)),
         Number::new("h range", format!("{} … {}", format_number(lo), format_number(hi))),
-        Number::new("kh, kn, kh·kn", format!("{KH}, {KN}, {}", format_number(KH * KN))),
+        Number::new(
+            "kh, kn, kh·kn",
+            format!("{}, {}, {}", COURSE.kh, COURSE.kn, format_number(COURSE.kh * COURSE.kn)),
+        ),
         Number::new("|dU|, |dV| max", format_number(m)),
     ];
     Figure::png(
@@ -176,14 +180,14 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
     let lines = [
         format!(
             "dU = {}·({} − {}) = {:.3}",
-            format_number(KH * KN),
+            format_number(COURSE.kh * COURSE.kn),
             format_number(h_u),
             format_number(h0),
             d_u
         ),
         format!(
             "dV = {}·({} − {}) = {:.3}",
-            format_number(KH * KN),
+            format_number(COURSE.kh * COURSE.kn),
             format_number(h_v),
             format_number(h0),
             d_v
@@ -272,14 +276,14 @@ pub fn shading_figure(samples: &Samples, map: &Texture, texture: Option<&Texture
             "lights (view space)",
             format!(
                 "{} and {}, I = {}",
-                v3(crate::games101::LIGHTS[0].position),
-                v3(crate::games101::LIGHTS[1].position),
-                crate::games101::LIGHTS[0].intensity.x
+                v3(COURSE.lights[0].position),
+                v3(COURSE.lights[1].position),
+                COURSE.lights[0].intensity.x
             ),
         ),
         Number::new(
             "ka, ks, p",
-            format!("{}, {}, {}", crate::games101::KA, crate::games101::KS, crate::games101::EXPONENT),
+            format!("{}, {}, {}", COURSE.material.ka.x, COURSE.material.ks.x, COURSE.material.p),
         ),
     ];
     Figure::png(

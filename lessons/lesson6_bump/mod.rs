@@ -17,15 +17,14 @@ pub mod scene;
 use anyhow::Context;
 
 use crate::figure::format_number;
+use crate::games101::COURSE;
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
 use crate::tangent::height;
 use crate::texture::Texture;
 
 use figures::{height_range, v3};
 use frames::frame_stats;
-use scene::{
-    angle_degrees, course_t_tilt_degrees, probe_pixel, rasterize, TangentFrame, DEFAULT_SIZE, KH, KN,
-};
+use scene::{angle_degrees, course_t_tilt_degrees, probe_pixel, rasterize, TangentFrame, DEFAULT_SIZE};
 
 /// The lesson.
 pub struct BumpMapping;
@@ -148,7 +147,10 @@ impl Lesson for BumpMapping {
                     format_number(hi)
                 ),
             ),
-            Number::new("kh, kn, kh·kn", format!("{KH}, {KN}, {}", format_number(KH * KN))),
+            Number::new(
+                "kh, kn, kh·kn",
+                format!("{}, {}, {}", COURSE.kh, COURSE.kn, format_number(COURSE.kh * COURSE.kn)),
+            ),
             Number::new(
                 "kd",
                 if texture.is_some() {

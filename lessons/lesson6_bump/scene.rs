@@ -7,22 +7,16 @@ use crate::stages::Reference;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
 use crate::framebuffer::Framebuffer;
-use crate::games101::{AMBIENT, EXPONENT, KA, KS, LIGHTS, VERTEX_COLOR};
+use crate::games101::COURSE;
 use crate::mesh::Mesh;
-use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
 use crate::raster::{draw_capture, DrawStats, Fragment, PixelMap, RasterSettings};
-use crate::shading::{blinn_phong, Material};
+use crate::shading::blinn_phong;
 use crate::tangent::{course_tbn, height_differences, orthonormal_frame, perturbed_normal, vertex_tangents};
 use crate::texture::Texture;
 use crate::transform::{rotate_x, rotate_y};
 use crate::viewport::screen_from_ndc;
 
-/// Bump scale kh, the course's.
-pub const KH: f32 = crate::games101::KH;
-/// Normal scale kn, the course's.
-pub const KN: f32 = crate::games101::KN;
-/// The eye in world space: 10 in front of the origin looking down −z, as in the course.
-pub const EYE: Vec3 = Vec3::new(0.0, 0.0, 10.0);
 /// The model is turned about y by the course's 140° ...
 pub const YAW_DEGREES: f32 = 140.0;
 /// ... then tipped toward the eye about x, so that its top (the sphere's pole) is in view
@@ -82,7 +76,7 @@ impl Sample {
 
     /// The course's (dU, dV) at this pixel's uv.
     pub fn slopes(&self, map: &Texture) -> (f32, f32) {
-        height_differences(map, self.uv, KH, KN)
+        height_differences(map, self.uv, COURSE.kh, COURSE.kn)
     }
 
     /// (6.3) The bumped normal in `frame`.
@@ -144,7 +138,7 @@ impl Samples {
 /// The lesson's matrices for an image of `size`: the model fitted, turned 140° about y and
 /// tipped 25° toward the eye at (0, 0, 10), fov 45°.
 pub fn matrices(mesh: &Mesh, size: (u32, u32)) -> Matrices {
-    let camera = Camera::looking_at_origin(EYE);
+    let camera = COURSE.camera();
     let aspect = size.0 as f32 / size.1 as f32;
     let world_from_model = rotate_x(TILT_DEGREES) * rotate_y(YAW_DEGREES) * fit_to_radius(mesh, MODEL_RADIUS);
     Matrices::new(world_from_model, &camera, aspect)
@@ -218,9 +212,9 @@ pub fn normal_image(
 /// and the eye at the view-space origin; kd from `texture` when given, else the course's
 /// vertex colour.
 pub fn shade(s: &Sample, n: Vec3, texture: Option<&Texture>) -> Vec3 {
-    let kd = texture.map_or(VERTEX_COLOR, |t| t.nearest(s.uv).truncate());
-    let material = Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT };
-    blinn_phong(&Reference, s.p_view, n, Vec3::ZERO, &LIGHTS, AMBIENT, &material)
+    let kd = texture.map_or(COURSE.material.kd, |t| t.nearest(s.uv).truncate());
+    let c = &COURSE;
+    blinn_phong(&Reference, s.p_view, n, Vec3::ZERO, &c.lights, c.ambient, &c.with_kd(kd))
 }
 
 /// Angle between two vectors in degrees (0 when either is zero).

@@ -5,8 +5,7 @@
 use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
-use super::shade::course_height;
-use crate::games101::{AMBIENT, EYE, KH, KN, LIGHTS};
+use crate::games101::{COURSE, KH, KN, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
 use crate::lessons::lesson4_blinn_phong::scene::Scene;
 use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
@@ -136,12 +135,13 @@ pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::R
     let map = ctx.load_height_map("bricks_height.png")?;
     let size = ctx.size_or((400, 400));
     let scene = Scene::course(mesh, size);
-    let m = scene.material;
+    let m = scene.course.material;
     Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
         let uv = frag.varyings.uv;
         let (d_u, d_v) = height_differences(&map, uv, KH, KN);
         let n_bumped = perturbed_normal(course_tbn(n), d_u, d_v);
-        let p = stages.displaced_point(frag.varyings.p_view, n, n_bumped, KN, course_height(&map, uv));
-        blinn_phong(&Reference, p, n_bumped, EYE, &LIGHTS, AMBIENT, &m)
+        let p =
+            stages.displaced_point(frag.varyings.p_view, n, n_bumped, KN, crate::tangent::height(&map, uv));
+        blinn_phong(&Reference, p, n_bumped, COURSE.eye, &LIGHTS, COURSE.ambient, &m)
     }))
 }

@@ -6,15 +6,12 @@ use crate::stages::Reference;
 use glam::{Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
-use crate::games101::{
-    self, Frame, Inputs, Shader, AMBIENT, EXPONENT, EYE, KA, KH, KN, KS, LIGHTS, VERTEX_COLOR,
-};
+use crate::games101::{self, Frame, Inputs, Shader, COURSE};
 use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage};
 use crate::raster::{draw_capture, Fragment, PixelMap, RasterSettings};
-use crate::shading::{blinn_phong, Material};
 use crate::subdivide::{displace, displace_point, edges_in_order, subdivide, Displaced, Seams};
-use crate::tangent::{course_tbn, orthonormal_frame, perturbed_normal, triangle_tangents};
+use crate::tangent::{orthonormal_frame, perturbed_normal, triangle_tangents};
 use crate::texture::Texture;
 use crate::varyings::Interpolation;
 
@@ -40,7 +37,7 @@ impl HeightScale {
     pub fn kn(self) -> f32 {
         match self {
             HeightScale::Tutor { kn } => kn,
-            HeightScale::Course => KN,
+            HeightScale::Course => COURSE.kn,
         }
     }
 
@@ -48,7 +45,7 @@ impl HeightScale {
     pub fn height(self, map: &Texture, uv: Vec2) -> f32 {
         match self {
             HeightScale::Tutor { .. } => tutor_height(map, uv),
-            HeightScale::Course => course_height(map, uv),
+            HeightScale::Course => crate::tangent::height(map, uv),
         }
     }
 }
@@ -58,11 +55,6 @@ impl HeightScale {
 pub fn tutor_height(map: &Texture, uv: Vec2) -> f32 {
     // (7.5) h = |RGB| / √3
     map.bilinear(uv).truncate().length() / 3f32.sqrt()
-}
-
-/// The course's height: `|RGB|` of the nearest texel on the 0–255 scale (games101's).
-pub fn course_height(map: &Texture, uv: Vec2) -> f32 {
-    map.nearest(uv).truncate().length() * 255.0
 }
 
 /// Which of the two fragment shaders.
@@ -102,24 +94,22 @@ pub struct Shaded {
 
 /// The bump normal and the height at `s`.
 fn bump(s: &SurfacePoint, map: &Texture, scale: HeightScale) -> (Vec3, f32) {
+    let HeightScale::Tutor { kn } = scale else {
+        // The course's (6.1)–(6.4): dU = kh·kn·Δh in its frame, as `tutor render` has it.
+        return COURSE.bumped(&Reference, map, s.n, s.uv);
+    };
     let (w, h) = (map.width as f32, map.height as f32);
-    let h0 = scale.height(map, s.uv);
-    let dh_u = scale.height(map, s.uv + Vec2::new(1.0 / w, 0.0)) - h0;
-    let dh_v = scale.height(map, s.uv + Vec2::new(0.0, 1.0 / h)) - h0;
-    match scale {
-        // The course's (6.2) dU = kh·kn·Δh in its frame (6.4), as games101.rs has it.
-        HeightScale::Course => (perturbed_normal(course_tbn(s.n), KH * KN * dh_u, KH * KN * dh_v), h0),
-        HeightScale::Tutor { kn } => {
-            // The length of one texel step on the surface, along u and along v.
-            let (step_u, step_v) = (s.dp_du.length() / w, s.dp_dv.length() / h);
-            if !(step_u > 0.0 && step_v > 0.0 && step_u.is_finite() && step_v.is_finite()) {
-                return (s.n, h0);
-            }
-            // (7.6) dU = kn·Δh/(|∂p/∂u|/W): the displaced surface's slope, so kh = W/|∂p/∂u|
-            let (d_u, d_v) = (kn * dh_u / step_u, kn * dh_v / step_v);
-            (perturbed_normal(orthonormal_frame(s.n, s.dp_du, s.dp_dv), d_u, d_v), h0)
-        }
+    let h0 = tutor_height(map, s.uv);
+    let dh_u = tutor_height(map, s.uv + Vec2::new(1.0 / w, 0.0)) - h0;
+    let dh_v = tutor_height(map, s.uv + Vec2::new(0.0, 1.0 / h)) - h0;
+    // The length of one texel step on the surface, along u and along v.
+    let (step_u, step_v) = (s.dp_du.length() / w, s.dp_dv.length() / h);
+    if !(step_u > 0.0 && step_v > 0.0 && step_u.is_finite() && step_v.is_finite()) {
+        return (s.n, h0);
     }
+    // (7.6) dU = kn·Δh/(|∂p/∂u|/W): the displaced surface's slope, so kh = W/|∂p/∂u|
+    let (d_u, d_v) = (kn * dh_u / step_u, kn * dh_v / step_v);
+    (perturbed_normal(orthonormal_frame(s.n, s.dp_du, s.dp_dv), d_u, d_v), h0)
 }
 
 /// The shading point and normal of `mode` at `s`.
@@ -131,11 +121,6 @@ pub fn shading_point(s: &SurfacePoint, map: &Texture, scale: HeightScale, mode: 
         Mode::ShaderDisplacement => displace_point(s.p, s.n, scale.kn(), h),
     };
     Shaded { p, n: n_bumped, h }
-}
-
-/// The course's material with diffuse colour `kd`.
-pub fn material(kd: Vec3) -> Material {
-    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
 }
 
 /// The frame of the lesson: the course's scene at `size`, perspective-correct.
@@ -172,7 +157,7 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
     let m = games101::matrices(frame);
     let mut vertices = vertex_stage(mesh, &m);
     for v in &mut vertices {
-        v.varyings.color = VERTEX_COLOR;
+        v.varyings.color = COURSE.material.kd;
     }
     let mut fb = Framebuffer::new(frame.width, frame.height);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
@@ -188,15 +173,7 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
         let s = SurfacePoint { p: frag.varyings.p_view, n, uv: frag.varyings.uv, dp_du, dp_dv };
         let shaded = shading_point(&s, map, scale, mode);
         // (7.2) Blinn-Phong at the (moved) point p' with the bump normal n'
-        let colour = blinn_phong(
-            &Reference,
-            shaded.p,
-            shaded.n,
-            EYE,
-            &LIGHTS,
-            AMBIENT,
-            &material(frag.varyings.color),
-        );
+        let colour = COURSE.blinn_phong(&Reference, shaded.p, shaded.n, frag.varyings.color);
         (colour, Some(shaded.p.distance(s.p)))
     });
     Mapped { framebuffer: fb, moved }
