@@ -7,8 +7,8 @@ use glam::{Mat4, Vec2, Vec3};
 use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
-use crate::pipeline::{triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw_with, DrawScratch, DrawStats, Fragment, RasterSettings};
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use crate::raster::{draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
 use crate::stages::{Reference, Stages};
 use crate::tangent::{height_differences_with, height_with};
@@ -169,6 +169,24 @@ pub struct Frame {
     pub fit: Option<Mat4>,
 }
 
+impl Frame {
+    /// The frame the lessons show `mesh` in: the course's scene at `size`, perspective-correct;
+    /// a model that does not already lie in a ball of radius 2 around its origin (with a radius
+    /// of at least 0.5) first fitted into the unit sphere. The sphere, the torus and Spot are
+    /// used as they are.
+    pub fn fitted(mesh: &Mesh, (width, height): (u32, u32)) -> Frame {
+        let (centre, radius) = mesh.bounds();
+        let near_the_unit_sphere = radius >= 0.5 && centre.length() + radius <= 2.0;
+        Frame {
+            width,
+            height,
+            interpolation: Interpolation::PerspectiveCorrect,
+            fit: (!near_the_unit_sphere).then(|| fit_to_radius(mesh, 1.0)),
+            ..Frame::default()
+        }
+    }
+}
+
 impl Default for Frame {
     fn default() -> Self {
         Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive, fit: None }
@@ -217,6 +235,18 @@ pub struct Rendered {
     scratch: DrawScratch,
 }
 
+impl Rendered {
+    /// No frame yet: an empty framebuffer, which the first render allocates at its size.
+    fn empty() -> Rendered {
+        Rendered {
+            framebuffer: Framebuffer::new(0, 0),
+            stats: DrawStats::default(),
+            bad_normals: 0,
+            scratch: DrawScratch::default(),
+        }
+    }
+}
+
 /// Renders one frame with one shader.
 pub fn render(shader: Shader, inputs: Inputs, frame: &Frame) -> Result<Rendered> {
     render_with(&Reference, shader, inputs, frame)
@@ -229,13 +259,7 @@ pub fn render_with<S: Stages + ?Sized>(
     inputs: Inputs,
     frame: &Frame,
 ) -> Result<Rendered> {
-    let mut rendered = Rendered {
-        // Empty, so that `render_into` allocates it at the frame's size.
-        framebuffer: Framebuffer::new(0, 0),
-        stats: DrawStats::default(),
-        bad_normals: 0,
-        scratch: DrawScratch::default(),
-    };
+    let mut rendered = Rendered::empty();
     render_into_with(stages, shader, inputs, frame, &mut rendered)?;
     Ok(rendered)
 }
@@ -268,20 +292,13 @@ pub fn render_into_with<S: Stages + ?Sized>(
         }
         _ => None,
     };
-    let m = matrices_with(stages, frame);
-    let mut vertices = vertex_stage(inputs.mesh, &m);
-    for v in &mut vertices {
-        v.varyings.color = COURSE.material.kd;
-    }
-    let fb = &mut target.framebuffer;
-    if (fb.width, fb.height) == (frame.width, frame.height) {
-        fb.clear();
-    } else {
-        *fb = Framebuffer::new(frame.width, frame.height);
-    }
+    let vertices = begin_frame(stages, inputs.mesh, frame, target);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
     let tris = triangles(inputs.mesh, &vertices);
+    let fb = &mut target.framebuffer;
+    // The shader written out here, not passed through `render_shaded_with`: in one closure the
+    // compiler inlines the stages into the draw loop and folds COURSE's constants into them.
     let stats = draw_with(stages, fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
         let n = frag.varyings.normal.normalize();
         if !n.is_finite() {
@@ -311,6 +328,74 @@ pub fn render_into_with<S: Stages + ?Sized>(
     target.stats = stats;
     target.bad_normals = bad_normals;
     Ok(())
+}
+
+/// One frame of `mesh` in the course's scene with a fragment shader of one's own: the course's
+/// matrices and vertex colour, the draw with `stages`, and `shade(fragment, n)` at every
+/// covered pixel with n the re-normalized normal (black where that is zero or not finite).
+pub fn render_shaded_with<S: Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut shade: impl FnMut(&Fragment, Vec3) -> Vec3,
+) -> Rendered {
+    let mut target = Rendered::empty();
+    let vertices = begin_frame(stages, mesh, frame, &mut target);
+    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
+    let mut bad_normals = 0;
+    let tris = triangles(mesh, &vertices);
+    let fb = &mut target.framebuffer;
+    let stats = draw_with(stages, fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
+        let n = frag.varyings.normal.normalize();
+        if !n.is_finite() {
+            bad_normals += 1;
+            return Vec3::ZERO;
+        }
+        shade(frag, n)
+    });
+    target.stats = stats;
+    target.bad_normals = bad_normals;
+    target
+}
+
+/// [`render_shaded_with`] whose shader also hands back what to keep at each pixel (`None` for
+/// nothing), as [`crate::raster::draw_capture`] does.
+pub fn render_capture_with<S: Stages + ?Sized, T>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut shade: impl FnMut(&Fragment, Vec3) -> (Vec3, Option<T>),
+) -> (Rendered, PixelMap<T>) {
+    let mut kept = PixelMap::new(frame.width, frame.height);
+    let rendered = render_shaded_with(stages, mesh, frame, |frag, n| {
+        let (colour, value) = shade(frag, n);
+        kept.set(frag.x, frag.y, value);
+        colour
+    });
+    (rendered, kept)
+}
+
+/// The start of every render: the vertex stage of `mesh` with the course's matrices (by the
+/// projection of `stages`) and vertex colour, and the target's framebuffer cleared, or
+/// allocated anew at the frame's size.
+fn begin_frame<S: Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    target: &mut Rendered,
+) -> Vec<ClipVertex> {
+    let m = matrices_with(stages, frame);
+    let mut vertices = vertex_stage(mesh, &m);
+    for v in &mut vertices {
+        v.varyings.color = COURSE.material.kd;
+    }
+    let fb = &mut target.framebuffer;
+    if (fb.width, fb.height) == (frame.width, frame.height) {
+        fb.clear();
+    } else {
+        *fb = Framebuffer::new(frame.width, frame.height);
+    }
+    vertices
 }
 
 fn missing(what: &str, flag: &str) -> TutorError {

@@ -545,35 +545,3 @@ pub mod progress {
         })
     }
 }
-
-/// The course's frame of `mesh` with the matrices `m` (every vertex coloured as in the
-/// course), each covered pixel shaded by `shade` with its fragment and its re-normalized
-/// normal; black where the normal is zero.
-pub fn course_picture(
-    mesh: &crate::mesh::Mesh,
-    m: &crate::pipeline::Matrices,
-    (width, height): (u32, u32),
-    mut shade: impl FnMut(&crate::raster::Fragment, Vec3) -> Vec3,
-) -> image::RgbImage {
-    let mut vertices = crate::pipeline::vertex_stage(mesh, m);
-    for v in &mut vertices {
-        v.varyings.color = crate::games101::COURSE.material.kd;
-    }
-    let mut fb = crate::framebuffer::Framebuffer::new(width, height);
-    let settings = crate::raster::RasterSettings::default();
-    crate::raster::draw(
-        &Reference,
-        &mut fb,
-        crate::pipeline::triangles(mesh, &vertices),
-        &settings,
-        |frag| {
-            let n = frag.varyings.normal.normalize();
-            if n.is_finite() {
-                shade(frag, n)
-            } else {
-                Vec3::ZERO
-            }
-        },
-    );
-    fb.to_image()
-}

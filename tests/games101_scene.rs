@@ -3,7 +3,7 @@
 
 use glam::{Vec2, Vec3};
 use tutor::games101::{matrices, Frame, COURSE};
-use tutor::lessons::lesson4_blinn_phong::{course_frame, Scene};
+use tutor::lessons::lesson4_blinn_phong::Scene;
 use tutor::shading::{blinn_phong, Light};
 use tutor::stages::Reference;
 use tutor::tangent::{course_tbn, height, height_differences, perturbed_normal};
@@ -50,13 +50,13 @@ fn a_fit_goes_before_the_courses_model_matrix() {
 }
 
 #[test]
-fn lesson_4_fits_only_a_model_that_is_not_near_the_unit_sphere() {
+fn the_lessons_fit_only_a_model_that_is_not_near_the_unit_sphere() {
     let assets = tutor::lesson::assets_dir();
     let sphere = Mesh::load(&assets.join("sphere.obj")).unwrap();
-    assert!(course_frame(&sphere, (64, 64)).fit.is_none());
+    assert!(Frame::fitted(&sphere, (64, 64)).fit.is_none());
     let mut far = sphere.clone();
     far.positions.iter_mut().for_each(|p| *p = *p * 10.0 + Vec3::X * 30.0);
-    let frame = course_frame(&far, (64, 64));
+    let frame = Frame::fitted(&far, (64, 64));
     let scene = Scene::course(far, (64, 64));
     assert!(frame.fit.is_some() && scene.fitted);
     assert_eq!(scene.course, COURSE);
@@ -93,4 +93,27 @@ fn the_scenes_bump_is_the_courses_with_kh_and_kn() {
     assert_eq!(bumped, perturbed_normal(course_tbn(n), d_u, d_v));
     assert_eq!(h, height(&map, uv));
     assert!((h - step).abs() < 1e-3, "uv (0.3, 0.6) reads texel column 1: h = {h}");
+}
+
+#[test]
+fn a_render_with_a_shader_of_ones_own_runs_the_courses_frame() {
+    let assets = tutor::lesson::assets_dir();
+    let mesh = Mesh::load(&assets.join("sphere.obj")).unwrap();
+    let frame = Frame { width: 96, height: 72, ..Frame::default() };
+    let inputs = tutor::games101::Inputs { mesh: &mesh, texture: None, height_map: None };
+    let normal = tutor::games101::render(tutor::games101::Shader::Normal, inputs, &frame).unwrap();
+    // The normal shader written as one's own gives the same frame, pixel for pixel.
+    let own = tutor::games101::render_shaded_with(&Reference, &mesh, &frame, |_, n| (n + Vec3::ONE) / 2.0);
+    assert_eq!(own.framebuffer.color, normal.framebuffer.color);
+    assert_eq!(own.stats, normal.stats);
+    // Capturing the view depth: one value at each covered pixel, the nearer the larger −z.
+    let (captured, depth) = tutor::games101::render_capture_with(&Reference, &mesh, &frame, |frag, n| {
+        ((n + Vec3::ONE) / 2.0, Some(-frag.varyings.p_view.z))
+    });
+    assert_eq!(captured.framebuffer.color, normal.framebuffer.color);
+    assert_eq!(depth.len(), normal.framebuffer.covered_count());
+    // The unit sphere scaled by 2.5, its centre 10 in front of the eye: the visible half lies
+    // at depths 7.5 (where it faces the eye) to under 10 (the silhouette).
+    let (near, far) = depth.values().fold((f32::INFINITY, 0.0f32), |(a, b), &d| (a.min(d), b.max(d)));
+    assert!((7.5..7.7).contains(&near) && far <= 10.0, "view depths {near} … {far}");
 }

@@ -4,11 +4,10 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use super::scene::{frustum_corners, Projection, Scene, BACKGROUND, FAR, FOV_Y, NEAR};
-use crate::framebuffer::Framebuffer;
+use super::scene::{frustum_corners, render_normals_with, Projection, Scene};
 use crate::lesson::{Outcome, RunContext};
+use crate::pipeline::Matrices;
 use crate::practice::{mat4_rows, v3, Exercise, PracticeCheck, Task};
-use crate::raster::ScreenTriangle;
 use crate::stages::Stages;
 use crate::transform::Frustum;
 use crate::viewport::image_row;
@@ -297,42 +296,16 @@ fn upright_triangle_is_upright_in_the_image(stages: &dyn Stages) -> Outcome {
     )
 }
 
-/// The lesson's model through `imp`'s projection and viewport, rasterized with the shared
-/// triangle setup and shaded by the view-space normal.
+/// The lesson's model through the pipeline with `stages`: the lesson's camera projected by
+/// their perspective (1.5), drawn by the shared rasterizer with their viewport (1.6) — near-plane
+/// clipping, the divide and the depth test as in any frame — and shaded by the view-space normal.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("torus.obj")?;
     let (width, height) = ctx.size_or((480, 360));
     let scene = Scene::new(mesh, (width, height));
-    let m = &scene.matrices;
-    let view_from_model = m.view_from_model();
-    let clip_from_view = stages.perspective(FOV_Y, width as f32 / height as f32, NEAR, FAR);
-    let screen_from_ndc = stages.viewport(width, height);
-    let normals = crate::transform::normal_matrix(view_from_model);
-    let mut fb = Framebuffer::new(width, height);
-    fb.clear_color(BACKGROUND);
-    for t in &scene.mesh.triangles {
-        let corner = |i: u32| {
-            let c = clip_from_view
-                * view_from_model.transform_point3(scene.mesh.positions[i as usize]).extend(1.0);
-            (c, screen_from_ndc.transform_point3(c.truncate() / c.w))
-        };
-        let v = t.map(corner);
-        // No near clipping here: the lesson's near and far hug the model.
-        if v.iter().any(|(c, _)| !(c.w > 0.0)) {
-            continue;
-        }
-        let Some(tri) = ScreenTriangle::new(v.map(|(_, s)| s)) else { continue };
-        let n = t.map(|i| (normals * scene.mesh.normals[i as usize]).normalize_or_zero());
-        let z = Vec3::new(tri.v[0].z, tri.v[1].z, tri.v[2].z);
-        tri.for_each_covered(width, height, |x, y, b| {
-            let i = fb.index(x, y);
-            let depth = b.dot(z);
-            if depth < fb.depth[i] {
-                fb.depth[i] = depth;
-                let normal = (n[0] * b.x + n[1] * b.y + n[2] * b.z).normalize_or_zero();
-                fb.color[i] = (normal + Vec3::ONE) * 0.5;
-            }
-        });
-    }
-    Ok(fb.to_image())
+    let m = Matrices {
+        clip_from_view: scene.camera.clip_from_view_with(stages, scene.aspect()),
+        ..scene.matrices
+    };
+    Ok(render_normals_with(stages, &scene.mesh, &m, width, height).to_image())
 }

@@ -157,10 +157,21 @@ pub const BACKGROUND: Vec3 = Vec3::new(0.09, 0.09, 0.11);
 /// The rasterizer's frame of `mesh` with `m`, shaded by the view-space normal mapped to
 /// colour, `(n + 1) / 2`, on a dark background. No overlays: the golden test uses it.
 pub fn render_normals(mesh: &Mesh, m: &Matrices, width: u32, height: u32) -> Framebuffer {
+    render_normals_with(&Reference, mesh, m, width, height)
+}
+
+/// [`render_normals`] drawn with the stages of `stages` (the viewport (1.6) among them).
+pub fn render_normals_with<S: crate::stages::Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    m: &Matrices,
+    width: u32,
+    height: u32,
+) -> Framebuffer {
     let mut fb = Framebuffer::new(width, height);
     fb.clear_color(BACKGROUND);
     let vertices = vertex_stage(mesh, m);
-    draw(&Reference, &mut fb, triangles(mesh, &vertices), &RasterSettings::default(), |frag| {
+    draw(stages, &mut fb, triangles(mesh, &vertices), &RasterSettings::default(), |frag| {
         (frag.varyings.normal.normalize_or_zero() + Vec3::ONE) * 0.5
     });
     fb

@@ -3,12 +3,14 @@
 //! mistakes they recognise, and the stage's picture: a fan of triangles whose edges run
 //! through pixel centres, drawn with the learner's functions.
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
+use crate::framebuffer::{buffer_to_image, Framebuffer};
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, suspect, v2, v3, Exercise, PracticeCheck, Task};
-use crate::raster::ScreenTriangle;
+use crate::raster::{draw, ClipVertex, RasterSettings, ScreenTriangle};
 use crate::stages::Stages;
+use crate::varyings::Varyings;
 
 fn setup(tri: [Vec2; 3]) -> Option<ScreenTriangle> {
     ScreenTriangle::new(tri.map(|v| v.extend(0.0)))
@@ -291,39 +293,61 @@ fn depth_test_keeps_the_nearer_fragment(stages: &dyn Stages) -> Outcome {
     )
 }
 
-/// The fan (z = 0.5), a triangle in front (z = 0.2) and one behind (z = 0.8), drawn with `imp`,
-/// each pixel enlarged to 8×8.
+/// The picture's image: 64×64 pixels, powers of two, so that the pixel-centre positions of
+/// [`fan`] survive NDC → screen exactly; each pixel enlarged to 6×6.
+const PICTURE: (u32, u32) = (64, 64);
+const ZOOM: u32 = 6;
+/// Where the picture puts screen point (0, 0) of the fan's coordinates: whole pixels, so that
+/// centres stay centres, and the scene in the middle of the image.
+const OFFSET: Vec2 = Vec2::new(8.0, 12.0);
+
+/// Screen points at NDC depth `z` as clip-space vertices with w = 1: `x_ndc = 2x/W − 1`, which
+/// the viewport (1.6) turns back into x.
+fn clip_triangle(tri: [Vec2; 3], z: f32) -> [ClipVertex; 3] {
+    let (w, h) = (PICTURE.0 as f32, PICTURE.1 as f32);
+    tri.map(|p| ClipVertex {
+        p_clip: Vec4::new(2.0 * (p.x + OFFSET.x) / w - 1.0, 2.0 * (p.y + OFFSET.y) / h - 1.0, z, 1.0),
+        varyings: Varyings::default(),
+    })
+}
+
+/// Per pixel, the triangle (its index in `tris`) that won, drawn through `stages`.
+fn winners(stages: &dyn Stages, tris: impl IntoIterator<Item = [ClipVertex; 3]>) -> Framebuffer {
+    let mut fb = Framebuffer::new(PICTURE.0, PICTURE.1);
+    draw(stages, &mut fb, tris, &RasterSettings::default(), |_| Vec3::ZERO);
+    fb
+}
+
+/// The fan (z = 0.5), a triangle in front (z = 0.2) and one behind (z = 0.8), drawn by the
+/// pipeline with `stages`: coverage by their `inside`, colour by their `barycentric`, the depth
+/// test by their `depth_test`. Each pixel enlarged to 6×6.
 pub fn picture(stages: &dyn Stages, _ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
-    let (w, h) = (48u32, 40u32);
-    let mut scene: Vec<([Vec2; 3], f32, bool)> = fan().into_iter().map(|t| (t, 0.5, true)).collect();
-    scene.push(([Vec2::new(30.0, 12.0), Vec2::new(46.0, 20.0), Vec2::new(28.0, 38.0)], 0.2, false));
-    scene.push(([Vec2::new(2.0, 2.0), Vec2::new(20.0, 10.0), Vec2::new(6.0, 26.0)], 0.8, false));
-    let n = (w * h) as usize;
-    let (mut color, mut depth, mut fan_hits) =
-        (vec![Vec3::splat(0.1); n], vec![f32::INFINITY; n], vec![0u8; n]);
-    for (tri, z, in_fan) in &scene {
-        for j in 0..h {
-            for i in 0..w {
-                let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
-                if !stages.inside(*tri, p) {
-                    continue;
-                }
-                let k = (j * w + i) as usize;
-                fan_hits[k] += *in_fan as u8;
-                if stages.depth_test(*z, depth[k]) {
-                    depth[k] = *z;
-                    let b = stages.barycentric(*tri, p);
-                    let shade = if *in_fan { 1.0 } else { 0.55 };
-                    color[k] = b.clamp(Vec3::ZERO, Vec3::ONE) * shade;
-                }
-            }
+    let fan: Vec<[ClipVertex; 3]> = fan().into_iter().map(|t| clip_triangle(t, 0.5)).collect();
+    let front = [Vec2::new(30.0, 12.0), Vec2::new(46.0, 20.0), Vec2::new(28.0, 38.0)];
+    let behind = [Vec2::new(2.0, 2.0), Vec2::new(20.0, 10.0), Vec2::new(6.0, 26.0)];
+    let scene = fan.iter().copied().chain([clip_triangle(front, 0.2), clip_triangle(behind, 0.8)]);
+    let mut fb = Framebuffer::new(PICTURE.0, PICTURE.1);
+    fb.clear_color(Vec3::splat(0.1));
+    draw(stages, &mut fb, scene, &RasterSettings::default(), |frag| {
+        let shade = if frag.triangle < fan.len() { 1.0 } else { 0.55 };
+        frag.bary_screen.clamp(Vec3::ZERO, Vec3::ONE) * shade
+    });
+    // A centre two fan triangles both cover: all of the fan is at one depth, so the depth
+    // test gives it to the same one of the two (the first drawn, or the last) in either
+    // order, and the fan drawn forward and backward disagree on its winner.
+    let forward = winners(stages, fan.iter().copied());
+    let backward = winners(stages, fan.iter().rev().copied());
+    let last = fan.len() as i32 - 1;
+    let doubled = |i: usize| forward.id[i] >= 0 && forward.id[i] != last - backward.id[i];
+    let small = buffer_to_image(PICTURE.0, PICTURE.1, |x, y| {
+        let i = fb.index(x, y);
+        if doubled(i) {
+            Vec3::new(1.0, 0.0, 1.0)
+        } else {
+            fb.color[i]
         }
-    }
-    const ZOOM: u32 = 8;
-    Ok(image::RgbImage::from_fn(w * ZOOM, h * ZOOM, |x, y| {
-        let (i, j) = (x / ZOOM, h - 1 - y / ZOOM);
-        let k = (j * w + i) as usize;
-        let c = if fan_hits[k] > 1 { Vec3::new(1.0, 0.0, 1.0) } else { color[k] };
-        image::Rgb(crate::framebuffer::to_rgb8(c))
+    });
+    Ok(image::RgbImage::from_fn(PICTURE.0 * ZOOM, PICTURE.1 * ZOOM, |x, y| {
+        *small.get_pixel(x / ZOOM, y / ZOOM)
     }))
 }

@@ -4,8 +4,8 @@
 use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
-use super::scene::{ground_quad, PlaneScene, SKY};
-use crate::framebuffer::{buffer_to_image, Framebuffer};
+use super::scene::{ground_quad, render_with, with_sky, PlaneScene};
+use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, Cull, RasterSettings};
@@ -196,17 +196,11 @@ fn grazing_quad_uv_matches_the_ray_plane_value(stages: &dyn Stages) -> Outcome {
     )
 }
 
-/// The grazing quad with the checker texture, uv interpolated with `imp`'s weights.
+/// The grazing quad with the checker texture, drawn perspective-correctly by the pipeline with
+/// `stages`: their weights (3.2) make the uv every pixel reads.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let texture = ctx.load_texture("checker.png")?;
     let (width, height) = ctx.size_or((400, 300));
     let scene = PlaneScene::grazing(ground_quad(), width, height);
-    let mut fb = Framebuffer::new(width, height);
-    let settings = RasterSettings { interpolation: Interpolation::Naive, cull: Cull::None };
-    draw(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
-        let weights = stages.perspective_weights(frag.bary_screen, frag.inv_w.recip());
-        let uv = Varyings::weighted(frag.vertices, weights).uv;
-        texture.bilinear(uv).truncate()
-    });
-    Ok(buffer_to_image(width, height, |x, y| if fb.covered(x, y) { fb.get(x, y) } else { SKY }))
+    Ok(with_sky(&render_with(stages, &scene, Some(&texture), Interpolation::PerspectiveCorrect)))
 }

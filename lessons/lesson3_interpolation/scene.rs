@@ -1,7 +1,7 @@
 //! The lesson's scene: a textured ground plane seen at a grazing angle, rasterized with either
 //! interpolation mode, and the exact answer at every pixel from a ray–plane intersection.
 
-use crate::stages::Reference;
+use crate::stages::{Reference, Stages};
 use glam::{DVec2, DVec3, DVec4, Vec2, Vec3};
 
 use crate::framebuffer::Framebuffer;
@@ -206,9 +206,19 @@ fn uv_colour(uv: Vec2) -> Vec3 {
 /// Rasterizes the scene with `mode`, sampling `texture` bilinearly at the mode's uv (or
 /// showing uv as colour), and records both modes' values at every pixel.
 pub fn render(scene: &PlaneScene, texture: Option<&Texture>, mode: Interpolation) -> PlaneRender {
+    render_with(&Reference, scene, texture, mode)
+}
+
+/// [`render`] with the stages of `stages`: their (3.2) weights make the uv the texture is read at.
+pub fn render_with<S: Stages + ?Sized>(
+    stages: &S,
+    scene: &PlaneScene,
+    texture: Option<&Texture>,
+    mode: Interpolation,
+) -> PlaneRender {
     let mut fb = Framebuffer::new(scene.width, scene.height);
     let settings = RasterSettings { interpolation: mode, cull: Cull::None };
-    let (stats, samples) = draw_capture(&Reference, &mut fb, scene.clip_triangles(), &settings, |frag| {
+    let (stats, samples) = draw_capture(stages, &mut fb, scene.clip_triangles(), &settings, |frag| {
         let w = Vec3::ONE / frag.inv_w;
         let sample = Sample {
             uv: frag.varyings.uv,

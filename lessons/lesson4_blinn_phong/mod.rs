@@ -19,7 +19,7 @@ pub mod scene;
 use anyhow::Context;
 use glam::Vec3;
 
-pub use scene::{course_frame, GBuffer, Probe, Scene, Surface};
+pub use scene::{GBuffer, Probe, Scene, Surface};
 
 use crate::figure::format_number;
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};

@@ -6,10 +6,9 @@ use crate::stages::{Reference, Stages};
 use glam::Vec3;
 
 use super::mistakes::Mistake;
-use super::scene::Scene;
-use crate::games101::{COURSE, LIGHTS};
+use crate::games101::{render_with, Frame, Inputs, Shader, LIGHTS};
 use crate::lesson::{Outcome, RunContext};
-use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, v3, Exercise, PracticeCheck, Task};
 use crate::shading::{blinn_phong_terms, Light, Material};
 
 fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
@@ -309,21 +308,11 @@ fn light_falls_off_as_one_over_r_squared(stages: &dyn Stages) -> Outcome {
     )
 }
 
-/// The lesson's model in the course's scene, lit with `imp`'s three terms over both lights.
+/// The lesson's model in the course's scene, drawn by `tutor render --shader phong` with
+/// `stages`: their ambient (4.1), diffuse (4.2) and specular (4.3) at every pixel.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
-    let size = ctx.size_or((400, 400));
-    let scene = Scene::course(mesh, size);
-    let m = scene.course.material;
-    Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
-        let p = frag.varyings.p_view;
-        LIGHTS
-            .iter()
-            .map(|light| {
-                stages.ambient(m.ka, COURSE.ambient)
-                    + stages.diffuse(m.kd, light, p, n)
-                    + stages.specular(m.ks, m.p, light, p, n, COURSE.eye)
-            })
-            .sum()
-    }))
+    let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
+    let inputs = Inputs { mesh: &mesh, texture: None, height_map: None };
+    Ok(render_with(stages, Shader::Phong, inputs, &frame)?.framebuffer.to_image())
 }

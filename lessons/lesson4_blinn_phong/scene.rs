@@ -9,7 +9,7 @@ use glam::{Mat4, Vec2, Vec3};
 use crate::framebuffer::Framebuffer;
 use crate::games101::{self, Frame, COURSE};
 use crate::mesh::Mesh;
-use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
+use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{draw_capture, ClipVertex, DrawStats, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong_terms, Material, Terms};
 use crate::transform::{look_at, orthographic, Frustum};
@@ -115,22 +115,6 @@ impl Projector {
     }
 }
 
-/// The course's frame for `mesh` on an image of `size`: model `rotate_y(140°)·scale(2.5)`, eye
-/// (0, 0, 10), fov 45°, perspective-correct. A model that does not already lie in a ball of
-/// radius 2 around its origin (with a radius of at least 0.5) is first fitted into the unit
-/// sphere; the sphere, the torus and Spot are used as they are.
-pub fn course_frame(mesh: &Mesh, size: (u32, u32)) -> Frame {
-    let (centre, radius) = mesh.bounds();
-    let fitted = !(radius >= 0.5 && centre.length() + radius <= 2.0);
-    Frame {
-        width: size.0,
-        height: size.1,
-        angle: 140.0,
-        interpolation: Interpolation::PerspectiveCorrect,
-        fit: fitted.then(|| fit_to_radius(mesh, 1.0)),
-    }
-}
-
 /// The scene of the lesson: the model, its frame and matrices, and the course's lights, eye and
 /// material.
 pub struct Scene {
@@ -153,9 +137,9 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// The course's scene for `mesh`, in the frame of [`course_frame`].
+    /// The course's scene for `mesh`, in the frame of [`Frame::fitted`].
     pub fn course(mesh: Mesh, size: (u32, u32)) -> Scene {
-        let frame = course_frame(&mesh, size);
+        let frame = Frame::fitted(&mesh, size);
         Scene {
             matrices: games101::matrices(&frame),
             mesh,

@@ -1,15 +1,13 @@
 //! Learner mode for lesson 5: the texel lookup the learner writes (`learner/lesson5.rs`), its
 //! reference version, the checks with the mistakes they recognise, and the stage's picture.
 
-use crate::stages::{Reference, Stages};
-use glam::{Vec2, Vec3};
+use crate::stages::Stages;
+use glam::Vec2;
 
 use super::{DEFAULT_MODEL, DEFAULT_TEXTURE};
-use crate::games101::{COURSE, LIGHTS};
+use crate::games101::{render_with, Frame, Inputs, Shader};
 use crate::lesson::{assets_dir, Outcome, RunContext};
-use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{course_picture, v2, Exercise, PracticeCheck, Task};
-use crate::shading::blinn_phong;
+use crate::practice::{v2, Exercise, PracticeCheck, Task};
 use crate::texture::Texture;
 
 /// (5.1), (5.2) The reference lookup: the texture's own `texel_index`.
@@ -168,25 +166,13 @@ fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcom
     }))
 }
 
-/// The lesson's model and texture, lit in the course's scene with kd from `imp`'s texel.
+/// The lesson's model and texture in the course's scene, drawn by `tutor render --shader
+/// texture` with `stages`: kd from the texel their `texel_index` (5.1) picks.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model(DEFAULT_MODEL)?;
     mesh.require_uvs("lesson 5's texture lookup")?;
     let texture = ctx.load_texture(DEFAULT_TEXTURE)?;
-    let size = ctx.size_or((400, 400));
-    let scene = Scene::course(mesh, size);
-    let m = scene.course.material;
-    Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
-        let (i, j) = stages.texel_index(frag.varyings.uv, texture.width, texture.height);
-        let kd: Vec3 = texture.texel(i as i64, j as i64).truncate();
-        blinn_phong(
-            &Reference,
-            frag.varyings.p_view,
-            n,
-            COURSE.eye,
-            &LIGHTS,
-            COURSE.ambient,
-            &crate::shading::Material { kd, ..m },
-        )
-    }))
+    let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
+    let inputs = Inputs { mesh: &mesh, texture: Some(&texture), height_map: None };
+    Ok(render_with(stages, Shader::Texture, inputs, &frame)?.framebuffer.to_image())
 }

@@ -4,12 +4,10 @@
 
 use glam::{Mat3, Vec3};
 
-use crate::games101::{KH, KN};
+use crate::games101::{render_shaded_with, Frame, COURSE};
 use crate::lesson::{Outcome, RunContext};
-use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, close_mat3, course_picture, mat3_cols, v3, Exercise, PracticeCheck, Task};
+use crate::practice::{close3, close_mat3, mat3_cols, v3, Exercise, PracticeCheck, Task};
 use crate::stages::Stages;
-use crate::tangent::height_differences;
 
 /// (6.4) The reference frame: the course's, with t = +x where x = z = 0.
 pub fn tbn(n: Vec3) -> Mat3 {
@@ -166,17 +164,16 @@ fn known_slope_gives_a_known_normal(stages: &dyn Stages) -> Outcome {
     ])
 }
 
-/// The lesson's model with its height map: `imp`'s bumped normals as colours.
+/// The lesson's model and height map in the course's scene, drawn by the pipeline with
+/// `stages`: the course's height differences (6.1), (6.2), then their frame (6.4) and bumped
+/// normal (6.3) at every pixel, shown as the colour (n' + 1)/2.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
     mesh.require_uvs("lesson 6's bump mapping")?;
     let map = ctx.load_height_map("bricks_height.png")?;
-    let size = ctx.size_or((400, 400));
-    let scene = Scene::course(mesh, size);
-    Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
-        // (6.1), (6.2) The course's height differences, then your (6.4) and (6.3).
-        let (d_u, d_v) = height_differences(&map, frag.varyings.uv, KH, KN);
-        let bumped = stages.perturbed_normal(stages.tbn(n), d_u, d_v);
-        (bumped + Vec3::ONE) * 0.5
-    }))
+    let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
+    let rendered = render_shaded_with(stages, &mesh, &frame, |frag, n| {
+        (COURSE.bumped(stages, &map, n, frag.varyings.uv).0 + Vec3::ONE) * 0.5
+    });
+    Ok(rendered.framebuffer.to_image())
 }

@@ -2,15 +2,13 @@
 //! (`learner/lesson7.rs`), its reference version, the checks with the mistakes they recognise,
 //! and the stage's picture: the course's displacement shader with the learner's point.
 
-use crate::stages::{Reference, Stages};
+use crate::stages::Stages;
 use glam::Vec3;
 
-use crate::games101::{COURSE, KH, KN, LIGHTS};
+use crate::games101::{render_with, Frame, Inputs, Shader, KH, KN};
 use crate::lesson::{Outcome, RunContext};
-use crate::lessons::lesson4_blinn_phong::scene::Scene;
-use crate::practice::{close3, course_picture, v3, Exercise, PracticeCheck, Task};
-use crate::shading::blinn_phong;
-use crate::tangent::{course_tbn, height_differences, perturbed_normal};
+use crate::practice::{close3, v3, Exercise, PracticeCheck, Task};
+use crate::tangent::{course_tbn, perturbed_normal};
 
 /// (7.1) The reference: `p + kn·n·h` along the unperturbed normal; the bumped normal is for
 /// shading only.
@@ -128,20 +126,13 @@ fn move_is_kn_h_long_at_the_course_scale(stages: &dyn Stages) -> Outcome {
     }))
 }
 
-/// The course's displacement shader on the lesson's model, with `imp`'s displaced point.
+/// The lesson's model and height map in the course's scene, drawn by `tutor render --shader
+/// displacement` with `stages`: Blinn-Phong at their displaced point (7.1) with the bumped normal.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
     mesh.require_uvs("lesson 7's displacement")?;
     let map = ctx.load_height_map("bricks_height.png")?;
-    let size = ctx.size_or((400, 400));
-    let scene = Scene::course(mesh, size);
-    let m = scene.course.material;
-    Ok(course_picture(&scene.mesh, &scene.matrices, size, |frag, n| {
-        let uv = frag.varyings.uv;
-        let (d_u, d_v) = height_differences(&map, uv, KH, KN);
-        let n_bumped = perturbed_normal(course_tbn(n), d_u, d_v);
-        let p =
-            stages.displaced_point(frag.varyings.p_view, n, n_bumped, KN, crate::tangent::height(&map, uv));
-        blinn_phong(&Reference, p, n_bumped, COURSE.eye, &LIGHTS, COURSE.ambient, &m)
-    }))
+    let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
+    let inputs = Inputs { mesh: &mesh, texture: None, height_map: Some(&map) };
+    Ok(render_with(stages, Shader::Displacement, inputs, &frame)?.framebuffer.to_image())
 }

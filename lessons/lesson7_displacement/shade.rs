@@ -8,8 +8,7 @@ use glam::{Vec2, Vec3};
 use crate::framebuffer::Framebuffer;
 use crate::games101::{self, Frame, Inputs, Shader, COURSE};
 use crate::mesh::Mesh;
-use crate::pipeline::{triangles, vertex_stage};
-use crate::raster::{draw_capture, Fragment, PixelMap, RasterSettings};
+use crate::raster::PixelMap;
 use crate::subdivide::{displace, displace_point, edges_in_order, subdivide, Displaced, Seams};
 use crate::tangent::{orthonormal_frame, perturbed_normal, triangle_tangents};
 use crate::texture::Texture;
@@ -154,19 +153,7 @@ pub struct Mapped {
 
 /// Renders `mesh` (with uvs) with the bump or the shader-displacement fragment shader.
 pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightScale, mode: Mode) -> Mapped {
-    let m = games101::matrices(frame);
-    let mut vertices = vertex_stage(mesh, &m);
-    for v in &mut vertices {
-        v.varyings.color = COURSE.material.kd;
-    }
-    let mut fb = Framebuffer::new(frame.width, frame.height);
-    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
-    let tris = triangles(mesh, &vertices);
-    let (_, moved) = draw_capture(&Reference, &mut fb, tris, &settings, |frag: &Fragment| {
-        let n = frag.varyings.normal.normalize();
-        if !n.is_finite() {
-            return (Vec3::ZERO, None);
-        }
+    let (rendered, moved) = games101::render_capture_with(&Reference, mesh, frame, |frag, n| {
         let corners = frag.vertices;
         let (dp_du, dp_dv) = triangle_tangents(corners.map(|v| v.p_view), corners.map(|v| v.uv))
             .unwrap_or((Vec3::ZERO, Vec3::ZERO));
@@ -176,7 +163,7 @@ pub fn render_mapped(mesh: &Mesh, map: &Texture, frame: &Frame, scale: HeightSca
         let colour = COURSE.blinn_phong(&Reference, shaded.p, shaded.n, frag.varyings.color);
         (colour, Some(shaded.p.distance(s.p)))
     });
-    Mapped { framebuffer: fb, moved }
+    Mapped { framebuffer: rendered.framebuffer, moved }
 }
 
 /// Renders `mesh` with smooth Blinn-Phong and its own normals (games101's phong shader).
