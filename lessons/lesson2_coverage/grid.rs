@@ -8,7 +8,7 @@ use super::scene::{centre, oriented_edges, Scene};
 use crate::figure::{panels, Panel, BACKGROUND};
 use crate::lesson::{Figure, Number, Picture};
 use crate::overlay::{Anchor, Overlay, Style};
-use crate::raster::{PixelRect, ScreenTriangle};
+use crate::raster::{PixelMap, PixelRect, ScreenTriangle};
 use crate::text;
 
 /// Fill of a covered pixel.
@@ -219,15 +219,14 @@ pub fn figure(scene: &Scene, learner: bool) -> (Figure, Vec<Number>) {
     let tri = &scene.triangles[k];
     let v = corners(tri);
     let view = View::around(scene, bbox, v[0], (20, 15), (780, 590), 64);
-    let w = scene.width;
-    let mut covered = vec![false; (scene.width * scene.height) as usize];
+    let mut covered = PixelMap::new(scene.width, scene.height);
     let mut n_covered = 0usize;
     // The library's bounding-box scan decides coverage (2.3) and hands over α, β, γ (2.2).
     tri.for_each_covered(scene.width, scene.height, |x, y, _bary| {
-        covered[(y * w + x) as usize] = true;
+        covered.set(x, y, Some(()));
         n_covered += 1;
     });
-    let is_covered = |x: u32, y: u32| covered[(y * w + x) as usize];
+    let is_covered = |x: u32, y: u32| covered.at(x, y).is_some();
     let in_box = |x: u32, y: u32| (bbox.x0..=bbox.x1).contains(&x) && (bbox.y0..=bbox.y1).contains(&y);
     let mut ov = canvas(scene, &view, |x, y| {
         if is_covered(x, y) {

@@ -191,22 +191,7 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
             .sum()
     };
     let not_renormalized = |s: super::scene::Surface| -> Vec3 {
-        let lights = &scene.course.lights;
-        lights
-            .iter()
-            .map(|l| {
-                crate::shading::blinn_phong_terms(
-                    &Reference,
-                    s.p,
-                    s.n_interpolated,
-                    scene.course.eye,
-                    l,
-                    scene.course.ambient,
-                    &scene.course.material,
-                )
-                .sum()
-            })
-            .sum()
+        scene.course.blinn_phong(&Reference, s.p, s.n_interpolated, scene.course.material.kd)
     };
     let correct = Values::of(g, |s| scene.shade(s));
     let mut list = vec![Panel::rgb(&correct.image(1.0), "correct: (4.1)–(4.4) as written")];
