@@ -8,7 +8,7 @@ use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use image::RgbImage;
 use tutor::learner::{Functions, Mine};
 use tutor::lesson::{Number, Picture, RunContext};
-use tutor::practice::comparison_figure;
+use tutor::practice::{comparison_figure, picture_within};
 use tutor::shading::Light;
 use tutor::{lessons, Lesson, Reference, Stages};
 
@@ -27,8 +27,10 @@ fn reference_picture(n: u32, ctx: &RunContext) -> RgbImage {
 
 /// Writes lesson `n`'s comparison figure for `functions` and returns its numbers.
 fn write_figure(n: u32, functions: Functions, ctx: &RunContext) -> Vec<Number> {
-    let theirs = picture(n, functions, ctx);
-    let (figure, stopped) = comparison_figure(lesson(n), Ok(theirs), functions.label, ctx).unwrap();
+    // As `tutor run lessonN --mine` draws it: on a thread of its own, within a time limit.
+    let limit = std::time::Duration::from_secs(60);
+    let theirs = picture_within(lesson(n), Mine::lesson(functions, n), ctx, limit).unwrap();
+    let (figure, stopped) = comparison_figure(lesson(n), theirs, functions.label, ctx).unwrap();
     assert!(stopped.is_ok());
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("pictures");
     std::fs::create_dir_all(&dir).unwrap();
