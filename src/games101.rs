@@ -2,13 +2,13 @@
 //! `games101/README.md` gives them, so `tutor render --preset games101` reproduces the
 //! assignment's images.
 
-use glam::{Mat3, Vec2, Vec3};
+use glam::{Mat3, Mat4, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
-use crate::pipeline::{triangles, vertex_stage, Matrices};
-use crate::raster::{draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, RasterSettings};
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use crate::raster::{draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
 use crate::tangent::{height_differences_seen, height_with};
@@ -53,29 +53,144 @@ impl Shader {
     }
 }
 
-/// The eye, at (0, 0, 10) looking down −z.
-pub const EYE: Vec3 = Vec3::new(0.0, 0.0, 10.0);
-/// The two lights, used as given against view-space points (the framework's quirk).
-pub const LIGHTS: [Light; 2] = [
-    Light { position: Vec3::new(20.0, 20.0, 20.0), intensity: Vec3::splat(500.0) },
-    Light { position: Vec3::new(-20.0, 20.0, 0.0), intensity: Vec3::splat(500.0) },
-];
-/// Ambient intensity.
-pub const AMBIENT: Vec3 = Vec3::splat(10.0);
-/// Every vertex's colour, kd of phong, bump and displacement: (148, 121, 92)/255.
-pub const VERTEX_COLOR: Vec3 = Vec3::new(148.0 / 255.0, 121.0 / 255.0, 92.0 / 255.0);
-/// ka.
-pub const KA: f32 = 0.005;
-/// ks.
-pub const KS: f32 = 0.7937;
-/// The specular exponent.
-pub const EXPONENT: f32 = 150.0;
-/// Bump scale kh.
-pub const KH: f32 = 0.2;
-/// Normal / displacement scale kn.
-pub const KN: f32 = 0.1;
+/// The GAMES101 scene: the camera, the two lights, the ambient light, the material and the
+/// bump and displacement scales. One value, [`COURSE`], that `tutor render`, lessons 4–7 and
+/// their practice pictures all read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scene {
+    /// The eye in world space, looking at the origin down −z, y up.
+    pub eye: Vec3,
+    /// Vertical field of view in degrees.
+    pub fov_y: f32,
+    /// Near distance (positive).
+    pub near: f32,
+    /// Far distance.
+    pub far: f32,
+    /// The point lights, used as given against view-space points (the framework's quirk).
+    pub lights: [Light; 2],
+    /// Ambient intensity Ia.
+    pub ambient: Vec3,
+    /// ka, kd, ks and the exponent p; kd is every vertex's colour, and the texture's where
+    /// there is one.
+    pub material: Material,
+    /// Bump scale kh.
+    pub kh: f32,
+    /// Normal / displacement scale kn.
+    pub kn: f32,
+}
+
+/// The assignment's scene, with the course's numbers exactly as `games101/README.md` gives
+/// them: eye (0, 0, 10), fov 45°, near 0.1, far 50; lights at (20, 20, 20) and (−20, 20, 0) of
+/// intensity 500; Ia = 10; ka = 0.005, kd = (148, 121, 92)/255, ks = 0.7937, p = 150; kh = 0.2,
+/// kn = 0.1.
+pub const COURSE: Scene = Scene {
+    eye: Vec3::new(0.0, 0.0, 10.0),
+    fov_y: 45.0,
+    near: 0.1,
+    far: 50.0,
+    lights: [
+        Light { position: Vec3::new(20.0, 20.0, 20.0), intensity: Vec3::splat(500.0) },
+        Light { position: Vec3::new(-20.0, 20.0, 0.0), intensity: Vec3::splat(500.0) },
+    ],
+    ambient: Vec3::splat(10.0),
+    material: Material {
+        ka: Vec3::splat(0.005),
+        kd: Vec3::new(148.0 / 255.0, 121.0 / 255.0, 92.0 / 255.0),
+        ks: Vec3::splat(0.7937),
+        p: 150.0,
+    },
+    kh: 0.2,
+    kn: 0.1,
+};
+
 /// The colour of a fragment whose interpolated normal is zero or not finite.
 pub const BAD_NORMAL: Vec3 = Vec3::ZERO;
+
+/// [`COURSE`]'s eye, by the name the trace uses.
+pub const EYE: Vec3 = COURSE.eye;
+/// [`COURSE`]'s lights, by the name the exercise checks use.
+pub const LIGHTS: [Light; 2] = COURSE.lights;
+/// [`COURSE`]'s bump scale kh, by the name the exercise checks use.
+pub const KH: f32 = COURSE.kh;
+/// [`COURSE`]'s normal / displacement scale kn, by the name the exercise checks use.
+pub const KN: f32 = COURSE.kn;
+
+impl Scene {
+    /// The material with diffuse colour `kd` (a texel, or the interpolated vertex colour).
+    #[inline]
+    pub fn with_kd(&self, kd: Vec3) -> Material {
+        Material { kd, ..self.material }
+    }
+
+    /// The camera: at the eye, looking at the origin, y up.
+    pub fn camera(&self) -> Camera {
+        Camera {
+            eye: self.eye,
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fov_y: self.fov_y,
+            near: self.near,
+            far: self.far,
+        }
+    }
+
+    /// The framework's view matrix: the eye moved to the origin. The camera already looks down
+    /// −z with y up, so this is [`Scene::camera`]'s `look_at` without its (identity) rotation.
+    pub fn view_from_world(&self) -> Mat4 {
+        translate(-self.eye)
+    }
+
+    /// (4.1)–(4.4) Blinn-Phong of the scene's lights at `p` with unit normal `n` and diffuse
+    /// colour `kd`, each term from its stage of `stages`; v toward the eye's world position
+    /// taken as a view-space point, as the framework does.
+    // Always inlined, like `blinn_phong`: with COURSE's constants the products fold away.
+    #[inline(always)]
+    pub fn blinn_phong<S: Stages + ?Sized>(&self, stages: &S, p: Vec3, n: Vec3, kd: Vec3) -> Vec3 {
+        self.lit(stages, p, n, kd, &mut NoRecord)
+    }
+
+    /// [`Scene::blinn_phong`], telling `rec` the inputs and each light's terms.
+    #[inline(always)]
+    pub fn lit<S: Stages + ?Sized, R: Recorder>(
+        &self,
+        stages: &S,
+        p: Vec3,
+        n: Vec3,
+        kd: Vec3,
+        rec: &mut R,
+    ) -> Vec3 {
+        let m = self.with_kd(kd);
+        rec.shading(p, n, &m);
+        blinn_phong_seen(stages, (p, n, self.eye), &self.lights, self.ambient, &m, |light, terms| {
+            rec.light(light, terms)
+        })
+    }
+
+    /// (6.1)–(6.3) The bumped normal at `uv` of the height map `map` in the course's frame
+    /// (6.4) at unit normal `n`, with this scene's kh and kn, and the height there.
+    #[inline(always)]
+    pub fn bumped<S: Stages + ?Sized>(&self, stages: &S, map: &Texture, n: Vec3, uv: Vec2) -> (Vec3, f32) {
+        self.bumped_seen(stages, map, n, uv, &mut NoRecord)
+    }
+
+    /// [`Scene::bumped`], telling `rec` the texels read, the frame and the slopes.
+    #[inline(always)]
+    pub fn bumped_seen<S: Stages + ?Sized, R: Recorder>(
+        &self,
+        stages: &S,
+        map: &Texture,
+        n: Vec3,
+        uv: Vec2,
+        rec: &mut R,
+    ) -> (Vec3, f32) {
+        let scales = (self.kh, self.kn);
+        let (d_u, d_v) = height_differences_seen(stages, map, uv, scales, |read, h| rec.texel(read, Some(h)));
+        let tbn = stages.tbn(n);
+        let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
+        rec.bump(tbn, d_u, d_v, n_bumped);
+        (n_bumped, height_with(stages, map, uv))
+    }
+}
 
 /// The frame to render.
 #[derive(Clone, Copy, Debug)]
@@ -88,11 +203,32 @@ pub struct Frame {
     pub angle: f32,
     /// How attributes are interpolated (the reference interpolates naively).
     pub interpolation: Interpolation,
+    /// A transform applied to the model before the course's model matrix, e.g. one that fits a
+    /// model that is not near the unit sphere into it; `None` (the course): the model as loaded.
+    pub fit: Option<Mat4>,
+}
+
+impl Frame {
+    /// The frame the lessons show `mesh` in: the course's scene at `size`, perspective-correct;
+    /// a model that does not already lie in a ball of radius 2 around its origin (with a radius
+    /// of at least 0.5) first fitted into the unit sphere. The sphere, the torus and Spot are
+    /// used as they are.
+    pub fn fitted(mesh: &Mesh, (width, height): (u32, u32)) -> Frame {
+        let (centre, radius) = mesh.bounds();
+        let near_the_unit_sphere = radius >= 0.5 && centre.length() + radius <= 2.0;
+        Frame {
+            width,
+            height,
+            interpolation: Interpolation::PerspectiveCorrect,
+            fit: (!near_the_unit_sphere).then(|| fit_to_radius(mesh, 1.0)),
+            ..Frame::default()
+        }
+    }
 }
 
 impl Default for Frame {
     fn default() -> Self {
-        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive }
+        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive, fit: None }
     }
 }
 
@@ -104,10 +240,14 @@ pub fn matrices(frame: &Frame) -> Matrices {
 /// [`matrices`] with the projection of `stages` ([`Stages::perspective`]).
 pub fn matrices_with<S: Stages + ?Sized>(stages: &S, frame: &Frame) -> Matrices {
     let aspect = frame.width as f32 / frame.height as f32;
+    let mut world_from_model = rotate_y(frame.angle) * scale(Vec3::splat(2.5));
+    if let Some(fit) = frame.fit {
+        world_from_model *= fit;
+    }
     Matrices {
-        world_from_model: rotate_y(frame.angle) * scale(Vec3::splat(2.5)),
-        view_from_world: translate(-EYE),
-        clip_from_view: stages.perspective(45.0, aspect, 0.1, 50.0),
+        world_from_model,
+        view_from_world: COURSE.view_from_world(),
+        clip_from_view: COURSE.camera().clip_from_view_with(stages, aspect),
     }
 }
 
@@ -134,9 +274,16 @@ pub struct Rendered {
     scratch: DrawScratch,
 }
 
-/// The material of the assignment with diffuse colour `kd`.
-pub fn material(kd: Vec3) -> Material {
-    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
+impl Rendered {
+    /// No frame yet: an empty framebuffer, which the first render allocates at its size.
+    fn empty() -> Rendered {
+        Rendered {
+            framebuffer: Framebuffer::new(0, 0),
+            stats: DrawStats::default(),
+            bad_normals: 0,
+            scratch: DrawScratch::default(),
+        }
+    }
 }
 
 /// What the shader reads besides the fragment: which shader, and the textures it needs.
@@ -150,9 +297,9 @@ pub struct Shading<'a> {
     pub height_map: Option<&'a Texture>,
 }
 
-/// One frame's scene ready to draw: the shading, the matrices, the clip-space vertices after
-/// the vertex stage (1.1) and the raster settings.
-pub struct Scene<'a> {
+/// One frame ready to draw: the shading, the matrices, the clip-space vertices after the
+/// vertex stage (1.1) and the raster settings.
+pub struct Setup<'a> {
     /// What the shader reads.
     pub shading: Shading<'a>,
     /// Model, view and projection.
@@ -165,21 +312,21 @@ pub struct Scene<'a> {
     pub settings: RasterSettings,
 }
 
-impl Scene<'_> {
+impl Setup<'_> {
     /// The triangles as the draw takes them, in file order.
     pub fn triangles(&self) -> impl Iterator<Item = [ClipVertex; 3]> + '_ {
         triangles(self.mesh, &self.vertices)
     }
 }
 
-/// The scene of one frame with the stages of `stages`: checks that the shader has what it
+/// The frame of one shader with the stages of `stages`: checks that the shader has what it
 /// needs (uvs, a texture, a height map), then runs the vertex stage.
-pub fn scene<'a, S: Stages + ?Sized>(
+pub fn setup<'a, S: Stages + ?Sized>(
     stages: &S,
     shader: Shader,
     inputs: Inputs<'a>,
     frame: &Frame,
-) -> Result<Scene<'a>> {
+) -> Result<Setup<'a>> {
     if shader.needs_uvs() {
         inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
     }
@@ -193,13 +340,9 @@ pub fn scene<'a, S: Stages + ?Sized>(
         }
         _ => None,
     };
-    let matrices = matrices_with(stages, frame);
-    let mut vertices = vertex_stage(inputs.mesh, &matrices);
-    for v in &mut vertices {
-        v.varyings.color = VERTEX_COLOR;
-    }
+    let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
-    Ok(Scene {
+    Ok(Setup {
         shading: Shading { shader, texture, height_map },
         matrices,
         mesh: inputs.mesh,
@@ -230,31 +373,6 @@ pub struct NoRecord;
 
 impl Recorder for NoRecord {}
 
-/// (6.1)–(6.4) The bumped normal at `uv` from the course's frame at unit normal `n`, and
-/// the height there.
-#[inline(always)]
-fn bumped<S: Stages + ?Sized, R: Recorder>(
-    stages: &S,
-    map: &Texture,
-    n: Vec3,
-    uv: Vec2,
-    rec: &mut R,
-) -> (Vec3, f32) {
-    let (d_u, d_v) = height_differences_seen(stages, map, uv, (KH, KN), |read, h| rec.texel(read, Some(h)));
-    let tbn = stages.tbn(n);
-    let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
-    rec.bump(tbn, d_u, d_v, n_bumped);
-    (n_bumped, height_with(stages, map, uv))
-}
-
-/// Blinn-Phong of the assignment's lights at `p` with unit normal `n` and diffuse colour `kd`.
-#[inline(always)]
-fn lit<S: Stages + ?Sized, R: Recorder>(stages: &S, p: Vec3, n: Vec3, kd: Vec3, rec: &mut R) -> Vec3 {
-    let m = material(kd);
-    rec.shading(p, n, &m);
-    blinn_phong_seen(stages, (p, n, EYE), &LIGHTS, AMBIENT, &m, |light, terms| rec.light(light, terms))
-}
-
 /// The fragment shader of the assignment: the colour of one fragment, telling `rec` the
 /// steps. `None` when the interpolated normal is zero or not finite (the render draws it
 /// black and counts it). Rendering and `tutor trace` both call this one function.
@@ -265,6 +383,7 @@ pub fn shade<S: Stages + ?Sized, R: Recorder>(
     frag: &Fragment,
     rec: &mut R,
 ) -> Option<Vec3> {
+    let scene = &COURSE;
     let n = frag.varyings.normal.normalize();
     rec.normal(frag.varyings.normal, n);
     if !n.is_finite() {
@@ -274,21 +393,23 @@ pub fn shade<S: Stages + ?Sized, R: Recorder>(
     let uv = frag.varyings.uv;
     Some(match shading.shader {
         Shader::Normal => (n + Vec3::ONE) / 2.0,
-        Shader::Phong => lit(stages, p, n, frag.varyings.color, rec),
+        Shader::Phong => scene.lit(stages, p, n, frag.varyings.color, rec),
         Shader::Texture => {
             let kd = shading
                 .texture
                 .map_or(Vec3::ZERO, |t| t.nearest_seen(stages, uv, |read| rec.texel(read, None)).truncate());
-            lit(stages, p, n, kd, rec)
+            scene.lit(stages, p, n, kd, rec)
         }
-        Shader::Bump => shading.height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv, rec).0),
+        Shader::Bump => {
+            shading.height_map.map_or(Vec3::ZERO, |map| scene.bumped_seen(stages, map, n, uv, rec).0)
+        }
         Shader::Displacement => {
             let Some(map) = shading.height_map else { return Some(Vec3::ZERO) };
-            let (n_bumped, h) = bumped(stages, map, n, uv, rec);
+            let (n_bumped, h) = scene.bumped_seen(stages, map, n, uv, rec);
             // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
-            let p_displaced = stages.displaced_point(p, n, n_bumped, KN, h);
+            let p_displaced = stages.displaced_point(p, n, n_bumped, scene.kn, h);
             rec.displaced(p, n, h, p_displaced);
-            lit(stages, p_displaced, n_bumped, frag.varyings.color, rec)
+            scene.lit(stages, p_displaced, n_bumped, frag.varyings.color, rec)
         }
     })
 }
@@ -305,13 +426,7 @@ pub fn render_with<S: Stages + ?Sized>(
     inputs: Inputs,
     frame: &Frame,
 ) -> Result<Rendered> {
-    let mut rendered = Rendered {
-        // Empty, so that `render_into` allocates it at the frame's size.
-        framebuffer: Framebuffer::new(0, 0),
-        stats: DrawStats::default(),
-        bad_normals: 0,
-        scratch: DrawScratch::default(),
-    };
+    let mut rendered = Rendered::empty();
     render_into_with(stages, shader, inputs, frame, &mut rendered)?;
     Ok(rendered)
 }
@@ -331,25 +446,90 @@ pub fn render_into_with<S: Stages + ?Sized>(
     frame: &Frame,
     target: &mut Rendered,
 ) -> Result<()> {
-    let scene = scene(stages, shader, inputs, frame)?;
+    let setup = setup(stages, shader, inputs, frame)?;
+    clear_target(frame, target);
+    let mut bad_normals = 0;
+    let fb = &mut target.framebuffer;
+    let shading = &setup.shading;
+    // The shader written out in this one closure: with it, the compiler inlines the stages into
+    // the draw loop and folds COURSE's constants into them.
+    let stats =
+        draw_with(stages, fb, &mut target.scratch, setup.triangles(), &setup.settings, |frag: &Fragment| {
+            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
+                bad_normals += 1;
+                BAD_NORMAL
+            })
+        });
+    target.stats = stats;
+    target.bad_normals = bad_normals;
+    Ok(())
+}
+
+/// One frame of `mesh` in the course's scene with a fragment shader of one's own: the course's
+/// matrices and vertex colour, the draw with `stages`, and `shade(fragment, n)` at every
+/// covered pixel with n the re-normalized normal (black where that is zero or not finite).
+pub fn render_shaded_with<S: Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut shade: impl FnMut(&Fragment, Vec3) -> Vec3,
+) -> Rendered {
+    let mut target = Rendered::empty();
+    let (_, vertices) = frame_vertices(stages, mesh, frame);
+    clear_target(frame, &mut target);
+    let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
+    let mut bad_normals = 0;
+    let tris = triangles(mesh, &vertices);
+    let fb = &mut target.framebuffer;
+    let stats = draw_with(stages, fb, &mut target.scratch, tris, &settings, |frag: &Fragment| {
+        let n = frag.varyings.normal.normalize();
+        if !n.is_finite() {
+            bad_normals += 1;
+            return Vec3::ZERO;
+        }
+        shade(frag, n)
+    });
+    target.stats = stats;
+    target.bad_normals = bad_normals;
+    target
+}
+
+/// [`render_shaded_with`] whose shader also hands back what to keep at each pixel (`None` for
+/// nothing), as [`crate::raster::draw_capture`] does.
+pub fn render_capture_with<S: Stages + ?Sized, T>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut shade: impl FnMut(&Fragment, Vec3) -> (Vec3, Option<T>),
+) -> (Rendered, PixelMap<T>) {
+    let mut kept = PixelMap::new(frame.width, frame.height);
+    let rendered = render_shaded_with(stages, mesh, frame, |frag, n| {
+        let (colour, value) = shade(frag, n);
+        kept.set(frag.x, frag.y, value);
+        colour
+    });
+    (rendered, kept)
+}
+
+/// The vertex stage of `mesh` with the course's matrices (by the projection of `stages`) and
+/// vertex colour.
+fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) -> (Matrices, Vec<ClipVertex>) {
+    let m = matrices_with(stages, frame);
+    let mut vertices = vertex_stage(mesh, &m);
+    for v in &mut vertices {
+        v.varyings.color = COURSE.material.kd;
+    }
+    (m, vertices)
+}
+
+/// The target's framebuffer cleared, or allocated anew at the frame's size.
+fn clear_target(frame: &Frame, target: &mut Rendered) {
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
         fb.clear();
     } else {
         *fb = Framebuffer::new(frame.width, frame.height);
     }
-    let mut bad_normals = 0;
-    let shading = &scene.shading;
-    let stats =
-        draw_with(stages, fb, &mut target.scratch, scene.triangles(), &scene.settings, |frag: &Fragment| {
-            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
-                bad_normals += 1;
-                Vec3::ZERO
-            })
-        });
-    target.stats = stats;
-    target.bad_normals = bad_normals;
-    Ok(())
 }
 
 fn missing(what: &str, flag: &str) -> TutorError {

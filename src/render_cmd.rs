@@ -89,6 +89,7 @@ impl RenderFlags {
                 Interp::Correct => Interpolation::PerspectiveCorrect,
                 Interp::Naive => Interpolation::Naive,
             },
+            fit: None,
         }
     }
 

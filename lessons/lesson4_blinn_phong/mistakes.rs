@@ -242,29 +242,18 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     use crate::lesson::{Figure, Number, Picture};
 
     let wrong = |mistake: Mistake, s: super::scene::Surface| -> Vec3 {
-        let lights = &scene.lights;
-        lights
-            .iter()
-            .map(|l| mistake.terms(s.p, s.n, scene.eye, l, scene.ambient, &scene.material).sum())
-            .sum()
-    };
-    let not_renormalized = |s: super::scene::Surface| -> Vec3 {
-        let lights = &scene.lights;
+        let lights = &scene.course.lights;
         lights
             .iter()
             .map(|l| {
-                crate::shading::blinn_phong_terms(
-                    &Reference,
-                    s.p,
-                    s.n_interpolated,
-                    scene.eye,
-                    l,
-                    scene.ambient,
-                    &scene.material,
-                )
-                .sum()
+                mistake
+                    .terms(s.p, s.n, scene.course.eye, l, scene.course.ambient, &scene.course.material)
+                    .sum()
             })
             .sum()
+    };
+    let not_renormalized = |s: super::scene::Surface| -> Vec3 {
+        scene.course.blinn_phong(&Reference, s.p, s.n_interpolated, scene.course.material.kd)
     };
     let correct = Values::of(g, |s| scene.shade(s));
     let mut list = vec![Panel::rgb(&correct.image(1.0), "correct: (4.1)–(4.4) as written")];
