@@ -1,7 +1,7 @@
 //! Raw buffers as NumPy `.npy` files (through the `npyz` crate), so a learner can load what the
 //! rasterizer computed with `numpy.load` and check it against their own numbers.
 //!
-//! Types are written little-endian (`<f4`, `<i4`) whatever the machine, as CONVENTIONS.md says.
+//! Types are written little-endian (`<f4`, `<i4`) whatever the machine, so `numpy.load` reads them the same everywhere.
 
 use npyz::WriterBuilder;
 

@@ -1,11 +1,11 @@
-//! `tutor raster SCENE.json --out DIR`: rasterizes clip-space triangles (CONVENTIONS.md,
-//! "Clip-space scene files") with the shared rasterizer and writes the raw buffers as `.npy`
+//! `tutor raster SCENE.json --out DIR`: rasterizes clip-space triangles (the format:
+//! the README's "Your own triangles: the clip-space scene format") with the shared rasterizer and writes the raw buffers as `.npy`
 //! (row 0 at the top) and annotated debug images, so a learner can check the rasterizer's
 //! numbers against their own.
 //!
 //! Uncovered pixels hold: `count` 0, `id` −1, `depth` 1.0 (the far plane, as a cleared depth
 //! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Only the near
-//! plane clips (CONVENTIONS.md), so geometry beyond the far plane is drawn with depth > 1.
+//! plane clips (the README's "Conventions"), so geometry beyond the far plane is drawn with depth > 1.
 
 use crate::stages::Reference;
 use std::path::{Path, PathBuf};

@@ -1,4 +1,4 @@
-//! Clip-space scene files (CONVENTIONS.md): triangles given directly in clip space, read by
+//! Clip-space scene files (the README's "Your own triangles: the clip-space scene format"): triangles given directly in clip space, read by
 //! `tutor raster` and lesson 2's `--scene`.
 
 use std::path::{Path, PathBuf};
