@@ -3,7 +3,7 @@
 //! it their functions: in the tutor, a command with `--mine` builds the learner's program and
 //! passes the command on to it (see [`crate::delegate`]); in a learner program it runs here.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Duration;
 
@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 
 use crate::learner::Functions;
 use crate::lesson::Outcome;
-use crate::lesson::{Lesson, RunContext};
+use crate::lesson::{self, Lesson, RunContext};
 use crate::practice::{Report, State, Verdict};
 use crate::render_cmd;
 use crate::stages::Reference;
@@ -38,7 +38,8 @@ enum Command {
     Run {
         /// A lesson by id, number or name (`lesson3`, `3`, `interpolation`), or `all`.
         lesson: String,
-        /// Output folder [default: out/<lesson>]; with `all`, each lesson gets DIR/<lesson>.
+        /// Output folder [default: out/<lesson>]; with `all`, each lesson gets DIR/<lesson> and
+        /// DIR/index.html lists them [default DIR: out].
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Your own model (OBJ) instead of the lesson's.
@@ -50,7 +51,8 @@ enum Command {
         /// Your own height map (lessons 6 and 7) instead of the lesson's.
         #[arg(long, value_name = "IMG")]
         height_map: Option<PathBuf>,
-        /// Your own clip-space triangles (lesson 2; the format is in CONVENTIONS.md).
+        /// Your own clip-space triangles (lesson 2; the format: the README's section "Your own
+        /// triangles: the clip-space scene format").
         #[arg(long, value_name = "FILE")]
         scene: Option<PathBuf>,
         /// Image size of the renders, e.g. 640x480 (each side 1 to 8192).
@@ -85,8 +87,8 @@ enum Command {
     /// One pixel's story: every stage of the frame `render` draws with the same flags, at
     /// pixel X (column) Y (row, 0 at the top), with its formula tag and numbers.
     Trace(crate::trace_cmd::TraceArgs),
-    /// Rasterize your own clip-space triangles (JSON, see CONVENTIONS.md) into .npy buffers and
-    /// annotated images.
+    /// Rasterize your own clip-space triangles (JSON; the format: the README's section "Your own
+    /// triangles: the clip-space scene format") into .npy buffers and annotated images.
     Raster {
         /// The scene file.
         scene: PathBuf,
@@ -131,6 +133,35 @@ fn selection(key: &str) -> anyhow::Result<Vec<&'static dyn Lesson>> {
     }
 }
 
+/// Refuses an input that the one lesson chosen does not read, rather than ignore it.
+fn refuse_unread(chosen: &[&'static dyn Lesson], ctx: &RunContext) -> anyhow::Result<()> {
+    if let [l] = chosen {
+        if let Some(&input) = ctx.unread_by(*l).first() {
+            anyhow::bail!(lesson::unread_message(*l, input));
+        }
+    }
+    Ok(())
+}
+
+/// The folder `tutor run all` writes the lessons' folders and the contents into.
+fn course_dir(out: &Option<PathBuf>) -> PathBuf {
+    out.clone().unwrap_or_else(|| PathBuf::from("out"))
+}
+
+/// Whether `dir`'s parent holds the course's contents, so the page links back to it.
+fn in_course(dir: &Path) -> bool {
+    let contents = dir.parent().map(|p| p.join("index.html"));
+    let page = contents.and_then(|c| std::fs::read_to_string(c).ok()).unwrap_or_default();
+    report::page::meta(&page, report::page::PAGE_META).as_deref() == Some(report::CONTENTS_ID)
+}
+
+/// Writes the course's contents for `tutor run all` and says where it is.
+fn contents(dir: &Path) -> anyhow::Result<()> {
+    let page = report::write_contents(dir)?;
+    say!("The course's contents, linking every lesson: {}", page.display());
+    Ok(())
+}
+
 fn run(
     key: &str,
     out: Option<PathBuf>,
@@ -138,26 +169,61 @@ fn run(
     mine: Option<(Functions, Duration)>,
 ) -> anyhow::Result<()> {
     let chosen = selection(key)?;
+    refuse_unread(&chosen, &ctx)?;
     let many = chosen.len() > 1;
-    for l in chosen {
-        let name = if mine.is_some() { format!("{}-mine", l.id()) } else { l.id().to_string() };
-        let dir = match &out {
-            Some(d) if many => d.join(&name),
-            Some(d) => d.clone(),
-            None => PathBuf::from("out").join(&name),
-        };
+    let pages: Vec<(PathBuf, String)> = chosen
+        .iter()
+        .map(|l| {
+            let name = if mine.is_some() { format!("{}-mine", l.id()) } else { l.id().to_string() };
+            let dir = match &out {
+                Some(d) if many => d.join(&name),
+                Some(d) => d.clone(),
+                None => PathBuf::from("out").join(&name),
+            };
+            (dir, name)
+        })
+        .collect();
+    // Every page's folder is claimed before anything is written: one lesson's page never
+    // overwrites another's, nor the contents.
+    for (dir, id) in &pages {
+        report::claim(&dir.join("index.html"), id)?;
+    }
+    if many {
+        report::claim(&course_dir(&out).join("index.html"), report::CONTENTS_ID)?;
+        report::write_contents(&course_dir(&out))?;
+    }
+    let result = run_each(&chosen, pages, &ctx, mine, many);
+    if many {
+        contents(&course_dir(&out))?;
+    }
+    result
+}
+
+fn run_each(
+    chosen: &[&'static dyn Lesson],
+    pages: Vec<(PathBuf, String)>,
+    ctx: &RunContext,
+    mine: Option<(Functions, Duration)>,
+    many: bool,
+) -> anyhow::Result<()> {
+    for (&l, (dir, id)) in chosen.iter().zip(pages) {
         if mine.is_some() {
             say!("{}", report::explanation_text_with(l, &learn_cmd::MINE_LOOK_FOR.map(String::from)));
         } else {
             say!("{}", report::explanation_text(l));
         }
+        for input in ctx.unread_by(l) {
+            say!("{}\n", lesson::unread_note(l, input));
+        }
+        let ctx = ctx.for_lesson(l);
         let started = std::time::Instant::now();
         let result = match mine {
             Some((functions, limit)) => learn_cmd::run_mine(l, functions, &ctx, limit),
             None => l.run(&ctx),
         }
         .with_context(|| format!("{} could not run", l.id()))?;
-        let written = report::write_lesson(&dir, l, &result)?;
+        let info = report::PageInfo { id, in_course: many || in_course(&dir) };
+        let written = report::write_lesson_as(&dir, l, &result, &info)?;
         say!("{}", report::run_text(&result, &written));
         say!(
             "{} done in {:.2} s; open {}\n",
@@ -266,7 +332,17 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
             if asked && yours.is_none() {
                 let many = lesson == "all";
                 selection(&lesson).and_then(|ls| {
-                    delegate::lessons(&ls, &delegate::LessonCommand::Run { out, many, ctx }, limit)
+                    refuse_unread(&ls, &ctx)?;
+                    let course = course_dir(&out);
+                    if many {
+                        report::write_contents(&course)?;
+                    }
+                    let passed =
+                        delegate::lessons(&ls, &delegate::LessonCommand::Run { out, many, ctx }, limit);
+                    if many {
+                        contents(&course)?;
+                    }
+                    passed
                 })
             } else {
                 run(&lesson, out, ctx, mine(asked)).map(|_| true)

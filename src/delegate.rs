@@ -43,6 +43,8 @@ impl LessonCommand {
                     None => PathBuf::from("out").join(format!("{id}-mine")),
                 };
                 a.extend(["--out".into(), dir.into_os_string()]);
+                // With `all`, a lesson gets only the inputs it reads (the tutor has said so).
+                let ctx = if *many { ctx.for_lesson(lesson) } else { ctx.clone() };
                 let paths = [
                     ("--model", &ctx.model),
                     ("--texture", &ctx.texture),
@@ -102,6 +104,11 @@ pub fn lessons(
             println!("{}\n", learn_cmd::not_compiling_text(l, &failure));
             continue;
         };
+        if let LessonCommand::Run { ctx, many: true, .. } = command {
+            for input in ctx.unread_by(l) {
+                println!("{}", crate::lesson::unread_note(l, input));
+            }
+        }
         let ended = runner::run(program, &command.args(l, limit), limit, &[])?;
         if !matches!(ended, Ended::Exited(_)) {
             let file = runner::learner_file(n);

@@ -172,6 +172,108 @@ impl RunContext {
     }
 }
 
+/// A file a run can be given instead of the lesson's own: the flags of `tutor run`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// `--model`.
+    Model,
+    /// `--texture`.
+    Texture,
+    /// `--height-map`.
+    HeightMap,
+    /// `--scene`.
+    Scene,
+}
+
+impl Input {
+    /// Every input, in the order `tutor run --help` lists them.
+    pub const ALL: [Input; 4] = [Input::Model, Input::Texture, Input::HeightMap, Input::Scene];
+
+    /// The flag that gives it.
+    pub fn flag(self) -> &'static str {
+        match self {
+            Input::Model => "--model",
+            Input::Texture => "--texture",
+            Input::HeightMap => "--height-map",
+            Input::Scene => "--scene",
+        }
+    }
+
+    /// Where it sits in a run's context.
+    fn slot(self, ctx: &mut RunContext) -> &mut Option<PathBuf> {
+        match self {
+            Input::Model => &mut ctx.model,
+            Input::Texture => &mut ctx.texture,
+            Input::HeightMap => &mut ctx.height_map,
+            Input::Scene => &mut ctx.scene,
+        }
+    }
+}
+
+impl RunContext {
+    /// The inputs given here that `lesson` does not read (it would run without them).
+    pub fn unread_by(&self, lesson: &dyn Lesson) -> Vec<Input> {
+        let mut ctx = self.clone();
+        Input::ALL
+            .into_iter()
+            .filter(|i| i.slot(&mut ctx).is_some() && !lesson.inputs().contains(i))
+            .collect()
+    }
+
+    /// This context without the inputs `lesson` does not read.
+    pub fn for_lesson(&self, lesson: &dyn Lesson) -> RunContext {
+        let mut ctx = self.clone();
+        for i in self.unread_by(lesson) {
+            *i.slot(&mut ctx) = None;
+        }
+        ctx
+    }
+}
+
+/// "a, b and c".
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+/// The one-line error for `input` given to `lesson` alone, which does not read it: what it
+/// reads instead and which lessons use the flag.
+pub fn unread_message(lesson: &dyn Lesson, input: Input) -> String {
+    let reads: Vec<String> =
+        lesson.inputs().iter().map(|i| i.flag().to_string()).chain(["--size".to_string()]).collect();
+    let users: Vec<String> = crate::lessons::all()
+        .iter()
+        .filter(|l| l.inputs().contains(&input))
+        .map(|l| l.number().to_string())
+        .collect();
+    format!(
+        "{} does not use {flag} (it reads only {}); leave {flag} out, or give it to a lesson that uses it: {}",
+        lesson.id(),
+        and_list(&reads),
+        and_list(&users),
+        flag = input.flag()
+    )
+}
+
+/// The note `tutor run all` prints for a lesson that runs without `input`.
+pub fn unread_note(lesson: &dyn Lesson, input: Input) -> String {
+    format!("note: {} does not use {}; it runs with its own input", lesson.id(), input.flag())
+}
+
+/// The first sentence of `text`, cut at its first colon: "Bump mapping makes a smooth surface
+/// look rough without moving it."
+pub fn first_clause(text: &str) -> String {
+    let end = text.find(". ").map_or(text.len(), |e| e + 1);
+    let sentence = text[..end].trim();
+    match sentence.find(": ") {
+        Some(colon) => format!("{}.", &sentence[..colon]),
+        None => sentence.to_string(),
+    }
+}
+
 /// The tutor's own assets: `$TUTOR_ASSETS`, or `assets/` in the source tree.
 pub fn assets_dir() -> PathBuf {
     std::env::var_os("TUTOR_ASSETS")
@@ -264,6 +366,18 @@ pub trait Lesson: Sync {
     fn checkpoints(&self) -> Vec<Checkpoint>;
     /// The functions a learner writes for this stage, their checks and the stage's picture.
     fn exercise(&self) -> crate::practice::Exercise;
+
+    /// The inputs its run reads; `tutor run` refuses the others for this lesson alone rather
+    /// than ignore them (and, for `all`, says which lessons run without them).
+    fn inputs(&self) -> &'static [Input] {
+        &Input::ALL
+    }
+
+    /// The lesson in one line, for the course's contents: by default its summary's first
+    /// sentence, up to a colon.
+    fn in_one_line(&self) -> String {
+        first_clause(self.explanation().summary)
+    }
 
     /// The lesson's number (from its id).
     fn number(&self) -> u32 {

@@ -101,6 +101,12 @@ impl Lesson for Transforms {
     fn title(&self) -> &'static str {
         "MVP transforms and the viewport matrix"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model]
+    }
+    fn in_one_line(&self) -> String {
+        "Every point goes through one chain of 4×4 matrices (model, view, projection), then the viewport matrix onto the pixels.".into()
+    }
     fn explanation(&self) -> Explanation {
         Explanation {
             summary: "A mesh is a list of points in its own model space. To photograph it, every point goes through \

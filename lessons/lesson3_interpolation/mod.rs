@@ -92,6 +92,12 @@ impl Lesson for InterpolationLesson {
     fn title(&self) -> &'static str {
         "Naive versus perspective-correct interpolation"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model, crate::lesson::Input::Texture]
+    }
+    fn in_one_line(&self) -> String {
+        "Screen-space barycentrics are the wrong weights for a triangle seen in perspective; dividing by w makes them right.".into()
+    }
     fn explanation(&self) -> Explanation {
         EXPLANATION
     }

@@ -118,6 +118,9 @@ impl Lesson for BlinnPhong {
     fn title(&self) -> &'static str {
         "The Blinn-Phong terms"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model]
+    }
     fn explanation(&self) -> Explanation {
         EXPLANATION
     }

@@ -104,6 +104,9 @@ impl Lesson for TextureMapping {
     fn title(&self) -> &'static str {
         "Texture mapping"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model, crate::lesson::Input::Texture]
+    }
     fn explanation(&self) -> Explanation {
         EXPLANATION
     }

@@ -104,6 +104,9 @@ impl Lesson for Displacement {
     fn title(&self) -> &'static str {
         "Displacement mapping"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model, crate::lesson::Input::HeightMap]
+    }
     fn explanation(&self) -> Explanation {
         Explanation { summary: SUMMARY, steps: STEPS, formulas: FORMULAS, look_for: LOOK_FOR }
     }

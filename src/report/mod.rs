@@ -1,12 +1,21 @@
 //! Writing a lesson's output: its images and a self-contained `index.html` that puts the
-//! explanation, the numbered formulas (MathML) and every image with its caption together.
-//! Files are written to a temporary name and renamed, so a failed run leaves no partial file.
+//! explanation, the numbered formulas (MathML) and every image with its caption together
+//! (`page.rs`, with `math.rs` for the formulas), the course's contents beside the lessons'
+//! folders (`contents.rs`), and the same text for the terminal. Files are written to a
+//! temporary name and renamed, so a failed run leaves no partial file.
+
+pub mod contents;
+pub mod math;
+pub mod page;
+
+pub use contents::{claim, write_contents, CONTENTS_ID};
+pub use page::{lesson_page, lesson_page_with, PageInfo};
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Result, TutorError};
-use crate::lesson::{Explanation, Figure, Lesson, LessonRun, Picture};
+use crate::lesson::{Lesson, LessonRun, Picture};
 
 /// Writes `bytes` to `path` through a temporary file in the same folder.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -48,9 +57,23 @@ pub fn prepare_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Writes every figure and `index.html` into `dir`; returns the paths written.
+/// Writes every figure and `index.html` (the page `lesson.id()`) into `dir`; returns the
+/// paths written.
 pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<Vec<PathBuf>> {
+    write_lesson_as(dir, lesson, run, &PageInfo { id: lesson.id().to_string(), in_course: false })
+}
+
+/// [`write_lesson`] for the page `info`. Fails, before writing anything, when
+/// `dir/index.html` is another page of the tutor's (see [`contents::claim`]).
+pub fn write_lesson_as(
+    dir: &Path,
+    lesson: &dyn Lesson,
+    run: &LessonRun,
+    info: &PageInfo,
+) -> Result<Vec<PathBuf>> {
     prepare_dir(dir)?;
+    let page = dir.join("index.html");
+    contents::claim(&page, &info.id)?;
     let mut written = Vec::new();
     for figure in &run.figures {
         let path = dir.join(&figure.file);
@@ -61,8 +84,7 @@ pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<
         write_atomic(&path, &bytes)?;
         written.push(path);
     }
-    let page = dir.join("index.html");
-    write_atomic(&page, lesson_page(lesson, run).as_bytes())?;
+    write_atomic(&page, lesson_page_with(lesson, run, info).as_bytes())?;
     written.push(page);
     Ok(written)
 }
@@ -70,106 +92,6 @@ pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<
 /// Escapes text for HTML.
 pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
-}
-
-/// A formula as MathML, falling back to its plain text when the LaTeX does not convert.
-fn mathml(tex: &str, text: &str) -> String {
-    latex2mathml::latex_to_mathml(tex, latex2mathml::DisplayStyle::Block)
-        .unwrap_or_else(|_| format!("<code>{}</code>", escape(text)))
-}
-
-const STYLE: &str = "body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;\
-background:#fbfbfa;color:#222;line-height:1.5}h1{margin-bottom:.2em}.formula{display:flex;align-items:center;\
-gap:1.5em;margin:.4em 0}.tag{font-weight:bold;min-width:3.5em;color:#555}.meaning{color:#444}figure{margin:2em 0;\
-border-top:1px solid #ddd;padding-top:1em}figure img{max-width:100%;image-rendering:pixelated;border:1px solid #ccc}\
-figcaption{margin-top:.5em}table{border-collapse:collapse}td,th{padding:.15em .8em;border-bottom:1px solid #e4e4e4;\
-text-align:left}pre{background:#f0f0ee;padding:.8em;overflow-x:auto}.tags{color:#666;font-size:.9em}";
-
-/// The HTML page of a lesson run.
-pub fn lesson_page(lesson: &dyn Lesson, run: &LessonRun) -> String {
-    let ex: Explanation = lesson.explanation();
-    let mut h = String::new();
-    let _ = write!(
-        h,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}: {title}</title>\
-         <style>{STYLE}</style></head><body>\n<h1>Lesson {n}: {title}</h1>\n<p>{summary}</p>\n",
-        id = lesson.id(),
-        n = lesson.number(),
-        title = escape(lesson.title()),
-        summary = escape(ex.summary)
-    );
-    h.push_str("<h2>Formulas</h2>\n");
-    for f in ex.formulas {
-        let _ = writeln!(
-            h,
-            "<div class=\"formula\" id=\"eq{tag}\"><span class=\"tag\">({tag})</span>{m}<span class=\"meaning\">{meaning}</span></div>",
-            tag = f.tag,
-            m = mathml(f.tex, f.text),
-            meaning = escape(f.meaning)
-        );
-    }
-    h.push_str("<h2>Steps</h2>\n<ol>\n");
-    for s in ex.steps {
-        let _ = writeln!(h, "<li>{}</li>", escape(s));
-    }
-    h.push_str("</ol>\n<h2>What to look at</h2>\n<ul>\n");
-    for s in look_for(lesson, &run.look_for) {
-        let _ = writeln!(h, "<li>{}</li>", escape(&s));
-    }
-    h.push_str("</ul>\n");
-    let exercise = lesson.exercise();
-    let _ = writeln!(
-        h,
-        "<h2>Write it yourself</h2>\n<p>In <code>{}</code>; <code>tutor check {} --mine</code> checks it, <code>tutor run {} --mine</code> draws it.</p>\n<ul>",
-        escape(exercise.file),
-        lesson.id(),
-        lesson.id()
-    );
-    for t in exercise.tasks {
-        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), escape(t.what));
-    }
-    h.push_str("</ul>\n");
-    if !run.numbers.is_empty() {
-        h.push_str("<h2>Key numbers</h2>\n<table>\n");
-        for n in &run.numbers {
-            let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", escape(&n.name), escape(&n.value));
-        }
-        h.push_str("</table>\n");
-    }
-    for b in &run.blocks {
-        let _ = writeln!(h, "<h3>{}</h3>\n<pre>{}</pre>", escape(&b.title), escape(&b.body));
-    }
-    h.push_str("<h2>Pictures</h2>\n");
-    for (k, fig) in run.figures.iter().enumerate() {
-        h.push_str(&figure_html(k + 1, fig));
-    }
-    h.push_str("</body></html>\n");
-    h
-}
-
-fn figure_html(k: usize, fig: &Figure) -> String {
-    let mut h = String::new();
-    let _ = write!(
-        h,
-        "<figure id=\"fig{k}\"><h3>Figure {k}. {title}</h3><img src=\"{file}\" alt=\"{title}\">\
-         <figcaption>{caption}",
-        file = escape(&fig.file),
-        title = escape(&fig.title),
-        caption = escape(&fig.caption)
-    );
-    if !fig.tags.is_empty() {
-        let tags: Vec<String> = fig.tags.iter().map(|t| format!("<a href=\"#eq{t}\">({t})</a>")).collect();
-        let _ = write!(h, "<div class=\"tags\">Shows {}</div>", tags.join(", "));
-    }
-    if !fig.numbers.is_empty() {
-        h.push_str("<table>");
-        for n in &fig.numbers {
-            let _ = write!(h, "<tr><td>{}</td><td>{}</td></tr>", escape(&n.name), escape(&n.value));
-        }
-        h.push_str("</table>");
-    }
-    h.push_str("</figcaption></figure>\n");
-    h
 }
 
 /// The run's own list of what to look at, or else the lesson's.
