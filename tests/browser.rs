@@ -1,0 +1,82 @@
+//! The pages in a browser: `tutor run all --out DIR`, then `tests/browser/check.mjs` opens the
+//! contents and every lesson's page in headless Chromium at 1200 and 800 px wide and checks
+//! that every image loads, nothing overflows sideways, no formula failed to convert or shows
+//! an ASCII minus, no text is squeezed into a narrow column and no image is shrunk with
+//! `image-rendering: pixelated`; it saves a full-page screenshot of each page at each width.
+//!
+//! Ignored by default: it needs Chromium (Debian's `chromium`) and playwright-core
+//! (`npm ci` in `tests/browser`). `.ci/run` installs both and runs it; without them it says
+//! what is missing and passes, except under CI (`CI=true`), where it fails.
+//!
+//! Run it by hand: `cargo test --test browser -- --ignored`; the screenshots are in
+//! `target/tmp/browser/screenshots` (or `$TUTOR_SCREENSHOTS`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// What is missing to run the check, if anything.
+fn missing(chromium: &Path, browser_dir: &Path) -> Option<String> {
+    if !chromium.is_file() {
+        return Some(format!(
+            "no Chromium at {} (apt-get install chromium, or set CHROMIUM)",
+            chromium.display()
+        ));
+    }
+    if Command::new("node").arg("--version").output().map(|o| !o.status.success()).unwrap_or(true) {
+        return Some("no `node` on PATH (apt-get install nodejs npm)".into());
+    }
+    if !browser_dir.join("node_modules/playwright-core/package.json").is_file() {
+        return Some(format!("playwright-core is not installed: run `npm ci` in {}", browser_dir.display()));
+    }
+    None
+}
+
+#[test]
+#[ignore = "needs Chromium and `npm ci` in tests/browser; .ci/run runs it"]
+fn every_page_loads_its_images_and_fits_1200_and_800_px_in_chromium() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let browser_dir = root.join("tests/browser");
+    let chromium = PathBuf::from(std::env::var_os("CHROMIUM").unwrap_or_else(|| "/usr/bin/chromium".into()));
+    if let Some(what) = missing(&chromium, &browser_dir) {
+        assert!(std::env::var_os("CI").is_none(), "the browser test cannot run in CI: {what}");
+        eprintln!("skipped: {what}");
+        return;
+    }
+    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("browser");
+    let pages = tmp.join("pages");
+    let shots =
+        std::env::var_os("TUTOR_SCREENSHOTS").map(PathBuf::from).unwrap_or_else(|| tmp.join("screenshots"));
+    let _ = std::fs::remove_dir_all(&pages);
+    let _ = std::fs::remove_dir_all(&shots);
+
+    let run = Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .args(["run", "all", "--out"])
+        .arg(&pages)
+        .output()
+        .expect("tutor runs");
+    assert!(run.status.success(), "tutor run all failed: {}", String::from_utf8_lossy(&run.stderr));
+    let lessons = tutor::lessons::all();
+    for l in &lessons {
+        assert!(pages.join(l.id()).join("index.html").is_file(), "{} has no page", l.id());
+    }
+
+    let check = Command::new("node")
+        .arg(browser_dir.join("check.mjs"))
+        .arg(&pages)
+        .arg(&shots)
+        .env("CHROMIUM", &chromium)
+        .output()
+        .expect("node runs");
+    let report = String::from_utf8_lossy(&check.stdout);
+    println!("{report}");
+    assert!(check.status.success(), "{report}\n{}", String::from_utf8_lossy(&check.stderr));
+    // The contents and every lesson, each at both widths.
+    let pages_checked = 2 * (lessons.len() + 1);
+    assert!(report.contains(&format!("\n{pages_checked} passed, 0 failed")), "{report}");
+    for width in [1200, 800] {
+        for name in std::iter::once("contents").chain(lessons.iter().map(|l| l.id())) {
+            let shot = shots.join(format!("{name}-{width}.png"));
+            assert!(shot.is_file(), "no screenshot {}", shot.display());
+        }
+    }
+}
