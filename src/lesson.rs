@@ -68,7 +68,8 @@ pub struct Figure {
     pub title: String,
     /// What it shows and what to look at.
     pub caption: String,
-    /// Tags of the formulas it shows.
+    /// Tags of the formulas it shows, the one it illustrates most first: the page places the
+    /// figure right after the first of them that is one of the lesson's formulas.
     pub tags: Vec<&'static str>,
     /// Its key numbers.
     pub numbers: Vec<Number>,

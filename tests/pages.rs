@@ -70,6 +70,7 @@ impl Lesson for Sample {
                 figure("sample_b.png", &["9.1"], 120),
                 figure("sample_c.png", &["9.2"], 600),
                 figure("sample_d.png", &["3.2"], 600),
+                figure("sample_e.png", &[], 600),
             ],
             numbers: vec![Number::new("answer", 42)],
             blocks: vec![
@@ -97,7 +98,7 @@ fn at(page: &str, needle: &str) -> usize {
 }
 
 #[test]
-fn a_figure_sits_after_the_formula_of_its_first_tag() {
+fn a_figure_sits_after_the_formula_of_its_first_tag_and_one_without_tags_at_the_top() {
     let page = sample_page();
     let (eq1, eq2, eq3) = (at(&page, "id=\"eq9.1\""), at(&page, "id=\"eq9.2\""), at(&page, "id=\"eq9.3\""));
     // Figure 1's first tag is 9.3: after the last formula, though it also shows 9.1.
@@ -107,6 +108,14 @@ fn a_figure_sits_after_the_formula_of_its_first_tag() {
     // A tag of another lesson places nothing: figure 4 is under "More pictures", last.
     assert!(at(&page, "<figure id=\"fig4\"") > at(&page, "id=\"more\""));
     assert!(at(&page, "id=\"more\"") > at(&page, "<figure id=\"fig1\""));
+    // Without tags it pictures the whole stage (the learner's comparison): at the top, with
+    // the list of what to look at, before the steps.
+    let top = at(&page, "id=\"overview\"");
+    assert!(
+        top < at(&page, "<figure id=\"fig5\"") && at(&page, "<figure id=\"fig5\"") < at(&page, "id=\"look\"")
+    );
+    assert!(at(&page, "id=\"look\"") < at(&page, "id=\"steps\""));
+    assert!(page.contains("Figure 5. Picture sample_e.png</a> <span class=\"where\">at the top</span>"));
     // The contents lists the figures in their own order, saying where each is.
     assert!(page.contains("Figure 1. Picture sample_a.png</a> <span class=\"where\">after (9.3)</span>"));
     assert!(
@@ -126,8 +135,9 @@ fn what_to_look_at_in_a_figure_is_shown_beside_it_and_the_rest_in_the_list() {
             && page[fig3..].contains("the thing to see in figure 3.")
     );
     let list = at(&page, "id=\"look\"");
-    assert!(page[list..].contains("<li>Something about the whole run.</li>"));
-    assert!(!page[list..].contains("the thing to see in figure 2"), "shown once, beside its figure");
+    let list = &page[list..list + page[list..].find("</ul>").unwrap()];
+    assert!(list.contains("<li>Something about the whole run.</li>"), "{list}");
+    assert!(!list.contains("the thing to see in figure 2"), "shown once, beside its figure: {list}");
 }
 
 #[test]
@@ -139,19 +149,20 @@ fn a_block_sits_after_the_formula_its_title_names_last() {
 }
 
 #[test]
-fn small_images_are_shown_at_twice_their_size_sharp_and_wide_ones_scale_smoothly() {
+fn images_are_shown_at_most_at_their_own_size_and_scale_down_smoothly() {
     let page = sample_page();
-    assert!(page.contains(
-        "<img src=\"sample_b.png\" alt=\"Picture sample_b.png\" width=\"240\" height=\"80\" class=\"zoom\">"
-    ));
-    assert!(
-        page.contains("<img src=\"sample_a.png\" alt=\"Picture sample_a.png\" width=\"900\" height=\"40\">")
-    );
-    // `pixelated` only for the zoomed class; images are never scaled up otherwise.
+    for (file, w) in [("sample_a.png", 900), ("sample_b.png", 120)] {
+        let img = format!("<img src=\"{file}\" alt=\"Picture {file}\" width=\"{w}\" height=\"40\">");
+        assert!(page.contains(&img), "{img}");
+        assert!(
+            page.contains(&format!("<a href=\"{file}\">{file}</a>, {w} × 40 pixels")),
+            "the full size is a click away"
+        );
+    }
+    // Scaled down to the window, never up, never with sharp (pixelated) resampling.
     let css = report::page::STYLE;
-    assert_eq!(css.matches("pixelated").count(), 1, "{css}");
-    assert!(css.contains(".pic img.zoom{max-width:none;image-rendering:pixelated}"));
-    assert!(css.contains(".pic img{display:block;max-width:100%;height:auto;"));
+    assert!(!css.contains("pixelated"), "{css}");
+    assert!(css.contains(".pic img{display:block;max-width:100%;height:auto;"), "{css}");
 }
 
 #[test]

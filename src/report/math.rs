@@ -87,6 +87,67 @@ fn fixed_brackets(mathml: &str) -> String {
     out
 }
 
+/// Marks a minus (or ±) sign that follows another operator or opens a group as a prefix operator, as
+/// TeX does: `(−dU, −dV, 1)` reads as negation, not as `( − dU` with a binary operator's
+/// spaces. MathML infers that only for the first child of a row, and latex2mathml's rows are flat.
+fn unary_minus(mathml: &str) -> String {
+    ["\u{2212}", "±"].into_iter().fold(mathml.to_string(), |m, sign| prefix_after_operators(&m, sign))
+}
+
+/// [`unary_minus`] for one sign.
+fn prefix_after_operators(mathml: &str, sign: &str) -> String {
+    let (infix, prefix) = (format!("<mo>{sign}</mo>"), format!("<mo form=\"prefix\">{sign}</mo>"));
+    let mut out = String::with_capacity(mathml.len() + 64);
+    let mut rest = mathml;
+    while let Some(at) = rest.find(&infix) {
+        out.push_str(&rest[..at]);
+        let before = out.trim_end();
+        // After an operator, but not after a closing bracket: `(a)−b` is binary.
+        let follows_operator = before.strip_suffix("</mo>").is_some_and(|b| {
+            let op = &b[b.rfind('>').map_or(0, |g| g + 1)..];
+            !matches!(op, ")" | "]" | "}" | "|" | "⌋" | "⌉" | "∥" | "′")
+        });
+        let opens_group = before.ends_with('>') && !before.ends_with("/>") && {
+            let tag_start = before.rfind('<').unwrap_or(0);
+            !before[tag_start..].starts_with("</")
+        };
+        out.push_str(if follows_operator || opens_group { &prefix } else { &infix });
+        rest = &rest[at + infix.len()..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Writes a prime as the glyph beside its base, not as a superscript of it: ′ already sits
+/// high, so latex2mathml's `<msup><mi>p</mi><mo>′</mo></msup>` draws it raised twice.
+fn level_primes(mathml: &str) -> String {
+    let mut out = mathml.to_string();
+    for prime in ["′", "″"] {
+        let tail = format!("<mo>{prime}</mo></msup>");
+        while let Some(end) = out.find(&tail) {
+            // The <msup> this prime closes: the nearest one before it with its own nested ones closed.
+            let mut depth = 0;
+            let mut at = end;
+            let open = loop {
+                let Some(tag) = out[..at].rfind("msup>") else { break None };
+                let start = out[..tag].rfind('<').unwrap_or(tag);
+                if out[start..].starts_with("</") {
+                    depth += 1;
+                } else if depth == 0 {
+                    break Some(start);
+                } else {
+                    depth -= 1;
+                }
+                at = start;
+            };
+            let Some(open) = open else { break };
+            let inner = out[open + "<msup>".len()..end].to_string();
+            out.replace_range(open..end + tail.len(), &format!("<mrow>{inner}<mo>{prime}</mo></mrow>"));
+        }
+    }
+    out
+}
+
 /// One part as display MathML, or `None` when latex2mathml cannot convert it (it fails, or
 /// writes its "PARSE ERROR" text into the result).
 fn part_mathml(tex: &str) -> Option<String> {
@@ -94,7 +155,7 @@ fn part_mathml(tex: &str) -> Option<String> {
     if m.contains("PARSE ERROR") || m.contains("<merror") {
         return None;
     }
-    Some(fixed_brackets(&true_minus(&m)))
+    Some(level_primes(&fixed_brackets(&unary_minus(&true_minus(&m)))))
 }
 
 /// The formula as HTML: its parts as MathML in a wrapping row, each part scrolling sideways
@@ -142,6 +203,23 @@ mod tests {
         assert_eq!(
             out,
             "<math><mo>\u{2212}</mo><mn>1</mn><mspace width=\"0.2em\" data-x=\"a-b\"/><mtext>top\u{2010}left</mtext><mi>x</mi></math>"
+        );
+    }
+
+    #[test]
+    fn a_minus_after_an_operator_or_opening_a_group_is_a_prefix_operator() {
+        let html = formula_html(r"l = (-d, -e, 1) - x,\quad b = \pm n", "");
+        assert!(html.contains("<mo form=\"prefix\">±</mo>"), "{html}");
+        assert_eq!(html.matches("<mo form=\"prefix\">\u{2212}</mo>").count(), 2, "{html}");
+        assert_eq!(html.matches("<mo>\u{2212}</mo>").count(), 1, "the binary one stays: {html}");
+    }
+
+    #[test]
+    fn a_prime_sits_beside_its_base_not_above_it() {
+        let m = "<math><msup><mi>p</mi><mo>′</mo></msup><mo>=</mo><msup><msup><mi>x</mi><mn>2</mn></msup><mo>′</mo></msup><msup><mi>y</mi><mn>2</mn></msup></math>";
+        assert_eq!(
+            level_primes(m),
+            "<math><mrow><mi>p</mi><mo>′</mo></mrow><mo>=</mo><mrow><msup><mi>x</mi><mn>2</mn></msup><mo>′</mo></mrow><msup><mi>y</mi><mn>2</mn></msup></math>"
         );
     }
 

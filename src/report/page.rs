@@ -63,9 +63,22 @@ fn linked(text: &str, tags: &[&str]) -> String {
     h
 }
 
-/// The formula a figure is placed after: its first tag that is one of the lesson's.
-fn slot_of_figure(fig: &Figure, formulas: &[Formula]) -> Option<usize> {
-    fig.tags.iter().find_map(|t| formulas.iter().position(|f| f.tag == *t))
+/// Where a figure goes on the page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Place {
+    /// No tags: a picture of the whole stage (the learner's comparison), near the top.
+    Overview,
+    /// After the lesson's formula with this index: the first of its tags that is one.
+    After(usize),
+    /// Its tags are all another lesson's: under "More pictures", at the end.
+    More,
+}
+
+fn place_of(fig: &Figure, formulas: &[Formula]) -> Place {
+    if fig.tags.is_empty() {
+        return Place::Overview;
+    }
+    fig.tags.iter().find_map(|t| formulas.iter().position(|f| f.tag == *t)).map_or(Place::More, Place::After)
 }
 
 /// The formula a block is placed after: the last `(N.M)` in its title that is one of the
@@ -109,8 +122,15 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     let tags: Vec<&str> = ex.formulas.iter().map(|f| f.tag).collect();
     let look = super::look_for(lesson, &run.look_for);
     let (look_at_figure, look_general) = split_look_for(&look, &run.figures);
-    let fig_slots: Vec<Option<usize>> = run.figures.iter().map(|f| slot_of_figure(f, ex.formulas)).collect();
+    let places: Vec<Place> = run.figures.iter().map(|f| place_of(f, ex.formulas)).collect();
     let block_slots: Vec<Option<usize>> = run.blocks.iter().map(|b| slot_of_block(b, ex.formulas)).collect();
+    let figures_at = |place: Place| {
+        let mut h = String::new();
+        for (k, fig) in run.figures.iter().enumerate().filter(|(k, _)| places[*k] == place) {
+            h.push_str(&figure_html(k + 1, fig, &look_at_figure[k], &tags));
+        }
+        h
+    };
     let title = format!("Lesson {}: {}", lesson.number(), lesson.title());
     let picture = run.figures.first().map(|f| f.file.as_str()).unwrap_or("");
     let mut h = head(&title, &[(PAGE_META, &info.id), (PICTURE_META, picture)]);
@@ -119,40 +139,26 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     }
     let _ =
         writeln!(h, "<h1>{}</h1>\n<p class=\"summary\">{}</p>", escape(&title), linked(ex.summary, &tags));
-
-    let has_numbers = !run.numbers.is_empty();
-    let loose_blocks = block_slots.iter().any(Option::is_none);
-    let loose_figures = fig_slots.iter().any(Option::is_none);
-    h.push_str("<nav class=\"toc\"><h2>On this page</h2><ol>\n<li><a href=\"#steps\">The stage, step by step</a></li>\n");
-    h.push_str("<li><a href=\"#formulas\">Formulas and pictures</a><ol>\n");
-    for (k, fig) in run.figures.iter().enumerate() {
-        let place = match fig_slots[k] {
-            Some(s) => format!("after ({})", ex.formulas[s].tag),
-            None => "under More pictures".to_string(),
-        };
-        let _ = writeln!(
-            h,
-            "<li><a href=\"#fig{n}\">Figure {n}. {}</a> <span class=\"where\">{place}</span></li>",
-            escape(&fig.title),
-            n = k + 1
-        );
+    let sections = Sections {
+        overview: places.contains(&Place::Overview),
+        look: !look_general.is_empty(),
+        numbers: !run.numbers.is_empty(),
+        blocks: block_slots.iter().any(Option::is_none),
+        more: places.contains(&Place::More),
+    };
+    h.push_str(&toc(&sections, &run.figures, &places, ex.formulas));
+    let look_list = || {
+        let items: String = look_general.iter().map(|s| format!("<li>{}</li>\n", linked(s, &tags))).collect();
+        format!("<h2 id=\"look\">What to look at</h2>\n<ul class=\"looks\">\n{items}</ul>\n")
+    };
+    if sections.overview {
+        let _ =
+            writeln!(h, "<h2 id=\"overview\">The stage in pictures</h2>\n{}", figures_at(Place::Overview));
+        // What to look at is about these pictures, then.
+        if sections.look {
+            h.push_str(&look_list());
+        }
     }
-    h.push_str("</ol></li>\n");
-    if !look_general.is_empty() {
-        h.push_str("<li><a href=\"#look\">What to look at</a></li>\n");
-    }
-    h.push_str("<li><a href=\"#yourself\">Write it yourself</a></li>\n");
-    if has_numbers {
-        h.push_str("<li><a href=\"#numbers\">Key numbers</a></li>\n");
-    }
-    if loose_blocks {
-        h.push_str("<li><a href=\"#blocks\">Matrices and tables</a></li>\n");
-    }
-    if loose_figures {
-        h.push_str("<li><a href=\"#more\">More pictures</a></li>\n");
-    }
-    h.push_str("</ol></nav>\n");
-
     h.push_str("<h2 id=\"steps\">The stage, step by step</h2>\n<ol class=\"steps\">\n");
     for s in ex.steps {
         let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
@@ -160,19 +166,13 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     h.push_str("</ol>\n<h2 id=\"formulas\">Formulas and pictures</h2>\n");
     for (slot, f) in ex.formulas.iter().enumerate() {
         h.push_str(&formula_html(f, &tags));
-        for (k, fig) in run.figures.iter().enumerate().filter(|(k, _)| fig_slots[*k] == Some(slot)) {
-            h.push_str(&figure_html(k + 1, fig, &look_at_figure[k], &tags));
-        }
+        h.push_str(&figures_at(Place::After(slot)));
         for (block, _) in run.blocks.iter().zip(&block_slots).filter(|(_, s)| **s == Some(slot)) {
             h.push_str(&block_html(block, &tags));
         }
     }
-    if !look_general.is_empty() {
-        h.push_str("<h2 id=\"look\">What to look at</h2>\n<ul class=\"looks\">\n");
-        for s in &look_general {
-            let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
-        }
-        h.push_str("</ul>\n");
+    if sections.look && !sections.overview {
+        h.push_str(&look_list());
     }
     let exercise = lesson.exercise();
     let _ = writeln!(
@@ -185,23 +185,73 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(t.what, &tags));
     }
     h.push_str("</ul>\n");
-    if has_numbers {
+    if sections.numbers {
         h.push_str("<h2 id=\"numbers\">Key numbers</h2>\n");
         h.push_str(&numbers_table(run.numbers.iter().map(|n| (&n.name, &n.value))));
     }
-    if loose_blocks {
+    if sections.blocks {
         h.push_str("<h2 id=\"blocks\">Matrices and tables</h2>\n");
         for (block, _) in run.blocks.iter().zip(&block_slots).filter(|(_, s)| s.is_none()) {
             h.push_str(&block_html(block, &tags));
         }
     }
-    if loose_figures {
-        h.push_str("<h2 id=\"more\">More pictures</h2>\n");
-        for (k, fig) in run.figures.iter().enumerate().filter(|(k, _)| fig_slots[*k].is_none()) {
-            h.push_str(&figure_html(k + 1, fig, &look_at_figure[k], &tags));
-        }
+    if sections.more {
+        let _ = writeln!(h, "<h2 id=\"more\">More pictures</h2>\n{}", figures_at(Place::More));
     }
     h.push_str("</main></body></html>\n");
+    h
+}
+
+/// The optional sections a page has.
+struct Sections {
+    overview: bool,
+    look: bool,
+    numbers: bool,
+    blocks: bool,
+    more: bool,
+}
+
+/// The table of contents: the sections, and every figure in its own order with where it is.
+fn toc(sections: &Sections, figures: &[Figure], places: &[Place], formulas: &[Formula]) -> String {
+    let mut h = String::from("<nav class=\"toc\"><h2>On this page</h2><ol>\n");
+    let item = |id: &str, title: &str| format!("<li><a href=\"#{id}\">{title}</a></li>\n");
+    if sections.overview {
+        h.push_str(&item("overview", "The stage in pictures"));
+        if sections.look {
+            h.push_str(&item("look", "What to look at"));
+        }
+    }
+    h.push_str(&item("steps", "The stage, step by step"));
+    h.push_str(&item("formulas", "Formulas and pictures"));
+    h.push_str("<li>The figures, where each one is<ol>\n");
+    for (k, fig) in figures.iter().enumerate() {
+        let place = match places[k] {
+            Place::After(s) => format!("after ({})", formulas[s].tag),
+            Place::Overview => "at the top".to_string(),
+            Place::More => "under More pictures".to_string(),
+        };
+        let _ = writeln!(
+            h,
+            "<li><a href=\"#fig{n}\">Figure {n}. {}</a> <span class=\"where\">{place}</span></li>",
+            escape(&fig.title),
+            n = k + 1
+        );
+    }
+    h.push_str("</ol></li>\n");
+    if sections.look && !sections.overview {
+        h.push_str(&item("look", "What to look at"));
+    }
+    h.push_str(&item("yourself", "Write it yourself"));
+    for (on, id, title) in [
+        (sections.numbers, "numbers", "Key numbers"),
+        (sections.blocks, "blocks", "Matrices and tables"),
+        (sections.more, "more", "More pictures"),
+    ] {
+        if on {
+            h.push_str(&item(id, title));
+        }
+    }
+    h.push_str("</ol></nav>\n");
     h
 }
 
@@ -217,9 +267,6 @@ fn formula_html(f: &Formula, tags: &[&str]) -> String {
     )
 }
 
-/// Images up to this wide are shown at twice their size, pixels kept sharp.
-const ZOOM_BELOW: u32 = 400;
-
 fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String {
     let (w, h) = match &fig.picture {
         crate::lesson::Picture::Png(img) => (img.width(), img.height()),
@@ -230,12 +277,12 @@ fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String
     if !shows.is_empty() {
         let _ = write!(s, "<span class=\"shows\">shows {}</span>", shows.join(" "));
     }
+    // Shown at its own size or, in a narrower window, scaled down smoothly; never enlarged
+    // (a figure's labels are drawn at the size they read best).
     let file = escape(&fig.file);
-    let zoom = w > 0 && w <= ZOOM_BELOW;
-    let (class, sw, sh) = if zoom { (" class=\"zoom\"", 2 * w, 2 * h) } else { ("", w, h) };
     let _ = write!(
         s,
-        "</h3><div class=\"pic\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\" width=\"{sw}\" height=\"{sh}\"{class}></a></div><figcaption>",
+        "</h3><div class=\"pic\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\" width=\"{w}\" height=\"{h}\"></a></div><figcaption>",
         escape(&fig.title)
     );
     let _ = write!(s, "<p>{}</p>", linked(&fig.caption, tags));
@@ -245,8 +292,7 @@ fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String
     if !fig.numbers.is_empty() {
         s.push_str(&numbers_table(fig.numbers.iter().map(|n| (&n.name, &n.value))));
     }
-    let scale = if zoom { ", shown at twice its size" } else { "" };
-    let _ = write!(s, "<p class=\"full\"><a href=\"{file}\">{file}</a>, {w} × {h} pixels{scale}</p>");
+    let _ = write!(s, "<p class=\"full\"><a href=\"{file}\">{file}</a>, {w} × {h} pixels</p>");
     s.push_str("</figcaption></figure>\n");
     s
 }
