@@ -4,8 +4,9 @@
 //! numbers against their own.
 //!
 //! Uncovered pixels hold: `count` 0, `id` −1, `depth` 1.0 (the far plane, as a cleared depth
-//! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Only the near
-//! plane clips (CONVENTIONS.md), so geometry beyond the far plane is drawn with depth > 1.
+//! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Triangles are
+//! clipped as OpenGL clips them (near and far planes, w > 0, a guard band: `src/raster/clip.rs`),
+//! so every depth written lies in [0, 1].
 
 use crate::stages::Reference;
 use std::path::{Path, PathBuf};
@@ -53,7 +54,7 @@ pub struct Rasterized {
     pub texture: Option<(Vec<Vec4>, Vec<Vec4>)>,
     /// What happened to the triangles.
     pub stats: DrawStats,
-    /// The on-screen pieces (one per triangle, two when the near plane cut it), with their
+    /// The on-screen pieces (one per triangle, more when clipping cut it), with their
     /// triangle's index and whether it was cut.
     pub pieces: Vec<(usize, ScreenTriangle, bool)>,
     /// The skipped triangles and why.
@@ -117,8 +118,13 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
         frag.varyings.attr.truncate()
     });
     // Window depth: NDC z ∈ [−1, 1] → [0, 1]; a cleared pixel is the far plane, 1.0.
-    let depth: Vec<f32> =
-        fb.depth.iter().map(|&z| if z.is_finite() { (z + 1.0) / 2.0 } else { 1.0 }).collect();
+    // Clipping keeps z_ndc in [−1, 1]; interpolation may step an ulp past it, and OpenGL
+    // clamps window depth to [0, 1].
+    let depth: Vec<f32> = fb
+        .depth
+        .iter()
+        .map(|&z| if z.is_finite() { ((z + 1.0) / 2.0).clamp(0.0, 1.0) } else { 1.0 })
+        .collect();
 
     let id = image_order(width, height, &fb.id);
     let attr_persp = image_order(width, height, &persp);
@@ -199,7 +205,7 @@ fn write_all(
 pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> String {
     let s = &r.stats;
     let mut text = format!(
-        "{}: {}×{}, triangles {}\n  near-plane cuts {}, skipped {} (non-finite {}, behind the near plane {}, degenerate {})\n  \
+        "{}: {}×{}, triangles {}\n  clipped {}, skipped {} (non-finite {}, behind the near plane {}, beyond the far plane {}, outside the view volume {}, degenerate {})\n  \
          covered {} of {} pixels; {} fragments before the depth test (the sum of count.npy), {} shaded",
         scene.path.display(),
         r.width,
@@ -209,6 +215,8 @@ pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> 
         s.skipped(),
         s.non_finite,
         s.behind_near,
+        s.beyond_far,
+        s.outside,
         s.degenerate,
         r.covered(),
         r.width as usize * r.height as usize,
@@ -288,7 +296,7 @@ fn buffer_image(r: &Rasterized, f: impl Fn(usize) -> Vec3) -> image::RgbImage {
     })
 }
 
-/// Draws every on-screen piece's edges; pieces of triangles cut by the near plane in cyan.
+/// Draws every on-screen piece's edges; pieces of triangles cut by clipping in cyan.
 fn draw_edges(overlay: &mut Overlay, r: &Rasterized, style: Style) {
     for (_, screen, clipped) in &r.pieces {
         let corners = screen.v.map(|p| p.truncate());
@@ -391,7 +399,7 @@ fn debug_triangles(r: &Rasterized) -> image::RgbaImage {
         }
         .to_string(),
         "yellow: edges on screen".to_string(),
-        format!("cyan: the pieces of a triangle cut by the near plane ({} cut)", s.clipped),
+        format!("cyan: the pieces of a triangle cut by clipping ({} cut)", s.clipped),
     ];
     if !r.skipped.is_empty() {
         let list: Vec<String> =
@@ -407,6 +415,8 @@ fn skip_reason(skip: Skip) -> &'static str {
     match skip {
         Skip::NonFinite => "non-finite",
         Skip::BehindNear => "behind the near plane",
+        Skip::BeyondFar => "beyond the far plane",
+        Skip::Outside => "outside the view volume",
         Skip::Degenerate => "zero area",
         Skip::Culled => "culled",
     }

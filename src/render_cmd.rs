@@ -94,11 +94,13 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
     ];
     if s.skipped() > 0 || s.clipped > 0 {
         lines.push(format!(
-            "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane), {} clipped",
+            "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane, {} beyond the far plane, {} outside the view volume), {} clipped",
             s.skipped(),
             s.non_finite,
             s.degenerate,
             s.behind_near,
+            s.beyond_far,
+            s.outside,
             s.clipped
         ));
     }

@@ -191,14 +191,14 @@ fn bad_scene_files_give_clear_errors_not_panics() {
         ),
         (
             scene_file(
-                "w_zero.json",
+                "behind_the_eye.json",
                 &tri(
-                    r#"{"clip": [0.2, 0.1, 0, 0]}"#,
-                    r#"{"clip": [0.5, 0.5, 0, 1]}"#,
-                    r#"{"clip": [0, 0.5, 0, 1]}"#,
+                    r#"{"clip": [0.2, 0.1, 0, -1]}"#,
+                    r#"{"clip": [0.5, 0.5, 0, -1]}"#,
+                    r#"{"clip": [0, 0.5, 0, -2]}"#,
                 ),
             ),
-            "none of its 1 triangles can be drawn (1 degenerate",
+            "none of its 1 triangles can be drawn (1 behind the near plane",
         ),
         (
             scene_file("empty.json", r#"{"width": 32, "height": 24, "triangles": []}"#),

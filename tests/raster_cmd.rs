@@ -220,13 +220,16 @@ fn a_triangle_behind_the_camera_is_clipped_at_the_near_plane_not_wrapped() {
     }
     assert!((4..14).all(|c| count.at(4, c, 0) == 1) && (3..16).all(|c| count.at(5, c, 0) == 1));
     // The cut is at screen y 10.24 (w = 5/7, attr 3/7, z −1), the top edge at 12.4 (w = 2,
-    // attr 0, z 0.5); at the centre of screen row 10, s = 0.26/2.16 of the way up.
+    // attr 0, z 0.5); at the centre of screen row 10, s = 0.26/2.16 of the way up. Screen-space
+    // attributes at the cut follow OpenGL's noperspective rule: linear in screen space along
+    // the cut edge, whose far end (w = −1) projects to NDC y = 1, so the cut holds
+    // 0 + (0.28 − 0.55)/(1 − 0.55)·(1 − 0) = −0.6.
     let (persp, naive, depth) = (
         read::<f32>(&out, "attr_persp.npy"),
         read::<f32>(&out, "attr_noperspective.npy"),
         read::<f32>(&out, "depth.npy"),
     );
-    assert_close(naive.at(5, 8, 0), 0.376_984, 1e-5, "screen-space attr[0], screen row 10");
+    assert_close(naive.at(5, 8, 0), -0.6 * 1.9 / 2.16, 1e-5, "screen-space attr[0], screen row 10");
     assert_close(persp.at(5, 8, 0), 0.408_602, 1e-5, "perspective-correct attr[0], screen row 10");
     assert_close(depth.at(5, 8, 0), 0.090_278, 1e-5, "window depth, screen row 10");
     assert_close(persp.at(4, 8, 0), 2.0 / 7.0, 1e-5, "perspective-correct attr[0], screen row 11");

@@ -95,3 +95,70 @@ fn screen_row_zero_is_the_bottom_row_of_the_written_image() {
     assert_eq!(image_row(0.5, 8), 7);
     assert_eq!(image_row(7.5, 8), 0);
 }
+
+#[test]
+fn a_triangle_behind_the_eye_is_skipped_even_when_it_passes_the_near_test() {
+    // w < 0 with z ≥ −w: the old near-plane-only test let it through, and dividing by the
+    // negative w drew it inverted on the far side of the image.
+    let tri =
+        [Vec4::new(-0.5, -0.5, 2.0, -1.0), Vec4::new(0.5, -0.5, 2.0, -1.0), Vec4::new(0.0, 0.5, 2.0, -1.0)]
+            .map(vertex);
+    assert_eq!(prepare(&tri, 16, 16, Cull::None).err(), Some(Skip::BehindNear));
+    let mut fb = Framebuffer::new(16, 16);
+    let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.behind_near, stats.fragments, fb.covered_count()), (1, 0, 0));
+}
+
+#[test]
+fn a_vertex_at_w_zero_is_a_point_at_infinity_and_the_strip_toward_it_is_drawn() {
+    // (0, 1, 0, 0) is the point at infinity straight up: the triangle is the strip above the
+    // edge from NDC (−0.5, −0.5) to (0.5, −0.5), screen x 4 … 12 and y ≥ 4 on 16×16: 8
+    // columns × 12 rows of centres.
+    let tri =
+        [Vec4::new(-0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 0.0)]
+            .map(vertex);
+    let mut fb = Framebuffer::new(16, 16);
+    let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.clipped, stats.skipped()), (1, 0));
+    for y in 0..16 {
+        for x in 0..16 {
+            assert_eq!(fb.covered(x, y), (4..12).contains(&x) && y >= 4, "pixel ({x}, {y})");
+        }
+    }
+    assert!(fb.depth.iter().filter(|d| d.is_finite()).all(|&d| d.abs() <= 1e-6));
+}
+
+#[test]
+fn a_triangle_beyond_the_far_plane_is_skipped_and_one_crossing_it_is_cut_at_depth_one() {
+    let beyond = ndc_triangle((-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0), 1.5);
+    let mut fb = Framebuffer::new(8, 8);
+    let stats = draw(&Reference, &mut fb, [beyond], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.beyond_far, fb.covered_count()), (1, 0));
+    // z_ndc runs from 0 at the left edge to 2 at the right: the far plane cuts it at x = 0.
+    let crossing =
+        [Vec4::new(-1.0, -1.0, 0.0, 1.0), Vec4::new(1.0, -1.0, 2.0, 1.0), Vec4::new(-1.0, 1.0, 0.0, 1.0)]
+            .map(vertex);
+    let mut fb = Framebuffer::new(8, 8);
+    let stats = draw(&Reference, &mut fb, [crossing], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!(stats.clipped, 1);
+    // Covered: the centres of the lower-left half strictly inside (i + j ≤ 6) with screen
+    // x < 4, where z ≤ 1: columns 0 to 3 hold 7, 6, 5 and 4 of them.
+    assert!((0..8).all(|y| (4..8).all(|x| !fb.covered(x, y))), "a pixel beyond the far plane is drawn");
+    assert_eq!(fb.covered_count(), 7 + 6 + 5 + 4);
+    assert!(fb.depth.iter().filter(|d| d.is_finite()).all(|&d| (0.0..=1.0).contains(&d)));
+}
+
+#[test]
+fn a_vertex_at_1e30_is_clipped_to_the_guard_band_and_the_triangle_still_fills_the_screen() {
+    // Edges from (−1, −1) and (−1, 1) to x = 1e30: on screen, the whole 16×16 image. Divided
+    // and scanned unclipped, the edge functions would have no precision left at 8e30 pixels.
+    let tri =
+        [Vec4::new(-1.0, -1.0, 0.0, 1.0), Vec4::new(1e30, -1.0, 0.0, 1.0), Vec4::new(-1.0, 1.0, 0.0, 1.0)]
+            .map(vertex);
+    let mut fb = Framebuffer::new(16, 16);
+    let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| Vec3::ONE);
+    assert_eq!((stats.clipped, fb.covered_count()), (1, 256));
+    let (pieces, _) = prepare(&tri, 16, 16, Cull::None).expect("visible");
+    let reach = tutor::raster::GUARD_BAND + 16.0;
+    assert!(pieces.iter().all(|p| p.screen.v.iter().all(|v| v.x.abs() <= reach * 1.0001)));
+}

@@ -74,7 +74,7 @@ impl Scene {
         }
         if scene.triangles.is_empty() {
             anyhow::bail!(
-                "{}: none of its {} triangles can be drawn ({}); check for w = 0, numbers too large for f32 (over 3.4e38), triangles of zero area or wholly behind the near plane (z < -w)",
+                "{}: none of its {} triangles can be drawn ({}); check for numbers too large for f32 (over 3.4e38), triangles of zero area, or triangles wholly outside the view volume -w ≤ x, y, z ≤ w (behind the eye, w < 0, is always outside)",
                 path.display(),
                 scene.submitted,
                 scene.skip_summary()
@@ -105,8 +105,10 @@ impl Scene {
     pub fn skip_summary(&self) -> String {
         let kinds = [
             (Skip::NonFinite, "non-finite (NaN, infinite or over f32's range)"),
-            (Skip::Degenerate, "degenerate (zero area, or w = 0)"),
+            (Skip::Degenerate, "degenerate (zero area)"),
             (Skip::BehindNear, "behind the near plane"),
+            (Skip::BeyondFar, "beyond the far plane"),
+            (Skip::Outside, "outside the view volume"),
             (Skip::Culled, "culled"),
         ];
         let parts: Vec<String> = kinds

@@ -2,7 +2,7 @@
 //! triangles and triangles larger than the image. Listed by [`super::checkpoints::all`].
 
 use crate::stages::Reference;
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec2, Vec3};
 
 use super::checkpoints::{clip_at, clip_counts, clip_tri, Rng};
 use super::scene::{centre, count, oriented_edges, InsideRule, Scene};
@@ -141,17 +141,13 @@ pub fn degenerate_triangles_cover_nothing() -> Outcome {
         [v(1.5, 2.5), v(7.5, 2.5), v(12.5, 2.5)],
     ];
     let screen_none = flat.iter().filter(|t| ScreenTriangle::new(t.map(|p| p.extend(0.0))).is_none()).count();
-    let mut tris: Vec<[ClipVertex; 3]> = flat.iter().map(|t| clip_tri(*t, 16)).collect();
-    // A vertex at w = 0 has no point on screen (it is at infinity).
-    let mut at_infinity = clip_tri([v(2.0, 2.0), v(12.0, 3.0), v(6.0, 12.0)], 16);
-    at_infinity[2].p_clip = Vec4::new(0.3, 0.4, 0.0, 0.0);
-    tris.push(at_infinity);
+    let tris: Vec<[ClipVertex; 3]> = flat.iter().map(|t| clip_tri(*t, 16)).collect();
     let mut fb = Framebuffer::new(16, 16);
     let stats = draw(&Reference, &mut fb, tris, &RasterSettings::default(), |_| Vec3::ONE);
     Outcome::check(
-        screen_none == 4 && stats.fragments == 0 && fb.covered_count() == 0 && stats.skipped() == 5,
-        "4 zero-area triangles whose lines pass through centres (collinear, repeated vertex, a point, a flat horizontal one) and one with a vertex at w = 0, drawn on 16×16",
-        "ScreenTriangle::new rejects 4 of 4; 0 fragments; 0 pixels lit; 5 skipped",
+        screen_none == 4 && stats.fragments == 0 && fb.covered_count() == 0 && stats.skipped() == 4,
+        "4 zero-area triangles whose lines pass through centres (collinear, repeated vertex, a point, a flat horizontal one), drawn on 16×16",
+        "ScreenTriangle::new rejects 4 of 4; 0 fragments; 0 pixels lit; 4 skipped",
         format!("rejected {screen_none} of 4; {} fragments; {} pixels lit; {} skipped ({} degenerate, {} non-finite)", stats.fragments, fb.covered_count(), stats.skipped(), stats.degenerate, stats.non_finite),
         "Reject a triangle whose doubled area is 0 (or not finite) before scanning: its barycentrics divide by zero (NaN), and an `E >= 0` test lights the pixels on its line.",
     )

@@ -1,13 +1,41 @@
-//! From clip space to the screen: near-plane clipping in clip space, the perspective divide
-//! (1.7) and the viewport (1.6), giving the pieces of a triangle ready to scan.
+//! From clip space to the screen: homogeneous clipping as OpenGL does it, the perspective
+//! divide (1.7) and the viewport (1.6), giving the pieces of a triangle ready to scan.
+//!
+//! What is clipped, and why (README, "Conventions"). A clip-space point is visible when
+//! `−w ≤ x, y, z ≤ w`; with `w ≤ 0` no point is. The clipper cuts every triangle, in clip space
+//! and before the divide, against
+//! - the near plane `z ≥ −w` and the far plane `z ≤ w`, exactly as OpenGL: together they imply
+//!   `w ≥ 0`, so nothing behind the eye is ever divided by a negative w and drawn inverted, and
+//!   every depth that is drawn lies in [−1, 1];
+//! - `w ≥ W_MIN` (the smallest normal f32), so that a vertex at w = 0 exactly is never divided by
+//!   zero and every 1/w is finite;
+//! - a guard band instead of the side planes: `|x| ≤ g·w`, `|y| ≤ g·w`, with g chosen so that
+//!   the band reaches [`GUARD_BAND`] pixels beyond each side of the image. Between the image and
+//!   the band nothing is cut (the scan's bounding box clamps to the image, so the pixels are the
+//!   same as with side planes, and the triangles of ordinary scenes stay bit for bit as they
+//!   are); beyond it, f32 screen coordinates would lose the sub-pixel precision the edge
+//!   functions need (at 1e30 they have none), so there it clips.
+//!
+//! Clipping is Sutherland–Hodgman in f64, so that 1e30 or 3e38 neither overflows nor loses
+//! the crossing. A crossing is always computed from the inside end of the edge toward the
+//! outside one, so the two triangles that share an edge cut it at the same bits (no gaps), and
+//! the new vertex is put exactly on its plane (a near-plane vertex has z = −w: NDC z = −1).
 
 use arrayvec::ArrayVec;
-use glam::{Mat4, Vec3, Vec4};
+use glam::{DVec4, Mat4, Vec2, Vec3, Vec4};
 
 use super::coverage::ScreenTriangle;
 use crate::stages::{Stage, Stages};
 use crate::varyings::Varyings;
 use crate::viewport::screen_from_ndc;
+
+/// How far beyond each side of the image the guard band reaches, in pixels. Screen coordinates
+/// stay below about 2^14 + the image's size, where an f32 still resolves 1/1000 of a pixel.
+pub const GUARD_BAND: f32 = 16384.0;
+
+/// The smallest w a vertex keeps after clipping: the smallest normal f32, so that 1/w and
+/// x/w are finite and exact to rounding.
+pub const W_MIN: f32 = f32::MIN_POSITIVE;
 
 /// A vertex after the vertex stage: its clip-space position and what it carries.
 #[derive(Clone, Copy, Debug, Default)]
@@ -37,8 +65,21 @@ pub struct Prepared {
     pub w: Vec3,
     /// 1/w of its three vertices.
     pub inv_w: Vec3,
-    /// The attributes of its three vertices.
+    /// The attributes of its three vertices, for perspective-correct interpolation: a vertex
+    /// made by clipping has them interpolated linearly in clip space.
     pub varyings: [Varyings; 3],
+    /// The attributes for screen-space (naive, `noperspective`) interpolation, when a vertex
+    /// was made by clipping: there OpenGL interpolates them linearly in screen space along the
+    /// cut edge, so the piece shows the same screen-linear values as the whole triangle would.
+    /// `None` when they are `varyings`.
+    pub noperspective: Option<[Varyings; 3]>,
+}
+
+impl Prepared {
+    /// The attributes for screen-space interpolation (see [`Prepared::noperspective`]).
+    pub fn varyings_noperspective(&self) -> &[Varyings; 3] {
+        self.noperspective.as_ref().unwrap_or(&self.varyings)
+    }
 }
 
 /// Why a triangle produced no pieces.
@@ -46,35 +87,144 @@ pub struct Prepared {
 pub enum Skip {
     /// A coordinate was NaN or infinite.
     NonFinite,
-    /// Entirely behind the near plane.
+    /// Entirely behind the near plane (z < −w), or entirely behind the eye (w < 0).
     BehindNear,
+    /// Entirely beyond the far plane (z > w).
+    BeyondFar,
+    /// Nothing left after clipping: outside the view volume in some other way (far off to a
+    /// side, w ≤ 0, or cut away by several planes together).
+    Outside,
     /// Zero area on screen.
     Degenerate,
     /// Dropped by back-face culling.
     Culled,
 }
 
-/// Clips a polygon against the near plane `z ≥ −w` (NDC z ≥ −1), Sutherland–Hodgman style,
-/// interpolating attributes linearly in clip space where an edge crosses it. A triangle cut by
-/// one plane keeps at most 4 vertices.
-fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
-    let dist = |v: &ClipVertex| v.p_clip.z + v.p_clip.w;
-    let mut out = ArrayVec::new();
-    for i in 0..3 {
-        let (a, b) = (&tri[i], &tri[(i + 1) % 3]);
-        let (da, db) = (dist(a), dist(b));
-        if da >= 0.0 {
-            out.push(*a);
-        }
-        if (da >= 0.0) != (db >= 0.0) {
-            let t = da / (da - db);
-            out.push(ClipVertex {
-                p_clip: a.p_clip.lerp(b.p_clip, t),
-                varyings: a.varyings * (1.0 - t) + b.varyings * t,
-            });
+/// The clip planes, in the order they cut: near and far first (leaving w ≥ 0), then the
+/// guard band (leaving |x|, |y| ≤ g·w), then w ≥ W_MIN (which then only trims the apex).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Plane {
+    Near,
+    Far,
+    Left,
+    Right,
+    Bottom,
+    Top,
+    WMin,
+}
+
+const PLANES: [Plane; 7] =
+    [Plane::Near, Plane::Far, Plane::Left, Plane::Right, Plane::Bottom, Plane::Top, Plane::WMin];
+
+/// At most 3 vertices and one more per plane.
+const MAX_POLYGON: usize = 3 + PLANES.len();
+
+impl Plane {
+    fn bit(self) -> u8 {
+        1 << self as u8
+    }
+
+    /// The signed distance of `p` to the plane (up to a positive factor): ≥ 0 inside.
+    #[inline]
+    fn distance(self, p: DVec4, guard: Vec2) -> f64 {
+        let (gx, gy) = (guard.x as f64, guard.y as f64);
+        match self {
+            Plane::Near => p.z + p.w,
+            Plane::Far => p.w - p.z,
+            Plane::Left => gx * p.w + p.x,
+            Plane::Right => gx * p.w - p.x,
+            Plane::Bottom => gy * p.w + p.y,
+            Plane::Top => gy * p.w - p.y,
+            Plane::WMin => p.w - W_MIN as f64,
         }
     }
-    out
+
+    /// Moves `p`, computed to lie on the plane, exactly onto it.
+    fn snap(self, p: &mut DVec4, guard: Vec2) {
+        let (gx, gy) = (guard.x as f64, guard.y as f64);
+        match self {
+            Plane::Near => p.z = -p.w,
+            Plane::Far => p.z = p.w,
+            Plane::Left => p.x = -gx * p.w,
+            Plane::Right => p.x = gx * p.w,
+            Plane::Bottom => p.y = -gy * p.w,
+            Plane::Top => p.y = gy * p.w,
+            Plane::WMin => p.w = W_MIN as f64,
+        }
+    }
+}
+
+/// The planes `p` is outside of, one bit each.
+fn outcode(p: DVec4, guard: Vec2) -> u8 {
+    PLANES.iter().filter(|plane| plane.distance(p, guard) < 0.0).fold(0, |c, plane| c | plane.bit())
+}
+
+/// Whether `p` is inside every plane: `|x| ≤ g·w`, `|y| ≤ g·w`, `|z| ≤ w` and `w ≥ W_MIN`,
+/// all four lanes compared at once (NaN compares false).
+#[inline]
+fn inside_all(p: Vec4, guard: Vec2) -> bool {
+    let lhs = p.abs().with_w(W_MIN);
+    let rhs = Vec4::splat(p.w) * Vec4::new(guard.x, guard.y, 1.0, 1.0);
+    lhs.cmple(rhs).all()
+}
+
+/// A polygon vertex while it is clipped.
+#[derive(Clone, Copy, Debug)]
+struct Cut {
+    p: DVec4,
+    varyings: Varyings,
+    noperspective: Varyings,
+}
+
+/// Where the edge from `a` (inside, at distance `da` ≥ 0) to `b` (outside, `db` < 0) crosses
+/// `plane`. Attributes for perspective-correct interpolation are linear in clip space, at the
+/// same t as the position; those for screen-space interpolation at the t of the screen
+/// positions, `s = t·w_b / w`.
+fn crossing(plane: Plane, a: &Cut, da: f64, b: &Cut, db: f64, guard: Vec2) -> Cut {
+    let t = da / (da - db);
+    let mut p = a.p + (b.p - a.p) * t;
+    // s is the weight of b's screen position in the crossing's: w_b·t / w_p (Mesa computes
+    // the same from the divided coordinates). Where w_p is 0 it has none; then t.
+    let s = t * b.p.w / p.w;
+    let s = if s.is_finite() { s } else { t };
+    plane.snap(&mut p, guard);
+    let (t, s) = (t as f32, s as f32);
+    Cut {
+        p,
+        varyings: a.varyings * (1.0 - t) + b.varyings * t,
+        noperspective: a.noperspective * (1.0 - s) + b.noperspective * s,
+    }
+}
+
+/// Clips a triangle against the planes in `planes` (a mask of [`Plane::bit`]s), one after the
+/// other, Sutherland–Hodgman style. The result is convex, with up to 3 + 7 vertices.
+fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut, MAX_POLYGON> {
+    let mut polygon: ArrayVec<Cut, MAX_POLYGON> = tri
+        .iter()
+        .map(|v| Cut { p: v.p_clip.as_dvec4(), varyings: v.varyings, noperspective: v.varyings })
+        .collect();
+    for plane in PLANES.into_iter().filter(|plane| planes & plane.bit() != 0) {
+        let mut out = ArrayVec::new();
+        for i in 0..polygon.len() {
+            let (a, b) = (&polygon[i], &polygon[(i + 1) % polygon.len()]);
+            let (da, db) = (plane.distance(a.p, guard), plane.distance(b.p, guard));
+            if da >= 0.0 {
+                out.push(*a);
+            }
+            // Always from the inside end, so a shared edge is cut at the same bits both ways.
+            if da >= 0.0 && db < 0.0 {
+                out.push(crossing(plane, a, da, b, db, guard));
+            } else if da < 0.0 && db >= 0.0 {
+                out.push(crossing(plane, b, db, a, da, guard));
+            }
+        }
+        polygon = out;
+        if polygon.len() < 3 {
+            polygon.clear();
+            break;
+        }
+    }
+    polygon
 }
 
 /// How NDC points reach the screen: the reference's viewport in closed form, or the matrix of
@@ -87,6 +237,8 @@ pub struct ScreenMapping {
     pub height: u32,
     /// `None`: (1.6) in closed form, `(x + 1)·W/2`; `Some(m)`: `m · p_ndc`.
     matrix: Option<Mat4>,
+    /// The guard band in NDC: `|x/w| ≤ guard.x`, `|y/w| ≤ guard.y`.
+    guard: Vec2,
 }
 
 impl ScreenMapping {
@@ -97,12 +249,14 @@ impl ScreenMapping {
         } else {
             Some(stages.viewport(width, height))
         };
-        ScreenMapping { width, height, matrix }
+        ScreenMapping { matrix, ..ScreenMapping::reference(width, height) }
     }
 
     /// The reference's mapping.
     pub fn reference(width: u32, height: u32) -> ScreenMapping {
-        ScreenMapping { width, height, matrix: None }
+        // NDC ±1 is the image's edge, W/2 pixels from its centre: GUARD_BAND more is 2B/W more.
+        let band = |size: u32| 1.0 + 2.0 * GUARD_BAND / size.max(1) as f32;
+        ScreenMapping { width, height, matrix: None, guard: Vec2::new(band(width), band(height)) }
     }
 
     /// (1.6) The screen position of an NDC point.
@@ -115,13 +269,13 @@ impl ScreenMapping {
     }
 }
 
-/// The pieces of one triangle on screen: one, or two when the near plane cuts off a corner.
-/// A fixed-capacity list on the stack, so preparing a triangle allocates nothing.
-pub type Pieces = ArrayVec<Prepared, 2>;
+/// The pieces of one triangle on screen: one, or more when clipping cut it (a triangle cut by
+/// k planes is a polygon of up to 3 + k corners, a fan of up to 1 + k triangles). A
+/// fixed-capacity list on the stack, so preparing a triangle allocates nothing.
+pub type Pieces = ArrayVec<Prepared, { MAX_POLYGON - 2 }>;
 
 /// Clip, divide by w, apply the viewport and set up edges: the pieces of one triangle ready to
-/// scan on a `width`×`height` image (one, two with a near-plane cut) and whether it was cut,
-/// or why there are none.
+/// scan on a `width`×`height` image and whether it was cut, or why there are none.
 pub fn prepare(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Result<(Pieces, bool), Skip> {
     prepare_mapped(tri, &ScreenMapping::reference(width, height), cull)
 }
@@ -149,39 +303,75 @@ pub(crate) fn prepare_each(
     if !tri.iter().all(|v| v.p_clip.is_finite()) {
         return Err(Skip::NonFinite);
     }
-    let inside = tri.iter().filter(|v| v.p_clip.z + v.p_clip.w >= 0.0).count();
-    if inside == 0 {
+    let guard = map.guard;
+    if tri.iter().all(|v| inside_all(v.p_clip, guard)) {
+        let p_clip = [tri[0].p_clip, tri[1].p_clip, tri[2].p_clip];
+        let varyings = [tri[0].varyings, tri[1].varyings, tri[2].varyings];
+        let mut skip = Skip::Degenerate;
+        return match piece(p_clip, varyings, None, map, cull, &mut skip) {
+            Some(prepared) => {
+                emit(&prepared);
+                Ok(false)
+            }
+            None => Err(skip),
+        };
+    }
+    let codes = tri.map(|v| outcode(v.p_clip.as_dvec4(), guard));
+    let all_out = codes[0] & codes[1] & codes[2];
+    // Behind the eye (w < 0) nothing is visible, whatever z is: such a triangle is outside the
+    // near or the far plane, and is said to be behind the near plane either way.
+    if all_out & Plane::Near.bit() != 0 || tri.iter().all(|v| v.p_clip.w < 0.0) {
         return Err(Skip::BehindNear);
     }
-    let clipped = inside < 3;
-    let cut;
-    let polygon: &[ClipVertex] = if clipped {
-        cut = clip_near(tri);
-        &cut
-    } else {
-        tri
-    };
+    if all_out & Plane::Far.bit() != 0 {
+        return Err(Skip::BeyondFar);
+    }
+    if all_out != 0 {
+        return Err(Skip::Outside);
+    }
+    let polygon = clip_polygon(tri, codes[0] | codes[1] | codes[2], guard);
+    if polygon.is_empty() {
+        return Err(Skip::Outside);
+    }
     let mut emitted = false;
-    let mut last_skip = Skip::Degenerate;
+    let mut skip = Skip::Degenerate;
+    // A fan from the first corner: the pieces share their diagonals, which the top-left rule
+    // then covers once.
     for k in 1..polygon.len() - 1 {
-        let piece = [&polygon[0], &polygon[k], &polygon[k + 1]];
-        let w = Vec3::new(piece[0].p_clip.w, piece[1].p_clip.w, piece[2].p_clip.w);
-        // (1.7) The perspective divide, then (1.6) the viewport.
-        let inv_w = Vec3::new(1.0 / w.x, 1.0 / w.y, 1.0 / w.z);
-        let p_screen = [0, 1, 2].map(|i| map.screen(piece[i].p_clip.truncate() * inv_w[i]));
-        let Some(screen) = ScreenTriangle::new(p_screen) else {
-            continue;
-        };
-        if cull == Cull::Back && screen.area2 < 0.0 {
-            last_skip = Skip::Culled;
-            continue;
+        let corners = [&polygon[0], &polygon[k], &polygon[k + 1]];
+        let p_clip = corners.map(|c| c.p.as_vec4());
+        let varyings = corners.map(|c| c.varyings);
+        let noperspective = Some(corners.map(|c| c.noperspective));
+        if let Some(prepared) = piece(p_clip, varyings, noperspective, map, cull, &mut skip) {
+            emit(&prepared);
+            emitted = true;
         }
-        let varyings = [piece[0].varyings, piece[1].varyings, piece[2].varyings];
-        emit(&Prepared { screen, w, inv_w, varyings });
-        emitted = true;
     }
     if !emitted {
-        return Err(last_skip);
+        return Err(skip);
     }
-    Ok(clipped)
+    Ok(true)
+}
+
+/// The divide, the viewport and the edge setup of one piece whose corners are inside every
+/// plane; `None` (with `skip` saying why) when it has no area on screen or is culled.
+#[inline]
+fn piece(
+    p_clip: [Vec4; 3],
+    varyings: [Varyings; 3],
+    noperspective: Option<[Varyings; 3]>,
+    map: &ScreenMapping,
+    cull: Cull,
+    skip: &mut Skip,
+) -> Option<Prepared> {
+    let w = Vec3::new(p_clip[0].w, p_clip[1].w, p_clip[2].w);
+    // (1.7) The perspective divide, then (1.6) the viewport.
+    let inv_w = Vec3::new(1.0 / w.x, 1.0 / w.y, 1.0 / w.z);
+    let p_screen = [0, 1, 2].map(|i| map.screen(p_clip[i].truncate() * inv_w[i]));
+    let screen = ScreenTriangle::new(p_screen)?;
+    if cull == Cull::Back && screen.area2 < 0.0 {
+        *skip = Skip::Culled;
+        return None;
+    }
+    Some(Prepared { screen, w, inv_w, varyings, noperspective })
 }

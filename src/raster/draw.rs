@@ -24,12 +24,16 @@ pub struct RasterSettings {
 pub struct DrawStats {
     /// Triangles submitted.
     pub triangles: usize,
-    /// Triangles that were cut by the near plane.
+    /// Triangles that were cut by a clip plane (near, far, the guard band, w > 0).
     pub clipped: usize,
     /// Skipped for NaN or infinite coordinates.
     pub non_finite: usize,
     /// Skipped as entirely behind the near plane.
     pub behind_near: usize,
+    /// Skipped as entirely beyond the far plane.
+    pub beyond_far: usize,
+    /// Skipped as outside the view volume otherwise (far off to a side, w ≤ 0).
+    pub outside: usize,
     /// Skipped for zero area.
     pub degenerate: usize,
     /// Dropped by back-face culling.
@@ -43,13 +47,15 @@ pub struct DrawStats {
 impl DrawStats {
     /// Triangles skipped for any reason.
     pub fn skipped(&self) -> usize {
-        self.non_finite + self.behind_near + self.degenerate + self.culled
+        self.non_finite + self.behind_near + self.beyond_far + self.outside + self.degenerate + self.culled
     }
 
     fn count(&mut self, skip: Skip) {
         match skip {
             Skip::NonFinite => self.non_finite += 1,
             Skip::BehindNear => self.behind_near += 1,
+            Skip::BeyondFar => self.beyond_far += 1,
+            Skip::Outside => self.outside += 1,
             Skip::Degenerate => self.degenerate += 1,
             Skip::Culled => self.culled += 1,
         }
@@ -75,8 +81,12 @@ pub struct Fragment<'a> {
     pub varyings: Varyings,
     /// Index of the triangle in the draw.
     pub triangle: usize,
-    /// The attributes at the three vertices (of the clipped piece).
+    /// The attributes at the three vertices (of the clipped piece), for perspective-correct
+    /// interpolation.
     pub vertices: &'a [Varyings; 3],
+    /// The same for screen-space interpolation: `vertices`, except at a vertex made by
+    /// clipping (see [`super::Prepared::noperspective`]).
+    pub vertices_noperspective: &'a [Varyings; 3],
     /// 1/w at the three vertices.
     pub inv_w: Vec3,
 }
@@ -84,7 +94,11 @@ pub struct Fragment<'a> {
 impl Fragment<'_> {
     /// The attributes interpolated with `mode`, whatever mode the draw used.
     pub fn interpolate(&self, mode: Interpolation) -> Varyings {
-        Varyings::weighted(self.vertices, weights(self.bary_screen, self.inv_w, mode))
+        let vertices = match mode {
+            Interpolation::Naive => self.vertices_noperspective,
+            Interpolation::PerspectiveCorrect => self.vertices,
+        };
+        Varyings::weighted(vertices, weights(self.bary_screen, self.inv_w, mode))
     }
 }
 
@@ -163,13 +177,19 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
 }
 
 /// What pass 2 of [`draw`] keeps of a piece: its scan setup, to recompute a pixel's
-/// barycentrics to the same bits, its 1/w and attributes, and its triangle's index.
+/// barycentrics to the same bits, its 1/w and attributes, its triangle's index and, for a piece
+/// with a vertex made by clipping, where its screen-space attributes are kept.
 struct Piece {
     scan: Scan,
     inv_w: Vec3,
     varyings: [Varyings; 3],
-    triangle: usize,
+    triangle: u32,
+    /// Index into [`DrawScratch::noperspective`], or `SAME` when they are `varyings`.
+    noperspective: u32,
 }
+
+/// [`Piece::noperspective`] of a piece whose attributes are the same for both interpolations.
+const SAME: u32 = u32::MAX;
 
 /// What pass 2 needs of a piece besides [`Piece`] when the stages are not all the reference's:
 /// its screen points (for their `barycentric`) and clip w (for their `perspective_weights`).
@@ -187,6 +207,8 @@ pub struct DrawScratch {
     pieces: Vec<Piece>,
     /// Their points and w, for stages that are not the reference's.
     piece_stages: Vec<PieceStages>,
+    /// The screen-space attributes of the pieces with a vertex made by clipping.
+    noperspective: Vec<[Varyings; 3]>,
     /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
     /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
     /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
@@ -238,10 +260,11 @@ where
     let fast_scan = Coverage::fast(stages);
     let fast_weights = stages.reference_stages().contains(Stage::PerspectiveWeights);
     let keep_stages = !(fast_scan && fast_weights);
-    let DrawScratch { pieces, piece_stages, winner } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, winner } = scratch;
     let triangles = triangles.into_iter();
     pieces.clear();
     piece_stages.clear();
+    noperspective.clear();
     // Room for a piece per triangle up front, instead of growing (and copying) as they come.
     pieces.reserve(triangles.size_hint().0);
     winner.resize(fb.depth.len(), NO_WINNER);
@@ -272,7 +295,20 @@ where
                 Coverage::Scan(scan) => scan,
                 Coverage::Stages(..) => Scan::new(&piece.screen),
             };
-            pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
+            let own_noperspective = match &piece.noperspective {
+                None => SAME,
+                Some(v) => {
+                    noperspective.push(*v);
+                    noperspective.len() as u32 - 1
+                }
+            };
+            pieces.push(Piece {
+                scan,
+                inv_w: piece.inv_w,
+                varyings: piece.varyings,
+                triangle: id as u32,
+                noperspective: own_noperspective,
+            });
             if keep_stages {
                 piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
             }
@@ -303,6 +339,12 @@ where
             };
             let (bary, view_depth) =
                 stage_weights(stages, fast_weights, settings.interpolation, bary_screen, w, piece.inv_w);
+            let vertices_noperspective =
+                noperspective.get(piece.noperspective as usize).unwrap_or(&piece.varyings);
+            let own = match settings.interpolation {
+                Interpolation::Naive => vertices_noperspective,
+                Interpolation::PerspectiveCorrect => &piece.varyings,
+            };
             let fragment = Fragment {
                 x,
                 y,
@@ -310,9 +352,10 @@ where
                 bary_screen,
                 bary,
                 view_depth,
-                varyings: Varyings::weighted(&piece.varyings, bary),
-                triangle: piece.triangle,
+                varyings: Varyings::weighted(own, bary),
+                triangle: piece.triangle as usize,
                 vertices: &piece.varyings,
+                vertices_noperspective,
                 inv_w: piece.inv_w,
             };
             fb.color[i] = shade(&fragment);

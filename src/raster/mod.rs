@@ -1,4 +1,4 @@
-//! Triangles: near-plane clipping in clip space, the perspective divide and the viewport
+//! Triangles: homogeneous clipping in clip space (near, far, w > 0 and a guard band), the perspective divide and the viewport
 //! (`clip.rs`); edge functions at pixel centres, the top-left rule and the bounding box as
 //! lesson 2 writes them (`coverage.rs`) and the same test vectorized, a row at a time
 //! (`scan.rs`); the depth test and the shader (`draw.rs`).
@@ -12,6 +12,8 @@ mod coverage;
 mod draw;
 mod scan;
 
-pub use clip::{prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
+pub use clip::{
+    prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip, GUARD_BAND, W_MIN,
+};
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DrawScratch, DrawStats, Fragment, RasterSettings};
