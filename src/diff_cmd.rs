@@ -63,8 +63,14 @@ pub fn default_out(a: &Path, b: &Path) -> PathBuf {
 fn load(path: &Path) -> anyhow::Result<image::RgbImage> {
     let bytes =
         std::fs::read(path).map_err(|e| anyhow!("cannot read {}: {e}; check the path", path.display()))?;
-    let img = image::load_from_memory(&bytes).map_err(|e| {
-        anyhow!("{} is not a readable image ({e}); tutor diff reads PNG and JPEG files", path.display())
+    let img = crate::texture::decode_within_budget(path, &bytes).map_err(|e| match e {
+        crate::TutorError::Image { what, .. } => {
+            anyhow!(
+                "{} is not a readable image ({what}); tutor diff reads PNG and JPEG files",
+                path.display()
+            )
+        }
+        other => anyhow!(other),
     })?;
     Ok(img.to_rgb8())
 }

@@ -59,6 +59,16 @@ pub enum TutorError {
         /// What to do.
         hint: String,
     },
+    /// An input would need more memory than the budget of [`crate::budget`].
+    #[error("{what} is over the memory budget of {budget}; {advice}")]
+    Budget {
+        /// The input and its size.
+        what: String,
+        /// The budget it exceeds.
+        budget: String,
+        /// What to do.
+        advice: String,
+    },
     /// An argument is out of range.
     #[error("{0}")]
     Invalid(String),

@@ -132,13 +132,15 @@ pub fn run_mine(lesson: &dyn Lesson, ctx: &RunContext) -> anyhow::Result<LessonR
 /// the file written.
 pub fn write_comparison(lesson: &dyn Lesson, dir: &std::path::Path) -> anyhow::Result<std::path::PathBuf> {
     let (figure, _) = practice::comparison_figure(lesson, &Implementation::mine(), &RunContext::default())?;
-    crate::report::prepare_dir(dir)?;
     let path = dir.join(&figure.file);
     let bytes = match &figure.picture {
         crate::lesson::Picture::Png(img) => crate::report::png_bytes(img),
         crate::lesson::Picture::Gif(bytes) => bytes.clone(),
     };
-    crate::report::write_atomic(&path, &bytes)?;
+    // All or nothing: a failure creates no folder and leaves an older picture as it was.
+    let mut set = crate::output_set::OutputSet::new();
+    set.add(&path, bytes);
+    set.commit()?;
     Ok(path)
 }
 

@@ -5,16 +5,19 @@
 
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod compare;
 pub mod diff_cmd;
 pub mod error;
 pub mod figure;
 pub mod framebuffer;
+pub mod fuzz_checks;
 pub mod games101;
 pub mod learn_cmd;
 pub mod lesson;
 pub mod mesh;
 pub mod npy;
+pub mod output_set;
 pub mod overlay;
 pub mod pipeline;
 pub mod practice;

@@ -169,6 +169,10 @@ fn selection(key: &str) -> anyhow::Result<Vec<&'static dyn Lesson>> {
 fn run(key: &str, out: Option<PathBuf>, ctx: RunContext, mine: bool) -> anyhow::Result<()> {
     let chosen = selection(key)?;
     let many = chosen.len() > 1;
+    // Every lesson runs before anything is written, then all their files are written at once
+    // (all or nothing): a lesson that fails leaves the output folders as they were.
+    let mut outputs = tutor::output_set::OutputSet::new();
+    let mut finished = Vec::new();
     for l in chosen {
         let name = if mine { format!("{}-mine", l.id()) } else { l.id().to_string() };
         let dir = match &out {
@@ -184,12 +188,18 @@ fn run(key: &str, out: Option<PathBuf>, ctx: RunContext, mine: bool) -> anyhow::
         let started = std::time::Instant::now();
         let result = if mine { learn_cmd::run_mine(l, &ctx) } else { l.run(&ctx) }
             .with_context(|| format!("{} could not run", l.id()))?;
-        let written = report::write_lesson(&dir, l, &result)?;
+        let files = report::lesson_files(&dir, l, &result);
+        let written: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+        files.into_iter().for_each(|(path, bytes)| outputs.add(path, bytes));
+        finished.push((l, result, written, dir, started.elapsed()));
+    }
+    outputs.commit()?;
+    for (l, result, written, dir, elapsed) in finished {
         say!("{}", report::run_text(&result, &written));
         say!(
             "{} done in {:.2} s; open {}\n",
             l.id(),
-            started.elapsed().as_secs_f64(),
+            elapsed.as_secs_f64(),
             dir.join("index.html").display()
         );
     }

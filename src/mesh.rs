@@ -26,11 +26,33 @@ pub struct Mesh {
 }
 
 impl Mesh {
-    /// Loads an OBJ file. Faces are triangulated; missing normals are computed.
+    /// Loads an OBJ file. Faces are triangulated; missing normals are computed. A file over
+    /// the budget ([`crate::budget`]) is refused before it is read.
     pub fn load(path: &Path) -> Result<Mesh> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
-        check_obj_text(path, &text)?;
+        let bytes = crate::budget::read_within(path, crate::budget::MAX_MODEL_BYTES, "model")?;
+        Mesh::from_obj_bytes(path, &bytes)
+    }
+
+    /// Parses OBJ `bytes` in memory (as if read from `path`, which only names it in errors).
+    /// A model of more triangles than the budget is refused before tobj parses it.
+    pub fn from_obj_bytes(path: &Path, bytes: &[u8]) -> Result<Mesh> {
+        let text = std::str::from_utf8(bytes).map_err(|e| TutorError::Obj {
+            path: path.to_path_buf(),
+            line: Some(bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1),
+            what: "not UTF-8 text; an OBJ model is a text file".into(),
+        })?;
+        let triangles = check_obj_text(path, text)?;
+        crate::budget::check_triangles(path, triangles)?;
+        // Lines (l) and points (p) are checked like faces, then left out: tobj would add their
+        // corners to the triangle list.
+        let is_element = |line: &str| matches!(line.split_whitespace().next(), Some("l" | "p"));
+        let faces_only: String;
+        let text = if text.lines().any(is_element) {
+            faces_only = text.lines().filter(|l| !is_element(l)).collect::<Vec<_>>().join("\n");
+            faces_only.as_str()
+        } else {
+            text
+        };
         let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
         let (models, _) =
             tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| Ok((Vec::new(), Default::default())))
@@ -111,9 +133,11 @@ pub fn compute_normals(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> 
 }
 
 /// Checks each `v`, `vt`, `vn` and `f` line: numbers that parse and are finite, face indices in
-/// range. tobj's own errors name no line; these do.
-fn check_obj_text(path: &Path, text: &str) -> Result<()> {
+/// range. tobj's own errors name no line; these do. Returns the number of triangles the faces
+/// make (a face of n corners makes n − 2).
+fn check_obj_text(path: &Path, text: &str) -> Result<u64> {
     let (mut nv, mut nvt, mut nvn) = (0i64, 0i64, 0i64);
+    let mut triangles = 0u64;
     let err =
         |line: usize, what: String| TutorError::Obj { path: path.to_path_buf(), line: Some(line), what };
     for (i, raw) in text.lines().enumerate() {
@@ -125,9 +149,18 @@ fn check_obj_text(path: &Path, text: &str) -> Result<()> {
             "v" => (3, &mut nv),
             "vt" => (1, &mut nvt),
             "vn" => (3, &mut nvn),
-            "f" => {
-                if rest.len() < 3 {
-                    return Err(err(line, format!("a face needs at least 3 vertices, found {}", rest.len())));
+            "f" | "l" | "p" => {
+                let least = match tag {
+                    "f" => 3,
+                    "l" => 2,
+                    _ => 1,
+                };
+                if rest.len() < least {
+                    let what = if tag == "f" { "a face" } else { "an element" };
+                    return Err(err(
+                        line,
+                        format!("{what} needs at least {least} vertices, found {}", rest.len()),
+                    ));
                 }
                 for corner in &rest {
                     for (k, (index, count)) in corner.split('/').zip([nv, nvt, nvn]).enumerate() {
@@ -143,6 +176,9 @@ fn check_obj_text(path: &Path, text: &str) -> Result<()> {
                             return Err(err(line, format!("face index {idx} refers to {kind} {resolved}, but only {count} {kind} lines come before it")));
                         }
                     }
+                }
+                if tag == "f" {
+                    triangles += rest.len() as u64 - 2;
                 }
                 continue;
             }
@@ -165,5 +201,5 @@ fn check_obj_text(path: &Path, text: &str) -> Result<()> {
         }
         *counter += 1;
     }
-    Ok(())
+    Ok(triangles)
 }

@@ -16,9 +16,10 @@ use glam::{Vec2, Vec3, Vec4};
 
 use crate::figure::{self, Panel};
 use crate::framebuffer::{buffer_to_image, Framebuffer};
+use crate::output_set::OutputSet;
 use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::{self, Cull, DrawStats, RasterSettings, ScreenTriangle, Skip};
-use crate::report::{self, png_bytes};
+use crate::report::png_bytes;
 use crate::scene_file::SceneFile;
 use crate::texture::Texture;
 use crate::varyings::Interpolation;
@@ -154,8 +155,8 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
 }
 
 /// Reads `scene`, rasterizes it and writes its buffers and debug images into `out`; prints a
-/// summary and returns the paths written. Nothing is written when the scene or its texture
-/// cannot be loaded, and files already written are removed if a later write fails.
+/// summary and returns the paths written. Everything is computed and encoded in memory first,
+/// then written all or nothing: on any failure `out` is left as it was.
 pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let scene = SceneFile::load(scene)?;
     let texture = match &scene.texture {
@@ -170,35 +171,27 @@ pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     };
     let result = rasterize(&scene, texture.as_ref());
     let files = outputs(&result, texture.as_ref());
-    let written = write_all(out, &files, result.texture.is_none())?;
+    let written = write_all(out, files, result.texture.is_none())?;
     println!("{}", summary(&scene, &result, texture.as_ref()));
     Ok(written)
 }
 
-/// Writes every file, or none: on a failed write the ones already written are removed.
+/// Writes every file, or none ([`OutputSet`]): a failure leaves `out` as it was.
 fn write_all(
     out: &Path,
-    files: &[(&str, Vec<u8>)],
+    files: Vec<(&str, Vec<u8>)>,
     remove_texture_outputs: bool,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    report::prepare_dir(out)?;
-    let mut written = Vec::new();
+    let mut set = OutputSet::new();
     for (name, bytes) in files {
-        let path = out.join(name);
-        if let Err(e) = report::write_atomic(&path, bytes) {
-            for p in &written {
-                let _ = std::fs::remove_file(p);
-            }
-            return Err(e.into());
-        }
-        written.push(path);
+        set.add(out.join(name), bytes);
     }
     if remove_texture_outputs {
         for name in TEXTURE_OUTPUTS {
-            let _ = std::fs::remove_file(out.join(name));
+            set.remove(out.join(name));
         }
     }
-    Ok(written)
+    Ok(set.commit()?)
 }
 
 /// The terminal summary: triangles, what was cut or skipped, coverage.
@@ -229,8 +222,9 @@ pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> 
     text
 }
 
-/// Every output file, encoded in memory: `.npy` buffers, `coverage.png`, debug images.
-fn outputs(r: &Rasterized, texture: Option<&Texture>) -> Vec<(&'static str, Vec<u8>)> {
+/// Every output file of `tutor raster`, encoded in memory: `.npy` buffers, `coverage.png`,
+/// debug images (with their names). Nothing is written here.
+pub fn outputs(r: &Rasterized, texture: Option<&Texture>) -> Vec<(&'static str, Vec<u8>)> {
     let (h, w) = (r.height as u64, r.width as u64);
     let flat = |v: &[Vec4]| -> Vec<f32> { v.iter().flat_map(|a| a.to_array()).collect() };
     let coverage = image::GrayImage::from_fn(r.width, r.height, |x, row| {

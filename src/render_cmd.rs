@@ -56,6 +56,7 @@ fn pick(given: &Option<PathBuf>, data: &Option<PathBuf>, in_data: &str, asset: &
 /// Loads the inputs, renders and writes the PNG.
 pub fn run(args: &RenderArgs) -> anyhow::Result<RenderSummary> {
     let started = Instant::now();
+    crate::budget::check_pixels(args.frame.width, args.frame.height, "use a smaller --size")?;
     let model = pick(&args.model, &args.data, SPOT_MODEL, "sphere.obj");
     let mesh = Mesh::load(&model)?;
     let load = |p: PathBuf| Texture::load(&p);

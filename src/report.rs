@@ -1,6 +1,6 @@
 //! Writing a lesson's output: its images and a self-contained `index.html` that puts the
 //! explanation, the numbered formulas (MathML) and every image with its caption together.
-//! Files are written to a temporary name and renamed, so a failed run leaves no partial file.
+//! Files are written all or nothing (`output_set.rs`), so a failed run leaves no partial output.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -48,23 +48,30 @@ pub fn prepare_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Writes every figure and `index.html` into `dir`; returns the paths written.
+/// Every figure of a lesson run and its `index.html`, encoded, with their paths in `dir`.
+pub fn lesson_files(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut files: Vec<(PathBuf, Vec<u8>)> = run
+        .figures
+        .iter()
+        .map(|figure| {
+            let bytes = match &figure.picture {
+                Picture::Png(img) => png_bytes(img),
+                Picture::Gif(bytes) => bytes.clone(),
+            };
+            (dir.join(&figure.file), bytes)
+        })
+        .collect();
+    files.push((dir.join("index.html"), lesson_page(lesson, run).into_bytes()));
+    files
+}
+
+/// Writes every figure and `index.html` into `dir`, all or nothing; returns the paths written.
 pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<Vec<PathBuf>> {
-    prepare_dir(dir)?;
-    let mut written = Vec::new();
-    for figure in &run.figures {
-        let path = dir.join(&figure.file);
-        let bytes = match &figure.picture {
-            Picture::Png(img) => png_bytes(img),
-            Picture::Gif(bytes) => bytes.clone(),
-        };
-        write_atomic(&path, &bytes)?;
-        written.push(path);
+    let mut set = crate::output_set::OutputSet::new();
+    for (path, bytes) in lesson_files(dir, lesson, run) {
+        set.add(path, bytes);
     }
-    let page = dir.join("index.html");
-    write_atomic(&page, lesson_page(lesson, run).as_bytes())?;
-    written.push(page);
-    Ok(written)
+    set.commit()
 }
 
 /// Escapes text for HTML.

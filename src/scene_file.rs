@@ -44,8 +44,11 @@ struct RawScene {
 impl SceneFile {
     /// Reads and checks a scene file; errors name the file, the triangle and what is wrong.
     pub fn load(path: &Path) -> Result<SceneFile> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
+        let bytes = crate::budget::read_within(path, crate::budget::MAX_SCENE_BYTES, "scene file")?;
+        let text = String::from_utf8(bytes).map_err(|_| TutorError::Scene {
+            path: path.to_path_buf(),
+            what: "not UTF-8 text; a scene file is JSON".into(),
+        })?;
         SceneFile::parse(path, &text)
     }
 
@@ -63,8 +66,11 @@ impl SceneFile {
         };
         let width = side(raw.width, "width")?;
         let height = side(raw.height, "height")?;
+        crate::budget::check_pixels(width, height, "give a smaller \"width\" and \"height\"")
+            .map_err(|e| err(e.to_string()))?;
         let raw_tris =
             raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
+        crate::budget::check_triangles(path, raw_tris.len() as u64)?;
         let mut triangles = Vec::with_capacity(raw_tris.len());
         for (t, tri) in raw_tris.into_iter().enumerate() {
             let tri: Vec<RawVertex> = serde_json::from_value(tri).map_err(|e| {

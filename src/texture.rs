@@ -50,9 +50,14 @@ impl Texture {
     pub fn load(path: &Path) -> Result<Texture> {
         let bytes =
             std::fs::read(path).map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
-        let img = image::load_from_memory(&bytes)
-            .map_err(|e| TutorError::Image { path: path.to_path_buf(), what: e.to_string() })?;
-        Ok(Texture::from_image(&img.to_rgba8()))
+        Texture::from_bytes(path, &bytes)
+    }
+
+    /// Decodes image `bytes` in memory (as if read from `path`, which only names it in errors).
+    /// An image of more texels than the budget ([`crate::budget::MAX_TEXELS`]) is refused from
+    /// its header, before it is decoded.
+    pub fn from_bytes(path: &Path, bytes: &[u8]) -> Result<Texture> {
+        Ok(Texture::from_image(&decode_within_budget(path, bytes)?.to_rgba8()))
     }
 
     /// Converts an 8-bit RGBA image.
@@ -104,8 +109,9 @@ impl Texture {
     /// The top-left texel (column, row) of the 2×2 block a bilinear lookup reads, and the
     /// weights `s` (toward column + 1) and `t` (toward row + 1).
     pub fn bilinear_weights(&self, uv: Vec2) -> ((i64, i64), f32, f32) {
-        let u = uv.x.clamp(0.0, 1.0);
-        let v = uv.y.clamp(0.0, 1.0);
+        // Clamped with max and min, which read NaN as 0: a NaN weight would make the lookup NaN.
+        let u = uv.x.max(0.0).min(1.0);
+        let v = uv.y.max(0.0).min(1.0);
         let x = u * self.width as f32 - 0.5;
         let y = (1.0 - v) * self.height as f32 - 0.5;
         let (x0, y0) = (x.floor(), y.floor());
@@ -119,4 +125,30 @@ impl Texture {
             Filter::Bilinear => self.bilinear(uv),
         }
     }
+}
+
+/// Decodes image `bytes` (named `path` in errors), refusing from the header alone an image of
+/// more texels than the budget, and telling the decoder the same limit for what it allocates.
+pub fn decode_within_budget(path: &Path, bytes: &[u8]) -> Result<image::DynamicImage> {
+    let image_err =
+        |e: image::ImageError| TutorError::Image { path: path.to_path_buf(), what: e.to_string() };
+    let reader = || {
+        image::ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| TutorError::Read { path: path.to_path_buf(), cause: e })
+    };
+    let (width, height) = reader()?.into_dimensions().map_err(image_err)?;
+    if width == 0 || height == 0 {
+        return Err(TutorError::Image {
+            path: path.to_path_buf(),
+            what: format!("it is {width}x{height}, with no pixels to read"),
+        });
+    }
+    crate::budget::check_texels(path, width, height)?;
+    let mut limits = image::Limits::default();
+    // RGBA at 16 bits a channel, and as much again for the decoder's working copies.
+    limits.max_alloc = Some(crate::budget::MAX_TEXELS * 16);
+    let mut reader = reader()?;
+    reader.limits(limits);
+    reader.decode().map_err(image_err)
 }

@@ -31,7 +31,7 @@ use crate::viewport::screen_from_ndc;
 
 /// How far beyond each side of the image the guard band reaches, in pixels. Screen coordinates
 /// stay below about 2^14 + the image's size, where an f32 still resolves 1/1000 of a pixel.
-pub const GUARD_BAND: f32 = 16384.0;
+pub const GUARD_BAND: f32 = 4096.0;
 
 /// The smallest w a vertex keeps after clipping: the smallest normal f32, so that 1/w and
 /// x/w are finite and exact to rounding.
@@ -116,8 +116,10 @@ enum Plane {
 const PLANES: [Plane; 7] =
     [Plane::Near, Plane::Far, Plane::Left, Plane::Right, Plane::Bottom, Plane::Top, Plane::WMin];
 
-/// At most 3 vertices and one more per plane.
-const MAX_POLYGON: usize = 3 + PLANES.len();
+/// A triangle cut by k planes has at most 3 + k corners; rounding on a polygon with almost no
+/// area can make a plane cut it twice, so room for two more per plane. A polygon that would
+/// need more still has no area to draw, and is dropped.
+const MAX_POLYGON: usize = 3 + 2 * PLANES.len();
 
 impl Plane {
     fn bit(self) -> u8 {
@@ -197,7 +199,8 @@ fn crossing(plane: Plane, a: &Cut, da: f64, b: &Cut, db: f64, guard: Vec2) -> Cu
 }
 
 /// Clips a triangle against the planes in `planes` (a mask of [`Plane::bit`]s), one after the
-/// other, Sutherland–Hodgman style. The result is convex, with up to 3 + 7 vertices.
+/// other, Sutherland–Hodgman style. The result is convex (to rounding), with up to 3 + 7
+/// vertices; empty when nothing is left.
 fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut, MAX_POLYGON> {
     let mut polygon: ArrayVec<Cut, MAX_POLYGON> = tri
         .iter()
@@ -208,14 +211,19 @@ fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut,
         for i in 0..polygon.len() {
             let (a, b) = (&polygon[i], &polygon[(i + 1) % polygon.len()]);
             let (da, db) = (plane.distance(a.p, guard), plane.distance(b.p, guard));
+            let mut push = |c: Cut| out.try_push(c).is_ok();
+            let mut room = true;
             if da >= 0.0 {
-                out.push(*a);
+                room &= push(*a);
             }
             // Always from the inside end, so a shared edge is cut at the same bits both ways.
             if da >= 0.0 && db < 0.0 {
-                out.push(crossing(plane, a, da, b, db, guard));
+                room &= push(crossing(plane, a, da, b, db, guard));
             } else if da < 0.0 && db >= 0.0 {
-                out.push(crossing(plane, b, db, a, da, guard));
+                room &= push(crossing(plane, b, db, a, da, guard));
+            }
+            if !room {
+                return ArrayVec::new();
             }
         }
         polygon = out;
@@ -225,6 +233,48 @@ fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut,
         }
     }
     polygon
+}
+
+/// The clipped polygon with the corners dropped that, on screen, repeat their neighbour or
+/// turn against the polygon's winding. In exact arithmetic a clipped triangle is convex; in
+/// f32 on screen a corner made near w = W_MIN or at the guard band may fold back, and a fan
+/// over a folded polygon would cover some pixels twice. Empty when nothing with area is left.
+fn convex_on_screen(polygon: ArrayVec<Cut, MAX_POLYGON>, map: &ScreenMapping) -> ArrayVec<Cut, MAX_POLYGON> {
+    let screen = |c: &Cut| {
+        let p = c.p.as_vec4();
+        let s = map.screen(p.truncate() * (1.0 / p.w));
+        (s.x as f64, s.y as f64)
+    };
+    let mut corners: ArrayVec<(Cut, (f64, f64)), MAX_POLYGON> =
+        polygon.into_iter().map(|c| (c, screen(&c))).collect();
+    let turn =
+        |a: (f64, f64), b: (f64, f64), c: (f64, f64)| (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0);
+    let n = corners.len();
+    let area: f64 = (0..n)
+        .map(|i| {
+            let (a, b) = (corners[i].1, corners[(i + 1) % n].1);
+            a.0 * b.1 - a.1 * b.0
+        })
+        .sum();
+    if !(area != 0.0 && area.is_finite()) {
+        return ArrayVec::new();
+    }
+    let mut i = 0;
+    while corners.len() >= 3 && i < corners.len() {
+        let n = corners.len();
+        let (a, b, c) = (corners[(i + n - 1) % n].1, corners[i].1, corners[(i + 1) % n].1);
+        if turn(a, b, c) * area.signum() <= 0.0 {
+            corners.remove(i);
+            // The corner before may now turn the wrong way: look at it again.
+            i = i.saturating_sub(1);
+        } else {
+            i += 1;
+        }
+    }
+    if corners.len() < 3 {
+        return ArrayVec::new();
+    }
+    corners.into_iter().map(|(c, _)| c).collect()
 }
 
 /// How NDC points reach the screen: the reference's viewport in closed form, or the matrix of
@@ -333,11 +383,12 @@ pub(crate) fn prepare_each(
     if polygon.is_empty() {
         return Err(Skip::Outside);
     }
+    let polygon = convex_on_screen(polygon, map);
     let mut emitted = false;
     let mut skip = Skip::Degenerate;
     // A fan from the first corner: the pieces share their diagonals, which the top-left rule
     // then covers once.
-    for k in 1..polygon.len() - 1 {
+    for k in 1..polygon.len().max(2) - 1 {
         let corners = [&polygon[0], &polygon[k], &polygon[k + 1]];
         let p_clip = corners.map(|c| c.p.as_vec4());
         let varyings = corners.map(|c| c.varyings);

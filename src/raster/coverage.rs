@@ -100,7 +100,8 @@ impl ScreenTriangle {
         }
         let p = v.map(|p| p.truncate());
         let area2 = (p[1] - p[0]).perp_dot(p[2] - p[0]);
-        if area2 == 0.0 || !area2.is_finite() {
+        // A doubled area so small that its reciprocal is ∞ is no area either.
+        if area2 == 0.0 || !area2.is_finite() || !(1.0 / area2).is_finite() {
             return None;
         }
         let o = area2.signum();

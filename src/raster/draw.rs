@@ -167,7 +167,16 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
     w: Vec3,
     inv_w: Vec3,
 ) -> (Vec3, f32) {
-    let (corrected, view_depth) = perspective_weights(bary_screen, inv_w);
+    // On a sliver a few pixels wide and thousands long, f32 edge functions may give a weight
+    // over 1; times a 1/w near 1/W_MIN that would overflow to ∞ and the weights to NaN.
+    let (mut corrected, mut view_depth) = perspective_weights(bary_screen.min(Vec3::ONE), inv_w);
+    // There, too, α/w0 + β/w1 + γ/w2 may underflow to 0: fall back to the screen weights.
+    if !view_depth.is_finite() {
+        let b = bary_screen.min(Vec3::ONE);
+        let sum = b.x + b.y + b.z;
+        corrected = if sum > 0.0 { b / sum } else { Vec3::splat(1.0 / 3.0) };
+        view_depth = 1.0 / inv_w.max_element();
+    }
     let bary = match mode {
         Interpolation::Naive => bary_screen,
         Interpolation::PerspectiveCorrect if fast => corrected,
@@ -283,7 +292,9 @@ where
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 stats.fragments += 1;
                 // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
-                let z_ndc = bary_screen.dot(z);
+                // Clipping keeps the corners in [−1, 1]; rounding may step past it on a sliver,
+                // and OpenGL clamps depth to the range.
+                let z_ndc = bary_screen.dot(z).clamp(-1.0, 1.0);
                 let i = fb.index(x, y);
                 if stages.depth_test(z_ndc, fb.depth[i]) {
                     fb.depth[i] = z_ndc;

@@ -1,0 +1,126 @@
+//! The memory budget: what the tutor refuses up front, with a one-line error that names the
+//! budget, instead of running out of memory part way. Every limit keeps one command's memory
+//! under about 2 GiB (the machine this runs on has more; a learner's laptop may not).
+//!
+//! | input | budget | why |
+//! | --- | --- | --- |
+//! | an image to draw (`--size`, a scene's width × height) | [`MAX_PIXELS`] | `tutor raster` keeps some 120 bytes a pixel |
+//! | an image to read (texture, height map, `tutor diff`) | [`MAX_TEXELS`] | 16 bytes a texel as floats, and the decoder's own copy |
+//! | a model (OBJ) | [`MAX_MODEL_BYTES`], [`MAX_TRIANGLES`] | some 700 bytes a triangle through the vertex stage and the draw |
+//! | a scene file (JSON) | [`MAX_SCENE_BYTES`], [`MAX_TRIANGLES`] | parsed JSON takes about 10 times its text |
+
+use std::path::Path;
+
+use crate::error::{Result, TutorError};
+
+/// Pixels of an image the tutor draws: 16 777 216, e.g. 4096×4096 or 8192×2048.
+pub const MAX_PIXELS: u64 = 1 << 24;
+
+/// Texels of an image the tutor reads: 16 777 216, e.g. 4096×4096.
+pub const MAX_TEXELS: u64 = 1 << 24;
+
+/// Triangles of a model or a scene: 1 048 576 (Spot has 5 856).
+pub const MAX_TRIANGLES: u64 = 1 << 20;
+
+/// Bytes of an OBJ file: 256 MiB.
+pub const MAX_MODEL_BYTES: u64 = 256 << 20;
+
+/// Bytes of a scene file: 64 MiB.
+pub const MAX_SCENE_BYTES: u64 = 64 << 20;
+
+/// A size in words: "16 777 216".
+fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
+fn over(what: String, budget: String, advice: &str) -> TutorError {
+    TutorError::Budget { what, budget, advice: advice.to_string() }
+}
+
+/// Refuses a `width`×`height` image to draw beyond [`MAX_PIXELS`].
+pub fn check_pixels(width: u32, height: u32, advice: &str) -> Result<()> {
+    let n = width as u64 * height as u64;
+    if n > MAX_PIXELS {
+        return Err(over(
+            format!("{width}x{height} = {} pixels", grouped(n)),
+            format!("{} pixels (4096x4096) per image", grouped(MAX_PIXELS)),
+            advice,
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses an image to read, `width`×`height` texels, from `path` beyond [`MAX_TEXELS`].
+pub fn check_texels(path: &Path, width: u32, height: u32) -> Result<()> {
+    let n = width as u64 * height as u64;
+    if n > MAX_TEXELS {
+        return Err(over(
+            format!("{} is {width}x{height} = {} texels", path.display(), grouped(n)),
+            format!("{} texels (4096x4096) per image read", grouped(MAX_TEXELS)),
+            "scale it down first",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses `count` triangles of `path` beyond [`MAX_TRIANGLES`].
+pub fn check_triangles(path: &Path, count: u64) -> Result<()> {
+    if count > MAX_TRIANGLES {
+        return Err(over(
+            format!("{} has {} triangles", path.display(), grouped(count)),
+            format!("{} triangles", grouped(MAX_TRIANGLES)),
+            "decimate the model or split the scene",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a file of `len` bytes beyond `budget` (a model's or a scene's).
+pub fn check_file_size(path: &Path, len: u64, budget: u64, kind: &str) -> Result<()> {
+    if len > budget {
+        return Err(over(
+            format!("{} is {} bytes", path.display(), grouped(len)),
+            format!("{} MiB per {kind}", budget >> 20),
+            "use a smaller file",
+        ));
+    }
+    Ok(())
+}
+
+/// Reads a file after checking its size against `budget`.
+pub fn read_within(path: &Path, budget: u64, kind: &str) -> Result<Vec<u8>> {
+    let read_err = |cause| TutorError::Read { path: path.to_path_buf(), cause };
+    let len = std::fs::metadata(path).map_err(read_err)?.len();
+    check_file_size(path, len, budget, kind)?;
+    std::fs::read(path).map_err(read_err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_are_written_in_groups_of_three_digits() {
+        assert_eq!(grouped(16_777_216), "16 777 216");
+        assert_eq!(grouped(999), "999");
+        assert_eq!(grouped(1000), "1 000");
+    }
+
+    #[test]
+    fn an_image_over_the_budget_is_refused_with_a_message_naming_it() {
+        assert!(check_pixels(4096, 4096, "").is_ok());
+        let e = check_pixels(8192, 8192, "use a smaller --size").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "8192x8192 = 67 108 864 pixels is over the memory budget of 16 777 216 pixels (4096x4096) per image; use a smaller --size"
+        );
+    }
+}
