@@ -63,7 +63,7 @@ pub fn check_texels(path: &Path, width: u32, height: u32) -> Result<()> {
     let n = width as u64 * height as u64;
     if n > MAX_TEXELS {
         return Err(over(
-            format!("{} is {width}x{height} = {} texels", path.display(), grouped(n)),
+            format!("{}: {width}x{height} = {} texels", path.display(), grouped(n)),
             format!("{} texels (4096x4096) per image read", grouped(MAX_TEXELS)),
             "scale it down first",
         ));
@@ -75,7 +75,7 @@ pub fn check_texels(path: &Path, width: u32, height: u32) -> Result<()> {
 pub fn check_triangles(path: &Path, count: u64) -> Result<()> {
     if count > MAX_TRIANGLES {
         return Err(over(
-            format!("{} has {} triangles", path.display(), grouped(count)),
+            format!("{}: {} triangles", path.display(), grouped(count)),
             format!("{} triangles", grouped(MAX_TRIANGLES)),
             "decimate the model or split the scene",
         ));
@@ -87,7 +87,7 @@ pub fn check_triangles(path: &Path, count: u64) -> Result<()> {
 pub fn check_file_size(path: &Path, len: u64, budget: u64, kind: &str) -> Result<()> {
     if len > budget {
         return Err(over(
-            format!("{} is {} bytes", path.display(), grouped(len)),
+            format!("{}: {} bytes", path.display(), grouped(len)),
             format!("{} MiB per {kind}", budget >> 20),
             "use a smaller file",
         ));

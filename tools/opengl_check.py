@@ -4,7 +4,7 @@
 A development aid, not part of CI. It needs Mesa's llvmpipe, headless through EGL, and
 PyOpenGL with numpy (Debian: libegl-mesa0 libgl1-mesa-dri python3-opengl python3-numpy):
 
-    PYOPENGL_PLATFORM=egl python3 tools/opengl_check.py target/release/tutor [SCENES] [SEED]
+    python3 tools/opengl_check.py target/release/tutor [SCENES] [SEED]
 
 Each scene is a few triangles of every kind the clipper has to handle (ordinary, w <= 0,
 w = 0 exactly, all behind the eye, crossing near or far, 1e30, far off to a side, degenerate).
@@ -21,6 +21,7 @@ import sys
 import tempfile
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 import ctypes  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -127,6 +128,19 @@ def gl_draw(tris):
     return ids, out[0][..., 1], out[1], out[2]
 
 
+def screen_linear(tri, x, y):
+    """The attributes interpolated linearly in screen space over the whole triangle at (x, y)."""
+    s = [((v["clip"][0] / v["clip"][3] + 1) * W / 2, (v["clip"][1] / v["clip"][3] + 1) * H / 2) for v in tri]
+    (x0, y0), (x1, y1), (x2, y2) = s
+    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if area == 0 or not np.isfinite(area):
+        return None
+    a = ((x1 - x) * (y2 - y) - (x2 - x) * (y1 - y)) / area
+    b = ((x2 - x) * (y0 - y) - (x0 - x) * (y2 - y)) / area
+    attrs = np.array([v["attr"] for v in tri])
+    return a * attrs[0] + b * attrs[1] + (1 - a - b) * attrs[2]
+
+
 def vertex(rng, kind):
     w = rng.uniform(0.2, 5.0)
     x, y, z = (rng.uniform(-1.3, 1.3) * w for _ in range(3))
@@ -137,9 +151,11 @@ def vertex(rng, kind):
         w, z = 0.0, 0.0
     elif kind == "huge" and rng.random() < 0.4:
         big = rng.choice([1e6, 1e12, 1e30])
-        x, y = rng.choice([(big, y), (x, -big), (big * rng.choice([-1, 1]), big)])
         if rng.random() < 0.3:
-            w, x, y, z = big, x * big, y * big, rng.uniform(-0.9, 0.9) * big
+            # The whole vertex scaled by 1e30: the same point, in homogeneous coordinates.
+            x, y, z, w = x * big, y * big, z * big, w * big
+        else:
+            x, y = rng.choice([(big, y), (x, -big), (big * rng.choice([-1, 1]), big)])
     elif kind == "far" and rng.random() < 0.5:
         z = w * rng.uniform(0.9, 3.0)
     elif kind == "side" and rng.random() < 0.5:
@@ -167,6 +183,10 @@ def main():
     totals = dict(pixels=0, coverage_agree=0, covered_gl=0, covered_tutor=0, id_agree=0, both=0)
     worst = dict(depth=0.0, persp=0.0, noperspective=0.0)
     depth_over = 0
+    mismatches = []
+    failures = []
+    nop_off = {"through w <= 0": 0, "other": 0}
+    nop_exact = {"tutor": 0, "OpenGL": 0, "pixels": 0}
     with tempfile.TemporaryDirectory() as tmp:
         for s in range(scenes):
             tris = [triangle(rng) for _ in range(rng.randint(1, 5))]
@@ -174,7 +194,10 @@ def main():
             with open(path, "w") as f:
                 json.dump({"width": W, "height": H, "triangles": tris}, f)
             out = os.path.join(tmp, f"o{s}")
-            subprocess.run([tutor, "raster", path, "--out", out], check=True, capture_output=True)
+            run = subprocess.run([tutor, "raster", path, "--out", out], capture_output=True)
+            if run.returncode != 0:
+                failures.append((run.returncode, run.stderr.decode(errors="replace").strip().splitlines()[-1:]))
+                continue
             t_id = np.load(os.path.join(out, "id.npy"))
             t_depth = np.load(os.path.join(out, "depth.npy"))
             t_persp = np.load(os.path.join(out, "attr_persp.npy"))
@@ -182,6 +205,7 @@ def main():
             g_id, g_depth, g_persp, g_nop = gl_draw(tris)
             totals["pixels"] += W * H
             totals["coverage_agree"] += int(((t_id >= 0) == (g_id >= 0)).sum())
+            mismatches.append((int(((t_id >= 0) != (g_id >= 0)).sum()), int((g_id >= 0).sum()), int((t_id >= 0).sum()), tris))
             totals["covered_gl"] += int((g_id >= 0).sum())
             totals["covered_tutor"] += int((t_id >= 0).sum())
             totals["id_agree"] += int((t_id == g_id).sum())
@@ -195,6 +219,34 @@ def main():
                 rel = lambda a, b: np.abs(a - b).max(-1)[both] / (1.0 + np.abs(b).max(-1)[both])
                 worst["persp"] = max(worst["persp"], float(rel(t_persp, g_persp).max()))
                 worst["noperspective"] = max(worst["noperspective"], float(rel(t_nop, g_nop).max()))
+                # noperspective along an edge through w <= 0 has no screen-space meaning (the
+                # far end projects through infinity): count those apart.
+                crosses = np.array([any(v["clip"][3] <= 0 for v in tri) for tri in tris])
+                off = rel(t_nop, g_nop) > 1e-3
+                ids_off = t_id[both][off]
+                nop_off["through w <= 0"] += int(crosses[ids_off].sum())
+                nop_off["other"] += int((~crosses[ids_off]).sum())
+                # Where every w > 0, noperspective has an exact value: the screen-space
+                # barycentrics of the whole (unclipped) projected triangle.
+                rows, cols = np.nonzero(both)
+                for r, c, k in zip(rows, cols, t_id[both]):
+                    if crosses[k]:
+                        continue
+                    exact = screen_linear(tris[k], c + 0.5, H - 1 - r + 0.5)
+                    if exact is None:
+                        continue
+                    scale = 1.0 + np.abs(exact).max()
+                    nop_exact["tutor"] += int(np.abs(t_nop[r, c] - exact).max() / scale > 1e-3)
+                    nop_exact["OpenGL"] += int(np.abs(g_nop[r, c] - exact).max() / scale > 1e-3)
+                    nop_exact["pixels"] += 1
+                if os.environ.get("SHOW_NOP") and (~crosses[ids_off]).sum() > 0:
+                    k = int(ids_off[~crosses[ids_off]][0])
+                    print("noperspective differs:", json.dumps([v["clip"] for v in tris[k]]))
+    if os.environ.get("SHOW_WORST"):
+        for n, g, t, tris in sorted(mismatches, key=lambda m: -m[0])[: int(os.environ["SHOW_WORST"])]:
+            print(f"{n} pixels differ (OpenGL {g}, tutor {t}):", json.dumps([[v["clip"] for v in tri] for tri in tris]))
+    if failures:
+        print(f"tutor raster failed on {len(failures)} scenes (left out below), e.g. exit {failures[0][0]}: {failures[0][1]}")
     p = totals["pixels"]
     print(f"{scenes} scenes of {W}x{H}, {p} pixels")
     print(f"covered: OpenGL {totals['covered_gl']}, tutor {totals['covered_tutor']}")
@@ -203,6 +255,10 @@ def main():
     print(f"where both drew the same triangle ({totals['both']} pixels): largest |depth difference| "
           f"{worst['depth']:.2e} ({depth_over} over 1e-5), largest relative attribute difference "
           f"{worst['persp']:.2e} perspective-correct, {worst['noperspective']:.2e} noperspective")
+    print(f"noperspective off by more than 1e-3 (relative) on {nop_off['other']} pixels of triangles with every "
+          f"w > 0 and {nop_off['through w <= 0']} of triangles with a vertex at w <= 0")
+    print(f"against the exact screen-linear value ({nop_exact['pixels']} pixels of triangles with every w > 0): "
+          f"tutor off by more than 1e-3 on {nop_exact['tutor']}, OpenGL on {nop_exact['OpenGL']}")
 
 
 if __name__ == "__main__":

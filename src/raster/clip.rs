@@ -183,17 +183,19 @@ struct Cut {
 /// same t as the position; those for screen-space interpolation at the t of the screen
 /// positions, `s = t·w_b / w`.
 fn crossing(plane: Plane, a: &Cut, da: f64, b: &Cut, db: f64, guard: Vec2) -> Cut {
-    let t = da / (da - db);
-    let mut p = a.p + (b.p - a.p) * t;
+    // t from a, and 1 − t from b, each to full precision; the crossing is computed from the
+    // nearer end, so that a vertex at 1e30 beside one at 1 does not cancel the other away.
+    let (t, t_from_b) = (da / (da - db), -db / (da - db));
+    let mut p = if t <= 0.5 { a.p + (b.p - a.p) * t } else { b.p + (a.p - b.p) * t_from_b };
     // s is the weight of b's screen position in the crossing's: w_b·t / w_p (Mesa computes
     // the same from the divided coordinates). Where w_p is 0 it has none; then t.
     let s = t * b.p.w / p.w;
     let s = if s.is_finite() { s } else { t };
     plane.snap(&mut p, guard);
-    let (t, s) = (t as f32, s as f32);
+    let (t, t_from_b, s) = (t as f32, t_from_b as f32, s as f32);
     Cut {
         p,
-        varyings: a.varyings * (1.0 - t) + b.varyings * t,
+        varyings: a.varyings * t_from_b + b.varyings * t,
         noperspective: a.noperspective * (1.0 - s) + b.noperspective * s,
     }
 }
