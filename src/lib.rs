@@ -6,7 +6,9 @@
 #![warn(missing_docs)]
 
 pub mod budget;
+pub mod cli;
 pub mod compare;
+pub mod delegate;
 pub mod diff_cmd;
 pub mod error;
 pub mod figure;
@@ -14,6 +16,7 @@ pub mod framebuffer;
 pub mod fuzz_checks;
 pub mod games101;
 pub mod learn_cmd;
+pub mod learner;
 pub mod lesson;
 pub mod mesh;
 pub mod npy;
@@ -25,6 +28,7 @@ pub mod raster;
 pub mod raster_cmd;
 pub mod render_cmd;
 pub mod report;
+pub mod runner;
 pub mod scene_file;
 pub mod shading;
 pub mod stages;
@@ -32,6 +36,8 @@ pub mod subdivide;
 pub mod tangent;
 pub mod text;
 pub mod texture;
+pub mod trace;
+pub mod trace_cmd;
 pub mod transform;
 pub mod varyings;
 pub mod viewport;
@@ -39,10 +45,6 @@ pub mod watch;
 
 #[path = "../lessons/mod.rs"]
 pub mod lessons;
-
-#[path = "../learner/mod.rs"]
-#[allow(unused_variables)]
-pub mod learner;
 
 pub use error::{Result, TutorError};
 pub use framebuffer::Framebuffer;
