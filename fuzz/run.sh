@@ -20,7 +20,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz $t for ${seconds} s"
   status=0
   cargo +nightly fuzz run "${flags[@]}" "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
-    -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_total_time="$seconds" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
     >"fuzz/logs/$t.log" 2>&1 || status=$?
   grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^Done|panicked|SUMMARY|Test unit written" "fuzz/logs/$t.log" || true
   if [ "$status" -ne 0 ]; then

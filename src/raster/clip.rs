@@ -240,8 +240,12 @@ fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut,
 /// The clipped polygon with the corners dropped that, on screen, repeat their neighbour or
 /// turn against the polygon's winding. In exact arithmetic a clipped triangle is convex; in
 /// f32 on screen a corner made near w = W_MIN or at the guard band may fold back, and a fan
-/// over a folded polygon would cover some pixels twice. Empty when nothing with area is left.
-fn convex_on_screen(polygon: ArrayVec<Cut, MAX_POLYGON>, map: &ScreenMapping) -> ArrayVec<Cut, MAX_POLYGON> {
+/// over a folded polygon would cover some pixels twice. Empty when nothing with area is left;
+/// with the polygon's winding on screen (±1).
+fn convex_on_screen(
+    polygon: ArrayVec<Cut, MAX_POLYGON>,
+    map: &ScreenMapping,
+) -> (ArrayVec<Cut, MAX_POLYGON>, f32) {
     let screen = |c: &Cut| {
         let p = c.p.as_vec4();
         let s = map.screen(p.truncate() * (1.0 / p.w));
@@ -249,8 +253,14 @@ fn convex_on_screen(polygon: ArrayVec<Cut, MAX_POLYGON>, map: &ScreenMapping) ->
     };
     let mut corners: ArrayVec<(Cut, (f64, f64)), MAX_POLYGON> =
         polygon.into_iter().map(|c| (c, screen(&c))).collect();
-    let turn =
-        |a: (f64, f64), b: (f64, f64), c: (f64, f64)| (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0);
+    // The turn at b, as a share of |b − a|·|c − b|: a corner that turns by less than 2^-20 is
+    // straight to within f32's rounding, and a piece through it could come out of the f32 edge
+    // setup with the other winding.
+    let turn = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+        let (u, v) = ((b.0 - a.0, b.1 - a.1), (c.0 - b.0, c.1 - b.1));
+        let cross = u.0 * v.1 - u.1 * v.0;
+        cross / (u.0.hypot(u.1) * v.0.hypot(v.1)).max(f64::MIN_POSITIVE)
+    };
     let n = corners.len();
     let area: f64 = (0..n)
         .map(|i| {
@@ -259,13 +269,13 @@ fn convex_on_screen(polygon: ArrayVec<Cut, MAX_POLYGON>, map: &ScreenMapping) ->
         })
         .sum();
     if !(area != 0.0 && area.is_finite()) {
-        return ArrayVec::new();
+        return (ArrayVec::new(), 0.0);
     }
     let mut i = 0;
     while corners.len() >= 3 && i < corners.len() {
         let n = corners.len();
         let (a, b, c) = (corners[(i + n - 1) % n].1, corners[i].1, corners[(i + 1) % n].1);
-        if turn(a, b, c) * area.signum() <= 0.0 {
+        if turn(a, b, c) * area.signum() <= 1.0 / (1u32 << 20) as f64 {
             corners.remove(i);
             // The corner before may now turn the wrong way: look at it again.
             i = i.saturating_sub(1);
@@ -274,9 +284,9 @@ fn convex_on_screen(polygon: ArrayVec<Cut, MAX_POLYGON>, map: &ScreenMapping) ->
         }
     }
     if corners.len() < 3 {
-        return ArrayVec::new();
+        return (ArrayVec::new(), 0.0);
     }
-    corners.into_iter().map(|(c, _)| c).collect()
+    (corners.into_iter().map(|(c, _)| c).collect(), area.signum() as f32)
 }
 
 /// How NDC points reach the screen: the reference's viewport in closed form, or the matrix of
@@ -385,7 +395,7 @@ pub(crate) fn prepare_each(
     if polygon.is_empty() {
         return Err(Skip::Outside);
     }
-    let polygon = convex_on_screen(polygon, map);
+    let (polygon, winding) = convex_on_screen(polygon, map);
     let mut emitted = false;
     let mut skip = Skip::Degenerate;
     // A fan from the first corner: the pieces share their diagonals, which the top-left rule
@@ -396,6 +406,10 @@ pub(crate) fn prepare_each(
         let varyings = corners.map(|c| c.varyings);
         let noperspective = Some(corners.map(|c| c.noperspective));
         if let Some(prepared) = piece(p_clip, varyings, noperspective, map, cull, &mut skip) {
+            // A piece wound against its polygon is rounding, and would overlap its neighbours.
+            if prepared.screen.area2 * winding < 0.0 {
+                continue;
+            }
             emit(&prepared);
             emitted = true;
         }

@@ -109,6 +109,10 @@ impl ScreenTriangle {
         // The same area evaluated through the shared edge setup, so that α + β + γ = 1 holds
         // to rounding with the numerators below.
         let area2 = edges[2].eval(p[2]);
+        // On a sliver that second evaluation may round to 0 (or flip): no area after all.
+        if area2 * o <= 0.0 || !(1.0 / area2).is_finite() {
+            return None;
+        }
         Some(ScreenTriangle { v, edges, area2 })
     }
 
