@@ -30,7 +30,8 @@ use crate::varyings::Varyings;
 use crate::viewport::screen_from_ndc;
 
 /// How far beyond each side of the image the guard band reaches, in pixels. Screen coordinates
-/// stay below about 2^14 + the image's size, where an f32 still resolves 1/1000 of a pixel.
+/// stay within about 4096 + the image's size, where an f32 resolves 1/2000 of a pixel and a
+/// piece's f32 edge functions still give barycentrics good to about 1e-3.
 pub const GUARD_BAND: f32 = 4096.0;
 
 /// The smallest w a vertex keeps after clipping: the smallest normal f32, so that 1/w and
