@@ -190,15 +190,16 @@ fn run(
     }
     if many {
         report::claim(&course_dir(&out).join("index.html"), report::CONTENTS_ID)?;
-        report::write_contents(&course_dir(&out))?;
     }
-    let result = run_each(&chosen, pages, &ctx, mine, many);
+    run_each(&chosen, pages, &ctx, mine, many)?;
     if many {
         contents(&course_dir(&out))?;
     }
-    result
+    Ok(())
 }
 
+/// Runs every lesson before anything is written, then writes all their files at once (all or
+/// nothing): a lesson that fails leaves the output folders as they were.
 fn run_each(
     chosen: &[&'static dyn Lesson],
     pages: Vec<(PathBuf, String)>,
@@ -206,6 +207,8 @@ fn run_each(
     mine: Option<(Functions, Duration)>,
     many: bool,
 ) -> anyhow::Result<()> {
+    let mut outputs = crate::output_set::OutputSet::new();
+    let mut finished = Vec::new();
     for (&l, (dir, id)) in chosen.iter().zip(pages) {
         if mine.is_some() {
             say!("{}", report::explanation_text_with(l, &learn_cmd::MINE_LOOK_FOR.map(String::from)));
@@ -223,12 +226,18 @@ fn run_each(
         }
         .with_context(|| format!("{} could not run", l.id()))?;
         let info = report::PageInfo { id, in_course: many || in_course(&dir) };
-        let written = report::write_lesson_as(&dir, l, &result, &info)?;
+        let files = report::lesson_files(&dir, l, &result, &info);
+        let written: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+        files.into_iter().for_each(|(path, bytes)| outputs.add(path, bytes));
+        finished.push((l, result, written, dir, started.elapsed()));
+    }
+    outputs.commit()?;
+    for (l, result, written, dir, elapsed) in finished {
         say!("{}", report::run_text(&result, &written));
         say!(
             "{} done in {:.2} s; open {}\n",
             l.id(),
-            started.elapsed().as_secs_f64(),
+            elapsed.as_secs_f64(),
             dir.join("index.html").display()
         );
     }

@@ -195,13 +195,15 @@ pub fn write_comparison(
     let ctx = RunContext::default();
     let theirs = practice::picture_within(lesson, Mine::lesson(functions, lesson.number()), &ctx, limit)?;
     let (figure, _) = practice::comparison_figure(lesson, theirs, functions.label, &ctx)?;
-    crate::report::prepare_dir(dir)?;
     let path = dir.join(&figure.file);
     let bytes = match &figure.picture {
         crate::lesson::Picture::Png(img) => crate::report::png_bytes(img),
         crate::lesson::Picture::Gif(bytes) => bytes.clone(),
     };
-    crate::report::write_atomic(&path, &bytes)?;
+    // All or nothing: a failure creates no folder and leaves an older picture as it was.
+    let mut set = crate::output_set::OutputSet::new();
+    set.add(&path, bytes);
+    set.commit()?;
     Ok(path)
 }
 

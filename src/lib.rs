@@ -5,6 +5,7 @@
 
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod cli;
 pub mod compare;
 pub mod delegate;
@@ -12,12 +13,14 @@ pub mod diff_cmd;
 pub mod error;
 pub mod figure;
 pub mod framebuffer;
+pub mod fuzz_checks;
 pub mod games101;
 pub mod learn_cmd;
 pub mod learner;
 pub mod lesson;
 pub mod mesh;
 pub mod npy;
+pub mod output_set;
 pub mod overlay;
 pub mod pipeline;
 pub mod practice;

@@ -4,8 +4,9 @@
 //! numbers against their own.
 //!
 //! Uncovered pixels hold: `count` 0, `id` −1, `depth` 1.0 (the far plane, as a cleared depth
-//! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Only the near
-//! plane clips (the README's "Conventions"), so geometry beyond the far plane is drawn with depth > 1.
+//! buffer in window space), and 0 in every channel of `attr_*` and `tex_*`. Triangles are
+//! clipped as OpenGL clips them (near and far planes, w > 0, a guard band: `src/raster/clip.rs`),
+//! so every depth written lies in [0, 1].
 
 use crate::stages::Reference;
 use std::path::{Path, PathBuf};
@@ -15,9 +16,10 @@ use glam::{Vec2, Vec3, Vec4};
 
 use crate::figure::{self, Panel};
 use crate::framebuffer::{buffer_to_image, Framebuffer};
+use crate::output_set::OutputSet;
 use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::{self, Cull, DrawStats, RasterSettings, ScreenTriangle, Skip};
-use crate::report::{self, png_bytes};
+use crate::report::png_bytes;
 use crate::scene_file::SceneFile;
 use crate::texture::Texture;
 use crate::varyings::Interpolation;
@@ -53,7 +55,7 @@ pub struct Rasterized {
     pub texture: Option<(Vec<Vec4>, Vec<Vec4>)>,
     /// What happened to the triangles.
     pub stats: DrawStats,
-    /// The on-screen pieces (one per triangle, two when the near plane cut it), with their
+    /// The on-screen pieces (one per triangle, more when clipping cut it), with their
     /// triangle's index and whether it was cut.
     pub pieces: Vec<(usize, ScreenTriangle, bool)>,
     /// The skipped triangles and why.
@@ -117,8 +119,13 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
         frag.varyings.attr.truncate()
     });
     // Window depth: NDC z ∈ [−1, 1] → [0, 1]; a cleared pixel is the far plane, 1.0.
-    let depth: Vec<f32> =
-        fb.depth.iter().map(|&z| if z.is_finite() { (z + 1.0) / 2.0 } else { 1.0 }).collect();
+    // Clipping keeps z_ndc in [−1, 1]; interpolation may step an ulp past it, and OpenGL
+    // clamps window depth to [0, 1].
+    let depth: Vec<f32> = fb
+        .depth
+        .iter()
+        .map(|&z| if z.is_finite() { ((z + 1.0) / 2.0).clamp(0.0, 1.0) } else { 1.0 })
+        .collect();
 
     let id = image_order(width, height, &fb.id);
     let attr_persp = image_order(width, height, &persp);
@@ -148,8 +155,8 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
 }
 
 /// Reads `scene`, rasterizes it and writes its buffers and debug images into `out`; prints a
-/// summary and returns the paths written. Nothing is written when the scene or its texture
-/// cannot be loaded, and files already written are removed if a later write fails.
+/// summary and returns the paths written. Everything is computed and encoded in memory first,
+/// then written all or nothing: on any failure `out` is left as it was.
 pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let scene = SceneFile::load(scene)?;
     let texture = match &scene.texture {
@@ -164,42 +171,34 @@ pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     };
     let result = rasterize(&scene, texture.as_ref());
     let files = outputs(&result, texture.as_ref());
-    let written = write_all(out, &files, result.texture.is_none())?;
+    let written = write_all(out, files, result.texture.is_none())?;
     println!("{}", summary(&scene, &result, texture.as_ref()));
     Ok(written)
 }
 
-/// Writes every file, or none: on a failed write the ones already written are removed.
+/// Writes every file, or none ([`OutputSet`]): a failure leaves `out` as it was.
 fn write_all(
     out: &Path,
-    files: &[(&str, Vec<u8>)],
+    files: Vec<(&str, Vec<u8>)>,
     remove_texture_outputs: bool,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    report::prepare_dir(out)?;
-    let mut written = Vec::new();
+    let mut set = OutputSet::new();
     for (name, bytes) in files {
-        let path = out.join(name);
-        if let Err(e) = report::write_atomic(&path, bytes) {
-            for p in &written {
-                let _ = std::fs::remove_file(p);
-            }
-            return Err(e.into());
-        }
-        written.push(path);
+        set.add(out.join(name), bytes);
     }
     if remove_texture_outputs {
         for name in TEXTURE_OUTPUTS {
-            let _ = std::fs::remove_file(out.join(name));
+            set.remove(out.join(name));
         }
     }
-    Ok(written)
+    Ok(set.commit()?)
 }
 
 /// The terminal summary: triangles, what was cut or skipped, coverage.
 pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> String {
     let s = &r.stats;
     let mut text = format!(
-        "{}: {}×{}, triangles {}\n  near-plane cuts {}, skipped {} (non-finite {}, behind the near plane {}, degenerate {})\n  \
+        "{}: {}×{}, triangles {}\n  clipped {}, skipped {} (non-finite {}, behind the near plane {}, beyond the far plane {}, outside the view volume {}, degenerate {})\n  \
          covered {} of {} pixels; {} fragments before the depth test (the sum of count.npy), {} shaded",
         scene.path.display(),
         r.width,
@@ -209,6 +208,8 @@ pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> 
         s.skipped(),
         s.non_finite,
         s.behind_near,
+        s.beyond_far,
+        s.outside,
         s.degenerate,
         r.covered(),
         r.width as usize * r.height as usize,
@@ -221,8 +222,9 @@ pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> 
     text
 }
 
-/// Every output file, encoded in memory: `.npy` buffers, `coverage.png`, debug images.
-fn outputs(r: &Rasterized, texture: Option<&Texture>) -> Vec<(&'static str, Vec<u8>)> {
+/// Every output file of `tutor raster`, encoded in memory: `.npy` buffers, `coverage.png`,
+/// debug images (with their names). Nothing is written here.
+pub fn outputs(r: &Rasterized, texture: Option<&Texture>) -> Vec<(&'static str, Vec<u8>)> {
     let (h, w) = (r.height as u64, r.width as u64);
     let flat = |v: &[Vec4]| -> Vec<f32> { v.iter().flat_map(|a| a.to_array()).collect() };
     let coverage = image::GrayImage::from_fn(r.width, r.height, |x, row| {
@@ -288,7 +290,7 @@ fn buffer_image(r: &Rasterized, f: impl Fn(usize) -> Vec3) -> image::RgbImage {
     })
 }
 
-/// Draws every on-screen piece's edges; pieces of triangles cut by the near plane in cyan.
+/// Draws every on-screen piece's edges; pieces of triangles cut by clipping in cyan.
 fn draw_edges(overlay: &mut Overlay, r: &Rasterized, style: Style) {
     for (_, screen, clipped) in &r.pieces {
         let corners = screen.v.map(|p| p.truncate());
@@ -391,7 +393,7 @@ fn debug_triangles(r: &Rasterized) -> image::RgbaImage {
         }
         .to_string(),
         "yellow: edges on screen".to_string(),
-        format!("cyan: the pieces of a triangle cut by the near plane ({} cut)", s.clipped),
+        format!("cyan: the pieces of a triangle cut by clipping ({} cut)", s.clipped),
     ];
     if !r.skipped.is_empty() {
         let list: Vec<String> =
@@ -407,6 +409,8 @@ fn skip_reason(skip: Skip) -> &'static str {
     match skip {
         Skip::NonFinite => "non-finite",
         Skip::BehindNear => "behind the near plane",
+        Skip::BeyondFar => "beyond the far plane",
+        Skip::Outside => "outside the view volume",
         Skip::Degenerate => "zero area",
         Skip::Culled => "culled",
     }

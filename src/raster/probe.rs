@@ -7,7 +7,9 @@ use glam::Vec3;
 
 use super::clip::{prepare_each, ClipVertex, Prepared, ScreenMapping};
 use super::coverage::PixelRect;
-use super::draw::{depth_step, Coverage, DepthStep, Fragment, Paths, Piece, PieceStages, RasterSettings};
+use super::draw::{
+    depth_step, keep_noperspective, Coverage, DepthStep, Fragment, Paths, Piece, PieceStages, RasterSettings,
+};
 use super::scan::Scan;
 use crate::stages::Stages;
 
@@ -46,6 +48,7 @@ pub struct PixelProbe {
     settings: RasterSettings,
     pieces: Vec<Piece>,
     piece_stages: Vec<PieceStages>,
+    noperspective: Vec<[crate::varyings::Varyings; 3]>,
 }
 
 /// Runs pass 1 of [`super::draw`] for pixel `(x, y)` (y counted from the bottom) of a
@@ -76,6 +79,7 @@ where
         settings: *settings,
         pieces: Vec::new(),
         piece_stages: Vec::new(),
+        noperspective: Vec::new(),
     };
     for (id, tri) in triangles.into_iter().enumerate() {
         let mut pieces = Vec::new();
@@ -95,11 +99,13 @@ where
             if depth.is_some_and(|d| d.passed) {
                 probe.winner = Some(probe.candidates.len());
             }
+            let noperspective = keep_noperspective(&mut probe.noperspective, &piece);
             probe.pieces.push(Piece {
                 scan: Scan::new(&piece.screen),
                 inv_w: piece.inv_w,
                 varyings: piece.varyings,
                 triangle: id,
+                noperspective,
             });
             probe.piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
             probe.candidates.push(Candidate {
@@ -132,8 +138,15 @@ impl PixelProbe {
         let k = self.winner?;
         let own = self.paths.keep_stages.then(|| &self.piece_stages[k]);
         let mode = self.settings.interpolation;
-        let fragment =
-            self.paths.fragment(stages, mode, &self.pieces[k], own, (self.x, self.y), self.stored_depth);
+        let fragment = self.paths.fragment(
+            stages,
+            mode,
+            &self.pieces[k],
+            &self.noperspective,
+            own,
+            (self.x, self.y),
+            self.stored_depth,
+        );
         Some(f(&fragment))
     }
 }

@@ -1,8 +1,8 @@
 //! Writing a lesson's output: its images and a self-contained `index.html` that puts the
 //! explanation, the numbered formulas (MathML) and every image with its caption together
 //! (`page.rs`, with `math.rs` for the formulas), the course's contents beside the lessons'
-//! folders (`contents.rs`), and the same text for the terminal. Files are written to a
-//! temporary name and renamed, so a failed run leaves no partial file.
+//! folders (`contents.rs`), and the same text for the terminal. Files are written all or
+//! nothing (`output_set.rs`), so a failed run leaves no partial output.
 
 pub mod contents;
 pub mod math;
@@ -57,36 +57,39 @@ pub fn prepare_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Writes every figure and `index.html` (the page `lesson.id()`) into `dir`; returns the
-/// paths written.
+/// Every figure of a lesson run and its `index.html` (the page `info`), encoded, with their
+/// paths in `dir`.
+pub fn lesson_files(dir: &Path, lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut files: Vec<(PathBuf, Vec<u8>)> = run
+        .figures
+        .iter()
+        .map(|figure| {
+            let bytes = match &figure.picture {
+                Picture::Png(img) => png_bytes(img),
+                Picture::Gif(bytes) => bytes.clone(),
+            };
+            (dir.join(&figure.file), bytes)
+        })
+        .collect();
+    files.push((dir.join("index.html"), lesson_page_with(lesson, run, info).into_bytes()));
+    files
+}
+
+/// Writes every figure and `index.html` (the page `lesson.id()`) into `dir`, all or nothing;
+/// returns the paths written.
 pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<Vec<PathBuf>> {
     write_lesson_as(dir, lesson, run, &PageInfo { id: lesson.id().to_string(), in_course: false })
 }
 
 /// [`write_lesson`] for the page `info`. Fails, before writing anything, when
 /// `dir/index.html` is another page of the tutor's (see [`contents::claim`]).
-pub fn write_lesson_as(
-    dir: &Path,
-    lesson: &dyn Lesson,
-    run: &LessonRun,
-    info: &PageInfo,
-) -> Result<Vec<PathBuf>> {
-    prepare_dir(dir)?;
-    let page = dir.join("index.html");
-    contents::claim(&page, &info.id)?;
-    let mut written = Vec::new();
-    for figure in &run.figures {
-        let path = dir.join(&figure.file);
-        let bytes = match &figure.picture {
-            Picture::Png(img) => png_bytes(img),
-            Picture::Gif(bytes) => bytes.clone(),
-        };
-        write_atomic(&path, &bytes)?;
-        written.push(path);
+pub fn write_lesson_as(dir: &Path, lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -> Result<Vec<PathBuf>> {
+    contents::claim(&dir.join("index.html"), &info.id)?;
+    let mut set = crate::output_set::OutputSet::new();
+    for (path, bytes) in lesson_files(dir, lesson, run, info) {
+        set.add(path, bytes);
     }
-    write_atomic(&page, lesson_page_with(lesson, run, info).as_bytes())?;
-    written.push(page);
-    Ok(written)
+    set.commit()
 }
 
 /// Escapes text for HTML.
