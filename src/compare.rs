@@ -62,7 +62,7 @@ pub fn diff_image(a: &image::RgbImage, b: &image::RgbImage) -> image::RgbImage {
         let p = a.get_pixel(x, y).0;
         let q = if x < b.width() && y < b.height() { b.get_pixel(x, y).0 } else { [0, 0, 0] };
         let d = (0..3).map(|k| (p[k] as i32 - q[k] as i32).unsigned_abs()).max().unwrap();
-        let c: Vec3 = crate::figure::colormap(d as f32 / 32.0);
+        let c: Vec3 = colormap(d as f32 / 32.0);
         image::Rgb(crate::framebuffer::to_rgb8(c))
     })
 }
@@ -137,4 +137,19 @@ pub fn shift_rows(img: &image::RgbImage, row_shift: i32) -> image::RgbImage {
             image::Rgb([0, 0, 0])
         }
     })
+}
+
+/// The "inferno"-like colour map: 0 → near black, 0.5 → red, 1 → pale yellow.
+pub fn colormap(t: f32) -> Vec3 {
+    const STOPS: [[f32; 3]; 6] = [
+        [0.00, 0.00, 0.02],
+        [0.26, 0.04, 0.41],
+        [0.58, 0.15, 0.40],
+        [0.87, 0.32, 0.23],
+        [0.98, 0.65, 0.04],
+        [0.99, 1.00, 0.64],
+    ];
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * (STOPS.len() - 1) as f32;
+    let k = (t.floor() as usize).min(STOPS.len() - 2);
+    Vec3::from(STOPS[k]).lerp(Vec3::from(STOPS[k + 1]), t - k as f32)
 }

@@ -10,20 +10,7 @@ use crate::text;
 /// Background of figures and of pixels with no value.
 pub const BACKGROUND: [u8; 3] = [24, 24, 28];
 
-/// The "inferno"-like colour map: 0 → near black, 0.5 → red, 1 → pale yellow.
-pub fn colormap(t: f32) -> Vec3 {
-    const STOPS: [[f32; 3]; 6] = [
-        [0.00, 0.00, 0.02],
-        [0.26, 0.04, 0.41],
-        [0.58, 0.15, 0.40],
-        [0.87, 0.32, 0.23],
-        [0.98, 0.65, 0.04],
-        [0.99, 1.00, 0.64],
-    ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * (STOPS.len() - 1) as f32;
-    let k = (t.floor() as usize).min(STOPS.len() - 2);
-    Vec3::from(STOPS[k]).lerp(Vec3::from(STOPS[k + 1]), t - k as f32)
-}
+pub use crate::compare::colormap;
 
 /// A heat map of `value(x, y)` over screen pixels (y up), `range` mapped onto the colour map;
 /// `None` pixels get the background colour.

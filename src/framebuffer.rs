@@ -69,6 +69,20 @@ impl Framebuffer {
         self.id.iter().filter(|&&i| i >= 0).count()
     }
 
+    /// The colour buffer as 8-bit RGBA bytes (alpha 255) into `out`, rows top-down as
+    /// [`Framebuffer::to_image`] writes them: what a browser's canvas takes.
+    pub fn write_rgba(&self, out: &mut Vec<u8>) {
+        out.clear();
+        out.reserve(self.width as usize * self.height as usize * 4);
+        for row in 0..self.height {
+            let y = image_row_of_pixel(row, self.height);
+            for x in 0..self.width {
+                let [r, g, b] = to_rgb8(self.get(x, y));
+                out.extend_from_slice(&[r, g, b, 255]);
+            }
+        }
+    }
+
     /// The colour buffer as an 8-bit RGB image, rows top-down; colours are clamped and rounded.
     pub fn to_image(&self) -> image::RgbImage {
         buffer_to_image(self.width, self.height, |x, y| self.get(x, y))

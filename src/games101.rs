@@ -17,7 +17,8 @@ use crate::transform::{rotate_y, scale, translate};
 use crate::varyings::Interpolation;
 
 /// The assignment's five fragment shaders.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "native", derive(clap::ValueEnum))]
 pub enum Shader {
     /// `(n + 1) / 2` as colour.
     Normal,
@@ -77,6 +78,27 @@ pub const KN: f32 = 0.1;
 /// The colour of a fragment whose interpolated normal is zero or not finite.
 pub const BAD_NORMAL: Vec3 = Vec3::ZERO;
 
+/// What the live pages' sliders change: the lights, the bump and displacement scales and the
+/// specular exponent. The default is the assignment's constants, and with it every image is
+/// the one the constants give.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// The two lights (the live pages drag the first).
+    pub lights: [Light; 2],
+    /// Bump scale kh (6.2).
+    pub kh: f32,
+    /// Normal / displacement scale kn (6.2), (7.1).
+    pub kn: f32,
+    /// The specular exponent p (4.3).
+    pub exponent: f32,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params { lights: LIGHTS, kh: KH, kn: KN, exponent: EXPONENT }
+    }
+}
+
 /// The frame to render.
 #[derive(Clone, Copy, Debug)]
 pub struct Frame {
@@ -88,11 +110,19 @@ pub struct Frame {
     pub angle: f32,
     /// How attributes are interpolated (the reference interpolates naively).
     pub interpolation: Interpolation,
+    /// The lights and the shading constants (the assignment's by default).
+    pub params: Params,
 }
 
 impl Default for Frame {
     fn default() -> Self {
-        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive }
+        Frame {
+            width: 700,
+            height: 700,
+            angle: 140.0,
+            interpolation: Interpolation::Naive,
+            params: Params::default(),
+        }
     }
 }
 
@@ -136,10 +166,16 @@ pub struct Rendered {
 
 /// The material of the assignment with diffuse colour `kd`.
 pub fn material(kd: Vec3) -> Material {
-    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p: EXPONENT }
+    material_with(kd, EXPONENT)
 }
 
-/// What the shader reads besides the fragment: which shader, and the textures it needs.
+/// [`material`] with the specular exponent `p`.
+pub fn material_with(kd: Vec3, p: f32) -> Material {
+    Material { ka: Vec3::splat(KA), kd, ks: Vec3::splat(KS), p }
+}
+
+/// What the shader reads besides the fragment: which shader, the textures it needs and the
+/// lights and constants.
 #[derive(Clone, Copy)]
 pub struct Shading<'a> {
     /// The shader.
@@ -148,6 +184,8 @@ pub struct Shading<'a> {
     pub texture: Option<&'a Texture>,
     /// The height map (bump and displacement only).
     pub height_map: Option<&'a Texture>,
+    /// The lights, kh, kn and the exponent.
+    pub params: Params,
 }
 
 /// One frame's scene ready to draw: the shading, the matrices, the clip-space vertices after
@@ -200,7 +238,7 @@ pub fn scene<'a, S: Stages + ?Sized>(
     }
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     Ok(Scene {
-        shading: Shading { shader, texture, height_map },
+        shading: Shading { shader, texture, height_map, params: frame.params },
         matrices,
         mesh: inputs.mesh,
         vertices,
@@ -236,11 +274,12 @@ impl Recorder for NoRecord {}
 fn bumped<S: Stages + ?Sized, R: Recorder>(
     stages: &S,
     map: &Texture,
-    n: Vec3,
-    uv: Vec2,
+    (n, uv): (Vec3, Vec2),
+    params: &Params,
     rec: &mut R,
 ) -> (Vec3, f32) {
-    let (d_u, d_v) = height_differences_seen(stages, map, uv, (KH, KN), |read, h| rec.texel(read, Some(h)));
+    let (d_u, d_v) =
+        height_differences_seen(stages, map, uv, (params.kh, params.kn), |read, h| rec.texel(read, Some(h)));
     let tbn = stages.tbn(n);
     let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
     rec.bump(tbn, d_u, d_v, n_bumped);
@@ -249,10 +288,16 @@ fn bumped<S: Stages + ?Sized, R: Recorder>(
 
 /// Blinn-Phong of the assignment's lights at `p` with unit normal `n` and diffuse colour `kd`.
 #[inline(always)]
-fn lit<S: Stages + ?Sized, R: Recorder>(stages: &S, p: Vec3, n: Vec3, kd: Vec3, rec: &mut R) -> Vec3 {
-    let m = material(kd);
+fn lit<S: Stages + ?Sized, R: Recorder>(
+    stages: &S,
+    (p, n): (Vec3, Vec3),
+    kd: Vec3,
+    params: &Params,
+    rec: &mut R,
+) -> Vec3 {
+    let m = material_with(kd, params.exponent);
     rec.shading(p, n, &m);
-    blinn_phong_seen(stages, (p, n, EYE), &LIGHTS, AMBIENT, &m, |light, terms| rec.light(light, terms))
+    blinn_phong_seen(stages, (p, n, EYE), &params.lights, AMBIENT, &m, |light, terms| rec.light(light, terms))
 }
 
 /// The fragment shader of the assignment: the colour of one fragment, telling `rec` the
@@ -272,23 +317,26 @@ pub fn shade<S: Stages + ?Sized, R: Recorder>(
     }
     let p = frag.varyings.p_view;
     let uv = frag.varyings.uv;
+    let params = &shading.params;
     Some(match shading.shader {
         Shader::Normal => (n + Vec3::ONE) / 2.0,
-        Shader::Phong => lit(stages, p, n, frag.varyings.color, rec),
+        Shader::Phong => lit(stages, (p, n), frag.varyings.color, params, rec),
         Shader::Texture => {
             let kd = shading
                 .texture
                 .map_or(Vec3::ZERO, |t| t.nearest_seen(stages, uv, |read| rec.texel(read, None)).truncate());
-            lit(stages, p, n, kd, rec)
+            lit(stages, (p, n), kd, params, rec)
         }
-        Shader::Bump => shading.height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, n, uv, rec).0),
+        Shader::Bump => {
+            shading.height_map.map_or(Vec3::ZERO, |map| bumped(stages, map, (n, uv), params, rec).0)
+        }
         Shader::Displacement => {
             let Some(map) = shading.height_map else { return Some(Vec3::ZERO) };
-            let (n_bumped, h) = bumped(stages, map, n, uv, rec);
+            let (n_bumped, h) = bumped(stages, map, (n, uv), params, rec);
             // (7.1) p += kn·n·h(u, v), along the unperturbed normal.
-            let p_displaced = stages.displaced_point(p, n, n_bumped, KN, h);
+            let p_displaced = stages.displaced_point(p, n, n_bumped, params.kn, h);
             rec.displaced(p, n, h, p_displaced);
-            lit(stages, p_displaced, n_bumped, frag.varyings.color, rec)
+            lit(stages, (p_displaced, n_bumped), frag.varyings.color, params, rec)
         }
     })
 }

@@ -158,21 +158,31 @@ impl RunContext {
 
     /// Loads `--model`, or the asset `default` (e.g. "sphere.obj").
     pub fn load_model(&self, default: &str) -> Result<Mesh> {
-        Mesh::load(&self.model.clone().unwrap_or_else(|| self.assets.join(default)))
+        match &self.model {
+            Some(path) => Mesh::load(path),
+            None => crate::assets::mesh_in(&self.assets, default),
+        }
     }
 
     /// Loads `--height-map`, or the asset `default`.
     pub fn load_height_map(&self, default: &str) -> Result<Texture> {
-        Texture::load(&self.height_map.clone().unwrap_or_else(|| self.assets.join(default)))
+        match &self.height_map {
+            Some(path) => Texture::load(path),
+            None => crate::assets::texture_in(&self.assets, default),
+        }
     }
 
     /// Loads `--texture`, or the asset `default`.
     pub fn load_texture(&self, default: &str) -> Result<Texture> {
-        Texture::load(&self.texture.clone().unwrap_or_else(|| self.assets.join(default)))
+        match &self.texture {
+            Some(path) => Texture::load(path),
+            None => crate::assets::texture_in(&self.assets, default),
+        }
     }
 }
 
-/// The tutor's own assets: `$TUTOR_ASSETS`, or `assets/` in the source tree.
+/// The tutor's own assets: `$TUTOR_ASSETS`, or `assets/` in the source tree. A file that is
+/// not there is read from the copy built into the binary ([`crate::assets`]).
 pub fn assets_dir() -> PathBuf {
     std::env::var_os("TUTOR_ASSETS")
         .map(PathBuf::from)

@@ -27,10 +27,17 @@ pub struct Mesh {
 
 impl Mesh {
     /// Loads an OBJ file. Faces are triangulated; missing normals are computed.
+    #[cfg(feature = "native")]
     pub fn load(path: &Path) -> Result<Mesh> {
         let text = std::fs::read_to_string(path)
             .map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
-        check_obj_text(path, &text)?;
+        Mesh::from_obj_text(path, &text)
+    }
+
+    /// Reads an OBJ file's text, held in memory; `path` names it in messages. What
+    /// [`Mesh::load`] does after reading the file, and how the embedded assets are loaded.
+    pub fn from_obj_text(path: &Path, text: &str) -> Result<Mesh> {
+        check_obj_text(path, text)?;
         let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
         let (models, _) =
             tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| Ok((Vec::new(), Default::default())))

@@ -89,6 +89,7 @@ impl RenderFlags {
                 Interp::Correct => Interpolation::PerspectiveCorrect,
                 Interp::Naive => Interpolation::Naive,
             },
+            params: Default::default(),
         }
     }
 
@@ -137,8 +138,8 @@ impl Loaded {
 pub fn load(flags: &RenderFlags) -> anyhow::Result<Loaded> {
     let data = flags.data_dir();
     let model = pick(&flags.model, &data, SPOT_MODEL, "sphere.obj");
-    let mesh = Mesh::load(&model)?;
-    let load = |p: PathBuf| Texture::load(&p);
+    let mesh = load_file(&model, crate::assets::mesh_in, Mesh::load)?;
+    let load = |p: PathBuf| load_file(&p, crate::assets::texture_in, Texture::load);
     let texture = match flags.shader {
         Shader::Texture => Some(load(pick(&flags.texture, &data, SPOT_TEXTURE, "bricks.png"))?),
         _ => None,
@@ -159,6 +160,20 @@ pub struct RenderSummary {
     pub out: PathBuf,
     /// One line per fact.
     pub lines: Vec<String>,
+}
+
+/// Loads `path` with `from_folder` when it is one of the tutor's assets (which falls back to
+/// the embedded copy when the folder has no such file), else with `load`.
+fn load_file<T>(
+    path: &Path,
+    from_folder: fn(&Path, &str) -> crate::Result<T>,
+    load: fn(&Path) -> crate::Result<T>,
+) -> crate::Result<T> {
+    let assets = crate::lesson::assets_dir();
+    match (path.parent(), path.file_name().and_then(|n| n.to_str())) {
+        (Some(dir), Some(name)) if dir == assets => from_folder(dir, name),
+        _ => load(path),
+    }
 }
 
 fn pick(given: &Option<PathBuf>, data: &Option<PathBuf>, in_data: &str, asset: &str) -> PathBuf {

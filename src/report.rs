@@ -73,7 +73,7 @@ pub fn escape(s: &str) -> String {
 }
 
 /// A formula as MathML, falling back to its plain text when the LaTeX does not convert.
-fn mathml(tex: &str, text: &str) -> String {
+pub fn mathml(tex: &str, text: &str) -> String {
     latex2mathml::latex_to_mathml(tex, latex2mathml::DisplayStyle::Block)
         .unwrap_or_else(|_| format!("<code>{}</code>", escape(text)))
 }

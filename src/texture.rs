@@ -59,10 +59,17 @@ pub enum Filter {
 
 impl Texture {
     /// Loads an image file (PNG, JPEG, …).
+    #[cfg(feature = "native")]
     pub fn load(path: &Path) -> Result<Texture> {
         let bytes =
             std::fs::read(path).map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;
-        let img = image::load_from_memory(&bytes)
+        Texture::from_bytes(path, &bytes)
+    }
+
+    /// Decodes an image file's bytes, held in memory (PNG; JPEG and GIF too with `native`);
+    /// `path` names it in messages.
+    pub fn from_bytes(path: &Path, bytes: &[u8]) -> Result<Texture> {
+        let img = image::load_from_memory(bytes)
             .map_err(|e| TutorError::Image { path: path.to_path_buf(), what: e.to_string() })?;
         Ok(Texture::from_image(&img.to_rgba8()))
     }

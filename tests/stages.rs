@@ -39,7 +39,7 @@ fn frames<S: Stages>(stages: &S, shader: Shader, interpolation: Interpolation) -
     let texture = Texture::load(&assets().join("bricks.png")).unwrap();
     let height_map = Texture::load(&assets().join("bricks_height.png")).unwrap();
     let inputs = Inputs { mesh: &mesh, texture: Some(&texture), height_map: Some(&height_map) };
-    let frame = Frame { width: 160, height: 120, angle: 30.0, interpolation };
+    let frame = Frame { width: 160, height: 120, angle: 30.0, interpolation, ..Frame::default() };
     render_with(stages, shader, inputs, &frame).unwrap().framebuffer
 }
 

@@ -53,7 +53,7 @@ impl Lcg {
 }
 
 fn frame(width: u32, height: u32, angle: f32, interpolation: Interpolation) -> Frame {
-    Frame { width, height, angle, interpolation }
+    Frame { width, height, angle, interpolation, ..Frame::default() }
 }
 
 /// Traces `count` random covered pixels of each shader, interpolation and angle, with

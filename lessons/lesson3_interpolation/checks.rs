@@ -7,8 +7,7 @@ use super::lines::bend;
 use super::measure::{chart_line, measure, Line, PlaneErrors};
 use super::model::render_model;
 use super::scene::{ground_quad, render, PlaneRender, PlaneScene, Sample, DEFAULT_SIZE};
-use crate::lesson::{assets_dir, Checkpoint, Outcome};
-use crate::mesh::Mesh;
+use crate::lesson::{Checkpoint, Outcome};
 use crate::raster::{weights, ClipVertex};
 use crate::varyings::{Interpolation, Varyings};
 
@@ -340,7 +339,7 @@ pub fn one_over_w_is_affine_on_screen_but_w_is_not() -> Outcome {
 
 /// The corrected view-space position is on the pixel's ray: it projects into the pixel centre.
 pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
-    let mesh = match Mesh::load(&assets_dir().join("torus.obj")) {
+    let mesh = match crate::assets::load_mesh("torus.obj") {
         Ok(m) => m,
         Err(e) => {
             return Outcome::check(

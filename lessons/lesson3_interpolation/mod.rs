@@ -18,7 +18,6 @@ pub mod scene;
 
 use crate::figure::format_number;
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
-use crate::mesh::Mesh;
 use crate::varyings::Interpolation;
 use figures::PlaneRun;
 use measure::measure;
@@ -105,7 +104,7 @@ impl Lesson for InterpolationLesson {
         let correct = render(&scene, Some(&texture), Interpolation::PerspectiveCorrect);
         let errors = measure(&scene, &correct, texels);
         // The same plane cut into 512 small triangles (assets/plane.obj), drawn naively.
-        let plane_obj = Mesh::load(&ctx.assets.join("plane.obj"))?;
+        let plane_obj = crate::assets::mesh_in(&ctx.assets, "plane.obj")?;
         let tess_scene = PlaneScene::grazing(plane_obj, width, height);
         let tess = render(&tess_scene, Some(&texture), Interpolation::Naive);
         let tess_errors = measure(&tess_scene, &tess, texels);

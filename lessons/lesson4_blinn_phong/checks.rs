@@ -8,7 +8,6 @@ use glam::Vec3;
 use super::mistakes::{diagnose, Term};
 use super::scene::Scene;
 use crate::lesson::{assets_dir, Checkpoint, Outcome};
-use crate::mesh::Mesh;
 use crate::shading::{blinn_phong, blinn_phong_terms, shading_vectors, Light, Material, Terms};
 
 /// The checkpoints, in the order `tutor check lesson4` runs them.
@@ -418,7 +417,7 @@ pub fn the_course_adds_the_ambient_once_per_light() -> Outcome {
 /// to 0.017; shading with the interpolated normal left unnormalized is off by 0.19 there.
 pub fn rendered_sphere_matches_the_formulas_on_the_true_sphere() -> Outcome {
     let path = assets_dir().join("sphere.obj");
-    let mesh = match Mesh::load(&path) {
+    let mesh = match crate::assets::load_mesh("sphere.obj") {
         Ok(m) => m,
         Err(e) => {
             return Outcome::check(

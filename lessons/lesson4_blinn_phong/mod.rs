@@ -132,8 +132,8 @@ impl Lesson for BlinnPhong {
             );
         }
         let mesh = ctx.load_model("sphere.obj")?;
-        let plane =
-            Mesh::load(&ctx.assets.join("plane.obj")).context("the falloff figure needs assets/plane.obj")?;
+        let plane = crate::assets::mesh_in(&ctx.assets, "plane.obj")
+            .context("the falloff figure needs assets/plane.obj")?;
         let model = mesh.path.display().to_string();
         let triangles = mesh.triangles.len();
         let normals_computed = mesh.normals_computed;

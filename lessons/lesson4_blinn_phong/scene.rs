@@ -158,6 +158,7 @@ impl Scene {
             height: size.1,
             angle: 140.0,
             interpolation: Interpolation::PerspectiveCorrect,
+            ..Frame::default()
         };
         let mut matrices = games101::matrices(&frame);
         if fitted {

@@ -14,7 +14,6 @@ pub mod practice;
 pub mod scene;
 
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
-use crate::texture::Texture;
 
 pub use scene::render_textured;
 
@@ -112,7 +111,7 @@ impl Lesson for TextureMapping {
         let mesh = ctx.load_model(DEFAULT_MODEL)?;
         let uvs = mesh.require_uvs("lesson 5 (texture mapping)")?;
         let texture = ctx.load_texture(DEFAULT_TEXTURE)?;
-        let checker = Texture::load(&ctx.assets.join("checker.png"))?;
+        let checker = crate::assets::texture_in(&ctx.assets, "checker.png")?;
         let size = ctx.size_or(DEFAULT_SIZE);
 
         let outside =

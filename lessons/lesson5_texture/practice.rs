@@ -139,7 +139,7 @@ fn uv_is_clamped_to_the_texture(stages: &dyn Stages) -> Outcome {
 
 fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcome {
     let path = assets_dir().join(DEFAULT_TEXTURE);
-    let texture = match Texture::load(&path) {
+    let texture = match crate::assets::load_texture(DEFAULT_TEXTURE) {
         Ok(t) => t,
         Err(e) => {
             return Outcome::check(

@@ -4,7 +4,6 @@
 use glam::{Mat3, Vec2, Vec3, Vec4};
 
 use crate::lesson::{Checkpoint, Outcome};
-use crate::mesh::Mesh;
 use crate::tangent::{
     course_tbn, height, height_differences, orthonormal_frame, perturbed_normal, triangle_tangents,
     vertex_tangents,
@@ -82,10 +81,6 @@ fn texture(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Texture {
 /// A sample with a given normal and uv frame tangent (handedness +1).
 fn sample(n: Vec3, t: Vec3, uv: Vec2) -> Sample {
     Sample { p_view: Vec3::new(0.0, 0.0, -5.0), n, uv, tangent: t.extend(1.0) }
-}
-
-fn assets() -> std::path::PathBuf {
-    crate::lesson::assets_dir()
 }
 
 fn height_is_the_length_of_rgb_on_the_0_255_scale() -> Outcome {
@@ -269,7 +264,7 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
             hint,
         ));
     }
-    let sphere = match Mesh::load(&assets().join("sphere.obj")) {
+    let sphere = match crate::assets::load_mesh("sphere.obj") {
         Ok(m) => m,
         Err(e) => {
             return Outcome::check(
@@ -297,7 +292,7 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
 }
 
 fn uv_tangent_points_where_u_grows() -> Outcome {
-    let plane = match Mesh::load(&assets().join("plane.obj")) {
+    let plane = match crate::assets::load_mesh("plane.obj") {
         Ok(m) => m,
         Err(e) => {
             return Outcome::check(
@@ -345,21 +340,19 @@ fn tangent_goes_to_view_space_with_the_model_view_matrix() -> Outcome {
 }
 
 fn bumped_normals_are_finite_unit_vectors_on_the_sphere() -> Outcome {
-    let (sphere, map) = match (
-        Mesh::load(&assets().join("sphere.obj")),
-        Texture::load(&assets().join("bricks_height.png")),
-    ) {
-        (Ok(m), Ok(t)) => (m, t),
-        (Err(e), _) | (_, Err(e)) => {
-            return Outcome::check(
-                false,
-                "assets",
-                "sphere.obj and bricks_height.png load",
-                e.to_string(),
-                "the tutor's assets must be in place",
-            )
-        }
-    };
+    let (sphere, map) =
+        match (crate::assets::load_mesh("sphere.obj"), crate::assets::load_texture("bricks_height.png")) {
+            (Ok(m), Ok(t)) => (m, t),
+            (Err(e), _) | (_, Err(e)) => {
+                return Outcome::check(
+                    false,
+                    "assets",
+                    "sphere.obj and bricks_height.png load",
+                    e.to_string(),
+                    "the tutor's assets must be in place",
+                )
+            }
+        };
     let uvs = sphere.uvs.clone().unwrap_or_default();
     let samples = rasterize(&sphere, &uvs, (96, 96));
     let mut worst = (0.0f32, Vec4::ZERO);

@@ -8,7 +8,7 @@ use super::shade::{
 };
 use crate::framebuffer::{to_rgb8, Framebuffer};
 use crate::games101::{self, Inputs, Shader};
-use crate::lesson::{assets_dir, Checkpoint, Outcome};
+use crate::lesson::{Checkpoint, Outcome};
 use crate::mesh::Mesh;
 use crate::subdivide::{
     displace, edge_sharing, edges_in_order, seam_gap, subdivide, subdivide_levels, weld, Seams,
@@ -78,7 +78,7 @@ pub fn all() -> Vec<Checkpoint> {
 }
 
 fn asset(name: &str) -> Result<Mesh, Outcome> {
-    Mesh::load(&assets_dir().join(name)).map_err(|e| {
+    crate::assets::load_mesh(name).map_err(|e| {
         Outcome::check(
             false,
             name,
@@ -91,7 +91,7 @@ fn asset(name: &str) -> Result<Mesh, Outcome> {
 
 fn bricks() -> Result<Texture, Outcome> {
     let name = "bricks_height.png";
-    Texture::load(&assets_dir().join(name)).map_err(|e| {
+    crate::assets::load_texture(name).map_err(|e| {
         Outcome::check(
             false,
             name,

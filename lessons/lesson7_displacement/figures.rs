@@ -121,9 +121,8 @@ fn level_table(rows: &[Level]) -> String {
 /// The truly displaced sphere (bricks height map, two levels) at `size`×`size`, no overlays:
 /// the golden image of `tests/lesson7.rs`.
 pub fn golden_image(size: u32) -> crate::Result<RgbImage> {
-    let assets = crate::lesson::assets_dir();
-    let mesh = Mesh::load(&assets.join("sphere.obj"))?;
-    let map = Texture::load(&assets.join("bricks_height.png"))?;
+    let mesh = crate::assets::load_mesh("sphere.obj")?;
+    let map = crate::assets::load_texture("bricks_height.png")?;
     let (sub, _) = subdivide_counting(&mesh, 2);
     let displaced = displace_tutor(&sub, &map, AMPLITUDE * radius(&mesh))?;
     Ok(render_phong(&displaced.mesh, &frame((size, size))).to_image())

@@ -23,6 +23,7 @@
 //! assert!(tutor::trace::text(&t).contains("perspective weights (3.2)"));
 //! ```
 
+#[cfg(feature = "native")]
 mod closeup;
 mod compare;
 mod record;
@@ -30,6 +31,7 @@ mod report;
 
 use glam::{Mat4, Vec2, Vec3};
 
+#[cfg(feature = "native")]
 pub use closeup::closeup;
 pub use compare::{first_difference, Difference};
 pub use report::{json, text};
@@ -240,7 +242,7 @@ pub fn trace<S: Stages + ?Sized>(
         );
     }
     steps.extend(candidate_steps(stages, &scene, centre, &probe.candidates));
-    let mut recorder = record::StepRecorder::default();
+    let mut recorder = record::StepRecorder::new(scene.shading.params);
     let shaded = probe.with_fragment(stages, |frag| {
         let w = probe.winner().map_or(Vec3::NAN, |c| c.piece.w);
         recorder.steps.push(weights_step(frag, w, scene.settings.interpolation));

@@ -4,7 +4,7 @@
 use glam::{Mat3, Vec3};
 
 use super::{Arrow, Step, Value};
-use crate::games101::{Recorder, EYE, KH, KN};
+use crate::games101::{Params, Recorder, EYE};
 use crate::shading::{shading_vectors, Light, Material, Terms};
 use crate::stages::Stage;
 use crate::texture::TexelRead;
@@ -23,9 +23,16 @@ pub(super) struct StepRecorder {
     lights: usize,
     /// The shading point and normal Blinn-Phong was given.
     point: Option<(Vec3, Vec3)>,
+    /// The frame's kh and kn, which the shader does not tell.
+    params: Params,
 }
 
 impl StepRecorder {
+    /// A recorder for a frame shaded with `params`.
+    pub(super) fn new(params: Params) -> StepRecorder {
+        StepRecorder { params, ..StepRecorder::default() }
+    }
+
     fn arrow(&mut self, label: &'static str, dir: Vec3) {
         self.arrows.push(Arrow { label, dir });
     }
@@ -58,7 +65,7 @@ impl Recorder for StepRecorder {
         let (t, b, n) = (tbn.x_axis, tbn.y_axis, tbn.z_axis);
         self.steps.push(
             Step::new("height differences", Some("6.2"), None)
-                .with("kh kn", Value::Vector(vec![KH, KN]))
+                .with("kh kn", Value::Vector(vec![self.params.kh, self.params.kn]))
                 .with("dU dV", Value::Vector(vec![d_u, d_v])),
         );
         self.steps.push(Step::of(Stage::Tbn).with("t", t).with("b", b).with("n", n));
@@ -75,7 +82,7 @@ impl Recorder for StepRecorder {
             Step::of(Stage::DisplacedPoint)
                 .with("p", p)
                 .with("n", n)
-                .with("h kn", Value::Vector(vec![h, KN]))
+                .with("h kn", Value::Vector(vec![h, self.params.kn]))
                 .with("p′", p_displaced),
         );
     }

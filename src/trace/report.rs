@@ -12,12 +12,19 @@ const KEY: usize = 16;
 const HEADING: usize = 28;
 
 /// The formula a lesson writes under `tag`, from the lessons themselves.
+#[cfg(feature = "native")]
 fn formula(tag: &str) -> Option<&'static str> {
     crate::lessons::all()
         .into_iter()
         .flat_map(|l| l.explanation().formulas.iter())
         .find(|f| f.tag == tag)
         .map(|f| f.text)
+}
+
+/// The core has no lessons (they are native): its text names the tags alone.
+#[cfg(not(feature = "native"))]
+fn formula(_tag: &str) -> Option<&'static str> {
+    None
 }
 
 fn mode_name(mode: Interpolation) -> &'static str {
