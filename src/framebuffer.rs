@@ -72,13 +72,13 @@ impl Framebuffer {
     /// The colour buffer as 8-bit RGBA bytes (alpha 255) into `out`, rows top-down as
     /// [`Framebuffer::to_image`] writes them: what a browser's canvas takes.
     pub fn write_rgba(&self, out: &mut Vec<u8>) {
+        let width = self.width as usize;
         out.clear();
-        out.reserve(self.width as usize * self.height as usize * 4);
-        for row in 0..self.height {
-            let y = image_row_of_pixel(row, self.height);
-            for x in 0..self.width {
-                let [r, g, b] = to_rgb8(self.get(x, y));
-                out.extend_from_slice(&[r, g, b, 255]);
+        out.resize(width * self.height as usize * 4, 255);
+        for (row, line) in out.chunks_exact_mut(width * 4).enumerate() {
+            let y = image_row_of_pixel(row as u32, self.height) as usize;
+            for (rgba, &c) in line.chunks_exact_mut(4).zip(&self.color[y * width..(y + 1) * width]) {
+                rgba[..3].copy_from_slice(&to_rgb8(c));
             }
         }
     }

@@ -127,3 +127,27 @@ fn an_unwritable_output_is_reported() {
     assert_fails_naming(&o, "cannot write");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
 }
+
+#[test]
+fn without_an_assets_folder_the_built_in_assets_draw_the_same_frame() {
+    let dir = scratch("built_in");
+    let (on_disk, built_in) = (dir.join("on_disk.png"), dir.join("built_in.png"));
+    let args = |out: &PathBuf| {
+        ["render", "--shader", "displacement", "--size", "96x72", "-o", out.to_str().unwrap()]
+            .map(String::from)
+    };
+    assert!(tutor(&args(&on_disk).each_ref().map(String::as_str)).status.success());
+    // An installed tutor whose clone is gone: no folder holds the assets.
+    let o = Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .args(args(&built_in))
+        .env_remove("TUTOR_GAMES101_DIR")
+        .env("TUTOR_ASSETS", dir.join("no such folder"))
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (image::open(&on_disk).unwrap().to_rgb8(), image::open(&built_in).unwrap().to_rgb8());
+    // The sphere, about π·22² pixels at this size.
+    assert!(a.pixels().filter(|p| p.0 != [0, 0, 0]).count() > 1200);
+    assert_eq!(a, b, "the built-in sphere and height map draw the frame the files draw");
+}

@@ -6,6 +6,9 @@
   'use strict';
 
   const SHADERS = ['normal', 'phong', 'texture', 'bump', 'displacement'];
+  // The models, as web/src/app.rs lists them: the sphere is `tutor render`'s scene, the cube is
+  // `tutor render --model assets/cube.obj`.
+  const MODELS = ['sphere', 'cube'];
   // The assignment's first light, kh, kn and specular exponent (games101::Params::default()).
   const DEFAULTS = { light: [20, 20, 20], kh: 0.2, kn: 0.1, exponent: 150 };
   const PAGE = decodeURIComponent(location.pathname.split('/').pop() || 'index.html');
@@ -51,6 +54,9 @@
     const width = o.width || 512;
     const height = o.height || width;
     const angle = o.angle === undefined ? 140 : Number(o.angle);
+    const model = MODELS.indexOf(o.model || 'sphere');
+    if (model < 0) throw new Error(`no model '${o.model}'; models are ${MODELS.join(', ')}`);
+    core.e.tutor_set_model(core.app, model);
     const light = o.light || DEFAULTS.light;
     core.e.tutor_set_params(core.app, light[0], light[1], light[2],
       o.kh ?? DEFAULTS.kh, o.kn ?? DEFAULTS.kn, o.exponent ?? DEFAULTS.exponent);
@@ -82,7 +88,8 @@
   }
 
   // The API for tests and scripts: render({shader, angle, interp, width, height}) resolves to
-  // {width, height, rgba, ms}, rgba row 0 at the top, as `tutor render` draws the frame.
+  // {width, height, rgba, ms}, rgba row 0 at the top, as `tutor render` draws the frame (and,
+  // optionally, model 'cube', light [x, y, z], kh, kn, exponent).
   window.tutor = {
     ready,
     shaders: SHADERS,
@@ -181,13 +188,15 @@
       this.kind = figure.dataset.figure;
       this.state = {
         shader: figure.dataset.shader || 'phong', interp: figure.dataset.interp || 'correct', angle: 140,
+        model: figure.dataset.model || 'sphere',
         light: DEFAULTS.light.slice(), kh: DEFAULTS.kh, kn: DEFAULTS.kn, exponent: DEFAULTS.exponent,
-        width: this.kind === 'error' ? 384 : 512,
+        width: { error: 384, scan: 128 }[this.kind] || 512,
       };
       this.state.height = this.state.width;
       this.drag = 'model';
       this.pending = false;
-      this.traced = null;
+      // The centre pixel's story is shown from the start; a click shows another's.
+      this.traced = [this.state.width >> 1, this.state.height >> 1];
       this.build();
       this.scan = this.kind === 'scan' ? new Scan(this) : null;
       this.redraw();
@@ -196,7 +205,7 @@
     build() {
       const body = this.figure.querySelector('.live-body');
       body.replaceChildren();
-      this.canvas = el('canvas', { class: 'frame', tabindex: '0', 'aria-label': 'the live frame: drag to rotate, arrow keys too, click a pixel to trace it' });
+      this.canvas = el('canvas', { class: `frame ${this.kind}`, tabindex: '0', 'aria-label': 'the live frame: drag to rotate, arrow keys too, click a pixel to trace it' });
       this.status = el('div', { class: 'status frame-status' });
       const pictures = el('div', { class: 'pictures' }, el('div', { class: 'picture' }, this.canvas, this.status));
       if (this.kind === 'error') {
@@ -210,7 +219,11 @@
       const select = el('select', { 'aria-label': 'shader' }, ...SHADERS.map((n) => el('option', { value: n }, n)));
       select.value = s.shader;
       select.addEventListener('change', () => this.set({ shader: select.value }));
+      const model = el('select', { 'aria-label': 'model' }, ...MODELS.map((n) => el('option', { value: n }, n)));
+      model.value = s.model;
+      model.addEventListener('change', () => this.set({ model: model.value }));
       const controls = el('div', { class: 'controls' },
+        el('label', {}, 'model', model),
         el('label', {}, 'shader', select),
         toggle([['naive', 'naive (3.1)'], ['correct', 'perspective-correct (3.2)']], s.interp, (v) => this.set({ interp: v }), 'interpolation'),
         el('label', {}, 'drag', toggle([['model', 'model'], ['light', 'light']], 'model', (v) => { this.drag = v; }, 'what dragging moves')),
@@ -274,7 +287,7 @@
       const frame = renderNow(this.state);
       put(this.canvas, frame);
       const s = this.state;
-      this.status.textContent = `${frame.ms.toFixed(1)} ms · ${s.shader}, ${s.interp} · angle ${s.angle.toFixed(0)}° · light (${s.light.map((v) => v.toFixed(0)).join(', ')})`;
+      this.status.textContent = `${frame.ms.toFixed(1)} ms · ${s.width}×${s.height} · ${s.model}, ${s.shader}, ${s.interp} · angle ${s.angle.toFixed(0)}° · light (${s.light.map((v) => v.toFixed(0)).join(', ')})`;
       if (this.errorCanvas) {
         const map = errorMapNow(this.state);
         put(this.errorCanvas, map);
@@ -377,7 +390,7 @@
         return;
       }
       this.playButton.textContent = 'pause';
-      this.timer = setInterval(() => { if (!this.step()) this.play(); }, 150);
+      this.timer = setInterval(() => { if (!this.step()) this.play(); }, 90);
     }
 
     // The box with a margin, magnified: the frame's pixels, the scanned ones marked, the

@@ -1,6 +1,6 @@
 //! What the live page holds between calls: the tutor's own scene (the embedded sphere and
-//! bricks, as `tutor render` draws without `--data`), the last frame and the bytes handed to
-//! JavaScript. Every picture comes from `tutor::games101` and every trace from `tutor::trace`,
+//! bricks, as `tutor render` draws without `--data`; or the cube, as with
+//! `--model assets/cube.obj`), the last frame and the bytes handed to JavaScript. Every picture comes from `tutor::games101` and every trace from `tutor::trace`,
 //! the code `tutor render` and `tutor trace` run.
 
 use tutor::compare::{diff_image, diff_stats};
@@ -10,7 +10,10 @@ use tutor::{assets, Interpolation, Mesh, Reference, Texture};
 
 /// The page's state: the scene's inputs and the memory of the last frame.
 pub struct App {
-    mesh: Mesh,
+    /// The models the page can show, by [`MODELS`]' names.
+    models: Vec<Mesh>,
+    /// The one drawn.
+    model: usize,
     texture: Texture,
     height_map: Texture,
     rendered: Option<Rendered>,
@@ -23,6 +26,10 @@ pub struct App {
     /// The last text: a trace's JSON, the error map's numbers, or an error message.
     pub text: String,
 }
+
+/// The models of the page: `sphere.obj`, the scene of `tutor render`, and `cube.obj`, whose
+/// big triangles show the naive interpolation's error.
+pub const MODELS: [&str; 2] = ["sphere.obj", "cube.obj"];
 
 /// The shader numbered `k` in [`Shader::ALL`]'s order (normal, phong, texture, bump,
 /// displacement).
@@ -44,7 +51,8 @@ impl App {
     /// into the module.
     pub fn new() -> tutor::Result<App> {
         Ok(App {
-            mesh: assets::mesh("sphere.obj")?,
+            models: MODELS.iter().map(|name| assets::mesh(name)).collect::<tutor::Result<_>>()?,
+            model: 0,
             texture: assets::texture("bricks.png")?,
             height_map: assets::texture("bricks_height.png")?,
             rendered: None,
@@ -56,7 +64,16 @@ impl App {
     }
 
     fn inputs(&self) -> Inputs<'_> {
-        Inputs { mesh: &self.mesh, texture: Some(&self.texture), height_map: Some(&self.height_map) }
+        Inputs {
+            mesh: &self.models[self.model],
+            texture: Some(&self.texture),
+            height_map: Some(&self.height_map),
+        }
+    }
+
+    /// Draws model `k` of [`MODELS`] from now on (the sphere when there is no such model).
+    pub fn set_model(&mut self, k: u32) {
+        self.model = if (k as usize) < self.models.len() { k as usize } else { 0 };
     }
 
     /// Moves the first light to `position` (view space) and sets kh, kn and the exponent.
@@ -166,6 +183,17 @@ mod tests {
         // The corner is background in both frames.
         assert_eq!(&app.rgba[0..4], &[0, 0, 5, 255]);
         assert!(app.text.contains("\"pixels\":4096"), "{}", app.text);
+    }
+
+    #[test]
+    fn the_cube_is_the_second_model_and_draws_twelve_triangles() {
+        let mut app = App::new().unwrap();
+        app.set_model(1);
+        let frame = app.frame((64, 64), 140.0, Interpolation::Naive);
+        app.render(Shader::Texture, frame).unwrap();
+        assert_eq!(app.inputs().mesh.triangles.len(), 12);
+        app.set_model(7);
+        assert_eq!(app.inputs().mesh.triangles.len(), 2208);
     }
 
     #[test]

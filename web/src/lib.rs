@@ -38,6 +38,12 @@ fn status(app: &mut App, result: tutor::Result<()>) -> u32 {
     }
 }
 
+/// Draws model `k` from now on: 0 the sphere (`tutor render`'s scene), 1 the cube.
+#[no_mangle]
+pub extern "C" fn tutor_set_model(app: *mut App, k: u32) {
+    with(app, |a| a.set_model(k))
+}
+
 /// Moves the first light to (x, y, z) in view space and sets kh, kn and the exponent.
 #[no_mangle]
 pub extern "C" fn tutor_set_params(app: *mut App, x: f32, y: f32, z: f32, kh: f32, kn: f32, exponent: f32) {

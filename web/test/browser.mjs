@@ -80,6 +80,13 @@ try {
       }
     }
   }
+  for (const interp of ['naive', 'correct']) {
+    const frame = { model: 'cube', shader: 'texture', interp, angle: 140, width, height };
+    const rgba = await page.evaluate(async (f) => Array.from((await window.tutor.render(f)).rgba), frame);
+    const a = agreement(rgba, nativeRender(o.tutor, frame));
+    check(a.within >= 0.999, `render of the cube, texture ${interp}, agrees with tutor render --model assets/cube.obj`,
+      `${(a.within * 100).toFixed(3)}% within 1/255, ${(a.exact * 100).toFixed(3)}% exact, worst ${a.worst}/255`);
+  }
   await page.close();
 
   // Dragging rotates the model; the toggle switches the interpolation.

@@ -4,7 +4,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { inflateSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
 
@@ -29,19 +29,27 @@ export function pageUrl(site, name) {
   return pathToFileURL(resolve(site, name)).href;
 }
 
+/** `--model assets/cube.obj` for the cube, nothing for the sphere (`tutor render`'s own scene). */
+function model(frame) {
+  const cube = fileURLToPath(new URL('../../assets/cube.obj', import.meta.url));
+  return frame.model === 'cube' ? ['--model', cube] : [];
+}
+
 const scratch = mkdtempSync(join(tmpdir(), 'tutor-web-'));
 
 /** The native frame: `tutor render --shader S --interp I --angle A --size WxH`, as RGB bytes. */
-export function nativeRender(tutor, { shader, interp, angle, width, height }) {
-  const out = join(scratch, `${shader}-${interp}-${angle}-${width}x${height}.png`);
-  execFileSync(tutor, ['render', '--shader', shader, '--interp', interp, `--angle=${angle}`,
+export function nativeRender(tutor, frame) {
+  const { shader, interp, angle, width, height } = frame;
+  const out = join(scratch, `${frame.model || 'sphere'}-${shader}-${interp}-${angle}-${width}x${height}.png`);
+  execFileSync(tutor, ['render', ...model(frame), '--shader', shader, '--interp', interp, `--angle=${angle}`,
     '--size', `${width}x${height}`, '-o', out], { env: nativeEnv(), stdio: ['ignore', 'ignore', 'inherit'] });
   return readPng(out);
 }
 
 /** `tutor trace X Y --json` of the same frame. */
-export function nativeTrace(tutor, { shader, interp, angle, width, height }, x, y) {
-  const json = execFileSync(tutor, ['trace', String(x), String(y), '--json', '--shader', shader, '--interp', interp,
+export function nativeTrace(tutor, frame, x, y) {
+  const { shader, interp, angle, width, height } = frame;
+  const json = execFileSync(tutor, ['trace', String(x), String(y), '--json', ...model(frame), '--shader', shader, '--interp', interp,
     `--angle=${angle}`, '--size', `${width}x${height}`], { env: nativeEnv(), encoding: 'utf8' });
   return JSON.parse(json);
 }

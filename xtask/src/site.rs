@@ -20,6 +20,8 @@ struct Live {
     figure: &'static str,
     /// The shader it starts with.
     shader: &'static str,
+    /// The model it starts with: "sphere" (`tutor render`'s scene) or "cube".
+    model: &'static str,
     /// "correct" or "naive".
     interp: &'static str,
     /// What to do and to look at.
@@ -31,14 +33,15 @@ struct Live {
 fn live(id: &str) -> Live {
     let (figure, shader, interp, caption, tags): (_, _, _, _, &'static [&'static str]) = match id {
         "lesson1" => ("frame", "normal", "correct", "Drag to turn the sphere (or use the arrow keys, as A/D in the course's framework): the model matrix (1.1) rotates it about y, the perspective divide and the viewport (1.6), (1.7) put it on the screen. Click a pixel to see its vertex stage and every step after it.", &["1.1", "1.6", "1.7"]),
-        "lesson2" => ("scan", "normal", "correct", "Click a pixel to pick the triangle that covers it, then step: the scan visits its bounding box (2.5) row by row from the bottom, and each pixel centre is tested with the three edge functions (2.1) and the top-left rule (2.3).", &["2.1", "2.3", "2.5"]),
-        "lesson3" => ("error", "texture", "naive", "The bricks in naive (3.1) and perspective-correct (3.2) interpolation; the map beside shows where they differ. Turn the sphere: the error is largest where the surface turns away from the eye and w varies most across a triangle.", &["3.1", "3.2", "3.3"]),
+        "lesson2" => ("scan", "normal", "correct", "The frame is drawn at 128×128 so that its pixels show. Click a pixel to pick the triangle that covers it, then step: the scan visits its bounding box (2.5) row by row from the bottom, and each pixel centre is tested with the three edge functions (2.1) and the top-left rule (2.3).", &["2.1", "2.3", "2.5"]),
+        "lesson3" => ("error", "texture", "naive", "The cube's bricks in naive (3.1) or perspective-correct (3.2) interpolation; the map beside shows where the two differ. Each face is two triangles: the naive rows kink at their shared diagonal, and the error grows where a face turns away from the eye and w varies most across it. On the finely tessellated sphere (switch the model) the two nearly agree.", &["3.1", "3.2", "3.3"]),
         "lesson4" => ("frame", "phong", "correct", "Drag the light (switch the drag to 'light') and watch the highlight (4.3) follow the half vector (4.4); the exponent slider narrows or widens it.", &["4.1", "4.2", "4.3", "4.4"]),
         "lesson5" => ("frame", "texture", "correct", "The brick texture looked up at the interpolated uv (5.1), (5.2). Toggle naive interpolation to see the mortar lines bend; click a pixel for the texel it read.", &["5.1", "5.2"]),
         "lesson6" => ("frame", "bump", "correct", "The bumped normal as colour: kh and kn scale the height differences (6.2) that tilt the normal in the course's frame (6.3), (6.4).", &["6.2", "6.3", "6.4"]),
         _ => ("frame", "displacement", "correct", "The point moved along the normal by kn·h (7.1) and shaded with the bumped normal; change kn and drag the light.", &["7.1"]),
     };
-    Live { figure, shader, interp, caption, tags }
+    let model = if figure == "error" { "cube" } else { "sphere" };
+    Live { figure, shader, model, interp, caption, tags }
 }
 
 /// The page file of a lesson: `lesson3.html`.
@@ -162,10 +165,11 @@ fn live_html(id: &str, live: &Live, figure: &str, page: &str) -> String {
     let tags: Vec<String> = live.tags.iter().map(|t| format!("<a href=\"{page}#eq{t}\">({t})</a>")).collect();
     format!(
         "<figure class=\"live\" id=\"live-{id}\" data-figure=\"{figure}\" data-shader=\"{}\" \
-         data-interp=\"{}\"><div class=\"live-body\"><p class=\"loading\">Loading the rasterizer…</p></div>\
+         data-interp=\"{}\" data-model=\"{}\"><div class=\"live-body\"><p class=\"loading\">Loading the rasterizer…</p></div>\
          <figcaption>{}<div class=\"tags\">Shows {}</div></figcaption></figure>\n",
         live.shader,
         live.interp,
+        live.model,
         escape(live.caption),
         tags.join(", ")
     )
