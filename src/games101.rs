@@ -295,9 +295,27 @@ fn lit<S: Stages + ?Sized, R: Recorder>(
     params: &Params,
     rec: &mut R,
 ) -> Vec3 {
-    let m = material_with(kd, params.exponent);
+    // The assignment's exponent and lights as constants when they are the frame's, so that the
+    // compiler unrolls x^150 and folds the lights' numbers (a third of a phong frame's time);
+    // the same arithmetic either way, so the same bits.
+    if params.exponent == EXPONENT && params.lights == LIGHTS {
+        lit_with(stages, (p, n), kd, (EXPONENT, &LIGHTS), rec)
+    } else {
+        lit_with(stages, (p, n), kd, (params.exponent, &params.lights), rec)
+    }
+}
+
+#[inline(always)]
+fn lit_with<S: Stages + ?Sized, R: Recorder>(
+    stages: &S,
+    (p, n): (Vec3, Vec3),
+    kd: Vec3,
+    (exponent, lights): (f32, &[Light; 2]),
+    rec: &mut R,
+) -> Vec3 {
+    let m = material_with(kd, exponent);
     rec.shading(p, n, &m);
-    blinn_phong_seen(stages, (p, n, EYE), &params.lights, AMBIENT, &m, |light, terms| rec.light(light, terms))
+    blinn_phong_seen(stages, (p, n, EYE), lights, AMBIENT, &m, |light, terms| rec.light(light, terms))
 }
 
 /// The fragment shader of the assignment: the colour of one fragment, telling `rec` the

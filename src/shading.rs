@@ -95,10 +95,13 @@ pub fn blinn_phong_terms<S: Stages + ?Sized>(
 /// 1.07·10⁹ floats in [0, 1], where glibc's `powf` is the one off), and inline, not a call.
 #[inline]
 pub fn specular_power(x: f32, p: f32) -> f32 {
-    if p.fract() != 0.0 || !(0.0..65536.0).contains(&p) {
+    // A whole p in range: it survives the round trip through u32 (which, unlike `fract`, needs
+    // no call to the C library's `truncf` on x86-64).
+    let e = p as u32;
+    if !(0.0..65536.0).contains(&p) || e as f32 != p {
         return x.powf(p);
     }
-    let (mut base, mut e, mut power) = (x as f64, p as u32, 1.0f64);
+    let (mut base, mut e, mut power) = (x as f64, e, 1.0f64);
     while e > 0 {
         if e & 1 == 1 {
             power *= base;

@@ -243,7 +243,7 @@ pub trait Stages {
 
     /// (4.2) The diffuse term of one light at `p` with unit normal `n`:
     /// `Ld = kd·(I/r²)·max(0, n·l)`.
-    #[inline]
+    #[inline(always)]
     fn diffuse(&self, kd: Vec3, light: &Light, p: Vec3, n: Vec3) -> Vec3 {
         let to_light = light.position - p;
         let r2 = to_light.length_squared();
@@ -254,7 +254,8 @@ pub trait Stages {
 
     /// (4.3) The specular term of one light: `Ls = ks·(I/r²)·max(0, n·h)^p` with the half
     /// vector (4.4) `h = normalize(l + v)`, v toward the `eye`, p the `exponent`.
-    #[inline]
+    // Always inlined, like `diffuse`: the shader then computes the vectors both share once.
+    #[inline(always)]
     fn specular(&self, ks: Vec3, exponent: f32, light: &Light, p: Vec3, n: Vec3, eye: Vec3) -> Vec3 {
         let sv = shading_vectors(p, light.position, eye);
         // (4.3) Ls = ks·(I/r²)·max(0, n·h)^p

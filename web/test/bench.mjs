@@ -19,26 +19,35 @@ const browser = await launch();
 const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
 await page.goto(pageUrl(o.site, 'lesson4.html'));
 await page.evaluate(() => window.tutor.ready);
-const result = await page.evaluate(async ({ shader, frames }) => {
+// Frames one after another, as a drag asks for them; `ms` is the core's own time.
+const loop = ({ shader, frames, first }) => (async () => {
   const core = [], whole = [];
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = 512;
   const ctx = canvas.getContext('2d');
-  for (let k = 0; k < frames + 20; k++) {
+  for (let k = 0; k < frames; k++) {
     const t0 = performance.now();
-    const f = await window.tutor.render({ shader, interp: 'correct', angle: 140 + k, width: 512, height: 512 });
+    const f = await window.tutor.render({ shader, interp: 'correct', angle: first + k, width: 512, height: 512 });
     ctx.putImageData(new ImageData(new Uint8ClampedArray(f.rgba.buffer), 512, 512), 0, 0);
-    // The first 20 frames warm the module up (Liftoff, then TurboFan).
-    if (k >= 20) {
-      core.push(f.ms);
-      whole.push(performance.now() - t0);
-    }
+    core.push(f.ms);
+    whole.push(performance.now() - t0);
   }
   return { core, whole };
-}, { shader: o.shader, frames });
+})();
+// 20 frames warm the module up (Liftoff, then TurboFan); then the main thread's CPU time
+// (Chromium's ThreadTime) over the measured frames, which the machine's other load does not
+// inflate the way it does the wall clock.
+await page.evaluate(loop, { shader: o.shader, frames: 20, first: 120 });
+const cdp = await page.context().newCDPSession(page);
+await cdp.send('Performance.enable');
+const threadTime = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ThreadTime').value;
+const cpu0 = await threadTime();
+const result = await page.evaluate(loop, { shader: o.shader, frames, first: 140 });
+const cpuMs = ((await threadTime()) - cpu0) * 1000 / frames;
 await browser.close();
 
 console.log(`load average ${loadavg().map((l) => l.toFixed(1)).join(' ')} on ${cpus().length} cores`);
 console.log(`chromium ${o.shader} 512x512 (${frames} frames): ${show(stats(result.core))}`);
 console.log(`chromium ${o.shader} 512x512 with canvas: ${show(stats(result.whole))}`);
+console.log(`chromium ${o.shader} 512x512 main-thread CPU time: ${cpuMs.toFixed(1)} ms per frame with canvas`);
 if (o.native) console.log(execFileSync(o.native, [o.shader, String(frames)], { encoding: 'utf8' }).trim());

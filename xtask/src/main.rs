@@ -48,8 +48,8 @@ fn web(out: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `cargo build --release -p tutor-web --target wasm32-unknown-unknown` (SIMD128 on, from
-/// `.cargo/config.toml`); the path of the module it wrote.
+/// `cargo build --release -p tutor-web --target wasm32-unknown-unknown` (no SIMD128: it does not
+/// pay, see `.cargo/config.toml`); the path of the module it wrote.
 fn build_wasm() -> anyhow::Result<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask/ is in the workspace");
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());

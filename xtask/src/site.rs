@@ -202,7 +202,12 @@ fn lesson_page(lesson: &dyn Lesson, all: &[&'static dyn Lesson]) -> String {
     for s in ex.steps {
         let _ = writeln!(h, "<li>{}</li>", escape(s));
     }
-    h.push_str("</ol>\n<h2>What to look at</h2>\n<ul>\n");
+    // The lesson's list is about the still figures of `tutor run`, which this page does not have.
+    let _ = writeln!(
+        h,
+        "</ol>\n<h2>What to look at in the figures of <code>tutor run {}</code></h2>\n<ul>",
+        lesson.id()
+    );
     for s in ex.look_for {
         let _ = writeln!(h, "<li>{}</li>", escape(s));
     }
