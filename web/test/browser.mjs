@@ -55,6 +55,8 @@ try {
         mkdirSync(o.shots, { recursive: true });
         await page.screenshot({ path: join(o.shots, `${name.replace('.html', '')}-${width}.png`), fullPage: true });
       }
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth);
+      check(wide <= width, `${name} fits ${width} px without scrolling sideways`, `${wide} px`);
       if (width === 1200) {
         const formulas = await page.evaluate(() => document.querySelectorAll('.formula math').length);
         check(errors.length === 0, `${name} loads without errors`, errors.join('; '));
