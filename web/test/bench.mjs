@@ -2,12 +2,13 @@
 // perspective-correct, the angle moving a degree a frame as a drag does; `ms` is the core's
 // time for the frame (render and RGBA), `with canvas` adds the copy out and putImageData.
 //
-// node web/test/bench.mjs --site DIR [--shader phong] [--frames 60] [--native target/release/examples/bench]
+// node web/test/bench.mjs --site DIR [--shader phong] [--frames 60] [--exponent 150]
+//   [--native target/release/examples/bench]
 import { execFileSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
 import { launch, options, pageUrl } from './common.mjs';
 
-const o = options({ site: 'out/web', shader: 'phong', frames: '60', native: '' });
+const o = options({ site: 'out/web', shader: 'phong', frames: '60', native: '', exponent: '150' });
 const frames = Number(o.frames);
 const stats = (ms) => {
   const s = [...ms].sort((a, b) => a - b);
@@ -20,14 +21,14 @@ const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
 await page.goto(pageUrl(o.site, 'lesson4.html'));
 await page.evaluate(() => window.tutor.ready);
 // Frames one after another, as a drag asks for them; `ms` is the core's own time.
-const loop = ({ shader, frames, first }) => (async () => {
+const loop = ({ shader, frames, first, exponent }) => (async () => {
   const core = [], whole = [];
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = 512;
   const ctx = canvas.getContext('2d');
   for (let k = 0; k < frames; k++) {
     const t0 = performance.now();
-    const f = await window.tutor.render({ shader, interp: 'correct', angle: first + k, width: 512, height: 512 });
+    const f = await window.tutor.render({ shader, interp: 'correct', angle: first + k, width: 512, height: 512, exponent });
     ctx.putImageData(new ImageData(new Uint8ClampedArray(f.rgba.buffer), 512, 512), 0, 0);
     core.push(f.ms);
     whole.push(performance.now() - t0);
@@ -37,12 +38,12 @@ const loop = ({ shader, frames, first }) => (async () => {
 // 20 frames warm the module up (Liftoff, then TurboFan); then the main thread's CPU time
 // (Chromium's ThreadTime) over the measured frames, which the machine's other load does not
 // inflate the way it does the wall clock.
-await page.evaluate(loop, { shader: o.shader, frames: 20, first: 120 });
+await page.evaluate(loop, { shader: o.shader, frames: 20, first: 120, exponent: Number(o.exponent) });
 const cdp = await page.context().newCDPSession(page);
 await cdp.send('Performance.enable');
 const threadTime = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ThreadTime').value;
 const cpu0 = await threadTime();
-const result = await page.evaluate(loop, { shader: o.shader, frames, first: 140 });
+const result = await page.evaluate(loop, { shader: o.shader, frames, first: 140, exponent: Number(o.exponent) });
 const cpuMs = ((await threadTime()) - cpu0) * 1000 / frames;
 await browser.close();
 
