@@ -194,6 +194,7 @@
       };
       this.state.height = this.state.width;
       this.drag = 'model';
+      this.dragging = false;
       this.pending = false;
       // The centre pixel's story is shown from the start; a click shows another's.
       this.traced = [this.state.width >> 1, this.state.height >> 1];
@@ -247,6 +248,7 @@
         const dx = ev.clientX - down.x;
         down.moved = Math.max(down.moved, Math.abs(dx), Math.abs(ev.clientY - down.y));
         if (down.moved < 3) return;
+        this.dragging = true;
         if (this.drag === 'model') {
           this.set({ angle: (down.angle + dx * 0.5) % 360 });
         } else {
@@ -259,6 +261,11 @@
       c.addEventListener('pointerup', (ev) => {
         if (down && down.moved < 3) this.click(pixelAt(c, ev));
         down = null;
+        // The trace beside the picture follows once the drag ends (not at every frame of it).
+        if (this.dragging) {
+          this.dragging = false;
+          this.redraw();
+        }
       });
       // A and D as in the course's framework (angle += 10 and −= 10), and the arrow keys.
       c.addEventListener('keydown', (ev) => {
@@ -294,6 +301,7 @@
         const n = map.numbers;
         this.errorNumbers.textContent = `${((1 - n.within) * 100).toFixed(2)}% of pixels differ by more than 1/255; the largest difference is ${n.max}/255, at (${n.max_at[0]}, ${n.max_at[1]})`;
       }
+      if (this.dragging) return;
       if (this.traced) this.showPixel(this.traced);
       if (this.scan) this.scan.frameChanged(frame);
     }

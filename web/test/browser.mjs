@@ -116,8 +116,11 @@ try {
     check((await canvasHash(page)) !== beforeKey, 'the arrow keys rotate the model');
 
     // Clicking a pixel traces it: the colour shown is `tutor trace --json`'s and the canvas's.
+    // Where the canvas is now: the toggle's click may have scrolled the page.
+    await canvas.scrollIntoViewIfNeeded();
+    const at = await canvas.boundingBox();
     for (const [fx, fy] of [[0.5, 0.5], [0.37, 0.62], [0.05, 0.05]]) {
-      await page.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
+      await page.mouse.click(at.x + at.width * fx, at.y + at.height * fy);
       await settled(page);
       const shown = await page.evaluate(() => {
         const out = document.querySelector('figure.live .trace-rgb');
@@ -133,6 +136,36 @@ try {
         `page ${shown.rgb}, canvas ${shown.canvas}, tutor trace ${t.colour.join(',')}, ${shown.links} formula links`);
     }
     check(errors.length === 0, 'no errors while dragging, toggling and clicking', errors.join('; '));
+    await page.close();
+  }
+
+  // Dragging the light and the exponent slider move the highlight; the trace's formula tags
+  // link to formulas on this page or on their own lesson's.
+  {
+    const { page, errors } = await open(browser, 'lesson4.html');
+    const canvas = page.locator('figure.live canvas.frame');
+    const before = await canvasHash(page);
+    await page.locator('figure.live .toggle button[data-value=light]').click();
+    // After the click, which may have scrolled the canvas partly out of view.
+    await canvas.scrollIntoViewIfNeeded();
+    const box = await canvas.boundingBox();
+    await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.2, box.y + box.height * 0.8, { steps: 6 });
+    await page.mouse.up();
+    await settled(page);
+    const light = await page.evaluate(() => document.querySelector('figure.live').live.state.light);
+    const moved = await canvasHash(page);
+    check(moved !== before && light[0] < 0 && light[1] < 0, 'dragging the light moves the highlight', `light ${light.map((v) => v.toFixed(1))}`);
+    await page.locator('figure.live input[aria-label="exponent p"]').fill('20');
+    await settled(page);
+    check((await canvasHash(page)) !== moved, 'the exponent slider changes the picture');
+    const links = await page.evaluate(() => [...document.querySelectorAll('figure.live .trace a.taglink')].map((a) => a.getAttribute('href')));
+    const here = links.filter((h) => h.startsWith('#'));
+    const missing = await page.evaluate((ids) => ids.filter((h) => !document.getElementById(h.slice(1))), here);
+    check(here.length > 0 && missing.length === 0 && links.every((h) => /^(lesson\d\.html)?#eq\d\.\d$/.test(h)),
+      "the trace's formula tags link to the formulas", `${here.length} on this page, ${links.length - here.length} on others, missing ${missing.join(' ')}`);
+    check(errors.length === 0, 'no errors while moving the light', errors.join('; '));
     await page.close();
   }
 
