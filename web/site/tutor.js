@@ -208,7 +208,10 @@
       body.replaceChildren();
       this.canvas = el('canvas', { class: `frame ${this.kind}`, tabindex: '0', 'aria-label': 'the live frame: drag to rotate, arrow keys too, click a pixel to trace it' });
       this.status = el('div', { class: 'status frame-status' });
-      const pictures = el('div', { class: 'pictures' }, el('div', { class: 'picture' }, this.canvas, this.status));
+      // Where the drag put the first light: x and y of its view-space position over ±30, the
+      // picture's width and height (z stays 20).
+      this.marker = el('div', { class: 'light-marker', title: 'the first light', hidden: '' });
+      const pictures = el('div', { class: 'pictures' }, el('div', { class: 'picture' }, this.canvas, this.marker, this.status));
       if (this.kind === 'error') {
         this.errorCanvas = el('canvas', { class: 'error', 'aria-label': 'naive versus perspective-correct error map' });
         this.errorNumbers = el('div', { class: 'error-numbers' });
@@ -227,7 +230,7 @@
         el('label', {}, 'model', model),
         el('label', {}, 'shader', select),
         toggle([['naive', 'naive (3.1)'], ['correct', 'perspective-correct (3.2)']], s.interp, (v) => this.set({ interp: v }), 'interpolation'),
-        el('label', {}, 'drag', toggle([['model', 'model'], ['light', 'light']], 'model', (v) => { this.drag = v; }, 'what dragging moves')),
+        el('label', {}, 'drag', toggle([['model', 'model'], ['light', 'light']], 'model', (v) => { this.drag = v; this.placeMarker(); }, 'what dragging moves')),
         slider('kh', 0, 1, 0.01, s.kh, (v) => this.set({ kh: v })),
         slider('kn', 0, 0.5, 0.005, s.kn, (v) => this.set({ kn: v })),
         slider('exponent p', 1, 400, 1, s.exponent, (v) => this.set({ exponent: v })));
@@ -278,7 +281,15 @@
 
     set(change) {
       Object.assign(this.state, change);
+      this.placeMarker();
       this.redraw();
+    }
+
+    placeMarker() {
+      this.marker.hidden = this.drag !== 'light';
+      const [x, y] = this.state.light;
+      this.marker.style.left = `${((x / 30 + 1) / 2) * this.canvas.clientWidth}px`;
+      this.marker.style.top = `${((1 - y / 30) / 2) * this.canvas.clientHeight}px`;
     }
 
     redraw() {
