@@ -438,3 +438,23 @@ fn bad_input_gets_one_line_and_a_non_zero_exit() {
     let o = tutor(&["trace", "10", "10", "--shader", "phong", "-o", "/no/such/dir/x.png"]);
     assert_fails_in_one_line(&o, "cannot write");
 }
+
+#[test]
+fn trace_and_render_use_the_frames_own_kh_kn_exponent_and_light() {
+    let mesh = tutor::assets::mesh("sphere.obj").unwrap();
+    let map = tutor::assets::texture("bricks_height.png").unwrap();
+    let inputs = Inputs { mesh: &mesh, texture: None, height_map: Some(&map) };
+    let mut params = tutor::games101::Params { kh: 0.5, kn: 0.05, exponent: 20.0, ..Default::default() };
+    params.lights[0].position = Vec3::new(-20.0, -10.0, 20.0);
+    let frame = Frame { width: 64, height: 64, params, ..Frame::default() };
+    let t = trace(&Reference, Shader::Displacement, inputs, &frame, (30, 34)).unwrap();
+    let step = |name: &str| t.steps.iter().find(|s| s.name == name).unwrap();
+    assert_eq!(step("height differences").get("kh kn"), Some(&Value::Vector(vec![0.5, 0.05])));
+    assert_eq!(step("shading point").get("exponent"), Some(&Value::Number(20.0)));
+    assert_eq!(step("shading vectors").get("position"), Some(&Value::Vector(vec![-20.0, -10.0, 20.0])));
+    let img = render_with(&Reference, Shader::Displacement, inputs, &frame).unwrap().framebuffer.to_image();
+    assert_eq!(t.colour, img.get_pixel(30, 34).0);
+    let default = Frame { params: Default::default(), ..frame };
+    let img_default = render_with(&Reference, Shader::Displacement, inputs, &default).unwrap();
+    assert_ne!(img, img_default.framebuffer.to_image(), "the params change the frame");
+}
