@@ -51,7 +51,8 @@
     if (shader < 0) throw new Error(`no shader '${o.shader}'; shaders are ${SHADERS.join(', ')}`);
     const interp = o.interp || 'correct';
     if (interp !== 'correct' && interp !== 'naive') throw new Error(`interp is "correct" or "naive", not '${interp}'`);
-    const width = o.width || 512;
+    // The defaults of `tutor render`: 700×700, angle 140, perspective-correct.
+    const width = o.width || 700;
     const height = o.height || width;
     const angle = o.angle === undefined ? 140 : Number(o.angle);
     const model = MODELS.indexOf(o.model || 'sphere');
