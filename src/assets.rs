@@ -33,13 +33,7 @@ fn unknown(name: &str) -> TutorError {
 
 /// The embedded model `name`.
 pub fn mesh(name: &str) -> Result<Mesh> {
-    let bytes = bytes(name).ok_or_else(|| unknown(name))?;
-    let text = std::str::from_utf8(bytes).map_err(|e| TutorError::Obj {
-        path: Path::new("assets").join(name),
-        line: None,
-        what: e.to_string(),
-    })?;
-    Mesh::from_obj_text(&Path::new("assets").join(name), text)
+    Mesh::from_obj_bytes(&Path::new("assets").join(name), bytes(name).ok_or_else(|| unknown(name))?)
 }
 
 /// The embedded texture `name`.

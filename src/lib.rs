@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod assets;
+pub mod budget;
 #[cfg(feature = "native")]
 pub mod cli;
 pub mod compare;
@@ -21,6 +22,8 @@ pub mod error;
 #[cfg(feature = "native")]
 pub mod figure;
 pub mod framebuffer;
+#[cfg(feature = "native")]
+pub mod fuzz_checks;
 pub mod games101;
 #[cfg(feature = "native")]
 pub mod learn_cmd;
@@ -31,6 +34,8 @@ pub mod lesson;
 pub mod mesh;
 #[cfg(feature = "native")]
 pub mod npy;
+#[cfg(feature = "native")]
+pub mod output_set;
 #[cfg(feature = "native")]
 pub mod overlay;
 pub mod pipeline;
@@ -73,7 +78,8 @@ pub use framebuffer::Framebuffer;
 pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
 pub use mesh::Mesh;
 pub use raster::{
-    draw, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, RasterSettings, ScreenTriangle,
+    draw, draw_capture, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, PixelMap,
+    RasterSettings, ScreenTriangle,
 };
 pub use stages::{Reference, Stage, StageSet, Stages};
 pub use texture::{Filter, Texture};

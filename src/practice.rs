@@ -146,12 +146,13 @@ fn install_hook() {
     });
 }
 
-/// Runs `f`, catching a panic (a `todo!()` or any other) without printing it.
+/// Runs `f`, catching a panic (a `todo!()` or any other) without printing it. It nests: a hint
+/// may try another of the learner's functions inside a check that is itself attempted.
 pub fn attempt<T>(f: impl FnOnce() -> T) -> Result<T, Caught> {
     install_hook();
-    CAPTURE.with(|c| *c.borrow_mut() = Some(None));
+    let outer = CAPTURE.with(|c| c.replace(Some(None)));
     let result = panic::catch_unwind(AssertUnwindSafe(f));
-    let caught = CAPTURE.with(|c| c.borrow_mut().take()).flatten();
+    let caught = CAPTURE.with(|c| c.replace(outer)).flatten();
     result.map_err(|_| {
         caught.unwrap_or(Caught::Panicked { message: "(unknown panic)".into(), location: "?".into() })
     })
@@ -456,13 +457,16 @@ fn format_psnr(psnr: f64) -> String {
     }
 }
 
-/// What a hint search found: the first suspect whose value matches the learner's.
+/// What a hint search found: the first suspect whose value matches the learner's `actual` and
+/// differs from `expected` — a mistake that gives the right value for this input says nothing
+/// about it.
 pub fn suspect<'a, T>(
     actual: &T,
+    expected: &T,
     suspects: &[(T, &'a str)],
     same: impl Fn(&T, &T) -> bool,
 ) -> Option<&'a str> {
-    suspects.iter().find(|(value, _)| same(actual, value)).map(|(_, hint)| *hint)
+    suspects.iter().find(|(value, _)| same(actual, value) && !same(expected, value)).map(|(_, hint)| *hint)
 }
 
 /// Whether two vectors agree to `tol` on every component (and are finite).
@@ -544,36 +548,4 @@ pub mod progress {
             other => std::io::Error::other(other.to_string()),
         })
     }
-}
-
-/// The course's frame of `mesh` with the matrices `m` (every vertex coloured as in the
-/// course), each covered pixel shaded by `shade` with its fragment and its re-normalized
-/// normal; black where the normal is zero.
-pub fn course_picture(
-    mesh: &crate::mesh::Mesh,
-    m: &crate::pipeline::Matrices,
-    (width, height): (u32, u32),
-    mut shade: impl FnMut(&crate::raster::Fragment, Vec3) -> Vec3,
-) -> image::RgbImage {
-    let mut vertices = crate::pipeline::vertex_stage(mesh, m);
-    for v in &mut vertices {
-        v.varyings.color = crate::games101::VERTEX_COLOR;
-    }
-    let mut fb = crate::framebuffer::Framebuffer::new(width, height);
-    let settings = crate::raster::RasterSettings::default();
-    crate::raster::draw(
-        &Reference,
-        &mut fb,
-        crate::pipeline::triangles(mesh, &vertices),
-        &settings,
-        |frag| {
-            let n = frag.varyings.normal.normalize();
-            if n.is_finite() {
-                shade(frag, n)
-            } else {
-                Vec3::ZERO
-            }
-        },
-    );
-    fb.to_image()
 }

@@ -89,7 +89,7 @@ impl RenderFlags {
                 Interp::Correct => Interpolation::PerspectiveCorrect,
                 Interp::Naive => Interpolation::Naive,
             },
-            params: Default::default(),
+            ..Frame::default()
         }
     }
 
@@ -229,6 +229,8 @@ pub fn run(
     limit: Duration,
 ) -> anyhow::Result<RenderSummary> {
     let started = Instant::now();
+    let size = args.flags.frame();
+    crate::budget::check_pixels(size.width, size.height, "use a smaller --size")?;
     let loaded = load(&args.flags)?;
     let (shader, frame, model, mesh) = (args.flags.shader, args.flags.frame(), &loaded.model, &loaded.mesh);
     let load_time = started.elapsed();
@@ -272,11 +274,13 @@ pub fn run(
     ]);
     if s.skipped() > 0 || s.clipped > 0 {
         lines.push(format!(
-            "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane), {} clipped",
+            "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane, {} beyond the far plane, {} outside the view volume), {} clipped",
             s.skipped(),
             s.non_finite,
             s.degenerate,
             s.behind_near,
+            s.beyond_far,
+            s.outside,
             s.clipped
         ));
     }

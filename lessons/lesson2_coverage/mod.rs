@@ -17,6 +17,7 @@ use crate::raster::ClipVertex;
 
 pub mod checkpoints;
 pub mod grid;
+mod mistakes;
 pub mod practice;
 pub mod scan;
 pub mod scene;
@@ -91,6 +92,9 @@ impl Lesson for Coverage {
     }
     fn title(&self) -> &'static str {
         "The inside test and barycentric coordinates"
+    }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Scene]
     }
     fn explanation(&self) -> Explanation {
         EXPLANATION

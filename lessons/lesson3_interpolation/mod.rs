@@ -37,7 +37,7 @@ const FORMULAS: &[Formula] = &[
         tag: "3.2",
         text: "f = (α·f0/w0 + β·f1/w1 + γ·f2/w2) / (α/w0 + β/w1 + γ/w2)",
         tex: r"f = \frac{\alpha f_0 / w_0 + \beta f_1 / w_1 + \gamma f_2 / w_2}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}",
-        meaning: "Perspective-correct interpolation: interpolate f/w and 1/w with the screen weights, then divide. wi is vertex i's clip-space w, its distance in front of the camera.",
+        meaning: "Perspective-correct interpolation: interpolate f/w and 1/w with the screen weights, then divide. wi is vertex i's clip-space w, its view-space depth −z_view: how far in front of the camera it lies along the view axis (not its distance from the eye).",
     },
     Formula {
         tag: "3.3",
@@ -91,6 +91,12 @@ impl Lesson for InterpolationLesson {
     fn title(&self) -> &'static str {
         "Naive versus perspective-correct interpolation"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Model, crate::lesson::Input::Texture]
+    }
+    fn in_one_line(&self) -> String {
+        "Screen-space barycentrics are the wrong weights for a triangle seen in perspective; dividing by w makes them right.".into()
+    }
     fn explanation(&self) -> Explanation {
         EXPLANATION
     }
@@ -124,10 +130,8 @@ impl Lesson for InterpolationLesson {
             column: measure::chart_line(&correct, false),
         };
         // A lamp just above the quad, for figure 7.
-        let lamp = model::Light {
-            p_view: scene.matrices.view_from_world.transform_point3(glam::Vec3::new(0.4, 0.8, 0.6)),
-            intensity: 1.3,
-        };
+        let lamp =
+            model::lamp(scene.matrices.view_from_world.transform_point3(glam::Vec3::new(0.4, 0.8, 0.6)), 1.3);
         let quad_shading = model::shade_both_ways(&scene.mesh, &scene.matrices, &lamp, width, height);
         let mut run = LessonRun::default();
         run.figures = vec![

@@ -38,7 +38,7 @@ pub use report::{json, text};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::{to_rgb8, CLEAR_COLOUR};
-use crate::games101::{matrices_with, scene, shade, Frame, Inputs, Scene, Shader, BAD_NORMAL};
+use crate::games101::{matrices_with, setup, shade, Frame, Inputs, Setup, Shader, BAD_NORMAL};
 use crate::raster::{probe, Candidate, ScreenTriangle};
 use crate::stages::{Stage, Stages};
 use crate::varyings::Interpolation;
@@ -218,7 +218,7 @@ pub fn trace<S: Stages + ?Sized>(
     if x >= width || y >= height {
         return Err(outside(x as i64, y as i64, (width, height)));
     }
-    let scene = scene(stages, shader, inputs, frame)?;
+    let scene = setup(stages, shader, inputs, frame)?;
     let j = pixel_row_of_image_row(y, height);
     let centre = crate::raster::pixel_centre(x, j);
     let probe = probe(stages, (width, height), scene.triangles(), &scene.settings, (x, j));
@@ -242,7 +242,7 @@ pub fn trace<S: Stages + ?Sized>(
         );
     }
     steps.extend(candidate_steps(stages, &scene, centre, &probe.candidates));
-    let mut recorder = record::StepRecorder::new(scene.shading.params);
+    let mut recorder = record::StepRecorder::new(scene.shading.scene);
     let shaded = probe.with_fragment(stages, |frag| {
         let w = probe.winner().map_or(Vec3::NAN, |c| c.piece.w);
         recorder.steps.push(weights_step(frag, w, scene.settings.interpolation));
@@ -308,7 +308,7 @@ pub fn outside(x: i64, y: i64, (width, height): (u32, u32)) -> TutorError {
 /// then every candidate's screen vertices, and so on to the depth tests of those that cover it.
 fn candidate_steps<S: Stages + ?Sized>(
     stages: &S,
-    scene: &Scene,
+    scene: &Setup,
     centre: Vec2,
     candidates: &[Candidate],
 ) -> Vec<Step> {

@@ -4,7 +4,7 @@
 use glam::{Mat3, Vec3};
 
 use super::{Arrow, Step, Value};
-use crate::games101::{Params, Recorder, EYE};
+use crate::games101::{Recorder, Scene};
 use crate::shading::{shading_vectors, Light, Material, Terms};
 use crate::stages::Stage;
 use crate::texture::TexelRead;
@@ -15,7 +15,6 @@ const L: [&str; 2] = ["l₁", "l₂"];
 const H: [&str; 2] = ["h₁", "h₂"];
 
 /// Keeps what the shader tells it, as steps.
-#[derive(Default)]
 pub(super) struct StepRecorder {
     pub(super) steps: Vec<Step>,
     pub(super) arrows: Vec<Arrow>,
@@ -24,13 +23,20 @@ pub(super) struct StepRecorder {
     /// The shading point and normal Blinn-Phong was given.
     point: Option<(Vec3, Vec3)>,
     /// The frame's kh and kn, which the shader does not tell.
-    params: Params,
+    scene: Scene,
 }
 
 impl StepRecorder {
-    /// A recorder for a frame shaded with `params`.
-    pub(super) fn new(params: Params) -> StepRecorder {
-        StepRecorder { params, ..StepRecorder::default() }
+    /// A recorder for a frame shaded in `scene`.
+    pub(super) fn new(scene: Scene) -> StepRecorder {
+        StepRecorder {
+            steps: Vec::new(),
+            arrows: Vec::new(),
+            height_reads: 0,
+            lights: 0,
+            point: None,
+            scene,
+        }
     }
 
     fn arrow(&mut self, label: &'static str, dir: Vec3) {
@@ -65,7 +71,7 @@ impl Recorder for StepRecorder {
         let (t, b, n) = (tbn.x_axis, tbn.y_axis, tbn.z_axis);
         self.steps.push(
             Step::new("height differences", Some("6.2"), None)
-                .with("kh kn", Value::Vector(vec![self.params.kh, self.params.kn]))
+                .with("kh kn", Value::Vector(vec![self.scene.kh, self.scene.kn]))
                 .with("dU dV", Value::Vector(vec![d_u, d_v])),
         );
         self.steps.push(Step::of(Stage::Tbn).with("t", t).with("b", b).with("n", n));
@@ -82,7 +88,7 @@ impl Recorder for StepRecorder {
             Step::of(Stage::DisplacedPoint)
                 .with("p", p)
                 .with("n", n)
-                .with("h kn", Value::Vector(vec![h, self.params.kn]))
+                .with("h kn", Value::Vector(vec![h, self.scene.kn]))
                 .with("p′", p_displaced),
         );
     }
@@ -104,7 +110,7 @@ impl Recorder for StepRecorder {
         let Some((p, n)) = self.point else { return };
         let k = self.lights;
         self.lights += 1;
-        let sv = shading_vectors(p, light.position, EYE);
+        let sv = shading_vectors(p, light.position, self.scene.eye);
         let number = Value::Int(k as i64 + 1);
         self.steps.push(
             Step::new("shading vectors", Some("4.4"), None)

@@ -4,8 +4,8 @@
 //! the code `tutor render` and `tutor trace` run.
 
 use tutor::compare::{diff_image, diff_stats};
-use tutor::games101::{render_into, render_with, Frame, Inputs, Params, Rendered, Shader};
-use tutor::shading::Light;
+use tutor::games101::{render_into, render_with, Frame, Inputs, Rendered, Scene, Shader, COURSE};
+use tutor::shading::{Light, Material};
 use tutor::{assets, Interpolation, Mesh, Reference, Texture};
 
 /// The page's state: the scene's inputs and the memory of the last frame.
@@ -19,8 +19,8 @@ pub struct App {
     rendered: Option<Rendered>,
     /// The other interpolation's frame, for the error map.
     other: Option<Rendered>,
-    /// The lights and constants the sliders set.
-    params: Params,
+    /// The course's scene with the first light, kh, kn and the exponent the sliders set.
+    scene: Scene,
     /// The last picture as RGBA, row 0 at the top.
     pub rgba: Vec<u8>,
     /// The last text: a trace's JSON, the error map's numbers, or an error message.
@@ -57,7 +57,7 @@ impl App {
             height_map: assets::texture("bricks_height.png")?,
             rendered: None,
             other: None,
-            params: Params::default(),
+            scene: COURSE,
             rgba: Vec::new(),
             text: String::new(),
         })
@@ -78,14 +78,20 @@ impl App {
 
     /// Moves the first light to `position` (view space) and sets kh, kn and the exponent.
     pub fn set_params(&mut self, position: [f32; 3], kh: f32, kn: f32, exponent: f32) {
-        let first = Light { position: position.into(), ..Params::default().lights[0] };
-        self.params = Params { lights: [first, Params::default().lights[1]], kh, kn, exponent };
+        let first = Light { position: position.into(), ..COURSE.lights[0] };
+        self.scene = Scene {
+            lights: [first, COURSE.lights[1]],
+            kh,
+            kn,
+            material: Material { p: exponent, ..COURSE.material },
+            ..COURSE
+        };
     }
 
     /// The frame `tutor render --size WxH --angle A --interp I` draws, with the sliders'
-    /// params.
+    /// scene.
     pub fn frame(&self, (width, height): (u32, u32), angle: f32, interpolation: Interpolation) -> Frame {
-        Frame { width, height, angle, interpolation, params: self.params }
+        Frame { width, height, angle, interpolation, scene: self.scene, ..Frame::default() }
     }
 
     /// Renders into the memory of the last frame and leaves its RGBA in [`App::rgba`].
@@ -197,16 +203,16 @@ mod tests {
     }
 
     #[test]
-    fn params_move_the_highlight_and_default_params_change_nothing() {
+    fn sliders_move_the_highlight_and_the_courses_values_change_nothing() {
         let mut app = App::new().unwrap();
         let frame = app.frame((48, 48), 140.0, Interpolation::PerspectiveCorrect);
         app.render(Shader::Phong, frame).unwrap();
         let before = app.rgba.clone();
-        let d = Params::default();
-        app.set_params(d.lights[0].position.into(), d.kh, d.kn, d.exponent);
+        let d = COURSE;
+        app.set_params(d.lights[0].position.into(), d.kh, d.kn, d.material.p);
         app.render(Shader::Phong, app.frame((48, 48), 140.0, Interpolation::PerspectiveCorrect)).unwrap();
         assert_eq!(app.rgba, before);
-        app.set_params([-20.0, -20.0, 20.0], d.kh, d.kn, d.exponent);
+        app.set_params([-20.0, -20.0, 20.0], d.kh, d.kn, d.material.p);
         app.render(Shader::Phong, app.frame((48, 48), 140.0, Interpolation::PerspectiveCorrect)).unwrap();
         assert_ne!(app.rgba, before);
     }

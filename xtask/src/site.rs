@@ -7,7 +7,8 @@ use std::fmt::Write as _;
 
 use tutor::lesson::Lesson;
 use tutor::lessons;
-use tutor::report::{escape, mathml};
+use tutor::report::escape;
+use tutor::report::page::{formula_section, linked, STYLE};
 
 /// The page's stylesheet and script, the same for every page.
 const CSS: &str = include_str!("../../web/site/tutor.css");
@@ -70,7 +71,7 @@ fn head(title: &str) -> String {
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-         <title>{}</title><link rel=\"stylesheet\" href=\"tutor.css\"></head><body>\n",
+         <title>{}</title><style>{STYLE}</style><link rel=\"stylesheet\" href=\"tutor.css\"></head><body>\n",
         escape(title)
     )
 }
@@ -177,39 +178,35 @@ fn live_html(id: &str, live: &Live, figure: &str, page: &str) -> String {
 
 fn lesson_page(lesson: &dyn Lesson, all: &[&'static dyn Lesson]) -> String {
     let ex = lesson.explanation();
+    let tags: Vec<&str> = ex.formulas.iter().map(|f| f.tag).collect();
     let mut h = head(&format!("{}: {}", lesson.id(), lesson.title()));
     h.push_str(&nav(all, Some(lesson.id())));
     let _ = writeln!(
         h,
-        "<main><h1>Lesson {}: {}</h1>\n<p>{}</p>",
+        "<main><h1>Lesson {}: {}</h1>\n<p class=\"summary\">{}</p>",
         lesson.number(),
         escape(lesson.title()),
-        escape(ex.summary)
+        linked(ex.summary, &tags)
     );
     let l = live(lesson.id());
     h.push_str(&live_html(lesson.id(), &l, l.figure, ""));
-    h.push_str("<h2>Formulas</h2>\n");
-    for f in ex.formulas {
-        let _ = writeln!(
-            h,
-            "<div class=\"formula\" id=\"eq{tag}\"><span class=\"tag\">({tag})</span>{m}<span class=\"meaning\">{meaning}</span></div>",
-            tag = f.tag,
-            m = mathml(f.tex, f.text),
-            meaning = escape(f.meaning)
-        );
-    }
-    h.push_str("<h2>Steps</h2>\n<ol>\n");
+    // The steps and the formulas as `tutor run`'s page has them (`report::page`).
+    h.push_str("<h2 id=\"steps\">The stage, step by step</h2>\n<ol class=\"steps\">\n");
     for s in ex.steps {
-        let _ = writeln!(h, "<li>{}</li>", escape(s));
+        let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
+    }
+    h.push_str("</ol>\n<h2 id=\"formulas\">Formulas</h2>\n");
+    for f in ex.formulas {
+        h.push_str(&formula_section(f, &tags));
     }
     // The lesson's list is about the still figures of `tutor run`, which this page does not have.
     let _ = writeln!(
         h,
-        "</ol>\n<h2>What to look at in the figures of <code>tutor run {}</code></h2>\n<ul>",
+        "<h2>What to look at in the figures of <code>tutor run {}</code></h2>\n<ul>",
         lesson.id()
     );
     for s in ex.look_for {
-        let _ = writeln!(h, "<li>{}</li>", escape(s));
+        let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
     }
     let exercise = lesson.exercise();
     let _ = writeln!(
@@ -220,7 +217,7 @@ fn lesson_page(lesson: &dyn Lesson, all: &[&'static dyn Lesson]) -> String {
         id = lesson.id()
     );
     for t in exercise.tasks {
-        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), escape(t.what));
+        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(t.what, &tags));
     }
     h.push_str("</ul></main>\n");
     h.push_str(&scripts(all));
