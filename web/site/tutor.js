@@ -123,7 +123,9 @@
   function fmt(v) {
     if (typeof v === 'number') return Number.isInteger(v) ? String(v) : v.toFixed(4);
     if (typeof v === 'boolean') return v ? 'yes' : 'no';
-    if (Array.isArray(v)) return v.map((x) => (Array.isArray(x) ? `[${fmt(x)}]` : fmt(x))).join(Array.isArray(v[0]) ? ' ' : ', ');
+    // A matrix or a list of vectors: one row a line, under its name.
+    if (Array.isArray(v) && Array.isArray(v[0])) return '\n' + v.map((x) => `[${fmt(x)}]`).join('\n');
+    if (Array.isArray(v)) return v.map(fmt).join(', ');
     return String(v);
   }
 

@@ -105,21 +105,9 @@ fn formulas_json(all: &[&'static dyn Lesson]) -> String {
     format!("{{{}}}", entries.join(","))
 }
 
+/// `s` as a JSON string that is safe inside a `<script>` element (no `</script>` in it).
 fn json_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '<' => out.push_str("\\u003c"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(out, "\\u{:04x}", c as u32);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
+    serde_json::to_string(s).expect("a string serializes").replace('<', "\\u003c")
 }
 
 fn scripts(all: &[&'static dyn Lesson]) -> String {
@@ -140,7 +128,7 @@ fn index(all: &[&'static dyn Lesson]) -> String {
          click a pixel to follow it through every stage.</p>\n",
     );
     h.push_str(&live_html("index", &live("lesson4"), "frame", "lesson4.html"));
-    h.push_str("<ol class=\"lessons\">\n");
+    h.push_str("<ol class=\"course\">\n");
     for l in all {
         let _ = writeln!(
             h,
@@ -148,16 +136,12 @@ fn index(all: &[&'static dyn Lesson]) -> String {
             page_name(*l),
             l.number(),
             escape(l.title()),
-            escape(first_sentence(l.explanation().summary))
+            escape(&tutor::lesson::first_clause(l.explanation().summary))
         );
     }
     h.push_str("</ol></main>\n");
     h.push_str(&scripts(all));
     h
-}
-
-fn first_sentence(s: &str) -> &str {
-    s.find(". ").map_or(s, |k| &s[..=k])
 }
 
 /// The live figure's placeholder; `tutor.js` fills it in. Its tags link to the formulas on
