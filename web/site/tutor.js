@@ -55,6 +55,10 @@
     const width = o.width || 700;
     const height = o.height || width;
     const angle = o.angle === undefined ? 140 : Number(o.angle);
+    for (const [name, v] of [['width', width], ['height', height]]) {
+      if (!Number.isInteger(v) || v < 1 || v > 0xffffffff) throw new Error(`${name} is a whole number of pixels from 1, not ${v}`);
+    }
+    if (!Number.isFinite(angle)) throw new Error(`angle is a number of degrees, not ${o.angle}`);
     const model = MODELS.indexOf(o.model || 'sphere');
     if (model < 0) throw new Error(`no model '${o.model}'; models are ${MODELS.join(', ')}`);
     core.e.tutor_set_model(core.app, model);

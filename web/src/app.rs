@@ -144,6 +144,14 @@ impl App {
 /// One frame into `memory` when there is one (the draw's scratch and the framebuffer are
 /// reused), else into fresh memory.
 fn draw(inputs: Inputs, memory: Option<Rendered>, shader: Shader, frame: &Frame) -> tutor::Result<Rendered> {
+    // The page's sizes come from a script: the checks of `tutor render --size`.
+    if frame.width == 0 || frame.height == 0 {
+        return Err(tutor::TutorError::Invalid(format!(
+            "a {}x{} frame has no pixels; give a width and a height of at least 1",
+            frame.width, frame.height
+        )));
+    }
+    tutor::budget::check_pixels(frame.width, frame.height, "give a smaller width and height")?;
     match memory {
         Some(mut target) => {
             render_into(shader, inputs, frame, &mut target)?;
@@ -189,6 +197,19 @@ mod tests {
         // The corner is background in both frames.
         assert_eq!(&app.rgba[0..4], &[0, 0, 5, 255]);
         assert!(app.text.contains("\"pixels\":4096"), "{}", app.text);
+    }
+
+    #[test]
+    fn an_empty_or_oversized_frame_is_refused_with_a_message() {
+        let mut app = App::new().unwrap();
+        let empty = app.render(Shader::Phong, app.frame((0, 64), 140.0, Interpolation::Naive));
+        assert!(empty.unwrap_err().to_string().contains("0x64 frame has no pixels"));
+        let huge = app.render(Shader::Phong, app.frame((8192, 8192), 140.0, Interpolation::Naive));
+        let e = huge.unwrap_err().to_string();
+        assert!(e.contains("8192x8192") && e.contains("smaller width and height"), "{e}");
+        // The page goes on drawing after a refusal.
+        app.render(Shader::Phong, app.frame((16, 16), 140.0, Interpolation::Naive)).unwrap();
+        assert_eq!(app.rgba.len(), 16 * 16 * 4);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 // toggle change the picture; clicking a pixel shows the colour `tutor trace --json` gives.
 //
 // node web/test/browser.mjs --site DIR --tutor target/debug/tutor [--shots DIR]
-import { mkdirSync, readdirSync } from 'node:fs';
+import { mkdirSync, readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { agreement, launch, nativeRender, nativeTrace, options, pageUrl } from './common.mjs';
 
@@ -25,6 +25,8 @@ async function open(browser, name, width = 1200) {
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  // Nothing but the site's own files: no server, no network.
+  page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) errors.push(`network request: ${r.url()}`); });
   await page.goto(pageUrl(o.site, name));
   await page.evaluate(() => window.tutor.ready);
   await page.waitForFunction(() => [...document.querySelectorAll('figure.live .frame-status')].every((s) => s.textContent.includes('ms')));
@@ -48,6 +50,8 @@ const browser = await launch();
 try {
   const pages = readdirSync(o.site).filter((f) => f.endsWith('.html')).sort();
   check(pages.length === 8, 'the site has index.html and seven lesson pages', pages.join(' '));
+  const bytes = readdirSync(o.site).reduce((sum, f) => sum + statSync(join(o.site, f)).size, 0);
+  check(bytes <= 8e6, 'the site is at most 8 MB', `${(bytes / 1e6).toFixed(2)} MB`);
   for (const name of pages) {
     for (const width of [1200, 800]) {
       const { page, errors } = await open(browser, name, width);
@@ -89,6 +93,14 @@ try {
     check(a.within >= 0.999, `render of the cube, texture ${interp}, agrees with tutor render --model assets/cube.obj`,
       `${(a.within * 100).toFixed(3)}% within 1/255, ${(a.exact * 100).toFixed(3)}% exact, worst ${a.worst}/255`);
   }
+  // Bad frames are refused with a one-line message, and the page draws on.
+  const refusal = (f) => page.evaluate((f) => window.tutor.render(f).then(() => 'drawn', (e) => e.message), f);
+  for (const [f, says] of [[{ width: -5 }, 'whole number of pixels'], [{ width: 8192, height: 8192 }, '8192x8192'],
+    [{ shader: 'toon' }, "no shader 'toon'"], [{ interp: 'linear' }, '"correct" or "naive"'], [{ angle: 'east' }, 'degrees']]) {
+    const message = await refusal(f);
+    check(message.includes(says) && !message.includes('\n'), `render(${JSON.stringify(f)}) is refused in one line`, message);
+  }
+  check((await refusal({ width: 32, height: 32 })) === 'drawn', 'the page draws after a refusal');
   await page.close();
 
   // Dragging rotates the model; the toggle switches the interpolation.
