@@ -80,7 +80,8 @@ pub fn obj_render(data: &[u8]) {
     let shader = Shader::ALL[data.len() % Shader::ALL.len()];
     let interpolation =
         if data.len() % 2 == 0 { Interpolation::Naive } else { Interpolation::PerspectiveCorrect };
-    let frame = Frame { width: 48, height: 40, angle: (data.len() % 360) as f32, interpolation, ..Frame::default() };
+    let frame =
+        Frame { width: 48, height: 40, angle: (data.len() % 360) as f32, interpolation, ..Frame::default() };
     let Ok(rendered) = games101::render(shader, inputs, &frame) else {
         // Only a missing input may stop a render: uvs for the shaders that sample.
         assert!(shader.needs_uvs() && mesh.uvs.is_none(), "{} failed on a mesh it can draw", shader.name());

@@ -29,14 +29,7 @@ pub(super) struct StepRecorder {
 impl StepRecorder {
     /// A recorder for a frame shaded in `scene`.
     pub(super) fn new(scene: Scene) -> StepRecorder {
-        StepRecorder {
-            steps: Vec::new(),
-            arrows: Vec::new(),
-            height_reads: 0,
-            lights: 0,
-            point: None,
-            scene,
-        }
+        StepRecorder { steps: Vec::new(), arrows: Vec::new(), height_reads: 0, lights: 0, point: None, scene }
     }
 
     fn arrow(&mut self, label: &'static str, dir: Vec3) {

@@ -155,7 +155,8 @@ fn live_html(id: &str, live: &Live, figure: &str, page: &str) -> String {
         live.shader,
         live.interp,
         live.model,
-        escape(live.caption),
+        // On the lesson's own page the caption's tags link to its formulas, as `tutor run`'s do.
+        if page.is_empty() { linked(live.caption, live.tags) } else { escape(live.caption) },
         tags.join(", ")
     )
 }
