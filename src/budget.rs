@@ -96,6 +96,7 @@ pub fn check_file_size(path: &Path, len: u64, budget: u64, kind: &str) -> Result
 }
 
 /// Reads a file after checking its size against `budget`.
+#[cfg(feature = "native")]
 pub fn read_within(path: &Path, budget: u64, kind: &str) -> Result<Vec<u8>> {
     let read_err = |cause| TutorError::Read { path: path.to_path_buf(), cause };
     let len = std::fs::metadata(path).map_err(read_err)?.len();

@@ -69,6 +69,20 @@ impl Framebuffer {
         self.id.iter().filter(|&&i| i >= 0).count()
     }
 
+    /// The colour buffer as 8-bit RGBA bytes (alpha 255) into `out`, rows top-down as
+    /// [`Framebuffer::to_image`] writes them: what a browser's canvas takes.
+    pub fn write_rgba(&self, out: &mut Vec<u8>) {
+        let width = self.width as usize;
+        out.clear();
+        out.resize(width * self.height as usize * 4, 255);
+        for (row, line) in out.chunks_exact_mut(width * 4).enumerate() {
+            let y = image_row_of_pixel(row as u32, self.height) as usize;
+            for (rgba, &c) in line.chunks_exact_mut(4).zip(&self.color[y * width..(y + 1) * width]) {
+                rgba[..3].copy_from_slice(&to_rgb8(c));
+            }
+        }
+    }
+
     /// The colour buffer as an 8-bit RGB image, rows top-down; colours are clamped and rounded.
     pub fn to_image(&self) -> image::RgbImage {
         buffer_to_image(self.width, self.height, |x, y| self.get(x, y))

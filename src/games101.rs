@@ -17,7 +17,8 @@ use crate::transform::{rotate_y, scale, translate};
 use crate::varyings::Interpolation;
 
 /// The assignment's five fragment shaders.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "native", derive(clap::ValueEnum))]
 pub enum Shader {
     /// `(n + 1) / 2` as colour.
     Normal,
@@ -206,6 +207,9 @@ pub struct Frame {
     /// A transform applied to the model before the course's model matrix, e.g. one that fits a
     /// model that is not near the unit sphere into it; `None` (the course): the model as loaded.
     pub fit: Option<Mat4>,
+    /// The lights, material and bump scales shaded with: [`COURSE`] unless the live pages'
+    /// sliders moved them. The camera is always the course's.
+    pub scene: Scene,
 }
 
 impl Frame {
@@ -228,7 +232,14 @@ impl Frame {
 
 impl Default for Frame {
     fn default() -> Self {
-        Frame { width: 700, height: 700, angle: 140.0, interpolation: Interpolation::Naive, fit: None }
+        Frame {
+            width: 700,
+            height: 700,
+            angle: 140.0,
+            interpolation: Interpolation::Naive,
+            fit: None,
+            scene: COURSE,
+        }
     }
 }
 
@@ -286,7 +297,8 @@ impl Rendered {
     }
 }
 
-/// What the shader reads besides the fragment: which shader, and the textures it needs.
+/// What the shader reads besides the fragment: which shader, the textures it needs and the
+/// scene's lights and constants.
 #[derive(Clone, Copy)]
 pub struct Shading<'a> {
     /// The shader.
@@ -295,6 +307,8 @@ pub struct Shading<'a> {
     pub texture: Option<&'a Texture>,
     /// The height map (bump and displacement only).
     pub height_map: Option<&'a Texture>,
+    /// The lights, material, kh and kn (the frame's [`Frame::scene`]).
+    pub scene: Scene,
 }
 
 /// One frame ready to draw: the shading, the matrices, the clip-space vertices after the
@@ -343,7 +357,7 @@ pub fn setup<'a, S: Stages + ?Sized>(
     let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     Ok(Setup {
-        shading: Shading { shader, texture, height_map },
+        shading: Shading { shader, texture, height_map, scene: frame.scene },
         matrices,
         mesh: inputs.mesh,
         vertices,
@@ -383,7 +397,19 @@ pub fn shade<S: Stages + ?Sized, R: Recorder>(
     frag: &Fragment,
     rec: &mut R,
 ) -> Option<Vec3> {
-    let scene = &COURSE;
+    shade_in(stages, &shading.scene, shading, frag, rec)
+}
+
+/// [`shade`] in `scene`, which the render passes as the constant [`COURSE`] when it is the
+/// frame's, so that the compiler folds the course's numbers (and unrolls x^150) into the loop.
+#[inline(always)]
+fn shade_in<S: Stages + ?Sized, R: Recorder>(
+    stages: &S,
+    scene: &Scene,
+    shading: &Shading,
+    frag: &Fragment,
+    rec: &mut R,
+) -> Option<Vec3> {
     let n = frag.varyings.normal.normalize();
     rec.normal(frag.varyings.normal, n);
     if !n.is_finite() {
@@ -452,14 +478,24 @@ pub fn render_into_with<S: Stages + ?Sized>(
     let fb = &mut target.framebuffer;
     let shading = &setup.shading;
     // The shader written out in this one closure: with it, the compiler inlines the stages into
-    // the draw loop and folds COURSE's constants into them.
-    let stats =
-        draw_with(stages, fb, &mut target.scratch, setup.triangles(), &setup.settings, |frag: &Fragment| {
-            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
-                bad_normals += 1;
-                BAD_NORMAL
-            })
-        });
+    // the draw loop and, for the course's scene, folds COURSE's constants into them (a third of
+    // a phong frame's time). Moved sliders take the same arithmetic on the frame's numbers.
+    let mut shade_one = |scene: &Scene, frag: &Fragment| {
+        shade_in(stages, scene, shading, frag, &mut NoRecord).unwrap_or_else(|| {
+            bad_normals += 1;
+            BAD_NORMAL
+        })
+    };
+    let tris = setup.triangles();
+    let stats = if shading.scene == COURSE {
+        draw_with(stages, fb, &mut target.scratch, tris, &setup.settings, |frag: &Fragment| {
+            shade_one(&COURSE, frag)
+        })
+    } else {
+        draw_with(stages, fb, &mut target.scratch, tris, &setup.settings, |frag: &Fragment| {
+            shade_one(&shading.scene, frag)
+        })
+    };
     target.stats = stats;
     target.bad_normals = bad_normals;
     Ok(())
@@ -517,7 +553,7 @@ fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) ->
     let m = matrices_with(stages, frame);
     let mut vertices = vertex_stage(mesh, &m);
     for v in &mut vertices {
-        v.varyings.color = COURSE.material.kd;
+        v.varyings.color = frame.scene.material.kd;
     }
     (m, vertices)
 }

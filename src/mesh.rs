@@ -28,6 +28,7 @@ pub struct Mesh {
 impl Mesh {
     /// Loads an OBJ file. Faces are triangulated; missing normals are computed. A file over
     /// the budget ([`crate::budget`]) is refused before it is read.
+    #[cfg(feature = "native")]
     pub fn load(path: &Path) -> Result<Mesh> {
         let bytes = crate::budget::read_within(path, crate::budget::MAX_MODEL_BYTES, "model")?;
         Mesh::from_obj_bytes(path, &bytes)

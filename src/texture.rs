@@ -59,6 +59,7 @@ pub enum Filter {
 
 impl Texture {
     /// Loads an image file (PNG, JPEG, …).
+    #[cfg(feature = "native")]
     pub fn load(path: &Path) -> Result<Texture> {
         let bytes =
             std::fs::read(path).map_err(|cause| TutorError::Read { path: path.to_path_buf(), cause })?;

@@ -53,7 +53,7 @@ impl Lcg {
 }
 
 fn frame(width: u32, height: u32, angle: f32, interpolation: Interpolation) -> Frame {
-    Frame { width, height, angle, interpolation, fit: None }
+    Frame { width, height, angle, interpolation, ..Frame::default() }
 }
 
 /// Traces `count` random covered pixels of each shader, interpolation and angle, with
@@ -437,4 +437,30 @@ fn bad_input_gets_one_line_and_a_non_zero_exit() {
     assert_fails_in_one_line(&o, "/no/such/model.obj");
     let o = tutor(&["trace", "10", "10", "--shader", "phong", "-o", "/no/such/dir/x.png"]);
     assert_fails_in_one_line(&o, "cannot write");
+}
+
+#[test]
+fn trace_and_render_use_the_frames_own_kh_kn_exponent_and_light() {
+    let mesh = tutor::assets::mesh("sphere.obj").unwrap();
+    let map = tutor::assets::texture("bricks_height.png").unwrap();
+    let inputs = Inputs { mesh: &mesh, texture: None, height_map: Some(&map) };
+    let course = tutor::games101::COURSE;
+    let mut scene = tutor::games101::Scene {
+        kh: 0.5,
+        kn: 0.05,
+        material: tutor::shading::Material { p: 20.0, ..course.material },
+        ..course
+    };
+    scene.lights[0].position = Vec3::new(-20.0, -10.0, 20.0);
+    let frame = Frame { width: 64, height: 64, scene, ..Frame::default() };
+    let t = trace(&Reference, Shader::Displacement, inputs, &frame, (30, 34)).unwrap();
+    let step = |name: &str| t.steps.iter().find(|s| s.name == name).unwrap();
+    assert_eq!(step("height differences").get("kh kn"), Some(&Value::Vector(vec![0.5, 0.05])));
+    assert_eq!(step("shading point").get("exponent"), Some(&Value::Number(20.0)));
+    assert_eq!(step("shading vectors").get("position"), Some(&Value::Vector(vec![-20.0, -10.0, 20.0])));
+    let img = render_with(&Reference, Shader::Displacement, inputs, &frame).unwrap().framebuffer.to_image();
+    assert_eq!(t.colour, img.get_pixel(30, 34).0);
+    let default = Frame { scene: course, ..frame };
+    let img_default = render_with(&Reference, Shader::Displacement, inputs, &default).unwrap();
+    assert_ne!(img, img_default.framebuffer.to_image(), "the scene's numbers change the frame");
 }

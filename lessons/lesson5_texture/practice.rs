@@ -7,7 +7,6 @@ use crate::lesson::{assets_dir, Outcome, RunContext};
 use crate::practice::{attempt, v2, Exercise, PracticeCheck, Task};
 use crate::stages::Reference;
 use crate::stages::Stages;
-use crate::texture::Texture;
 use glam::Vec2;
 
 const TASKS: &[Task] = &[Task {
@@ -219,7 +218,7 @@ fn uv_is_clamped_to_the_texture(stages: &dyn Stages) -> Outcome {
 
 fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcome {
     let path = assets_dir().join(DEFAULT_TEXTURE);
-    let texture = match Texture::load(&path) {
+    let texture = match crate::assets::load_texture(DEFAULT_TEXTURE) {
         Ok(t) => t,
         Err(e) => {
             return Outcome::check(

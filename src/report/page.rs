@@ -55,7 +55,7 @@ pub fn head(title: &str, metas: &[(&str, &str)]) -> String {
 }
 
 /// `text` escaped, with each `(N.M)` that is one of `tags` linked to its formula.
-fn linked(text: &str, tags: &[&str]) -> String {
+pub fn linked(text: &str, tags: &[&str]) -> String {
     let mut h = escape(text);
     for t in tags {
         h = h.replace(&format!("({t})"), &format!("<a href=\"#eq{t}\">({t})</a>"));
@@ -165,7 +165,7 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     }
     h.push_str("</ol>\n<h2 id=\"formulas\">Formulas and pictures</h2>\n");
     for (slot, f) in ex.formulas.iter().enumerate() {
-        h.push_str(&formula_html(f, &tags));
+        h.push_str(&formula_section(f, &tags));
         h.push_str(&figures_at(Place::After(slot)));
         for (block, _) in run.blocks.iter().zip(&block_slots).filter(|(_, s)| **s == Some(slot)) {
             h.push_str(&block_html(block, &tags));
@@ -255,8 +255,9 @@ fn toc(sections: &Sections, figures: &[Figure], places: &[Place], formulas: &[Fo
     h
 }
 
-/// A numbered formula: its tag, the MathML, what it means, and the terminal's plain text.
-fn formula_html(f: &Formula, tags: &[&str]) -> String {
+/// A numbered formula: its tag, the MathML, what it means, and the terminal's plain text
+/// (also the formulas of the live pages, `cargo xtask web`).
+pub fn formula_section(f: &Formula, tags: &[&str]) -> String {
     format!(
         "<section class=\"formula\" id=\"eq{tag}\"><div class=\"eq\"><span class=\"tag\"><a href=\"#eq{tag}\">({tag})</a></span>{math}</div>\n\
          <p class=\"meaning\">{meaning}</p>\n<p class=\"plain\"><span class=\"label\">as text</span><code>{text}</code></p></section>\n",
