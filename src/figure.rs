@@ -170,3 +170,76 @@ fn fit_text(s: &str, size: f32, width: f32) -> String {
     }
     String::new()
 }
+
+/// What a row of a [`with_key`] strip shows beside its text.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Swatch {
+    /// A filled square of this colour (a fill of the picture).
+    Fill([u8; 3]),
+    /// A short line in this style (an outline, an edge, a curve).
+    Line(crate::overlay::Style),
+    /// A ring in this style (a marked point).
+    Ring(crate::overlay::Style),
+    /// A filled dot in this style.
+    Dot(crate::overlay::Style),
+}
+
+/// `img` with a key below it: each row's swatch and text, laid out left to right and wrapped
+/// at the image's width, on the figure background. A key under the picture never covers what
+/// it explains.
+pub fn with_key(img: &image::RgbaImage, rows: &[(Swatch, &str)]) -> image::RgbaImage {
+    use crate::overlay::{Overlay, Style};
+    use glam::Vec2;
+    let (size, sw, gap, line_h) = (13.0, 18.0, 18.0, 22.0);
+    let width = img.width().max(1);
+    // Place the items first, to know the strip's height.
+    let mut spots = Vec::new();
+    let (mut x, mut y) = (8.0f32, 6.0f32);
+    for (_, text) in rows {
+        let w = sw + 6.0 + text::measure(text, size).0;
+        if x > 8.0 && x + w > width as f32 - 4.0 {
+            x = 8.0;
+            y += line_h;
+        }
+        spots.push((x, y));
+        x += w + gap;
+    }
+    let strip_h = if rows.is_empty() { 0 } else { (y + line_h + 4.0).ceil() as u32 };
+    let mut key = Overlay::blank(width, strip_h.max(1), BACKGROUND, 1.0);
+    key.text_size = size;
+    let h = strip_h as f32;
+    for ((swatch, text), &(x, y)) in rows.iter().zip(&spots) {
+        // The overlay's screen y is up: canvas row y is screen y = h − y.
+        let (mid, left, right) = (h - y - 8.0, x, x + sw);
+        match *swatch {
+            Swatch::Fill(c) => {
+                let sq = [
+                    Vec2::new(left, mid - 7.0),
+                    Vec2::new(right, mid - 7.0),
+                    Vec2::new(right, mid + 7.0),
+                    Vec2::new(left, mid + 7.0),
+                ];
+                key.polygon(&sq, Style::solid([200, 200, 200, 255], 1.0), Some([c[0], c[1], c[2], 255]));
+            }
+            Swatch::Line(style) => key.segment(Vec2::new(left, mid), Vec2::new(right, mid), style),
+            Swatch::Ring(style) => key.ring(Vec2::new(left + sw / 2.0, mid), 6.0, style),
+            Swatch::Dot(style) => key.point(Vec2::new(left + sw / 2.0, mid), 4.0, style),
+        }
+        key.text_box(right + 6.0, y + 1.0, text, [235, 235, 235, 255]);
+    }
+    stack(&[img.clone(), key.into_image()])
+}
+
+/// Images one above the other, left-aligned, on the figure background.
+pub fn stack(images: &[image::RgbaImage]) -> image::RgbaImage {
+    let width = images.iter().map(|i| i.width()).max().unwrap_or(1).max(1);
+    let height = images.iter().map(|i| i.height()).sum::<u32>().max(1);
+    let [r, g, b] = BACKGROUND;
+    let mut out = image::RgbaImage::from_pixel(width, height, image::Rgba([r, g, b, 255]));
+    let mut top = 0;
+    for img in images {
+        image::imageops::overlay(&mut out, img, 0, top as i64);
+        top += img.height();
+    }
+    out
+}

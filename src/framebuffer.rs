@@ -31,6 +31,7 @@ impl Framebuffer {
             width,
             height,
             color: vec![CLEAR_COLOUR; n],
+            // (2.6) the depth buffer starts at +∞: any fragment is nearer than nothing.
             depth: vec![f32::INFINITY; n],
             id: vec![-1; n],
         }

@@ -37,7 +37,7 @@ pub enum Stage {
     Barycentric,
     /// Lesson 2 (2.3): the coverage test with the top-left rule.
     Inside,
-    /// Lesson 2: whether a fragment replaces the stored one.
+    /// Lesson 2 (2.7): whether a fragment replaces the stored one.
     DepthTest,
     /// Lesson 3 (3.2): the perspective-correct weights.
     PerspectiveWeights,
@@ -94,14 +94,14 @@ impl Stage {
         }
     }
 
-    /// The formula it implements, as the lessons tag it: `3.2`; the depth test has none.
+    /// The formula it implements, as the lessons tag it: `3.2`.
     pub fn tag(self) -> Option<&'static str> {
         Some(match self {
             Stage::Viewport => "1.6",
             Stage::Perspective => "1.5",
             Stage::Barycentric => "2.2",
             Stage::Inside => "2.3",
-            Stage::DepthTest => return None,
+            Stage::DepthTest => "2.7",
             Stage::PerspectiveWeights => "3.2",
             Stage::Ambient => "4.1",
             Stage::Diffuse => "4.2",
@@ -220,10 +220,11 @@ pub trait Stages {
         ScreenTriangle::flat(tri).is_some_and(|t| t.covers(p))
     }
 
-    /// The depth test: whether a fragment at NDC depth `z` replaces the one stored at
+    /// (2.7) The depth test: whether a fragment at NDC depth `z` replaces the one stored at
     /// `stored_z` (cleared to +∞). The smaller z is nearer; a tie keeps the stored fragment.
     #[inline]
     fn depth_test(&self, z: f32, stored_z: f32) -> bool {
+        // (2.7) nearer than what is stored: z < z_buf
         z < stored_z
     }
 

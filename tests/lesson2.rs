@@ -59,6 +59,36 @@ fn bounding_box_is_clamped_to_the_image() {
 }
 
 #[test]
+fn depth_buffer_starts_at_infinity_and_keeps_the_nearest() {
+    common::assert_checkpoint("lesson2", "depth_buffer_starts_at_infinity_and_keeps_the_nearest");
+}
+
+#[test]
+fn cyclic_triangles_are_drawn_correctly_in_every_submission_order() {
+    common::assert_checkpoint("lesson2", "cyclic_triangles_are_drawn_correctly_in_every_submission_order");
+}
+
+#[test]
+fn painters_algorithm_fails_on_the_cyclic_overlap_in_every_order() {
+    common::assert_checkpoint("lesson2", "painters_algorithm_fails_on_the_cyclic_overlap_in_every_order");
+}
+
+#[test]
+fn ndc_z_of_known_view_depths_follows_the_hyperbola() {
+    common::assert_checkpoint("lesson2", "ndc_z_of_known_view_depths_follows_the_hyperbola");
+}
+
+#[test]
+fn z_fighting_appears_far_away_and_a_farther_near_plane_removes_it() {
+    common::assert_checkpoint("lesson2", "z_fighting_appears_far_away_and_a_farther_near_plane_removes_it");
+}
+
+#[test]
+fn back_face_culling_drops_the_clockwise_triangles() {
+    common::assert_checkpoint("lesson2", "back_face_culling_drops_the_clockwise_triangles");
+}
+
+#[test]
 fn every_checkpoint_has_a_test() {
     common::assert_every_checkpoint_is_tested("lesson2", include_str!("lesson2.rs"));
 }
@@ -99,6 +129,11 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
         include_str!("../lessons/lesson2_coverage/scan.rs"),
         include_str!("../lessons/lesson2_coverage/checkpoints.rs"),
         include_str!("../lessons/lesson2_coverage/tiling.rs"),
+        include_str!("../lessons/lesson2_coverage/zbuffer.rs"),
+        include_str!("../lessons/lesson2_coverage/depth.rs"),
+        include_str!("../lessons/lesson2_coverage/culling.rs"),
+        include_str!("../src/framebuffer.rs"),
+        include_str!("../src/stages.rs"),
         include_str!("../src/raster/clip.rs"),
         include_str!("../src/raster/coverage.rs"),
         include_str!("../src/raster/scan.rs"),
@@ -114,9 +149,9 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
 }
 
 #[test]
-fn default_run_writes_five_labelled_figures_and_the_shared_edge_numbers() {
+fn default_run_writes_ten_labelled_figures_and_the_shared_edge_numbers() {
     let run = Coverage.run(&RunContext::default()).expect("lesson 2 runs");
-    assert_eq!(run.figures.len(), 5);
+    assert_eq!(run.figures.len(), 10);
     for f in &run.figures {
         assert!(
             !f.title.is_empty() && !f.caption.is_empty() && !f.tags.is_empty() && !f.numbers.is_empty(),

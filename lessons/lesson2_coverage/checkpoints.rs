@@ -7,7 +7,7 @@ use glam::{Vec2, Vec3, Vec4};
 
 use super::scene::{centres_on, count, edge_hits, shared_edges, InsideRule, Scene};
 use super::shared_edge_scene;
-use super::tiling;
+use super::{depth_checks, tiling};
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Checkpoint, Outcome};
 use crate::raster::{draw, ClipVertex, RasterSettings, ScreenTriangle};
@@ -65,6 +65,36 @@ pub fn all() -> Vec<Checkpoint> {
             name: "bounding_box_is_clamped_to_the_image",
             about: "(2.5) the scanned box never leaves the image",
             check: tiling::bounding_box_is_clamped_to_the_image,
+        },
+        Checkpoint {
+            name: "depth_buffer_starts_at_infinity_and_keeps_the_nearest",
+            about: "(2.6), (2.7) cleared to +∞; afterwards +∞ where nothing drew, the nearer z at each overlap",
+            check: depth_checks::depth_buffer_starts_at_infinity_and_keeps_the_nearest,
+        },
+        Checkpoint {
+            name: "cyclic_triangles_are_drawn_correctly_in_every_submission_order",
+            about: "(2.7) three triangles overlapping in a cycle: the same right picture in all 6 orders",
+            check: depth_checks::cyclic_triangles_are_drawn_correctly_in_every_submission_order,
+        },
+        Checkpoint {
+            name: "painters_algorithm_fails_on_the_cyclic_overlap_in_every_order",
+            about: "without a depth test every order gets a corner of the cycle wrong",
+            check: depth_checks::painters_algorithm_fails_on_the_cyclic_overlap_in_every_order,
+        },
+        Checkpoint {
+            name: "ndc_z_of_known_view_depths_follows_the_hyperbola",
+            about: "(2.8) near 0.1, far 50: d = 0.1, 0.1996, 1, 10, 50 give z_ndc −1, 0, 0.8036, 0.9840, +1",
+            check: depth_checks::ndc_z_of_known_view_depths_follows_the_hyperbola,
+        },
+        Checkpoint {
+            name: "z_fighting_appears_far_away_and_a_farther_near_plane_removes_it",
+            about: "(2.9) two walls 2e-5 apart: over 10% fight beyond d = 20, under 0.1% before 5, hardly any with near = 1",
+            check: depth_checks::z_fighting_appears_far_away_and_a_farther_near_plane_removes_it,
+        },
+        Checkpoint {
+            name: "back_face_culling_drops_the_clockwise_triangles",
+            about: "(2.10) Cull::Back drops clockwise triangles only; a closed mesh looks the same",
+            check: depth_checks::back_face_culling_drops_the_clockwise_triangles,
         },
     ]
 }

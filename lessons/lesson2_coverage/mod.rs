@@ -8,7 +8,9 @@
 //!
 //! Parts: [`scene`] (the triangles and coverage counts), [`grid`] (the zoomed pixel grid),
 //! [`shading`] (the triangle coloured by its barycentrics), [`shared`] (two triangles on one
-//! edge), [`scan`] (the animated scan) and [`checkpoints`] with [`tiling`].
+//! edge), [`scan`] (the animated scan), the depth buffer — [`zbuffer`] (clear, compare,
+//! replace; the painter's algorithm), [`depth`] (what NDC z holds, its precision) — and
+//! back-face [`culling`]; [`checkpoints`] with [`tiling`] and [`depth_checks`].
 
 use glam::{Vec2, Vec4};
 
@@ -16,6 +18,9 @@ use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number,
 use crate::raster::ClipVertex;
 
 pub mod checkpoints;
+pub mod culling;
+pub mod depth;
+pub mod depth_checks;
 pub mod grid;
 mod mistakes;
 pub mod practice;
@@ -24,6 +29,7 @@ pub mod scene;
 pub mod shading;
 pub mod shared;
 pub mod tiling;
+pub mod zbuffer;
 
 use scene::Scene;
 
@@ -61,16 +67,50 @@ const FORMULAS: &[Formula] = &[
         tex: r"x_0 = \max\left(0, \left\lceil \min(a_x, b_x, c_x) - \frac{1}{2} \right\rceil\right),\quad x_1 = \min\left(W - 1, \left\lfloor \max(a_x, b_x, c_x) - \frac{1}{2} \right\rfloor\right)",
         meaning: "The bounding box: only pixels whose centre x + ½ can lie in the triangle are tested, and never one outside the W×H image.",
     },
+    Formula {
+        tag: "2.6",
+        text: "z_buf(x, y) = +∞ for every pixel, before the first triangle",
+        tex: r"z_{\mathrm{buf}}(x, y) = +\infty \quad \text{for every pixel}",
+        meaning: "The depth buffer holds, per pixel, the NDC z of the nearest fragment so far; cleared to +∞, so the first fragment at a pixel always passes.",
+    },
+    Formula {
+        tag: "2.7",
+        text: "if z < z_buf(x, y): z_buf(x, y) ← z and colour(x, y) ← shade; otherwise keep both",
+        tex: r"z < z_{\mathrm{buf}}(x, y) \;\Rightarrow\; z_{\mathrm{buf}}(x, y) \leftarrow z,\; c(x, y) \leftarrow \text{shade}",
+        meaning: "The depth test, the stage depth_test: compare the fragment's z with the stored one and replace it only when nearer (smaller); a tie keeps the earlier fragment. The order of the triangles no longer matters.",
+    },
+    Formula {
+        tag: "2.8",
+        text: "z_ndc = (f + n)/(f − n) − 2fn / ((f − n)·d),   d = −z_view = w",
+        tex: r"z_{\mathrm{ndc}} = \frac{f + n}{f - n} - \frac{2 f n}{(f - n)\, d}, \qquad d = -z_{\mathrm{view}} = w",
+        meaning: "What the buffer holds: the third row of the projection (1.5) over w. It is a hyperbola in the view depth d — −1 at the near plane, +1 at the far one, and most of the range spent just behind near — and affine on screen, which is why (3.4) interpolates it with the screen weights.",
+    },
+    Formula {
+        tag: "2.9",
+        text: "Δd ≈ Δz · (f − n)·d² / (2fn)",
+        tex: r"\Delta d \approx \Delta z \cdot \frac{(f - n)\, d^2}{2 f n}",
+        meaning: "The depth difference one step Δz of the stored z spans at depth d, from the slope of (2.8): it grows as d² and as 1/n. Two surfaces closer than that get the same z and the test picks between them at random: z-fighting.",
+    },
+    Formula {
+        tag: "2.10",
+        text: "front-facing ⇔ E_ab(c) = (b − a) × (c − a) > 0 on screen (counter-clockwise, y up); Cull::Back drops the rest",
+        tex: r"\text{front} \iff E_{ab}(c) = (b - a) \times (c - a) > 0",
+        meaning: "The winding on screen is the sign of the doubled area, the denominator of (2.2). A closed mesh listed counter-clockwise from outside shows its back faces clockwise; culling them halves the work before the scan, but does not replace the depth test.",
+    },
 ];
 
 const EXPLANATION: Explanation = Explanation {
-    summary: "A pixel is covered when its centre (i + ½, j + ½) lies inside the triangle. Three edge functions (2.1) say on which side of each edge the centre is; divided by the doubled area they are the barycentric coordinates (α, β, γ) (2.2), the weights that rebuild the point from the vertices (2.4) and later interpolate depth and attributes. A centre exactly on an edge goes to one triangle only, by the top-left rule (2.3), so a mesh has no gaps and no double hits. Only the pixels in the triangle's bounding box, clamped to the image, are tested (2.5).",
+    summary: "A pixel is covered when its centre (i + ½, j + ½) lies inside the triangle. Three edge functions (2.1) say on which side of each edge the centre is; divided by the doubled area they are the barycentric coordinates (α, β, γ) (2.2), the weights that rebuild the point from the vertices (2.4) and later interpolate depth and attributes. A centre exactly on an edge goes to one triangle only, by the top-left rule (2.3), so a mesh has no gaps and no double hits. Only the pixels in the triangle's bounding box, clamped to the image, are tested (2.5). Where triangles overlap, the depth buffer decides: cleared to +∞ (2.6), it keeps per pixel the NDC z of the nearest fragment so far, and a new fragment replaces it only when nearer (2.7) — the depth_test stage — so the order of the triangles does not matter, which no sorting can achieve for triangles that overlap in a cycle (the painter's algorithm). What it stores, NDC z, is a hyperbola in the view depth (2.8): precise near the camera, coarse far away (2.9), where surfaces a hair apart fight. Triangles facing away can be dropped first by their winding on screen (2.10).",
     steps: &[
         "Take the triangle's screen vertices a, b, c (pixels, y up) from `prepare`: near clip, divide by w, viewport (lesson 1).",
         "Compute the bounding box of a, b, c, shrink it to the pixel centres inside it and clamp it to the image (2.5).",
         "For each pixel of the box, bottom row first, evaluate the three edge functions at its centre (2.1).",
         "Flip their signs if the triangle is clockwise, so inside is positive for both windings; the centre is covered when all three are > 0, or one is exactly 0 on a top or left edge (2.3). Screen y is up, and a top edge (triangle below it) is the same edge that is on top in the written image.",
         "Divide the edge functions by the doubled area to get α, β, γ (2.2); they sum to 1 and rebuild the centre (2.4). The depth test and the shader use them next.",
+        "Before the first triangle, clear the depth buffer to +∞ and the colour buffer to the background (2.6).",
+        "For each covered pixel, interpolate the fragment's NDC z with the screen weights (3.4) and compare it with the stored z: when smaller, store it and the fragment's colour; otherwise drop the fragment (2.7).",
+        "With Cull::Back, drop a triangle whose screen winding is clockwise, E_ab(c) < 0, before its scan (2.10); the depth test is still needed where front faces overlap.",
+        "Mind the precision: z_ndc (2.8) crowds toward +1, one f32 step of it spans a depth that grows as d²/n (2.9); keep near as far out as the scene allows.",
     ],
     formulas: FORMULAS,
     look_for: &[
@@ -79,7 +119,12 @@ const EXPLANATION: Explanation = Explanation {
         "Figure 2: each vertex is pure red, green or blue (α, β or γ = 1); the colour fades linearly to the opposite edge, where that coordinate is 0.",
         "Figure 3: every centre ringed on the shared edge has the colour of one triangle, the one for which the edge is a left (or top) edge.",
         "Figure 4: with the top-left rule the count is 1 everywhere inside, no red and no ringed hole; the naive ≥ 0 test hits the shared edge twice, the naive > 0 test leaves it empty.",
-        "Figure 5: the scan visits every pixel of the box; the signs of E_bc, E_ca, E_ab flip as the centre crosses each edge, and a pixel is covered only when all three are +.",
+        "Figure 5: the scan visits every pixel of the box; the signs of E_bc, E_ca, E_ab flip as the centre crosses each edge, and a pixel is covered only when all three are > 0.",
+        "lesson2_painter.png: each triangle lies over the next at one corner; whatever order the painter draws them in, the last one covers a corner it should not. The depth test gets all six orders right.",
+        "lesson2_zbuffer.png: the buffer starts at +∞ (slate); T0 passes everywhere; T1 and T2 are rejected (red) exactly where an earlier, nearer triangle lies over them.",
+        "lesson2_depth_buffer.png: over the whole range [−1, 1] the model is one colour — its depths are squeezed near +1 — and only over its own range does the shape appear.",
+        "lesson2_z_precision.png: z_ndc shoots up right behind the near plane; the depth one f32 step resolves grows as d²; the wall shows through the poster only far away, and not at all with near = 1.",
+        "lesson2_culling.png: without a depth test the back faces (red) cover the front ones; culling removes them, yet the inner ring still overlaps wrongly until the depth test is on.",
     ],
 };
 
@@ -117,6 +162,14 @@ impl Lesson for Coverage {
         run.figures.extend(figs);
         run.numbers.extend(numbers);
         run.figures.push(scan::figure(&input.grid)?);
+        // The depth buffer and culling, on the cyclic triangles and on the model (--model).
+        let mesh = ctx.load_model("torus.obj")?;
+        let model_name = mesh.path.file_name().map_or("the model".into(), |n| n.to_string_lossy().into_owned());
+        run.figures.push(zbuffer::painter_figure());
+        run.figures.push(zbuffer::steps_figure());
+        run.figures.push(depth::buffer_figure(&mesh, &model_name, MODEL_SIZE));
+        run.figures.push(depth::precision_figure());
+        run.figures.push(culling::figure(&mesh, &model_name, MODEL_SIZE));
         Ok(run)
     }
     fn checkpoints(&self) -> Vec<Checkpoint> {
@@ -139,6 +192,9 @@ struct Input {
     shaded_size: (u32, u32),
     learner: bool,
 }
+
+/// The size of the model pictures (the depth buffer, culling).
+pub const MODEL_SIZE: (u32, u32) = (320, 320);
 
 /// The most pixels lesson 2 draws figures for (it keeps per-pixel counts for three rules).
 const MAX_PIXELS: u64 = 2048 * 2048;

@@ -216,11 +216,8 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
         Number::new("… hit twice with naive E ≥ 0", hits[1].doubled),
         Number::new("… not hit (holes) with naive E > 0", hits[2].holes),
         Number::new("pixels hit twice anywhere (top-left rule)", right.doubled()),
-        Number::new(
-            "fragments: top-left / E ≥ 0 / E > 0",
-            format!("{} / {} / {}", right.fragments(), counts[1].fragments(), counts[2].fragments()),
-        ),
     ];
+    let numbers = [numbers, fragment_counts(&counts, &hits)].concat();
     let fig4 = Figure {
         file: "lesson2_counts.png".into(),
         title: "Fragments per pixel: the top-left rule against two naive tests".into(),
@@ -245,4 +242,34 @@ fn owner_tally(counts: &Counts, on_edges: &[(u32, u32)]) -> Vec<String> {
     }
     tally.sort();
     tally.iter().take(8).map(|(k, n)| format!("{n} in T{k}")).collect()
+}
+
+/// The three rules' fragment totals, each written as the top-left rule's total and what the
+/// naive rule adds or loses on shared edges and on the other (outer) edges, so the sums check.
+fn fragment_counts(counts: &[Counts; 3], hits: &[EdgeHits; 3]) -> Vec<Number> {
+    let (right, inclusive, strict) = (counts[0].fragments(), counts[1].fragments(), counts[2].fragments());
+    // Centres exactly on an edge that is not top or left: E ≥ 0 takes them, the rule does not.
+    let outer_extra = inclusive as i64 - right as i64 - hits[1].doubled as i64;
+    // Centres exactly on a top or left edge: the rule takes them, E > 0 does not.
+    let outer_lost = right as i64 - strict as i64 - hits[2].holes as i64;
+    vec![
+        Number::new(
+            "fragments, top-left rule (pixels covered, once each)",
+            format!("{right} (= {} pixels + {} second hits)", counts[0].covered(), right - counts[0].covered()),
+        ),
+        Number::new(
+            "fragments, naive E ≥ 0",
+            format!(
+                "{inclusive} = {right} + {} second hits on the shared edge + {outer_extra} centres on an outer edge that is not top or left",
+                hits[1].doubled
+            ),
+        ),
+        Number::new(
+            "fragments, naive E > 0",
+            format!(
+                "{strict} = {right} − {} holes on the shared edge − {outer_lost} centres on an outer top or left edge",
+                hits[2].holes
+            ),
+        ),
+    ]
 }

@@ -131,12 +131,21 @@ impl Chart {
         let xw = text::measure(&self.x_label, o.text_size).0;
         o.text_box((left + right - xw) / 2.0, h - th - 6.0, &self.x_label, TEXT);
         o.text_box(4.0, 4.0, &self.y_label, TEXT);
+        // Each mark's label goes in the first row where it clears the labels already there: row 0
+        // above the plot, further rows just inside it, so two close marks never overlap.
+        let mut row_ends: Vec<f32> = Vec::new();
         for (x, label) in &self.x_marks {
             let a = to_screen(Vec2::new(*x, y0));
             o.segment(a, Vec2::new(a.x, tr.y), MARKER);
             let (cx, _) = o.to_canvas(a);
             let lw = text::measure(label, o.text_size).0;
-            o.text_box((cx - lw / 2.0).clamp(left, right - lw), top - th - 6.0, label, TEXT);
+            let lx = (cx - lw / 2.0).clamp(left, (right - lw).max(left));
+            let row = row_ends.iter().position(|&end| lx >= end + 6.0).unwrap_or(row_ends.len());
+            if row == row_ends.len() {
+                row_ends.push(0.0);
+            }
+            row_ends[row] = lx + lw;
+            o.text_box(lx, top - th - 6.0 + row as f32 * (th + 8.0), label, TEXT);
         }
         for s in &self.series {
             let pts: Vec<Vec2> = s.points.iter().map(|&p| to_screen(p)).collect();

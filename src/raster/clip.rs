@@ -54,10 +54,11 @@ pub enum Skip {
     Culled,
 }
 
-/// Clips a polygon against the near plane `z ≥ −w` (NDC z ≥ −1), Sutherland–Hodgman style,
-/// interpolating attributes linearly in clip space where an edge crosses it. A triangle cut by
-/// one plane keeps at most 4 vertices.
-fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
+/// (1.11) Clips a triangle against the near plane `z ≥ −w` (NDC z ≥ −1), Sutherland–Hodgman
+/// style, interpolating attributes linearly in clip space where an edge crosses it: the
+/// polygon `prepare` cuts into pieces. A triangle cut by one plane keeps at most 4 vertices.
+pub fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
+    // (1.11) the signed distance to the near plane, z + w: ≥ 0 on the visible side.
     let dist = |v: &ClipVertex| v.p_clip.z + v.p_clip.w;
     let mut out = ArrayVec::new();
     for i in 0..3 {
@@ -67,6 +68,7 @@ fn clip_near(tri: &[ClipVertex; 3]) -> ArrayVec<ClipVertex, 4> {
             out.push(*a);
         }
         if (da >= 0.0) != (db >= 0.0) {
+            // (1.11) where the edge crosses z = −w: t = d_a / (d_a − d_b), in clip space.
             let t = da / (da - db);
             out.push(ClipVertex {
                 p_clip: a.p_clip.lerp(b.p_clip, t),
@@ -172,6 +174,7 @@ pub(crate) fn prepare_each(
         let Some(screen) = ScreenTriangle::new(p_screen) else {
             continue;
         };
+        // (2.10) a clockwise piece on screen (E_ab(c) < 0) faces away: culled.
         if cull == Cull::Back && screen.area2 < 0.0 {
             last_skip = Skip::Culled;
             continue;

@@ -185,6 +185,7 @@ pub(crate) fn depth_step<S: Stages + ?Sized>(
     // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
     let z_ndc = bary_screen.dot(z);
     let before = *stored;
+    // (2.7) compare with the stored depth, and on a pass replace it.
     let passed = stages.depth_test(z_ndc, before);
     if passed {
         *stored = z_ndc;

@@ -17,7 +17,7 @@ mod probe;
 mod scan;
 
 pub use capture::{draw_capture, PixelMap};
-pub use clip::{prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
+pub use clip::{clip_near, prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip};
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
 pub use probe::{probe, Candidate, PixelProbe};
