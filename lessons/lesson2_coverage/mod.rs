@@ -138,6 +138,9 @@ impl Lesson for Coverage {
     fn title(&self) -> &'static str {
         "The inside test and barycentric coordinates"
     }
+    fn inputs(&self) -> &'static [crate::lesson::Input] {
+        &[crate::lesson::Input::Scene, crate::lesson::Input::Model]
+    }
     fn explanation(&self) -> Explanation {
         EXPLANATION
     }
