@@ -84,6 +84,11 @@ fn z_fighting_appears_far_away_and_a_farther_near_plane_removes_it() {
 }
 
 #[test]
+fn near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner() {
+    common::assert_checkpoint("lesson2", "near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner");
+}
+
+#[test]
 fn back_face_culling_drops_the_clockwise_triangles() {
     common::assert_checkpoint("lesson2", "back_face_culling_drops_the_clockwise_triangles");
 }
@@ -132,6 +137,7 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
         include_str!("../lessons/lesson2_coverage/zbuffer.rs"),
         include_str!("../lessons/lesson2_coverage/depth.rs"),
         include_str!("../lessons/lesson2_coverage/culling.rs"),
+        include_str!("../lessons/lesson2_coverage/clipping.rs"),
         include_str!("../src/framebuffer.rs"),
         include_str!("../src/stages.rs"),
         include_str!("../src/raster/clip.rs"),
@@ -149,9 +155,9 @@ fn every_formula_converts_to_mathml_and_is_tagged_in_the_code() {
 }
 
 #[test]
-fn default_run_writes_ten_labelled_figures_and_the_shared_edge_numbers() {
+fn default_run_writes_eleven_labelled_figures_and_the_shared_edge_numbers() {
     let run = Coverage.run(&RunContext::default()).expect("lesson 2 runs");
-    assert_eq!(run.figures.len(), 10);
+    assert_eq!(run.figures.len(), 11);
     for f in &run.figures {
         assert!(
             !f.title.is_empty() && !f.caption.is_empty() && !f.tags.is_empty() && !f.numbers.is_empty(),

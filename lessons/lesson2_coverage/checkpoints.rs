@@ -92,6 +92,11 @@ pub fn all() -> Vec<Checkpoint> {
             check: depth_checks::z_fighting_appears_far_away_and_a_farther_near_plane_removes_it,
         },
         Checkpoint {
+            name: "near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner",
+            about: "(2.11) z + w = 6.6667, 6.6667, −4.4444; t = 0.6; p = (−0.3, 0.64, −1, 1), q = (0.9, 0.64, −1, 1); nothing below a–b",
+            check: depth_checks::near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner,
+        },
+        Checkpoint {
             name: "back_face_culling_drops_the_clockwise_triangles",
             about: "(2.10) Cull::Back drops clockwise triangles only; a closed mesh looks the same",
             check: depth_checks::back_face_culling_drops_the_clockwise_triangles,

@@ -169,3 +169,39 @@ pub fn back_face_culling_drops_the_clockwise_triangles() -> Outcome {
          w = 0 wrong",
     )
 }
+
+/// (2.11) The shared clipper cuts the triangle with a corner behind the eye at t = 0.6 on the
+/// near plane, and the draw covers nothing below a–b; divided first, it covers only there.
+pub fn near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner() -> Outcome {
+    use super::clipping::{clip_triangle, covered_below_ab, draw_clipped, draw_divided_first, near_distance, SIZE};
+    let tri = clip_triangle();
+    let d = tri.map(|v| near_distance(v.p_clip));
+    // By hand: z + w = (20/9)·(depth − 1): 20/3 at depth 4, −40/9 at depth −1; t = (20/3)/(20/3 + 40/9) = 0.6.
+    let t = d[0] / (d[0] - d[2]);
+    let polygon = crate::raster::clipped_polygon(&tri, SIZE.0, SIZE.1);
+    let want = [Vec4::new(-0.3, 0.64, -1.0, 1.0), Vec4::new(0.9, 0.64, -1.0, 1.0)];
+    let found = want.iter().all(|w| polygon.iter().any(|p| (*p - *w).abs().max_element() < 1e-5));
+    let (right, right_stats) = draw_clipped();
+    let (wrong, _) = draw_divided_first();
+    let (right_below, wrong_below) = (covered_below_ab(&right), covered_below_ab(&wrong));
+    let ok = (d[0] - 20.0 / 3.0).abs() < 1e-4
+        && (d[2] + 40.0 / 9.0).abs() < 1e-4
+        && (t - 0.6).abs() < 1e-5
+        && polygon.len() == 4
+        && found
+        && right_below == 0
+        && right_stats.fragments > 0
+        && wrong_below > 1000;
+    Outcome::check(
+        ok,
+        "a = (−1.5, −0.8, −4), b = (1.5, −0.8, −4), c = (0.5, 1.6, 1) in view space; 90° field of view, near 1, far 10; 240×240",
+        "z + w = 6.6667 at a and b, −4.4444 at c; t = 0.6; a 4-corner polygon with p = (−0.3, 0.64, −1, 1) and q = (0.9, 0.64, −1, 1) (±1e-5); \
+         the draw covers no pixel below a–b, the triangle divided first more than 1000 there",
+        format!(
+            "z + w = {:.4}, {:.4}, {:.4}; t = {t:.6}; polygon {polygon:?}; below a–b: clipped {right_below}, divided first {wrong_below}",
+            d[0], d[1], d[2]
+        ),
+        "(2.11) clip before the divide: d = z + w, t = d_a/(d_a − d_b) from the inside corner, cut the position and \
+         the attributes at the same t; dividing by a negative w flips the corner through the eye",
+    )
+}

@@ -18,6 +18,7 @@ use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number,
 use crate::raster::ClipVertex;
 
 pub mod checkpoints;
+pub mod clipping;
 pub mod culling;
 pub mod depth;
 pub mod depth_checks;
@@ -97,10 +98,16 @@ const FORMULAS: &[Formula] = &[
         tex: r"\text{front} \iff E_{ab}(c) = (b - a) \times (c - a) > 0",
         meaning: "The winding on screen is the sign of the doubled area, the denominator of (2.2). A closed mesh listed counter-clockwise from outside shows its back faces clockwise; culling them halves the work before the scan, but does not replace the depth test.",
     },
+    Formula {
+        tag: "2.11",
+        text: "near-plane clipping, in clip space: d = z + w ≥ 0 is visible; an edge from a (d_a ≥ 0) to b (d_b < 0) is cut at p = a + t·(b − a), t = d_a / (d_a − d_b)",
+        tex: r"d = z + w \geq 0, \qquad p = a + t\,(b - a), \quad t = \frac{d_a}{d_a - d_b}",
+        meaning: "Before the divide, the clipper cuts each triangle where it crosses the near plane z = −w; the attributes are cut at the same t. Dividing first is wrong: a corner behind the eye has w < 0, and x/w, y/w flip it to the other side of the image.",
+    },
 ];
 
 const EXPLANATION: Explanation = Explanation {
-    summary: "A pixel is covered when its centre (i + ½, j + ½) lies inside the triangle. Three edge functions (2.1) say on which side of each edge the centre is; divided by the doubled area they are the barycentric coordinates (α, β, γ) (2.2), the weights that rebuild the point from the vertices (2.4) and later interpolate depth and attributes. A centre exactly on an edge goes to one triangle only, by the top-left rule (2.3), so a mesh has no gaps and no double hits. Only the pixels in the triangle's bounding box, clamped to the image, are tested (2.5). Where triangles overlap, the depth buffer decides: cleared to +∞ (2.6), it keeps per pixel the NDC z of the nearest fragment so far, and a new fragment replaces it only when nearer (2.7) — the depth_test stage — so the order of the triangles does not matter, which no sorting can achieve for triangles that overlap in a cycle (the painter's algorithm). What it stores, NDC z, is a hyperbola in the view depth (2.8): precise near the camera, coarse far away (2.9), where surfaces a hair apart fight. Triangles facing away can be dropped first by their winding on screen (2.10).",
+    summary: "A pixel is covered when its centre (i + ½, j + ½) lies inside the triangle. Three edge functions (2.1) say on which side of each edge the centre is; divided by the doubled area they are the barycentric coordinates (α, β, γ) (2.2), the weights that rebuild the point from the vertices (2.4) and later interpolate depth and attributes. A centre exactly on an edge goes to one triangle only, by the top-left rule (2.3), so a mesh has no gaps and no double hits. Only the pixels in the triangle's bounding box, clamped to the image, are tested (2.5). Where triangles overlap, the depth buffer decides: cleared to +∞ (2.6), it keeps per pixel the NDC z of the nearest fragment so far, and a new fragment replaces it only when nearer (2.7) — the depth_test stage — so the order of the triangles does not matter, which no sorting can achieve for triangles that overlap in a cycle (the painter's algorithm). What it stores, NDC z, is a hyperbola in the view depth (2.8): precise near the camera, coarse far away (2.9), where surfaces a hair apart fight. Triangles facing away can be dropped first by their winding on screen (2.10). Before the divide by w, triangles are clipped in clip space where they cross the near plane (2.11), so a corner behind the eye never flips to the other side.",
     steps: &[
         "Take the triangle's screen vertices a, b, c (pixels, y up) from `prepare`: near clip, divide by w, viewport (lesson 1).",
         "Compute the bounding box of a, b, c, shrink it to the pixel centres inside it and clamp it to the image (2.5).",
@@ -109,6 +116,7 @@ const EXPLANATION: Explanation = Explanation {
         "Divide the edge functions by the doubled area to get α, β, γ (2.2); they sum to 1 and rebuild the centre (2.4). The depth test and the shader use them next.",
         "Before the first triangle, clear the depth buffer to +∞ and the colour buffer to the background (2.6).",
         "For each covered pixel, interpolate the fragment's NDC z with the screen weights (3.4) and compare it with the stored z: when smaller, store it and the fragment's colour; otherwise drop the fragment (2.7).",
+        "Before any of this, `prepare` clips each triangle in clip space where it crosses the near plane z + w = 0 (2.11); only then does it divide by w, which is positive for every corner that is left.",
         "With Cull::Back, drop a triangle whose screen winding is clockwise, E_ab(c) < 0, before its scan (2.10); the depth test is still needed where front faces overlap.",
         "Mind the precision: z_ndc (2.8) crowds toward +1, one f32 step of it spans a depth that grows as d²/n (2.9); keep near as far out as the scene allows.",
     ],
@@ -124,6 +132,7 @@ const EXPLANATION: Explanation = Explanation {
         "lesson2_zbuffer.png: the buffer starts at +∞ (slate); T0 passes everywhere; T1 and T2 are rejected (red) exactly where an earlier, nearer triangle lies over them.",
         "lesson2_depth_buffer.png: over the whole range [−1, 1] the model is one colour — its depths are squeezed near +1 — and only over its own range does the shape appear.",
         "lesson2_z_precision.png: z_ndc shoots up right behind the near plane; the depth one f32 step resolves grows as d²; the wall shows through the poster only far away, and not at all with near = 1.",
+        "lesson2_clipping.png: the green quadrilateral a, b, q, p ends exactly on the near plane; the triangle divided first lies entirely below a–b, where the real one has nothing.",
         "lesson2_culling.png: without a depth test the back faces (red) cover the front ones; culling removes them, yet the inner ring still overlaps wrongly until the depth test is on.",
     ],
 };
@@ -172,6 +181,7 @@ impl Lesson for Coverage {
         run.figures.push(zbuffer::steps_figure());
         run.figures.push(depth::buffer_figure(&mesh, &model_name, MODEL_SIZE));
         run.figures.push(depth::precision_figure());
+        run.figures.push(clipping::figure());
         run.figures.push(culling::figure(&mesh, &model_name, MODEL_SIZE));
         Ok(run)
     }
