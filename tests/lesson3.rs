@@ -59,6 +59,16 @@ fn corrected_view_position_lies_on_the_pixel_ray() {
 }
 
 #[test]
+fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() {
+    common::assert_checkpoint("lesson3", "one_over_w_from_the_plane_equation_equals_the_interpolated_one");
+}
+
+#[test]
+fn the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex() {
+    common::assert_checkpoint("lesson3", "the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex");
+}
+
+#[test]
 fn every_checkpoint_has_a_test() {
     common::assert_every_checkpoint_is_tested("lesson3", include_str!("lesson3.rs"));
 }

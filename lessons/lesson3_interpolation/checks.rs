@@ -23,6 +23,16 @@ const DEPTH_TOL: f64 = 1e-4;
 pub fn checkpoints() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
+            name: "one_over_w_from_the_plane_equation_equals_the_interpolated_one",
+            about: "(3.6) on each triangle of the quad, (A·x_ndc + B·y_ndc + C)/D equals α/w0 + β/w1 + γ/w2 (3.5) at 4 screen points, relative 1e-6",
+            check: one_over_w_from_the_plane_equation_equals_the_interpolated_one,
+        },
+        Checkpoint {
+            name: "the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex",
+            about: "w = (1, 2, 4), (α, β, γ) = (0.5, 0.3, 0.2): Z = 1/0.7 = 1.428571 (3.3); 1/(α/w2 + β/w1 + γ/w0) = 1/0.475 = 2.105263; at α = 1 it gives w2 = 4, not w0 = 1",
+            check: the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex,
+        },
+        Checkpoint {
             name: "perspective_correct_uv_matches_the_ray_plane_value",
             about: "(3.2) uv at every covered pixel equals the exact uv of the ray–plane hit, to 1e-4",
             check: perspective_correct_uv_matches_the_ray_plane_value,
@@ -372,5 +382,56 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
         "corrected p_view within 0.01 px of its pixel centre",
         format!("corrected {correct:.4} px, naive {naive:.3} px"),
         hint,
+    )
+}
+
+/// (3.6) 1/w from the plane of the triangle's clip-space corners is the screen-interpolated
+/// 1/w of (3.5): the derivation of why (3.2) works, checked on the lesson's own quad.
+pub fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() -> Outcome {
+    let scene = PlaneScene::grazing(ground_quad(), DEFAULT_SIZE.0, DEFAULT_SIZE.1);
+    let weights_at = [Vec3::splat(1.0 / 3.0), Vec3::new(0.7, 0.2, 0.1), Vec3::new(0.1, 0.1, 0.8), Vec3::new(0.25, 0.6, 0.15)];
+    let mut worst = 0.0f64;
+    let mut shown = Vec::new();
+    for tri in scene.clip_triangles() {
+        let clip = tri.map(|v| glam::DVec3::new(v.p_clip.x as f64, v.p_clip.y as f64, v.p_clip.w as f64));
+        let ndc = clip.map(|c| glam::DVec2::new(c.x / c.z, c.y / c.z));
+        for b in weights_at {
+            let b = b.as_dvec3();
+            // A point given by its screen (NDC) barycentrics, and (3.5) there.
+            let p = ndc[0] * b.x + ndc[1] * b.y + ndc[2] * b.z;
+            let interpolated = b.x / clip[0].z + b.y / clip[1].z + b.z / clip[2].z;
+            let from_plane = super::lines::inv_w_on_plane(clip, p.x, p.y);
+            worst = worst.max((from_plane - interpolated).abs() / interpolated.abs());
+            if shown.len() < 3 {
+                shown.push(format!("({:.3}, {:.3}): {from_plane:.6} vs {interpolated:.6}", p.x, p.y));
+            }
+        }
+    }
+    Outcome::check(
+        worst < 1e-6,
+        "the grazing quad's two triangles, at the screen points with weights (⅓, ⅓, ⅓), (0.7, 0.2, 0.1), (0.1, 0.1, 0.8), (0.25, 0.6, 0.15)",
+        "1/w from the plane A·x + B·y + C·w = D through the clip-space corners, (A·x_ndc + B·y_ndc + C)/D, equal to α/w0 + β/w1 + γ/w2, relative 1e-6",
+        format!("worst relative difference {worst:.2e}; {}", shown.join(", ")),
+        "(3.6) divide the plane equation by w: A·x/w + B·y/w + C = D/w; x/w and y/w are the NDC coordinates, so 1/w is affine on screen",
+    )
+}
+
+/// The formula as it circulates in students' notes on the assignment,
+/// `Z = 1/(α/w[2] + β/w[1] + γ/w[0])`, weights vertex 0's α with vertex 2's w.
+pub fn the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex() -> Outcome {
+    let (bary, w) = (Vec3::new(0.5, 0.3, 0.2), Vec3::new(1.0, 2.0, 4.0));
+    let z = crate::varyings::perspective_weights(bary, w.recip()).1;
+    let swapped = |b: Vec3| 1.0 / (b.x / w.z + b.y / w.y + b.z / w.x);
+    let (z_vertex, swapped_vertex) = (crate::varyings::perspective_weights(Vec3::X, w.recip()).1, swapped(Vec3::X));
+    let ok = (z - 1.0 / 0.7).abs() < 1e-5
+        && (swapped(bary) - 1.0 / 0.475).abs() < 1e-5
+        && (z_vertex - 1.0).abs() < 1e-6
+        && (swapped_vertex - 4.0).abs() < 1e-6;
+    Outcome::check(
+        ok,
+        "w = (1, 2, 4) at vertices 0, 1, 2; (α, β, γ) = (0.5, 0.3, 0.2), and the vertex 0 itself (1, 0, 0)",
+        "(3.3): 1/(0.5/1 + 0.3/2 + 0.2/4) = 1/0.7 = 1.428571 and 1 at vertex 0; swapped: 1/(0.5/4 + 0.3/2 + 0.2/1) = 1/0.475 = 2.105263 and 4 at vertex 0",
+        format!("(3.3) {z:.6}, at vertex 0 {z_vertex:.6}; swapped {:.6}, at vertex 0 {swapped_vertex:.6}", swapped(bary)),
+        "α belongs to vertex 0, so it divides by w0: Z = 1/(α/w0 + β/w1 + γ/w2); the swapped form agrees only where w0 = w2",
     )
 }

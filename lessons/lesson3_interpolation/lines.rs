@@ -1,7 +1,7 @@
 //! The figures that follow one line of pixels: u along a row and a column (naive, corrected,
 //! exact), and why dividing by w works (1/Z is straight along a column, Z is not).
 
-use glam::{DVec2, Vec2};
+use glam::{DVec2, DVec3, Vec2};
 use image::RgbaImage;
 
 use super::chart::{Chart, Mark, Series};
@@ -266,8 +266,9 @@ pub fn why(run: &PlaneRun) -> Figure {
                 mark: Mark::Dots(6),
             },
         ],
-        x_marks: marks,
+        x_marks: marks.clone(),
     };
+    let marks_u = marks;
     let depths: Vec<(f64, f64)> = points.iter().map(|p| (p.t as f64, p.exact_z)).collect();
     // (3.5) 1/Z is affine along the column (bend ≈ 0); Z is not.
     let z_bend = bend(&depths, |_, z| z);
@@ -275,10 +276,43 @@ pub fn why(run: &PlaneRun) -> Figure {
     let us: Vec<(f64, f64)> = points.iter().map(|p| (p.t as f64, p.exact_u / p.exact_z)).collect();
     let u_bend = bend(&points.iter().map(|p| (p.t as f64, p.exact_u)).collect::<Vec<_>>(), |_, u| u);
     let u_over_z_bend = bend(&us, |_, v| v);
+    // The same for the attribute itself: u bends along the column, u/Z is straight.
+    let u_chart = Chart {
+        size,
+        x_label: axis_name(column),
+        y_label: "u".into(),
+        series: vec![
+            Series { label: "straight line through the ends".into(), points: chord(&|p| p.exact_u), style: CHORD, mark: Mark::Line },
+            Series { label: "exact u (ray–plane)".into(), points: along(&|p| p.exact_u), style: EXACT, mark: Mark::Dots(6) },
+        ],
+        x_marks: marks_u.clone(),
+    };
+    let u_over_z_chart = Chart {
+        size,
+        x_label: axis_name(column),
+        y_label: "u/Z (1 / view units)".into(),
+        series: vec![
+            Series {
+                label: "straight line through the ends".into(),
+                points: chord(&|p| p.exact_u / p.exact_z),
+                style: CHORD,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "exact u/Z (ray–plane)".into(),
+                points: along(&|p| p.exact_u / p.exact_z),
+                style: EXACT,
+                mark: Mark::Dots(6),
+            },
+        ],
+        x_marks: marks_u,
+    };
     let picture = panels(
         &[
             Panel::new(z_chart.draw(), "Z along the column: curved"),
             Panel::new(inv_chart.draw(), "1/Z along the column: straight"),
+            Panel::new(u_chart.draw(), "u along the column: curved"),
+            Panel::new(u_over_z_chart.draw(), "u/Z along the column: straight"),
         ],
         2,
     );
@@ -289,16 +323,16 @@ pub fn why(run: &PlaneRun) -> Figure {
             "Along the column of figure 3 (where the depth changes). Left: the view depth Z is not \
              affine in screen y — it sags below the straight line through its ends by up to {} of its \
              range — so no screen-space weights can interpolate it; interpolating the corners' w \
-             naively (orange) is far off and kinks at the diagonal. Right: 1/Z lies on its straight \
-             line (to {}), and so does u/Z ({}), while u bends ({}). That is (3.5): interpolate 1/w \
+             naively (orange) is far off and kinks at the diagonal. Top right: 1/Z lies on its straight \
+             line (to {}). Bottom: u bends away from its chord ({}) while u/Z lies on its own ({}). That is (3.5): interpolate 1/w \
              and u/w with the screen weights and divide, u = (u/w)/(1/w), which is (3.2); Z is the \
              reciprocal of the first (3.3).",
             format_number(z_bend as f32),
             format_number(inv_bend as f32),
-            format_number(u_over_z_bend as f32),
-            format_number(u_bend as f32)
+            format_number(u_bend as f32),
+            format_number(u_over_z_bend as f32)
         ),
-        &["3.5", "3.3", "3.2"],
+        &["3.5", "3.6", "3.3", "3.2"],
         vec![
             Number::new("bend of Z (share of its range)", format_number(z_bend as f32)),
             Number::new("bend of 1/Z", format_number(inv_bend as f32)),
@@ -307,4 +341,14 @@ pub fn why(run: &PlaneRun) -> Figure {
         ],
         picture,
     )
+}
+
+/// (3.6) 1/w at the NDC point (x_ndc, y_ndc) of a triangle whose clip-space corners are `clip`
+/// (x, y, w each): their plane A·x + B·y + C·w = D, divided by w, is
+/// A·x_ndc + B·y_ndc + C = D/w — so 1/w is affine in x_ndc and y_ndc, hence on screen.
+pub fn inv_w_on_plane(clip: [DVec3; 3], x_ndc: f64, y_ndc: f64) -> f64 {
+    let n = (clip[1] - clip[0]).cross(clip[2] - clip[0]);
+    let d = n.dot(clip[0]);
+    // (3.6) 1/w = (A·x_ndc + B·y_ndc + C) / D
+    (n.x * x_ndc + n.y * y_ndc + n.z) / d
 }

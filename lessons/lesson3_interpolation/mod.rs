@@ -44,7 +44,7 @@ const FORMULAS: &[Formula] = &[
         tag: "3.3",
         text: "Z = 1 / (α/w0 + β/w1 + γ/w2)",
         tex: r"Z = \frac{1}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}",
-        meaning: "The view depth at the pixel. It is 1 over the denominator of (3.2), so the corrected weights are Z·(α/w0, β/w1, γ/w2) and sum to one.",
+        meaning: "The view depth at the pixel. It is 1 over the denominator of (3.2), so the corrected weights are Z·(α/w0, β/w1, γ/w2) and sum to one. Mind the pairing: the form Z = 1/(α/w[2] + β/w[1] + γ/w[0]) that circulates in students' notes on the assignment divides α by vertex 2's w; with w = (1, 2, 4) and (α, β, γ) = (0.5, 0.3, 0.2) it gives 2.105 instead of 1.429, and 4 instead of 1 at vertex 0.",
     },
     Formula {
         tag: "3.4",
@@ -56,14 +56,20 @@ const FORMULAS: &[Formula] = &[
         tag: "3.5",
         text: "1/w = α/w0 + β/w1 + γ/w2,   f/w = α·f0/w0 + β·f1/w1 + γ·f2/w2",
         tex: r"\frac{1}{w} = \frac{\alpha}{w_0} + \frac{\beta}{w_1} + \frac{\gamma}{w_2}, \quad \frac{f}{w} = \alpha \frac{f_0}{w_0} + \beta \frac{f_1}{w_1} + \gamma \frac{f_2}{w_2}",
-        meaning: "Why (3.2) works: on a triangle seen in perspective, 1/w and f/w (for any f affine on the triangle) are affine in screen x and y, while f and w themselves are not.",
+        meaning: "Why (3.2) works: on a triangle seen in perspective, 1/w and f/w (for any f affine on the triangle) are affine in screen x and y, while f and w themselves are not. (3.6) shows it for 1/w; for f, write f = E·x + F·y + G·w + H on the plane and divide by w the same way.",
+    },
+    Formula {
+        tag: "3.6",
+        text: "A·x + B·y + C·w = D on the triangle's plane  ⇒  1/w = (A·x_ndc + B·y_ndc + C) / D",
+        tex: r"A x + B y + C w = D \;\Rightarrow\; \frac{1}{w} = \frac{A\, x_{\text{ndc}} + B\, y_{\text{ndc}} + C}{D}",
+        meaning: "The derivation of (3.5): the triangle lies in a plane, linear in clip x, y and w; dividing its equation by w leaves x/w = x_ndc and y/w = y_ndc, so 1/w is affine in NDC, and the viewport (1.6) keeps it affine on screen. The same as similar triangles: a point twice as far away moves half as much on screen.",
     },
 ];
 
 const EXPLANATION: Explanation = Explanation {
-    summary: "The rasterizer finds screen-space barycentrics (α, β, γ) at each pixel centre (lesson 2). They are the right weights for the triangle on the screen, but not for the triangle in 3D: the perspective divide squashes the far part of a triangle, so equal steps on screen are unequal steps on the surface. Blending vertex attributes with the screen weights (3.1) bends textures at every triangle edge. The fix divides by w: 1/w and f/w are affine on screen (3.5), so interpolate those and divide (3.2); the same denominator gives the view depth Z (3.3). NDC z is the exception: it was divided by w already and is affine on screen, so the depth test uses the plain screen weights (3.4). The lesson textures a checkerboard at a grazing angle both ways, measures both against the exact answer from a ray–plane intersection, and answers the course forum's question whether the view-space shading position needs the correction too.",
+    summary: "The rasterizer finds screen-space barycentrics (α, β, γ) at each pixel centre (lesson 2). They are the right weights for the triangle on the screen, but not for the triangle in 3D: the perspective divide squashes the far part of a triangle, so equal steps on screen are unequal steps on the surface. Blending vertex attributes with the screen weights (3.1) bends textures at every triangle edge. The fix divides by w: 1/w and f/w are affine on screen (3.5), so interpolate those and divide (3.2); the same denominator gives the view depth Z (3.3). NDC z is the exception: it was divided by w already and is affine on screen, so the depth test uses the plain screen weights (3.4). (Derivation after Kok-Lim Low, \"Perspective-Correct Interpolation\", 2002, and the course forum's thread on Assignment 3's interpolation.) The lesson textures a checkerboard at a grazing angle both ways, measures both against the exact answer from a ray–plane intersection, and answers the course forum's question whether the view-space shading position needs the correction too.",
     steps: &[
-        "Rasterize as in lesson 2: at each covered pixel centre, the screen-space (α, β, γ) from the edge functions.",
+        "Rasterize as in lesson 2: at each covered pixel centre, the screen-space (α, β, γ) from the edge functions. A trap in the course's framework: insideTriangle(int x, int y) is called with the integer pixel coordinates, so it tests the pixel's corner, not its centre (x + 0.5, y + 0.5); the picture then shifts by half a pixel and the barycentrics are those of the corner.",
         "Keep 1/w of each vertex from the perspective divide (1.7). Do not throw w away after dividing: GAMES101's Triangle::toVector4() returns w = 1, which silently turns (3.2) into (3.1).",
         "Depth-test with z_ndc interpolated by the screen weights (3.4).",
         "Form (α/w0, β/w1, γ/w2); their sum is 1/Z (3.3).",
@@ -75,7 +81,7 @@ const EXPLANATION: Explanation = Explanation {
         "Figure 1: the naive checker lines kink at the diagonal, where the two triangles meet, and the squares do not shrink with distance; the corrected lines run straight across the whole quad.",
         "Figure 2: the naive error is zero at the four corners and largest along the diagonal, the edge from the nearest to the farthest corner.",
         "Figure 3: along a row and a column, naive u is straight in each triangle and kinks at the diagonal; corrected u lies on the exact ray–plane dots, and bends with them along the column.",
-        "Figure 4: along the column, Z and u bend while 1/Z and u/Z are straight: that is why the correction divides by w.",
+        "Figure 4: along the column, Z and u bend while 1/Z and u/Z are straight: that is why the correction divides by w (3.5), derived from the plane equation (3.6).",
         "Figure 5: Z grows smoothly with distance and matches the ray–plane depth to float rounding; interpolating w itself naively is off by tens of per cent; z_ndc needs no correction and crowds toward +1.",
         "Figure 6: on a finely tessellated model the two shadings differ by about one level of 255 at most, yet the naive shading point is off its pixel's ray.",
         "Figure 7: on two big triangles the naive shading point is far off, and the pool of light on the quad lands in the wrong place.",
