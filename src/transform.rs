@@ -87,6 +87,7 @@ pub struct Frustum {
 impl Frustum {
     /// The symmetric frustum of a vertical field of view `fov_y_degrees` and `aspect` = W/H.
     pub fn from_fov(fov_y_degrees: f32, aspect: f32, near: f32, far: f32) -> Self {
+        // (1.8) t = n·tan(fov_y/2), r = t·aspect: the near plane's half height and half width.
         let t = near * (fov_y_degrees.to_radians() / 2.0).tan();
         let r = t * aspect;
         Frustum { l: -r, r, b: -t, t, near, far }
@@ -132,7 +133,26 @@ pub fn perspective_closed_form(f: &Frustum) -> Mat4 {
     ])
 }
 
-/// Normals go through the inverse transpose of the matrix that moves the points.
+/// (1.10) Normals go through the inverse transpose of the matrix that moves the points.
 pub fn normal_matrix(view_from_model: Mat4) -> glam::Mat3 {
+    // (1.10) n' = (M⁻¹)ᵀ·n keeps n'·t' = nᵀ·M⁻¹·M·t = n·t = 0 for every tangent t.
     glam::Mat3::from_mat4(view_from_model).inverse().transpose()
+}
+
+/// The lecture's perspective matrix (GAMES101 lecture 4): n and f are the near and far planes'
+/// z *coordinates* (negative), the squish's last row is (0, 0, 1, 0) and the orthographic step
+/// maps near to NDC z = +1. Here only to compare with [`perspective`] (1.9).
+pub fn perspective_lecture(f: &Frustum) -> Mat4 {
+    // (1.9) the lecture's n, f are coordinates: n = −near, f = −far.
+    let (n, fa) = (-f.near, -f.far);
+    let squish = Mat4::from_cols_array_2d(&[
+        [n, 0.0, 0.0, 0.0],
+        [0.0, n, 0.0, 0.0],
+        [0.0, 0.0, n + fa, 1.0],
+        [0.0, 0.0, -n * fa, 0.0],
+    ]);
+    // The box [l, r]×[b, t]×[f, n] to the cube, n → +1: z scale 2/(n − f) > 0.
+    let center = Vec3::new((f.l + f.r) / 2.0, (f.b + f.t) / 2.0, (n + fa) / 2.0);
+    let s = Vec3::new(2.0 / (f.r - f.l), 2.0 / (f.t - f.b), 2.0 / (n - fa));
+    scale(s) * translate(-center) * squish
 }

@@ -61,6 +61,11 @@ fn model_up_is_up_in_the_image() {
 }
 
 #[test]
+fn lecture_perspective_is_the_tutors_with_ndc_z_flipped() {
+    common::assert_checkpoint("lesson1", "lecture_perspective_is_the_tutors_with_ndc_z_flipped");
+}
+
+#[test]
 fn every_checkpoint_has_a_test() {
     common::assert_every_checkpoint_is_tested("lesson1", include_str!("lesson1.rs"));
 }

@@ -10,6 +10,7 @@ use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{prepare, Cull};
 use crate::transform::{
+    perspective_lecture,
     look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form, rotate_z,
     scale, Frustum,
 };
@@ -22,6 +23,11 @@ pub fn all() -> Vec<Checkpoint> {
             name: "look_at_puts_the_eye_at_the_origin_looking_down_minus_z",
             about: "(1.2) V·eye = 0, V·target on −z, up stays up",
             check: look_at_puts_the_eye_at_the_origin_looking_down_minus_z,
+        },
+        Checkpoint {
+            name: "lecture_perspective_is_the_tutors_with_ndc_z_flipped",
+            about: "(1.9) fov 45°, aspect 1.5, near 0.1, far 50: P(lecture) = −diag(1, 1, −1, 1)·P to 1e-5; a near-plane point → z_ndc −1 here, +1 in the lecture; x, y the same; (1.8) t = 0.1·tan 22.5° = 0.0414214, r = 0.0621320",
+            check: lecture_perspective_is_the_tutors_with_ndc_z_flipped,
         },
         Checkpoint {
             name: "normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale",
@@ -435,5 +441,36 @@ fn model_up_is_up_in_the_image() -> Outcome {
         "This is the \"upside-down cow\" mistake: screen y is up (the viewport puts NDC y = +1 at y = H) but PNG \
          rows go down, so the flip row = H − 1 − y must happen exactly once, when the image is written. Here it \
          was forgotten, or done twice (e.g. a −H/2 in the viewport AND the flip in to_image).",
+    )
+}
+
+/// (1.8), (1.9) The lecture's perspective matrix is the tutor's with NDC z (and clip w) flipped.
+fn lecture_perspective_is_the_tutors_with_ndc_z_flipped() -> Outcome {
+    let f = Frustum::from_fov(45.0, 1.5, 0.1, 50.0);
+    let (p, lecture) = (perspective(&f), perspective_lecture(&f));
+    let flip = Mat4::from_diagonal(glam::Vec4::new(1.0, 1.0, -1.0, 1.0));
+    let want = -(flip * p);
+    let worst = (0..4).map(|c| (lecture.col(c) - want.col(c)).abs().max_element()).fold(0.0, f32::max);
+    let point = glam::Vec4::new(0.02, -0.01, -0.1, 1.0);
+    let (a, b) = (p * point, lecture * point);
+    let (a, b) = (a.truncate() / a.w, b.truncate() / b.w);
+    let ok = worst < 1e-5
+        && (f.t - 0.041_421_4).abs() < 1e-6
+        && (f.r - 0.062_132_0).abs() < 1e-6
+        && (a.z + 1.0).abs() < 1e-4
+        && (b.z - 1.0).abs() < 1e-4
+        && (a.truncate() - b.truncate()).abs().max_element() < 1e-5;
+    Outcome::check(
+        ok,
+        "fov_y 45°, aspect 1.5, near 0.1, far 50; the near-plane point (0.02, −0.01, −0.1)",
+        "t = 0.1·tan 22.5° = 0.0414214, r = 1.5·t = 0.0621320 (1.8); P(lecture) = −diag(1, 1, −1, 1)·P (±1e-5); NDC z −1 (tutor) and +1 (lecture), the same x and y",
+        format!(
+            "t = {:.7}, r = {:.7}; largest entry difference {worst:.1e}; tutor NDC {}, lecture NDC {}",
+            f.t,
+            f.r,
+            v3(a, 4),
+            v3(b, 4)
+        ),
+        "(1.9) the lecture's n, f are coordinates (n = −near); its squish is −1 times (1.4) and its orthographic step scales z by 2/(n − f) > 0",
     )
 }

@@ -37,9 +37,9 @@ const FORMULAS: &[Formula] = &[
     },
     Formula {
         tag: "1.2",
-        text: "M = T·R·S;  V = R_view · T(−e), R_view's rows = right r, up u, −gaze −g",
-        tex: r"M = T\,R\,S, \qquad V = \begin{pmatrix} r_x & r_y & r_z & 0 \\ u_x & u_y & u_z & 0 \\ -g_x & -g_y & -g_z & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix} \begin{pmatrix} 1 & 0 & 0 & -e_x \\ 0 & 1 & 0 & -e_y \\ 0 & 0 & 1 & -e_z \\ 0 & 0 & 0 & 1 \end{pmatrix}",
-        meaning: "The model matrix places the mesh in the world; look-at translates by −eye so the camera sits at the origin, then rotates its right, up and backward axes onto x, y, z, so it looks down −z.",
+        text: "M = R·S·T(−c);  V = R_view · T(−e), R_view's rows = right r, up u, −gaze −g",
+        tex: r"M = R\,S\,T(-c), \qquad V = \begin{pmatrix} r_x & r_y & r_z & 0 \\ u_x & u_y & u_z & 0 \\ -g_x & -g_y & -g_z & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix} \begin{pmatrix} 1 & 0 & 0 & -e_x \\ 0 & 1 & 0 & -e_y \\ 0 & 0 & 1 & -e_z \\ 0 & 0 & 0 & 1 \end{pmatrix}",
+        meaning: "The model matrix places the mesh in the world, right to left: T(−c) moves its centre c to the origin, S scales it, R turns it (the order the steps use); look-at translates by −eye so the camera sits at the origin, then rotates its right, up and backward axes onto x, y, z, so it looks down −z.",
     },
     Formula {
         tag: "1.3",
@@ -71,12 +71,31 @@ const FORMULAS: &[Formula] = &[
         tex: r"p_{\mathrm{ndc}} = \left( \frac{x_c}{w_c}, \frac{y_c}{w_c}, \frac{z_c}{w_c} \right), \qquad w_c = -z_{\mathrm{view}}",
         meaning: "Dividing by w = −z_view, the depth in front of the camera, is what makes far things small; it is not a matrix and comes after P, before the viewport.",
     },
+    Formula {
+        tag: "1.8",
+        text: "t = n·tan(fov_y/2),  b = −t,  r = t·aspect,  l = −r   (aspect = W/H)",
+        tex: r"t = n \tan\frac{\mathrm{fov}_y}{2}, \quad b = -t, \quad r = t \cdot \mathrm{aspect}, \quad l = -r",
+        meaning: "The near plane's edges from the field of view and the aspect ratio, the l, r, b, t of (1.3) and (1.5); n is the near distance (> 0).",
+    },
+    Formula {
+        tag: "1.9",
+        text: "lecture: n, f < 0 are coordinates; M_persp→ortho(lecture) = −M_persp→ortho (the same points after the divide), M_ortho(lecture) = diag(1, 1, −1, 1)·M_ortho; so P(lecture) = −diag(1, 1, −1, 1)·P: z_ndc(lecture) = −z_ndc, near → +1, and w(lecture) = z_view < 0",
+        tex: r"P_{\mathrm{lecture}} = -\begin{pmatrix} 1 & 0 & 0 & 0 \\ 0 & 1 & 0 & 0 \\ 0 & 0 & -1 & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix} P, \qquad z_{\mathrm{ndc}}^{\mathrm{lecture}} = -z_{\mathrm{ndc}}",
+        meaning: "The course's slides write the squish with n and f as z coordinates (negative) and a last row (0, 0, 1, 0), and map near to +1. Put n = −near, f = −far into it: it is −1 times (1.4), which changes no point after the divide; its orthographic step flips z. So the two conventions differ only in the sign of NDC z (and of clip w): in the lecture's a larger z is nearer, OpenGL's smaller.",
+    },
+    Formula {
+        tag: "1.10",
+        text: "n_view = (M_view←model⁻¹)ᵀ · n_model",
+        tex: r"n_{\mathrm{view}} = \left(M^{-1}\right)^{\mathsf{T}} n_{\mathrm{model}}",
+        meaning: "Normals are not points: a tangent t moves with M, and the normal must stay perpendicular to it, nᵀt = 0. With n' = (M⁻¹)ᵀn, n'ᵀ(Mt) = nᵀM⁻¹Mt = nᵀt = 0. For a rotation (M⁻¹)ᵀ = M; under a non-uniform scale, M itself would tilt the normal off the surface.",
+    },
 ];
 
 const STEPS: &[&str] = &[
     "Load the mesh and build the model matrix M = R_y(140°) · S · T(−centre): centre it, scale it into a sphere of radius 1, turn it (1.2).",
     "Build the view matrix V = look_at(eye, target, up): translate by −eye, then rotate the camera's right, up and backward axes onto x, y, z (1.2).",
-    "Build the projection P = M_ortho · M_persp→ortho from the field of view, the aspect W/H, near and far (1.3, 1.4, 1.5).",
+    "Build the projection P = M_ortho · M_persp→ortho from the field of view, the aspect W/H, near and far: t = n·tan(fov_y/2), r = t·aspect (1.8), then (1.3, 1.4, 1.5). The lecture writes the same matrices with n, f as negative coordinates and near → +1 (1.9).",
+    "Move normals with the inverse transpose of the model-view matrix, not the matrix itself (1.10).",
     "Multiply every vertex: p_clip = P · V · M · p (1.1), with w_c = −z_view.",
     "Divide by w (1.7) to get NDC in the cube [−1, 1]³; anything outside the cube is off screen or clipped.",
     "Apply the seed's viewport (1.6): screen pixels, y up, z kept for the depth test; the rasterizer works here.",
@@ -195,7 +214,7 @@ fn key_numbers(scene: &Scene) -> Vec<Number> {
         Number::new("mesh NDC x range", format!("[{:.4}, {:.4}]", nlo.x, nhi.x)),
         Number::new("mesh NDC y range", format!("[{:.4}, {:.4}]", nlo.y, nhi.y)),
         Number::new("mesh NDC z range", format!("[{:.4}, {:.4}]", nlo.z, nhi.z)),
-        Number::new("mesh w = −z_view range (distance)", format!("[{depth_lo:.4}, {depth_hi:.4}]")),
+        Number::new("mesh w = −z_view range (depth in front of the camera)", format!("[{depth_lo:.4}, {depth_hi:.4}]")),
         Number::new("model origin → screen (x, y up)", format!("({}, {})", px(origin.x), px(origin.y))),
         Number::new("model origin → image (column, row)", format!("({col}, {row})")),
         Number::new("max |P − closed form|", format!("{diff:.2e}")),
