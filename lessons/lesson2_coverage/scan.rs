@@ -46,11 +46,11 @@ fn signs(tri: &ScreenTriangle, x: u32, y: u32) -> [&'static str; 3] {
     let e = oriented_edges(tri, centre(x, y));
     e.to_array().map(|v| {
         if v > 0.0 {
-            "+"
+            "> 0"
         } else if v < 0.0 {
-            "−"
+            "< 0"
         } else {
-            "0"
+            "= 0"
         }
     })
 }
@@ -91,7 +91,7 @@ fn frame(scene: &Scene, tri: &ScreenTriangle, bbox: &PixelRect, view: &View, sta
         let anchor = if x + 4 > view.region.x1 { Anchor::AboveLeft } else { Anchor::AboveRight };
         let corner =
             Vec2::new(if anchor == Anchor::AboveLeft { x as f32 } else { x as f32 + 1.0 }, y as f32 + 1.0);
-        ov.label(corner, &format!("bc{} ca{} ab{}", s[0], s[1], s[2]), anchor);
+        ov.label(corner, &format!("E_bc {}, E_ca {}, E_ab {}", s[0], s[1], s[2]), anchor);
     }
     ov.into_pixmap()
 }
@@ -215,7 +215,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
                 let s = signs(tri, x, y);
                 let state = State { done: order(&bbox, x, y), current: Some((x, y)), rows: None };
                 let text = format!(
-                    "({x}, {y}): E_bc {} E_ca {} E_ab {} → {} · {covered_so_far}/{total}",
+                    "pixel ({x}, {y}): E_bc {}, E_ca {}, E_ab {} → {}; covered so far {covered_so_far} of {total} in the box",
                     s[0],
                     s[1],
                     s[2],
@@ -235,7 +235,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
             }
             let state = State { done: order(&bbox, bbox.x1, last) + 1, current: None, rows: Some((y, last)) };
             let rows = if last == y { format!("row {y}") } else { format!("rows {y}–{last}") };
-            let text = format!("{rows} of {}–{} done: {covered_so_far} covered so far", bbox.y0, bbox.y1);
+            let text = format!("{rows} of {}–{} done: {covered_so_far} of {total} pixels in the box covered so far", bbox.y0, bbox.y1);
             frames.push((shrink(with_status(frame(scene, tri, &bbox, &view, &state), &text)), 200));
             y = last + 1;
         }
@@ -260,7 +260,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
         file: "lesson2_scan.gif".into(),
         title: "The bounding-box scan, step by step (animated)".into(),
         caption: format!(
-            "The scan visits every pixel of the clamped bounding box (2.5), bottom row first, left to right, {mode}. {} For each it evaluates E_bc, E_ca, E_ab at the centre (2.1), signs flipped for a clockwise triangle so inside is +; the pixel is covered (blue) only when all three are + (or 0 on a top or left edge, 2.3); tested pixels that fail turn grey. The count above the frame is pixels covered so far / pixels in the box.",
+            "The scan visits every pixel of the clamped bounding box (2.5), bottom row first, left to right, {mode}. {} For each it evaluates E_bc, E_ca, E_ab at the centre (2.1), signs flipped for a clockwise triangle so inside is positive; the pixel is covered (blue) only when all three are > 0 (or = 0 on a top or left edge, 2.3); tested pixels that fail turn grey. The status line counts the pixels covered so far out of all the pixels in the box.",
             if by_pixel { "The current pixel is ringed (green: covered, red: not) and its three signs are written beside it and above the frame." } else { "The box is too large to show pixel by pixel, so each frame finishes some rows." }
         ),
         tags: vec!["2.1", "2.3", "2.5"],
