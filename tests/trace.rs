@@ -323,7 +323,7 @@ fn each_wrong_stage_is_named_as_the_first_difference() {
     assert_eq!(first_difference(&reference(Shader::Texture), &reference(Shader::Texture)), None);
     let cases: [(&dyn Stages, Shader, &str, Stage); 5] = [
         (&ScreenWeights, Shader::Phong, "perspective weights (3.2)", Stage::PerspectiveWeights),
-        (&Reversed, Shader::Normal, "depth test", Stage::DepthTest),
+        (&Reversed, Shader::Normal, "depth test (2.7)", Stage::DepthTest),
         (&NoVFlip, Shader::Texture, "texel index (5.1)", Stage::TexelIndex),
         (&Rotated, Shader::Phong, "barycentric (2.2)", Stage::Barycentric),
         (&NoOffset, Shader::Phong, "viewport (1.6)", Stage::Viewport),
