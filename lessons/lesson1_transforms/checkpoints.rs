@@ -10,9 +10,8 @@ use crate::mesh::Mesh;
 use crate::pipeline::{triangles, vertex_stage, Matrices};
 use crate::raster::{prepare, Cull};
 use crate::transform::{
-    perspective_lecture,
-    look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form, rotate_z,
-    scale, Frustum,
+    look_at, normal_matrix, orthographic, persp_to_ortho, perspective, perspective_closed_form,
+    perspective_lecture, rotate_z, scale, Frustum,
 };
 use crate::viewport::{image_row, screen_from_ndc, viewport};
 

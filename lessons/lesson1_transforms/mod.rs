@@ -214,7 +214,10 @@ fn key_numbers(scene: &Scene) -> Vec<Number> {
         Number::new("mesh NDC x range", format!("[{:.4}, {:.4}]", nlo.x, nhi.x)),
         Number::new("mesh NDC y range", format!("[{:.4}, {:.4}]", nlo.y, nhi.y)),
         Number::new("mesh NDC z range", format!("[{:.4}, {:.4}]", nlo.z, nhi.z)),
-        Number::new("mesh w = −z_view range (depth in front of the camera)", format!("[{depth_lo:.4}, {depth_hi:.4}]")),
+        Number::new(
+            "mesh w = −z_view range (depth in front of the camera)",
+            format!("[{depth_lo:.4}, {depth_hi:.4}]"),
+        ),
         Number::new("model origin → screen (x, y up)", format!("({}, {})", px(origin.x), px(origin.y))),
         Number::new("model origin → image (column, row)", format!("({col}, {row})")),
         Number::new("max |P − closed form|", format!("{diff:.2e}")),

@@ -25,7 +25,8 @@ pub const NEAR: f32 = 1.0;
 pub const FAR: f32 = 10.0;
 
 /// The triangle in view space: a and b 4 units in front of the camera, c 1 unit behind it.
-pub const VIEW: [Vec3; 3] = [Vec3::new(-1.5, -0.8, -4.0), Vec3::new(1.5, -0.8, -4.0), Vec3::new(0.5, 1.6, 1.0)];
+pub const VIEW: [Vec3; 3] =
+    [Vec3::new(-1.5, -0.8, -4.0), Vec3::new(1.5, -0.8, -4.0), Vec3::new(0.5, 1.6, 1.0)];
 
 /// The camera's clip-from-view matrix (1.5).
 pub fn clip_from_view() -> glam::Mat4 {
@@ -59,7 +60,8 @@ pub fn divided_first() -> [Vec2; 3] {
 
 /// The triangle of [`divided_first`], drawn.
 pub fn draw_divided_first() -> (Framebuffer, DrawStats) {
-    let tri = divided_first().map(|p| ClipVertex { p_clip: Vec4::new(p.x, p.y, 0.0, 1.0), ..Default::default() });
+    let tri =
+        divided_first().map(|p| ClipVertex { p_clip: Vec4::new(p.x, p.y, 0.0, 1.0), ..Default::default() });
     let mut fb = Framebuffer::new(SIZE.0, SIZE.1);
     fb.clear_color(Vec3::splat(0.09));
     let stats = draw(&Reference, &mut fb, [tri], &RasterSettings::default(), |_| rgb(WRONG));
@@ -71,7 +73,10 @@ pub fn draw_divided_first() -> (Framebuffer, DrawStats) {
 pub fn covered_below_ab(fb: &Framebuffer) -> usize {
     let y_ab = clip_triangle()[0].p_clip.y / clip_triangle()[0].p_clip.w;
     let row_ab = ((y_ab + 1.0) / 2.0 * SIZE.1 as f32).floor() as u32;
-    (0..row_ab).flat_map(|y| (0..SIZE.0).map(move |x| (x, y))).filter(|&(x, y)| fb.id[fb.index(x, y)] >= 0).count()
+    (0..row_ab)
+        .flat_map(|y| (0..SIZE.0).map(move |x| (x, y)))
+        .filter(|&(x, y)| fb.id[fb.index(x, y)] >= 0)
+        .count()
 }
 
 const RIGHT: [u8; 3] = [80, 190, 120];
@@ -109,11 +114,18 @@ fn top_view(polygon: &[Vec4]) -> image::RgbaImage {
     ov.polygon(&poly, OUTLINE, Some([RIGHT[0], RIGHT[1], RIGHT[2], 170]));
     ov.point(cam, 4.0, Style::solid([255, 255, 255, 255], 1.0));
     ov.label(cam, "eye", Anchor::BelowRight);
-    for (p, name, anchor) in [(v[0], "a (d = 4)", Anchor::AboveLeft), (v[1], "b (d = 4)", Anchor::AboveRight), (v[2], "c (d = −1, behind)", Anchor::BelowRight)] {
+    for (p, name, anchor) in [
+        (v[0], "a (d = 4)", Anchor::AboveLeft),
+        (v[1], "b (d = 4)", Anchor::AboveRight),
+        (v[2], "c (d = −1, behind)", Anchor::BelowRight),
+    ] {
         ov.point(p, 3.5, Style::solid([255, 255, 255, 255], 1.0));
         ov.label(p, name, anchor);
     }
-    for (p, name, anchor) in [(poly_corner(polygon, 0), "p", Anchor::BelowRight), (poly_corner(polygon, 1), "q", Anchor::BelowRight)] {
+    for (p, name, anchor) in [
+        (poly_corner(polygon, 0), "p", Anchor::BelowRight),
+        (poly_corner(polygon, 1), "q", Anchor::BelowRight),
+    ] {
         let s = to(p.x, p.w);
         ov.ring(s, 5.0, NEAR_PLANE);
         ov.label(s, name, anchor);

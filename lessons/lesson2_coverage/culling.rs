@@ -66,7 +66,11 @@ fn winding_diagram(size: (u32, u32)) -> image::RgbaImage {
     ov.text_size = 13.0;
     let s = w.min(h * 1.6) / 4.2;
     let mid = h * 0.45;
-    let ccw = [Vec2::new(w * 0.1, mid - s * 0.6), Vec2::new(w * 0.1 + s * 1.4, mid - s * 0.6), Vec2::new(w * 0.1 + s * 0.5, mid + s * 0.8)];
+    let ccw = [
+        Vec2::new(w * 0.1, mid - s * 0.6),
+        Vec2::new(w * 0.1 + s * 1.4, mid - s * 0.6),
+        Vec2::new(w * 0.1 + s * 0.5, mid + s * 0.8),
+    ];
     let cw = ccw.map(|p| Vec2::new(w - p.x, p.y));
     for (tri, fill, text) in [
         (ccw, FRONT, "counter-clockwise: E_ab(c) > 0, front, drawn"),
@@ -107,7 +111,10 @@ pub fn figure(mesh: &Mesh, name: &str, size: (u32, u32)) -> Figure {
         &panels(
             &[
                 Panel::rgb(&all.to_image(), "no culling, no depth test: last drawn wins"),
-                Panel::rgb(&culled.to_image(), format!("Cull::Back, no depth test: {wrong_without_depth} px wrong")),
+                Panel::rgb(
+                    &culled.to_image(),
+                    format!("Cull::Back, no depth test: {wrong_without_depth} px wrong"),
+                ),
                 Panel::rgb(&right.to_image(), "Cull::Back and the depth test (2.7)"),
                 Panel::new(winding_diagram(size), "the winding on screen (y up)"),
             ],

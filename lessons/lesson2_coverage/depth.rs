@@ -94,7 +94,10 @@ pub fn buffer_figure(mesh: &Mesh, name: &str, size: (u32, u32)) -> Figure {
     let picture = with_key(
         &panels(
             &[
-                Panel::new(with_colorbar(&depth_image(&fb), (-1.0, 1.0), "z_ndc"), "z_ndc over all of [−1, 1]"),
+                Panel::new(
+                    with_colorbar(&depth_image(&fb), (-1.0, 1.0), "z_ndc"),
+                    "z_ndc over all of [−1, 1]",
+                ),
                 Panel::new(with_colorbar(&slate(own), (z_lo, z_hi), "z_ndc"), "z_ndc over its own range"),
                 Panel::new(with_colorbar(&slate(linear), (d_lo, d_hi), "d = −z_view"), "d from z_ndc, (2.8)"),
             ],
@@ -252,7 +255,10 @@ pub fn precision_figure() -> Figure {
             &[
                 Panel::new(z_chart.draw(), "(2.8) z_ndc against view depth"),
                 Panel::new(res_chart.draw(), "(2.9) what one f32 step of z resolves"),
-                Panel::rgb(&course.to_image(), format!("near {n}: the wall shows through ({} px)", wrong(&course_px))),
+                Panel::rgb(
+                    &course.to_image(),
+                    format!("near {n}: the wall shows through ({} px)", wrong(&course_px)),
+                ),
                 Panel::rgb(&pushed.to_image(), format!("near 1: {} px", wrong(&pushed_px))),
             ],
             2,

@@ -25,7 +25,10 @@ pub fn depth_buffer_starts_at_infinity_and_keeps_the_nearest() -> Outcome {
     let (mut bad, mut report) = (!all_infinite, Vec::new());
     for k in 0..3 {
         let ((x, y), nearer) = corner_pixel(k);
-        let p = DVec2::new((x as f64 + 0.5) / SIZE.0 as f64 * 2.0 - 1.0, (y as f64 + 0.5) / SIZE.1 as f64 * 2.0 - 1.0);
+        let p = DVec2::new(
+            (x as f64 + 0.5) / SIZE.0 as f64 * 2.0 - 1.0,
+            (y as f64 + 0.5) / SIZE.1 as f64 * 2.0 - 1.0,
+        );
         let want = plane_z(nearer, p);
         let got = last.depth[last.index(x, y)];
         bad |= (got as f64 - want).abs() > 1e-5;
@@ -94,7 +97,8 @@ pub fn ndc_z_of_known_view_depths_follows_the_hyperbola() -> Outcome {
     let (n, f) = (COURSE.near, COURSE.far);
     // By hand: (f + n)/(f − n) = 50.1/49.9 = 1.0040080, 2fn/(f − n) = 10/49.9 = 0.2004008.
     let cases = [(0.1, -1.0), (10.0 / 50.1, 0.0), (1.0, 0.803_607_2), (10.0, 0.983_967_9), (50.0, 1.0)];
-    let got: Vec<(f32, f32, f32)> = cases.iter().map(|&(d, z)| (d, z, ndc_z_of_the_pipeline(n, f, d))).collect();
+    let got: Vec<(f32, f32, f32)> =
+        cases.iter().map(|&(d, z)| (d, z, ndc_z_of_the_pipeline(n, f, d))).collect();
     let worst = got.iter().map(|(_, want, z)| (z - want).abs()).fold(0.0, f32::max);
     let back = got.iter().map(|&(d, _, z)| (view_depth(n, f, z) - d).abs() / d).fold(0.0, f32::max);
     Outcome::check(
@@ -119,7 +123,12 @@ pub fn z_fighting_appears_far_away_and_a_farther_near_plane_removes_it() -> Outc
     let (near_band, far_band) = (share(course[0]), share(course[3]));
     let pushed_total: usize = pushed.iter().map(|b| b.1).sum();
     let describe = |c: &[(usize, usize)]| {
-        BANDS.iter().zip(c).map(|(b, (n, w))| format!("d {}–{}: {w}/{n}", b.0, b.1)).collect::<Vec<_>>().join(", ")
+        BANDS
+            .iter()
+            .zip(c)
+            .map(|(b, (n, w))| format!("d {}–{}: {w}/{n}", b.0, b.1))
+            .collect::<Vec<_>>()
+            .join(", ")
     };
     Outcome::check(
         near_band < 1e-3 && far_band > 0.1 && (pushed_total as f64) < 0.05 * course.iter().map(|b| b.1).sum::<usize>() as f64,
@@ -142,20 +151,33 @@ pub fn back_face_culling_drops_the_clockwise_triangles() -> Outcome {
     let both = prepare(&cw, 64, 64, Cull::None).map(|(p, _)| p.len());
     let mesh = match Mesh::load(&assets_dir().join("torus.obj")) {
         Ok(m) => m,
-        Err(e) => return Outcome::check(false, "assets/torus.obj", "a model", e.to_string(), "the tutor's assets are missing"),
+        Err(e) => {
+            return Outcome::check(
+                false,
+                "assets/torus.obj",
+                "a model",
+                e.to_string(),
+                "the tutor's assets are missing",
+            )
+        }
     };
     let size = (160, 160);
     let (tris, front) = model_triangles(&mesh, size);
     let draw = |cull| {
         let mut fb = Framebuffer::new(size.0, size.1);
         let settings = crate::raster::RasterSettings { cull, ..Default::default() };
-        let stats = crate::raster::draw(&Reference, &mut fb, tris.iter().copied(), &settings, |_| glam::Vec3::ONE);
+        let stats =
+            crate::raster::draw(&Reference, &mut fb, tris.iter().copied(), &settings, |_| glam::Vec3::ONE);
         (fb, stats)
     };
     let ((culled_fb, culled), (plain_fb, _)) = (draw(Cull::Back), draw(Cull::None));
     let back = front.iter().filter(|f| !**f).count();
     let differ = culled_fb.id.iter().zip(&plain_fb.id).filter(|(a, b)| a != b).count();
-    let passed = kept == Ok(1) && dropped == Some(Skip::Culled) && both == Ok(1) && culled.culled == back && differ <= 2;
+    let passed = kept == Ok(1)
+        && dropped == Some(Skip::Culled)
+        && both == Ok(1)
+        && culled.culled == back
+        && differ <= 2;
     Outcome::check(
         passed,
         "a counter-clockwise triangle and its reverse; the torus with the course's camera at 160×160",
@@ -173,7 +195,9 @@ pub fn back_face_culling_drops_the_clockwise_triangles() -> Outcome {
 /// (2.11) The shared clipper cuts the triangle with a corner behind the eye at t = 0.6 on the
 /// near plane, and the draw covers nothing below a–b; divided first, it covers only there.
 pub fn near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner() -> Outcome {
-    use super::clipping::{clip_triangle, covered_below_ab, draw_clipped, draw_divided_first, near_distance, SIZE};
+    use super::clipping::{
+        clip_triangle, covered_below_ab, draw_clipped, draw_divided_first, near_distance, SIZE,
+    };
     let tri = clip_triangle();
     let d = tri.map(|v| near_distance(v.p_clip));
     // By hand: z + w = (20/9)·(depth − 1): 20/3 at depth 4, −40/9 at depth −1; t = (20/3)/(20/3 + 40/9) = 0.6.

@@ -176,7 +176,8 @@ impl Lesson for Coverage {
         run.figures.push(scan::figure(&input.grid)?);
         // The depth buffer and culling, on the cyclic triangles and on the model (--model).
         let mesh = ctx.load_model("torus.obj")?;
-        let model_name = mesh.path.file_name().map_or("the model".into(), |n| n.to_string_lossy().into_owned());
+        let model_name =
+            mesh.path.file_name().map_or("the model".into(), |n| n.to_string_lossy().into_owned());
         run.figures.push(zbuffer::painter_figure());
         run.figures.push(zbuffer::steps_figure());
         run.figures.push(depth::buffer_figure(&mesh, &model_name, MODEL_SIZE));

@@ -235,7 +235,10 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
             }
             let state = State { done: order(&bbox, bbox.x1, last) + 1, current: None, rows: Some((y, last)) };
             let rows = if last == y { format!("row {y}") } else { format!("rows {y}–{last}") };
-            let text = format!("{rows} of {}–{} done: {covered_so_far} of {total} pixels in the box covered so far", bbox.y0, bbox.y1);
+            let text = format!(
+                "{rows} of {}–{} done: {covered_so_far} of {total} pixels in the box covered so far",
+                bbox.y0, bbox.y1
+            );
             frames.push((shrink(with_status(frame(scene, tri, &bbox, &view, &state), &text)), 200));
             y = last + 1;
         }

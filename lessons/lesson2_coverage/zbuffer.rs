@@ -53,9 +53,8 @@ pub fn wedge(k: usize) -> [Vec3; 3] {
 
 /// The three triangles in clip space with w = 1, so that clip = NDC and z is exactly affine.
 pub fn cyclic_triangles() -> [[ClipVertex; 3]; 3] {
-    [0, 1, 2].map(|k| {
-        wedge(k).map(|p| ClipVertex { p_clip: Vec4::new(p.x, p.y, p.z, 1.0), ..Default::default() })
-    })
+    [0, 1, 2]
+        .map(|k| wedge(k).map(|p| ClipVertex { p_clip: Vec4::new(p.x, p.y, p.z, 1.0), ..Default::default() }))
 }
 
 /// The NDC z of triangle k at corner j, worked out along its axis: a share s of the way from
@@ -195,7 +194,8 @@ pub fn painter_figure() -> Figure {
             (fb, wrong, bad)
         })
         .collect();
-    let zbuffer_orders_agree = ORDERS.iter().all(|&o| differing_pixels(&draw_order(&Reference, o).0, &zbuf) == 0);
+    let zbuffer_orders_agree =
+        ORDERS.iter().all(|&o| differing_pixels(&draw_order(&Reference, o).0, &zbuf) == 0);
     let painter_panel = |i: usize| {
         let (fb, wrong, bad) = &painted[i];
         let mut ov = outlined(fb);
@@ -309,7 +309,13 @@ pub fn steps() -> Vec<Step> {
                 }
             }
         }
-        out.push(Step { fb: fb.clone(), fragments: stats.fragments, replaced: stats.shaded, onto_cleared, rejected });
+        out.push(Step {
+            fb: fb.clone(),
+            fragments: stats.fragments,
+            replaced: stats.shaded,
+            onto_cleared,
+            rejected,
+        });
     }
     out
 }

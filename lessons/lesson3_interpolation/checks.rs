@@ -389,7 +389,12 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
 /// 1/w of (3.5): the derivation of why (3.2) works, checked on the lesson's own quad.
 pub fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() -> Outcome {
     let scene = PlaneScene::grazing(ground_quad(), DEFAULT_SIZE.0, DEFAULT_SIZE.1);
-    let weights_at = [Vec3::splat(1.0 / 3.0), Vec3::new(0.7, 0.2, 0.1), Vec3::new(0.1, 0.1, 0.8), Vec3::new(0.25, 0.6, 0.15)];
+    let weights_at = [
+        Vec3::splat(1.0 / 3.0),
+        Vec3::new(0.7, 0.2, 0.1),
+        Vec3::new(0.1, 0.1, 0.8),
+        Vec3::new(0.25, 0.6, 0.15),
+    ];
     let mut worst = 0.0f64;
     let mut shown = Vec::new();
     for tri in scene.clip_triangles() {
@@ -422,7 +427,8 @@ pub fn the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex() -> Outcome 
     let (bary, w) = (Vec3::new(0.5, 0.3, 0.2), Vec3::new(1.0, 2.0, 4.0));
     let z = crate::varyings::perspective_weights(bary, w.recip()).1;
     let swapped = |b: Vec3| 1.0 / (b.x / w.z + b.y / w.y + b.z / w.x);
-    let (z_vertex, swapped_vertex) = (crate::varyings::perspective_weights(Vec3::X, w.recip()).1, swapped(Vec3::X));
+    let (z_vertex, swapped_vertex) =
+        (crate::varyings::perspective_weights(Vec3::X, w.recip()).1, swapped(Vec3::X));
     let ok = (z - 1.0 / 0.7).abs() < 1e-5
         && (swapped(bary) - 1.0 / 0.475).abs() < 1e-5
         && (z_vertex - 1.0).abs() < 1e-6

@@ -282,8 +282,18 @@ pub fn why(run: &PlaneRun) -> Figure {
         x_label: axis_name(column),
         y_label: "u".into(),
         series: vec![
-            Series { label: "straight line through the ends".into(), points: chord(&|p| p.exact_u), style: CHORD, mark: Mark::Line },
-            Series { label: "exact u (ray–plane)".into(), points: along(&|p| p.exact_u), style: EXACT, mark: Mark::Dots(6) },
+            Series {
+                label: "straight line through the ends".into(),
+                points: chord(&|p| p.exact_u),
+                style: CHORD,
+                mark: Mark::Line,
+            },
+            Series {
+                label: "exact u (ray–plane)".into(),
+                points: along(&|p| p.exact_u),
+                style: EXACT,
+                mark: Mark::Dots(6),
+            },
         ],
         x_marks: marks_u.clone(),
     };

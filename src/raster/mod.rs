@@ -18,8 +18,8 @@ mod scan;
 
 pub use capture::{draw_capture, PixelMap};
 pub use clip::{
-    clipped_polygon, prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip, GUARD_BAND,
-    W_MIN,
+    clipped_polygon, prepare, prepare_mapped, ClipVertex, Cull, Pieces, Prepared, ScreenMapping, Skip,
+    GUARD_BAND, W_MIN,
 };
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
