@@ -295,14 +295,13 @@ fn run_all_writes_the_contents_linking_every_lesson_and_notes_unused_flags() {
 }
 
 #[test]
-fn lesson2_refuses_a_model_it_would_not_use_with_one_line() {
+fn lesson2_draws_its_depth_figures_with_the_model_and_fails_on_a_missing_one() {
     let dir = scratch("lesson2_model");
     let out = dir.join("o");
     let o = tutor(&["run", "2", "--model", "no/such/cow.obj", "--out", out.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
-    assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: lesson2 does not use --model") && err.contains("--scene"), "{err}");
+    assert!(err.contains("cow.obj"), "{err}");
     assert!(!out.exists(), "no output");
 }
 

@@ -132,6 +132,7 @@ impl Plane {
     fn distance(self, p: DVec4, guard: Vec2) -> f64 {
         let (gx, gy) = (guard.x as f64, guard.y as f64);
         match self {
+            // (2.11) the signed distance to the near plane, z + w: ≥ 0 on the visible side.
             Plane::Near => p.z + p.w,
             Plane::Far => p.w - p.z,
             Plane::Left => gx * p.w + p.x,
@@ -186,6 +187,7 @@ struct Cut {
 fn crossing(plane: Plane, a: &Cut, da: f64, b: &Cut, db: f64, guard: Vec2) -> Cut {
     // t from a, and 1 − t from b, each to full precision; the crossing is computed from the
     // nearer end, so that a vertex at 1e30 beside one at 1 does not cancel the other away.
+    // (2.11) the edge crosses the plane at t = d_a / (d_a − d_b), in clip space, before the divide.
     let (t, t_from_b) = (da / (da - db), -db / (da - db));
     let mut p = if t <= 0.5 { a.p + (b.p - a.p) * t } else { b.p + (a.p - b.p) * t_from_b };
     // s is the weight of b's screen position in the crossing's: w_b·t / w_p (Mesa computes
@@ -236,6 +238,15 @@ fn clip_polygon(tri: &[ClipVertex; 3], planes: u8, guard: Vec2) -> ArrayVec<Cut,
         }
     }
     polygon
+}
+
+/// The polygon the clipper cuts `tri` into on a `width`×`height` image, as clip-space corners
+/// (x, y, z, w), before the divide; empty when nothing is left. Lesson 2's clipping figure draws
+/// it; the draw itself goes through [`prepare`], which fans the same polygon into pieces.
+pub fn clipped_polygon(tri: &[ClipVertex; 3], width: u32, height: u32) -> Vec<Vec4> {
+    let guard = ScreenMapping::reference(width, height).guard;
+    let codes = tri.map(|v| outcode(v.p_clip.as_dvec4(), guard));
+    clip_polygon(tri, codes[0] | codes[1] | codes[2], guard).iter().map(|c| c.p.as_vec4()).collect()
 }
 
 /// The clipped polygon with the corners dropped that, on screen, repeat their neighbour or
@@ -437,6 +448,7 @@ fn piece(
     let inv_w = Vec3::new(1.0 / w.x, 1.0 / w.y, 1.0 / w.z);
     let p_screen = [0, 1, 2].map(|i| map.screen(p_clip[i].truncate() * inv_w[i]));
     let screen = ScreenTriangle::new(p_screen)?;
+    // (2.10) a clockwise piece on screen (E_ab(c) < 0) faces away: culled.
     if cull == Cull::Back && screen.area2 < 0.0 {
         *skip = Skip::Culled;
         return None;

@@ -210,6 +210,7 @@ pub(crate) fn depth_step<S: Stages + ?Sized>(
     // OpenGL clamps depth to the range.
     let z_ndc = bary_screen.dot(z).clamp(-1.0, 1.0);
     let before = *stored;
+    // (2.7) compare with the stored depth, and on a pass replace it.
     let passed = stages.depth_test(z_ndc, before);
     if passed {
         *stored = z_ndc;
