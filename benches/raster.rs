@@ -1,7 +1,8 @@
 //! Rasterizer throughput at 700×700 (the GAMES101 framework's window size): the fill rate of a
 //! full-screen quad in both interpolation modes (pixels per second), and triangles per second
 //! of a dense mesh (the UV sphere, 2208 triangles) through the vertex stage and the draw, and
-//! the five GAMES101 shaders on Spot (with `TUTOR_GAMES101_DIR`).
+//! the five GAMES101 shaders on Spot (with `TUTOR_GAMES101_DIR`) on one thread and two, and
+//! the cost against pixels (Spot, 0.5 to 33 Mpx) and against triangles (2k to 1M).
 //!
 //! `cargo bench --bench raster`; each iteration clears depth and ids, as a frame would, and
 //! reuses the draw's scratch memory.
@@ -12,7 +13,7 @@ use tutor::Reference;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{Vec3, Vec4};
 
-use tutor::games101::{render, render_into, Frame, Inputs, Shader};
+use tutor::games101::{render, render_into, render_into_threads, Frame, Inputs, Shader};
 use tutor::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
 use tutor::{
     draw, draw_with, ClipVertex, DrawScratch, Framebuffer, Interpolation, Mesh, RasterSettings, Varyings,
@@ -115,6 +116,57 @@ fn games101_shaders(c: &mut Criterion) {
         });
     }
     group.finish();
+    // The same frames drawn in tiles on two threads.
+    let mut group = c.benchmark_group("games101_spot_700x700_2threads");
+    for shader in Shader::ALL {
+        let mut rendered = render(shader, inputs, &frame).unwrap();
+        group.bench_function(shader.name(), |bench| {
+            bench.iter(|| render_into_threads(shader, inputs, &frame, 2, &mut rendered).unwrap())
+        });
+    }
+    group.finish();
+    // Cost against pixels: Spot with the phong shader from 0.5 to 33 megapixels, one thread
+    // and two.
+    let mut group = c.benchmark_group("pixels_spot_phong");
+    group.sample_size(10);
+    for (w, h) in [(707, 707), (1414, 1414), (2828, 2828), (7680, 4320)] {
+        let frame = Frame { width: w, height: h, ..Frame::default() };
+        let mut rendered = render(Shader::Phong, inputs, &frame).unwrap();
+        group.throughput(Throughput::Elements(w as u64 * h as u64));
+        for threads in [1, 2] {
+            let id = BenchmarkId::new(format!("{threads}thread"), w as u64 * h as u64);
+            group.bench_function(id, |bench| {
+                bench.iter(|| {
+                    render_into_threads(Shader::Phong, inputs, &frame, threads, &mut rendered).unwrap()
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+/// Cost against triangles: the bumpy sphere of `tutor::dense` at 2k, 20k, 200k and 1M
+/// triangles, 700×700, the phong shader, one thread and two: the vertex stage and the draw
+/// (the mesh is made once, outside the timing).
+fn triangles_700x700(c: &mut Criterion) {
+    let mut group = c.benchmark_group("triangles_700x700_phong");
+    group.sample_size(10);
+    for n in [2_000, 20_000, 200_000, 1_000_000] {
+        let mesh = tutor::dense::bumpy_sphere(n);
+        let inputs = Inputs { mesh: &mesh, texture: None, height_map: None };
+        let frame = Frame::default();
+        let mut rendered = render(Shader::Phong, inputs, &frame).unwrap();
+        group.throughput(Throughput::Elements(mesh.triangles.len() as u64));
+        for threads in [1, 2] {
+            let id = BenchmarkId::new(format!("{threads}thread"), n);
+            group.bench_function(id, |bench| {
+                bench.iter(|| {
+                    render_into_threads(Shader::Phong, inputs, &frame, threads, &mut rendered).unwrap()
+                })
+            });
+        }
+    }
+    group.finish();
 }
 
 fn config() -> Criterion {
@@ -124,5 +176,5 @@ fn config() -> Criterion {
         .measurement_time(std::time::Duration::from_secs(3))
 }
 
-criterion_group! { name = benches; config = config(); targets = fill_rate, mesh_triangles, games101_shaders }
+criterion_group! { name = benches; config = config(); targets = fill_rate, mesh_triangles, games101_shaders, triangles_700x700 }
 criterion_main!(benches);

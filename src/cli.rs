@@ -95,6 +95,10 @@ enum Command {
         /// Output folder.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Threads to draw with [default: $TUTOR_THREADS, else every core]; the files are the
+        /// same for every number.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+        threads: Option<u16>,
     },
     /// Compare two images: PSNR, the share of pixels within a tolerance, the largest difference,
     /// and a heat map of where they differ.
@@ -382,12 +386,14 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
                 true
             })
         }
-        Command::Raster { scene, out } => crate::raster_cmd::run(&scene, &out).map(|written| {
-            for p in written {
-                say!("wrote {}", p.display());
-            }
-            true
-        }),
+        Command::Raster { scene, out, threads } => {
+            crate::raster_cmd::run_threads(&scene, &out, crate::render_cmd::threads(threads)).map(|written| {
+                for p in written {
+                    say!("wrote {}", p.display());
+                }
+                true
+            })
+        }
         Command::Diff(args) => crate::diff_cmd::run(&args).map(|report| {
             report.lines.iter().for_each(|line| say!("{line}"));
             true

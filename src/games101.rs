@@ -2,13 +2,17 @@
 //! `games101/README.md` gives them, so `tutor render --preset games101` reproduces the
 //! assignment's images.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use glam::{Mat3, Mat4, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
-use crate::raster::{draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings};
+use crate::raster::{
+    draw_threads, draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings,
+};
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
 use crate::tangent::{height_differences_seen, height_with};
@@ -463,6 +467,40 @@ pub fn render_into_with<S: Stages + ?Sized>(
     target.stats = stats;
     target.bad_normals = bad_normals;
     Ok(())
+}
+
+/// [`render_into`] on `threads` threads (tiles of the frame drawn in parallel): the same bits
+/// for every number of threads.
+pub fn render_into_threads(
+    shader: Shader,
+    inputs: Inputs,
+    frame: &Frame,
+    threads: usize,
+    target: &mut Rendered,
+) -> Result<()> {
+    let stages = &Reference;
+    let setup = setup(stages, shader, inputs, frame)?;
+    clear_target(frame, target);
+    let bad_normals = AtomicUsize::new(0);
+    let fb = &mut target.framebuffer;
+    let shading = &setup.shading;
+    let tris = setup.triangles();
+    target.stats =
+        draw_threads(stages, fb, &mut target.scratch, tris, &setup.settings, threads, |frag: &Fragment| {
+            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
+                bad_normals.fetch_add(1, Ordering::Relaxed);
+                BAD_NORMAL
+            })
+        });
+    target.bad_normals = bad_normals.into_inner();
+    Ok(())
+}
+
+/// [`render`] on `threads` threads.
+pub fn render_threads(shader: Shader, inputs: Inputs, frame: &Frame, threads: usize) -> Result<Rendered> {
+    let mut rendered = Rendered::empty();
+    render_into_threads(shader, inputs, frame, threads, &mut rendered)?;
+    Ok(rendered)
 }
 
 /// One frame of `mesh` in the course's scene with a fragment shader of one's own: the course's

@@ -9,6 +9,7 @@ pub mod budget;
 pub mod cli;
 pub mod compare;
 pub mod delegate;
+pub mod dense;
 pub mod diff_cmd;
 pub mod error;
 pub mod figure;
@@ -19,6 +20,7 @@ pub mod learn_cmd;
 pub mod learner;
 pub mod lesson;
 pub mod mesh;
+mod mesh_stream;
 pub mod npy;
 pub mod output_set;
 pub mod overlay;
@@ -51,8 +53,8 @@ pub use framebuffer::Framebuffer;
 pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
 pub use mesh::Mesh;
 pub use raster::{
-    draw, draw_capture, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, PixelMap,
-    RasterSettings, ScreenTriangle,
+    default_threads, draw, draw_capture, draw_threads, draw_with, ClipVertex, Cull, DrawScratch, DrawStats,
+    Fragment, PixelMap, RasterSettings, ScreenTriangle,
 };
 pub use stages::{Reference, Stage, StageSet, Stages};
 pub use texture::{Filter, Texture};

@@ -29,6 +29,16 @@ impl Mesh {
     /// Loads an OBJ file. Faces are triangulated; missing normals are computed. A file over
     /// the budget ([`crate::budget`]) is refused before it is read.
     pub fn load(path: &Path) -> Result<Mesh> {
+        use crate::budget::{MAX_MODEL_BYTES, MAX_TRIANGLES};
+        // A plain OBJ is read a line at a time (a large model never sits in memory whole);
+        // anything else, or anything wrong, the careful way below, whose errors name the line.
+        let within = std::fs::metadata(path).is_ok_and(|m| m.len() <= MAX_MODEL_BYTES);
+        if let Some(file) = within.then(|| std::fs::File::open(path).ok()).flatten() {
+            let reader = std::io::BufReader::with_capacity(1 << 16, file);
+            if let Some(mesh) = crate::mesh_stream::read(path, reader, MAX_TRIANGLES) {
+                return Ok(mesh);
+            }
+        }
         let bytes = crate::budget::read_within(path, crate::budget::MAX_MODEL_BYTES, "model")?;
         Mesh::from_obj_bytes(path, &bytes)
     }
@@ -86,15 +96,7 @@ impl Mesh {
         if !has_uvs {
             mesh.uvs = None;
         }
-        if !has_normals {
-            mesh.normals = compute_normals(&mesh.positions, &mesh.triangles);
-            mesh.normals_computed = true;
-        } else {
-            for n in &mut mesh.normals {
-                *n = n.normalize_or_zero();
-            }
-        }
-        Ok(mesh)
+        Ok(finish(mesh, has_normals))
     }
 
     /// The uvs, or an error saying that `lesson` needs them.
@@ -117,6 +119,19 @@ impl Mesh {
     pub fn triangle(&self, t: usize) -> [usize; 3] {
         self.triangles[t].map(|i| i as usize)
     }
+}
+
+/// The normals of a loaded mesh: the file's normalized when `has_normals`, else computed.
+pub(crate) fn finish(mut mesh: Mesh, has_normals: bool) -> Mesh {
+    if !has_normals {
+        mesh.normals = compute_normals(&mesh.positions, &mesh.triangles);
+        mesh.normals_computed = true;
+    } else {
+        for n in &mut mesh.normals {
+            *n = n.normalize_or_zero();
+        }
+    }
+    mesh
 }
 
 /// Area-weighted vertex normals: the sum of the (unnormalized) face normals around a vertex.

@@ -88,6 +88,11 @@ fn image_order<T: Copy>(width: u32, height: u32, screen: &[T]) -> Vec<T> {
 /// Rasterizes `scene`: the fragment count without a depth test, then one [`raster::draw`]
 /// whose shader records both interpolations of `attr` for the fragment that wins.
 pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
+    rasterize_threads(scene, texture, 1)
+}
+
+/// [`rasterize`] with the draw on `threads` threads: the same buffers for every number.
+pub fn rasterize_threads(scene: &SceneFile, texture: Option<&Texture>, threads: usize) -> Rasterized {
     let (width, height) = (scene.width, scene.height);
     let n = width as usize * height as usize;
     let mut count = vec![0i32; n];
@@ -107,17 +112,28 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
     }
 
     let mut fb = Framebuffer::new(width, height);
-    let mut persp = vec![Vec4::ZERO; n];
-    let mut naive = vec![Vec4::ZERO; n];
+    // Per pixel, the winner's attr interpolated both ways.
+    let mut both = vec![(Vec4::ZERO, Vec4::ZERO); n];
     let settings = RasterSettings { interpolation: Interpolation::PerspectiveCorrect, cull: Cull::None };
-    let stats = raster::draw(&Reference, &mut fb, scene.triangles.iter().copied(), &settings, |frag| {
-        let i = frag.y as usize * width as usize + frag.x as usize;
-        // (3.2) The draw's own weights are the perspective-correct ones ...
-        persp[i] = frag.varyings.attr;
-        // (3.1) ... and the screen-space barycentrics give the naive interpolation.
-        naive[i] = frag.interpolate(Interpolation::Naive).attr;
-        frag.varyings.attr.truncate()
-    });
+    let tris = scene.triangles.iter().copied();
+    let mut scratch = raster::DrawScratch::default();
+    let stats = raster::draw_threads_keeping(
+        &Reference,
+        &mut fb,
+        &mut scratch,
+        tris,
+        &settings,
+        threads,
+        &mut both,
+        |frag| {
+            // (3.2) The draw's own weights are the perspective-correct ones ...
+            let persp = frag.varyings.attr;
+            // (3.1) ... and the screen-space barycentrics give the naive interpolation.
+            let naive = frag.interpolate(Interpolation::Naive).attr;
+            (frag.varyings.attr.truncate(), (persp, naive))
+        },
+    );
+    let (persp, naive): (Vec<Vec4>, Vec<Vec4>) = both.into_iter().unzip();
     // Window depth: NDC z ∈ [−1, 1] → [0, 1]; a cleared pixel is the far plane, 1.0.
     // Clipping keeps z_ndc in [−1, 1]; interpolation may step an ulp past it, and OpenGL
     // clamps window depth to [0, 1].
@@ -158,6 +174,11 @@ pub fn rasterize(scene: &SceneFile, texture: Option<&Texture>) -> Rasterized {
 /// summary and returns the paths written. Everything is computed and encoded in memory first,
 /// then written all or nothing: on any failure `out` is left as it was.
 pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    run_threads(scene, out, 1)
+}
+
+/// [`run`] with the draw on `threads` threads (the files are the same for every number).
+pub fn run_threads(scene: &Path, out: &Path, threads: usize) -> anyhow::Result<Vec<PathBuf>> {
     let scene = SceneFile::load(scene)?;
     let texture = match &scene.texture {
         Some(path) => Some(Texture::load(path).with_context(|| {
@@ -169,7 +190,7 @@ pub fn run(scene: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         })?),
         None => None,
     };
-    let result = rasterize(&scene, texture.as_ref());
+    let result = rasterize_threads(&scene, texture.as_ref(), threads);
     let files = outputs(&result, texture.as_ref());
     let written = write_all(out, files, result.texture.is_none())?;
     println!("{}", summary(&scene, &result, texture.as_ref()));

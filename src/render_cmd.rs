@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context;
 
-use crate::games101::{render, render_with, Frame, Inputs, Shader};
+use crate::games101::{render_threads, render_with, Frame, Inputs, Shader};
 use crate::learner::{Functions, Mine};
 use crate::lesson::check_size;
 use crate::mesh::Mesh;
@@ -112,6 +112,15 @@ pub struct RenderArgs {
     /// not written one yet).
     #[arg(long)]
     pub mine: bool,
+    /// Threads to draw with [default: $TUTOR_THREADS, else every core]; the image is the same
+    /// for every number. (`--mine` draws on one.)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+}
+
+/// `--threads N` if given, else [`crate::raster::default_threads`].
+pub fn threads(flag: Option<u16>) -> usize {
+    flag.map_or_else(crate::raster::default_threads, usize::from)
 }
 
 /// The files a frame reads, loaded.
@@ -222,7 +231,7 @@ pub fn run(
     let load_time = started.elapsed();
     let mut lines = Vec::new();
     let rendered = match functions {
-        None => render(shader, loaded.inputs(), &frame)?,
+        None => render_threads(shader, loaded.inputs(), &frame, threads(args.threads))?,
         Some(functions) => {
             let mine = written_within(functions, limit)?;
             lines.push(stages_line(&mine));

@@ -50,6 +50,14 @@ impl DrawStats {
         self.non_finite + self.behind_near + self.beyond_far + self.outside + self.degenerate + self.culled
     }
 
+    /// Counts what [`prepare_each`] made of one triangle: clipped, or skipped and why.
+    pub(crate) fn record(&mut self, prepared: Result<bool, Skip>) {
+        match prepared {
+            Ok(clipped) => self.clipped += clipped as usize,
+            Err(skip) => self.count(skip),
+        }
+    }
+
     fn count(&mut self, skip: Skip) {
         match skip {
             Skip::NonFinite => self.non_finite += 1,
@@ -327,18 +335,20 @@ pub(crate) struct PieceStages {
 #[derive(Default)]
 pub struct DrawScratch {
     /// The pieces of the current draw.
-    pieces: Vec<Piece>,
+    pub(crate) pieces: Vec<Piece>,
     /// Their points and w, for stages that are not the reference's.
-    piece_stages: Vec<PieceStages>,
+    pub(crate) piece_stages: Vec<PieceStages>,
     /// The screen-space attributes of the pieces with a vertex made by clipping.
-    noperspective: Vec<[Varyings; 3]>,
+    pub(crate) noperspective: Vec<[Varyings; 3]>,
     /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
     /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
     /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
-    winner: Vec<u32>,
+    pub(crate) winner: Vec<u32>,
+    /// The tiled draw's: each piece's bounding box and NDC depths, and each tile's pieces.
+    pub(crate) tiles: super::tiles::TileScratch,
 }
 
-const NO_WINNER: u32 = u32::MAX;
+pub(crate) const NO_WINNER: u32 = u32::MAX;
 
 /// Draws triangles into `fb` with the stages of `stages`: coverage, the depth test (with the
 /// reference, the smaller NDC z wins and ties keep the earlier triangle), then `shade` once for
@@ -382,7 +392,7 @@ where
     let map = ScreenMapping::new(stages, width, height);
     let paths = Paths::new(stages);
     let (fast_scan, keep_stages) = (paths.fast_scan, paths.keep_stages);
-    let DrawScratch { pieces, piece_stages, noperspective, winner } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, winner, .. } = scratch;
     let triangles = triangles.into_iter();
     pieces.clear();
     piece_stages.clear();
@@ -402,14 +412,21 @@ where
             let k = pieces.len() as u32;
             let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
             let coverage = Coverage::new(stages, fast_scan, &piece.screen);
+            let mut won = false;
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 stats.fragments += 1;
                 let i = fb.index(x, y);
                 if depth_step(stages, bary_screen, z, &mut fb.depth[i]).passed {
                     fb.id[i] = id as i32;
                     winner[i] = k;
+                    won = true;
                 }
             });
+            // A piece that won no pixel is never shaded: pass 2 need not keep it (most of the
+            // triangles of a dense mesh cover no pixel centre at all).
+            if !won {
+                return;
+            }
             let scan = match coverage {
                 Coverage::Scan(scan) => scan,
                 Coverage::Stages(..) => Scan::new(&piece.screen),

@@ -15,6 +15,7 @@ mod coverage;
 mod draw;
 mod probe;
 mod scan;
+mod tiles;
 
 pub use capture::{draw_capture, PixelMap};
 pub use clip::{
@@ -23,3 +24,4 @@ pub use clip::{
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
 pub use probe::{probe, Candidate, PixelProbe};
+pub use tiles::{default_threads, draw_threads, draw_threads_keeping, TILE_ROWS};

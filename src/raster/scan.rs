@@ -89,6 +89,14 @@ impl Scan {
         (e.cmpgt(Vec3A::ZERO) | (self.own & e.cmpge(Vec3A::ZERO))).all()
     }
 
+    /// Whether any pixel centre of `rect` is covered.
+    pub(crate) fn covers_any(&self, rect: PixelRect) -> bool {
+        (rect.y0..=rect.y1).any(|y| {
+            let row = self.row(y);
+            (rect.x0..=rect.x1).any(|x| self.inside(self.at(row, x)))
+        })
+    }
+
     /// The scan of [`ScreenTriangle::for_each_covered`] over the pixels of `rect`.
     #[inline]
     pub(crate) fn for_each_covered(&self, rect: PixelRect, mut f: impl FnMut(u32, u32, Vec3)) {
