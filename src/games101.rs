@@ -478,6 +478,11 @@ pub fn render_into_threads(
     threads: usize,
     target: &mut Rendered,
 ) -> Result<()> {
+    if threads <= 1 {
+        // The one-thread draw with the shader in its own closure, which the compiler inlines
+        // into the draw loop (a closure the tiles also call is left out of line).
+        return render_into(shader, inputs, frame, target);
+    }
     let stages = &Reference;
     let setup = setup(stages, shader, inputs, frame)?;
     clear_target(frame, target);

@@ -8,8 +8,13 @@ n=${1:-3}
 filter=${2:-}
 out=docs/speed/runs.tsv
 mkdir -p docs/speed
-cargo bench --bench raster --no-run 2>/dev/null
-exe=$(ls -t target/release/deps/raster-* | grep -v '\.d$' | head -1)
+# RASTER_BENCH names a bench binary already built; else the newest one, built now.
+if [ -n "${RASTER_BENCH:-}" ]; then
+  exe=$RASTER_BENCH
+else
+  cargo bench --bench raster --no-run 2>/dev/null
+  exe=$(ls -t target/release/deps/raster-* | grep -v '\.d$' | head -1)
+fi
 first=$(( $( (cut -f1 "$out" 2>/dev/null || true) | sort -n | tail -1 | grep . || echo 0) + 1 ))
 for i in $(seq "$first" $((first + n - 1))); do
   echo "run $i of $((first + n - 1)), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
@@ -17,7 +22,8 @@ for i in $(seq "$first" $((first + n - 1))); do
     /^[a-zA-Z_0-9]+\// {name=$1}
     /time:/ {
       gsub(/\[|\]/, ""); v=$(NF-3); u=$(NF-2)
-      f = (u=="ns") ? 1e-6 : (u=="µs" || u=="us") ? 1e-3 : (u=="ms") ? 1 : 1000
-      printf "%s\t%s\t%.4f\n", r, name, v*f
+      f = (u=="ns") ? 1e-6 : (u=="µs" || u=="us") ? 1e-3 : (u=="ms") ? 1 : (u=="s") ? 1000 : 0
+      # Only the line with the estimate in a unit of time (not the change from the last run).
+      if (f > 0) printf "%s\t%s\t%.4f\n", r, name, v*f
     }' >> "$out"
 done

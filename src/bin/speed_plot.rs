@@ -2,7 +2,7 @@
 //!
 //! `tools/speed_runs.sh N` runs `cargo bench --bench raster` N times and appends each run's
 //! medians to `docs/speed/runs.tsv` (run, benchmark, milliseconds); then
-//! `cargo run --release --bin speed-plot -- docs/speed/runs.tsv docs/speed/speed.png` draws
+//! `cargo run --release --bin speed_plot -- docs/speed/runs.tsv docs/speed/speed.png` draws
 //! time against triangles and against pixels (log–log, the median of the runs' medians with a
 //! bar from the fastest run to the slowest, one line per thread count) and prints the tables.
 
@@ -54,7 +54,7 @@ fn parse(text: &str) -> Series {
     for line in text.lines() {
         let cols: Vec<&str> = line.split('\t').collect();
         let [_, name, ms] = cols.as_slice() else { continue };
-        let Ok(ms) = ms.parse::<f64>() else { continue };
+        let Some(ms) = ms.parse::<f64>().ok().filter(|&ms| ms > 0.0) else { continue };
         let parts: Vec<&str> = name.split('/').collect();
         let (group, function, x) = match parts.as_slice() {
             [g, f, x] => (g.to_string(), f.to_string(), x.parse().unwrap_or(0)),

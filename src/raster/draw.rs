@@ -412,19 +412,18 @@ where
             let k = pieces.len() as u32;
             let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
             let coverage = Coverage::new(stages, fast_scan, &piece.screen);
-            let mut won = false;
+            let before = stats.fragments;
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 stats.fragments += 1;
                 let i = fb.index(x, y);
                 if depth_step(stages, bary_screen, z, &mut fb.depth[i]).passed {
                     fb.id[i] = id as i32;
                     winner[i] = k;
-                    won = true;
                 }
             });
-            // A piece that won no pixel is never shaded: pass 2 need not keep it (most of the
-            // triangles of a dense mesh cover no pixel centre at all).
-            if !won {
+            // A piece that covers no pixel centre is never shaded: pass 2 need not keep it
+            // (most of the triangles of a dense mesh are smaller than a pixel).
+            if stats.fragments == before {
                 return;
             }
             let scan = match coverage {

@@ -73,6 +73,10 @@ where
     S: Stages + Sync + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
 {
+    if threads <= 1 || cfg!(target_arch = "wasm32") {
+        // The shader straight into the one-thread draw, so that it inlines as it always did.
+        return draw_with(stages, fb, scratch, triangles, settings, shade);
+    }
     // A Vec of a zero-sized type holds any length without allocating.
     let mut nothing = vec![(); fb.depth.len()];
     draw_threads_keeping(stages, fb, scratch, triangles, settings, threads, &mut nothing, |f| (shade(f), ()))
