@@ -16,6 +16,7 @@ pub mod cli;
 pub mod compare;
 #[cfg(feature = "native")]
 pub mod delegate;
+pub mod dense;
 #[cfg(feature = "native")]
 pub mod diff_cmd;
 pub mod error;
@@ -32,6 +33,8 @@ pub mod learner;
 #[cfg(feature = "native")]
 pub mod lesson;
 pub mod mesh;
+#[cfg(feature = "native")]
+mod mesh_stream;
 #[cfg(feature = "native")]
 pub mod npy;
 #[cfg(feature = "native")]
@@ -78,8 +81,8 @@ pub use framebuffer::Framebuffer;
 pub use lesson::{Checkpoint, Lesson, LessonRun, Outcome, RunContext};
 pub use mesh::Mesh;
 pub use raster::{
-    draw, draw_capture, draw_with, ClipVertex, Cull, DrawScratch, DrawStats, Fragment, PixelMap,
-    RasterSettings, ScreenTriangle,
+    default_threads, draw, draw_capture, draw_threads, draw_with, ClipVertex, Cull, DrawScratch, DrawStats,
+    Fragment, PixelMap, RasterSettings, ScreenTriangle,
 };
 pub use stages::{Reference, Stage, StageSet, Stages};
 pub use texture::{Filter, Texture};
