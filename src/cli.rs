@@ -8,13 +8,14 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use anyhow::Context;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use crate::learner::Functions;
 use crate::lesson::Outcome;
 use crate::lesson::{self, Lesson, RunContext};
 use crate::practice::{Report, State, Verdict};
 use crate::render_cmd;
+use crate::t;
 use crate::stages::Reference;
 use crate::{delegate, learn_cmd, lessons, report};
 
@@ -28,6 +29,37 @@ struct Cli {
     /// stopped, in seconds.
     #[arg(long, global = true, value_name = "SECS", default_value_t = 10.0, value_parser = parse_limit)]
     time_limit: f64,
+    /// The language to speak: en or zh [default: TUTOR_LANG, else the locale's (LC_ALL,
+    /// LC_MESSAGES, LANG), else en].
+    #[arg(long, global = true, value_name = "LANG")]
+    lang: Option<String>,
+}
+
+/// The command line as clap builds it from this file, in English (`crate::i18n::help` puts it
+/// in another language).
+pub fn command() -> clap::Command {
+    Cli::command()
+}
+
+/// Chooses the language from the command line and the environment, then parses the command
+/// line with its help and errors in that language; exits as clap does on `--help` or an error.
+fn parse() -> Cli {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let lang = crate::i18n::from_args_and_env(&args).unwrap_or_else(|message| {
+        eprintln!("error: {message}");
+        std::process::exit(2)
+    });
+    crate::i18n::set_current(lang);
+    let parsed = crate::i18n::help::localize(Cli::command(), lang)
+        .try_get_matches_from(&args)
+        .and_then(|matches| Cli::from_arg_matches(&matches));
+    parsed.unwrap_or_else(|e| match crate::i18n::help::error_text(&e, lang) {
+        Some(text) => {
+            eprintln!("{text}");
+            std::process::exit(2)
+        }
+        None => e.exit(),
+    })
 }
 
 #[derive(Subcommand)]
@@ -117,7 +149,7 @@ macro_rules! say {
 fn parse_limit(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(v) if v > 0.0 && v <= 3600.0 => Ok(v),
-        _ => Err(format!("'{s}' is not a time limit; give seconds between 0 and 3600, e.g. --time-limit 30")),
+        _ => Err(t!("error-time-limit", value = s)),
     }
 }
 
@@ -158,7 +190,7 @@ fn in_course(dir: &Path) -> bool {
 /// Writes the course's contents for `tutor run all` and says where it is.
 fn contents(dir: &Path) -> anyhow::Result<()> {
     let page = report::write_contents(dir)?;
-    say!("The course's contents, linking every lesson: {}", page.display());
+    say!("{}", t!("run-contents", page = page.display()));
     Ok(())
 }
 
@@ -224,7 +256,7 @@ fn run_each(
             Some((functions, limit)) => learn_cmd::run_mine(l, functions, &ctx, limit),
             None => l.run(&ctx),
         }
-        .with_context(|| format!("{} could not run", l.id()))?;
+        .with_context(|| t!("error-lesson-could-not-run", lesson = l.id()))?;
         let info = report::PageInfo { id, in_course: many || in_course(&dir) };
         let files = report::lesson_files(&dir, l, &result, &info);
         let written: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
@@ -234,12 +266,8 @@ fn run_each(
     outputs.commit()?;
     for (l, result, written, dir, elapsed) in finished {
         say!("{}", report::run_text(&result, &written));
-        say!(
-            "{} done in {:.2} s; open {}\n",
-            l.id(),
-            elapsed.as_secs_f64(),
-            dir.join("index.html").display()
-        );
+        let seconds = format!("{:.2}", elapsed.as_secs_f64());
+        say!("{}\n", t!("run-done", lesson = l.id(), seconds = seconds, page = dir.join("index.html").display()));
     }
     Ok(())
 }
@@ -253,12 +281,12 @@ fn check(key: &str, mine: Option<(Functions, Duration)>) -> anyhow::Result<bool>
             say!("{}", learn_cmd::check_text(l, &report));
             let stuck = report.results.iter().any(|(_, v)| v.timed_out());
             if stuck {
-                say!("  picture: not drawn, since your code did not return");
+                say!("  {}", t!("check-picture-stuck"));
             } else if report.state() != State::NotStarted {
                 let dir = PathBuf::from("out").join(format!("{}-mine", l.id()));
                 match learn_cmd::write_comparison(l, functions, &dir, limit) {
-                    Ok(path) => say!("  picture: {} (yours | reference | difference)", path.display()),
-                    Err(e) => say!("  picture: not written ({})", one_line(&e)),
+                    Ok(path) => say!("  {}", t!("check-picture", path = path.display())),
+                    Err(e) => say!("  {}", t!("check-picture-not-written", why = one_line(&e))),
                 }
             }
             say!("");
@@ -281,18 +309,19 @@ fn check(key: &str, mine: Option<(Functions, Duration)>) -> anyhow::Result<bool>
         {
             if o.passed {
                 passed += 1;
-                say!("  PASS  {}  ({}: {})", name, o.actual, about);
+                say!("  {}  {}  ({}: {})", t!("check-pass"), name, o.actual, about);
             } else {
                 failed += 1;
-                say!("  FAIL  {}  — {}", name, about);
-                say!("        input:    {}", o.input);
-                say!("        expected: {}", o.expected);
-                say!("        actual:   {}", o.actual);
-                say!("        hint:     {}", o.hint);
+                say!("  {}  {}  — {}", t!("check-fail"), name, about);
+                let label = |key: &str| crate::i18n::pad(&t!(key), 10);
+                say!("        {}{}", label("check-input"), o.input);
+                say!("        {}{}", label("check-expected"), o.expected);
+                say!("        {}{}", label("check-actual"), o.actual);
+                say!("        {}{}", label("check-hint"), o.hint);
             }
         }
     }
-    say!("{passed} passed, {failed} failed");
+    say!("{}", t!("check-total", passed = passed, failed = failed));
     Ok(failed == 0)
 }
 
@@ -314,18 +343,20 @@ fn one_line(e: &anyhow::Error) -> String {
 /// Runs the command line: in the tutor with `yours` = `None`, in a learner program with the
 /// learner's functions.
 pub fn main(yours: Option<Functions>) -> ExitCode {
-    let cli = Cli::parse();
+    let cli = parse();
     let limit = Duration::from_secs_f64(cli.time_limit);
     let mine = |asked: bool| yours.filter(|_| asked).map(|f| (f, limit));
     let result = match cli.command {
         Command::List => {
             let titles: Vec<String> = lessons::all().iter().map(|l| l.title().to_string()).collect();
-            let width = titles.iter().map(|t| t.chars().count()).max().unwrap_or(0);
-            say!("{:<7}  {:<14} {:<width$}  yours (learner/)", "lesson", "name", "title");
+            let width = titles.iter().map(|t| crate::i18n::columns_of(t)).max().unwrap_or(0);
+            let pad = crate::i18n::pad;
+            let head = [t!("list-lesson"), t!("list-name"), t!("list-title"), t!("list-yours")];
+            say!("{}  {} {}  {}", pad(&head[0], 7), pad(&head[1], 14), pad(&head[2], width), head[3]);
             for (l, title) in lessons::all().into_iter().zip(&titles) {
-                say!("{}  {:<14} {:<width$}  {}", l.id(), l.name(), title, learn_cmd::state_word(l));
+                say!("{}  {} {}  {}", l.id(), pad(l.name(), 14), pad(title, width), learn_cmd::state_word(l));
             }
-            say!("\n`tutor check lessonN --mine` checks your functions and updates the last column.");
+            say!("\n{}", t!("list-footer"));
             Ok(true)
         }
         Command::Check { lesson: key, mine: true } if yours.is_none() => {
@@ -372,7 +403,7 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
                 for line in &summary.lines {
                     say!("{line}");
                 }
-                say!("wrote         {}", summary.out.display());
+                say!("{}", t!("render-wrote", path = summary.out.display()));
                 true
             })
         }
@@ -384,7 +415,7 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
         }
         Command::Raster { scene, out } => crate::raster_cmd::run(&scene, &out).map(|written| {
             for p in written {
-                say!("wrote {}", p.display());
+                say!("{}", t!("raster-wrote", path = p.display()));
             }
             true
         }),
@@ -398,7 +429,7 @@ pub fn main(yours: Option<Functions>) -> ExitCode {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::FAILURE,
         Err(e) => {
-            eprintln!("error: {}", one_line(&e));
+            eprintln!("{}{}", crate::i18n::lead(t!("error-prefix")), one_line(&e));
             ExitCode::FAILURE
         }
     }

@@ -109,7 +109,9 @@ pub fn lessons(
                 println!("{}", crate::lesson::unread_note(l, input));
             }
         }
-        let ended = runner::run(program, &command.args(l, limit), limit, &[])?;
+        // The learner program speaks the tutor's language, however it was chosen.
+        let lang = [(crate::i18n::LANG_VAR, crate::i18n::current().code().to_string())];
+        let ended = runner::run(program, &command.args(l, limit), limit, &lang)?;
         if !matches!(ended, Ended::Exited(_)) {
             let file = runner::learner_file(n);
             println!("{}  {} — your functions in {file}", l.id(), l.title());
@@ -136,7 +138,8 @@ pub fn whole(limit: Duration) -> anyhow::Result<bool> {
     }
     let list: Vec<String> = failed.keys().map(|n| n.to_string()).collect();
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
-    let ended = runner::run(&program, &args, limit, &[(NOT_COMPILING_VAR, list.join(","))])?;
+    let env = [(NOT_COMPILING_VAR, list.join(",")), (crate::i18n::LANG_VAR, crate::i18n::current().code().to_string())];
+    let ended = runner::run(&program, &args, limit, &env)?;
     Ok(ended_well(ended, "the render with your code", limit))
 }
 

@@ -62,13 +62,10 @@ pub fn default_out(a: &Path, b: &Path) -> PathBuf {
 /// Loads an image as 8-bit RGB (alpha is dropped), with a message that says what to do.
 fn load(path: &Path) -> anyhow::Result<image::RgbImage> {
     let bytes =
-        std::fs::read(path).map_err(|e| anyhow!("cannot read {}: {e}; check the path", path.display()))?;
+        std::fs::read(path).map_err(|e| anyhow!(crate::t!("error-diff-read", path = path.display(), cause = e)))?;
     let img = crate::texture::decode_within_budget(path, &bytes).map_err(|e| match e {
         crate::TutorError::Image { what, .. } => {
-            anyhow!(
-                "{} is not a readable image ({what}); tutor diff reads PNG and JPEG files",
-                path.display()
-            )
+            anyhow!(crate::t!("error-diff-not-image", path = path.display(), what = what))
         }
         other => anyhow!(other),
     })?;
@@ -79,26 +76,26 @@ fn load(path: &Path) -> anyhow::Result<image::RgbImage> {
 pub fn run(args: &DiffArgs) -> anyhow::Result<DiffReport> {
     let out = args.out.clone().unwrap_or_else(|| default_out(&args.a, &args.b));
     if !out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
-        bail!("the heat map is a PNG: name it with .png, e.g. -o {}", out.with_extension("png").display());
+        bail!(crate::t!("error-diff-not-png", suggestion = out.with_extension("png").display()));
     }
     let same_file = |p: &Path| match (p.canonicalize(), out.canonicalize()) {
         (Ok(p), Ok(o)) => p == o,
         _ => false,
     };
     if same_file(&args.a) || same_file(&args.b) {
-        bail!("-o {} is one of the inputs; choose another name for the heat map", out.display());
+        bail!(crate::t!("error-diff-same-file", path = out.display()));
     }
     let (a, b) = (load(&args.a)?, load(&args.b)?);
     if a.dimensions() != b.dimensions() {
-        bail!(
-            "{} is {}x{} but {} is {}x{}; tutor diff compares images of the same size (render both with the same --size)",
-            args.a.display(),
-            a.width(),
-            a.height(),
-            args.b.display(),
-            b.width(),
-            b.height()
-        );
+        bail!(crate::t!(
+            "error-diff-sizes",
+            a = args.a.display(),
+            aw = a.width(),
+            ah = a.height(),
+            b = args.b.display(),
+            bw = b.width(),
+            bh = b.height()
+        ));
     }
     let tol = args.tolerance;
     let mut lines = vec![

@@ -3,12 +3,13 @@
 
 use std::path::PathBuf;
 
+use crate::t;
+
 /// What can go wrong while loading inputs or writing outputs.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug)]
 pub enum TutorError {
     /// A file could not be read. The message quotes the I/O error (it is not also `source()`,
     /// so an error chain shows it once).
-    #[error("cannot read {path}: {cause}")]
     Read {
         /// The file.
         path: PathBuf,
@@ -16,7 +17,6 @@ pub enum TutorError {
         cause: std::io::Error,
     },
     /// A file or folder could not be written.
-    #[error("cannot write {path}: {cause} (check that the folder exists and can be written, or choose another with --out)")]
     Write {
         /// The file or folder.
         path: PathBuf,
@@ -24,7 +24,6 @@ pub enum TutorError {
         cause: std::io::Error,
     },
     /// A model file is malformed; `line` is 1-based when known.
-    #[error("{path}{}: {what}", line.map(|l| format!(":{l}")).unwrap_or_default())]
     Obj {
         /// The OBJ file.
         path: PathBuf,
@@ -34,7 +33,6 @@ pub enum TutorError {
         what: String,
     },
     /// An image file could not be decoded.
-    #[error("{path} is not a readable image: {what}")]
     Image {
         /// The image file.
         path: PathBuf,
@@ -42,7 +40,6 @@ pub enum TutorError {
         what: String,
     },
     /// A clip-space scene file is malformed.
-    #[error("{path}: {what}")]
     Scene {
         /// The JSON file.
         path: PathBuf,
@@ -50,7 +47,6 @@ pub enum TutorError {
         what: String,
     },
     /// A lesson needs something the model does not have.
-    #[error("{path} has no {what}; {hint}")]
     Missing {
         /// The model file.
         path: PathBuf,
@@ -60,7 +56,6 @@ pub enum TutorError {
         hint: String,
     },
     /// An input would need more memory than the budget of [`crate::budget`].
-    #[error("{what} is over the memory budget of {budget}; {advice}")]
     Budget {
         /// The input and its size.
         what: String,
@@ -70,9 +65,34 @@ pub enum TutorError {
         advice: String,
     },
     /// An argument is out of range.
-    #[error("{0}")]
     Invalid(String),
 }
+
+impl std::fmt::Display for TutorError {
+    /// The message in the chosen language ([`crate::i18n::current`]).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let text = match self {
+            TutorError::Read { path, cause } => t!("error-read", path = path.display(), cause = cause),
+            TutorError::Write { path, cause } => t!("error-write", path = path.display(), cause = cause),
+            TutorError::Obj { path, line, what } => {
+                let line = line.map(|l| format!(":{l}")).unwrap_or_default();
+                t!("error-obj", path = path.display(), line = line, what = what)
+            }
+            TutorError::Image { path, what } => t!("error-image", path = path.display(), what = what),
+            TutorError::Scene { path, what } => t!("error-scene", path = path.display(), what = what),
+            TutorError::Missing { path, what, hint } => {
+                t!("error-missing", path = path.display(), what = what, hint = hint)
+            }
+            TutorError::Budget { what, budget, advice } => {
+                t!("error-budget", what = what, budget = budget, advice = advice)
+            }
+            TutorError::Invalid(text) => text.clone(),
+        };
+        f.write_str(&text)
+    }
+}
+
+impl std::error::Error for TutorError {}
 
 /// Shorthand for results with [`TutorError`].
 pub type Result<T, E = TutorError> = std::result::Result<T, E>;

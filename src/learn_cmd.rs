@@ -210,8 +210,20 @@ pub fn write_comparison(
 /// The state column of `tutor list`, from the progress file.
 pub fn state_word(lesson: &dyn Lesson) -> String {
     match progress::load().get(lesson.id()) {
-        Some(e) if e.state == State::Failing => format!("failing {}/{}", e.passed, e.total),
-        Some(e) => e.state.word().to_string(),
-        None => State::NotStarted.word().to_string(),
+        Some(e) if e.state == State::Failing => {
+            crate::t!("state-failing-count", passed = e.passed, total = e.total)
+        }
+        Some(e) => state_text(e.state),
+        None => state_text(State::NotStarted),
+    }
+}
+
+/// A state as the chosen language says it (`State::word` is the English).
+fn state_text(state: State) -> String {
+    match state {
+        State::NotStarted => crate::t!("state-not-started"),
+        State::Failing => crate::t!("state-failing"),
+        State::Passing => crate::t!("state-passing"),
+        State::NotCompiling => crate::t!("state-not-compiling"),
     }
 }

@@ -15,6 +15,7 @@ pub mod figure;
 pub mod framebuffer;
 pub mod fuzz_checks;
 pub mod games101;
+pub mod i18n;
 pub mod learn_cmd;
 pub mod learner;
 pub mod lesson;

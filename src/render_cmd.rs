@@ -40,8 +40,8 @@ pub enum Interp {
 
 /// Parses `--size WxH` (each side 1 to 8192).
 pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH; write e.g. 640x480"))?;
-    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH; write e.g. 640x480"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| crate::t!("error-size", value = s))?;
+    let side = |t: &str| t.trim().parse::<u32>().map_err(|_| crate::t!("error-size", value = s));
     check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
 }
 
@@ -240,7 +240,7 @@ pub fn run(
     };
     let drawn = started.elapsed() - load_time;
     let img = rendered.framebuffer.to_image();
-    write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| "the image was not written")?;
+    write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| crate::t!("error-image-not-written"))?;
     let s = &rendered.stats;
     lines.extend([
         format!("shader        {}", shader.name()),

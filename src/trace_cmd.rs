@@ -54,7 +54,7 @@ pub struct TraceOutput {
 /// A pixel coordinate as typed: a whole number, or a one-line error saying what it is.
 fn coordinate(name: &str, typed: &str, what: &str) -> anyhow::Result<i64> {
     typed.trim().parse::<i64>().map_err(|_| {
-        anyhow::anyhow!("{name} must be a whole number of pixels ({what}), not '{typed}'; e.g. `tutor trace 350 300 --shader phong`")
+        anyhow::anyhow!(crate::t!("error-coordinate", name = name, what = what, typed = typed))
     })
 }
 
@@ -109,8 +109,8 @@ fn run_mine(args: &TraceArgs, functions: Functions, limit: Duration) -> anyhow::
 
 /// Traces with `stages` and writes the close-up if asked.
 fn run_with<S: Stages + ?Sized>(args: &TraceArgs, stages: &S) -> anyhow::Result<TraceOutput> {
-    let x = coordinate("X", &args.x, "a column, 0 at the left")?;
-    let y = coordinate("Y", &args.y, "a row, 0 at the top")?;
+    let x = coordinate("X", &args.x, &crate::t!("error-coordinate-column"))?;
+    let y = coordinate("Y", &args.y, &crate::t!("error-coordinate-row"))?;
     let frame = args.flags.frame();
     let size = (frame.width, frame.height);
     if !(0..size.0 as i64).contains(&x) || !(0..size.1 as i64).contains(&y) {
@@ -123,7 +123,7 @@ fn run_with<S: Stages + ?Sized>(args: &TraceArgs, stages: &S) -> anyhow::Result<
         Some(out) => {
             let rendered = render_with(stages, shader, loaded.inputs(), &frame)?;
             let img = closeup(&t, &rendered.framebuffer.to_image());
-            write_atomic(out, &png_bytes(&img)).context("the close-up was not written")?;
+            write_atomic(out, &png_bytes(&img)).context(crate::t!("error-closeup-not-written"))?;
             Some(out.clone())
         }
         None => None,

@@ -11,6 +11,7 @@ use super::page::{head, meta, PAGE_META, PICTURE_META};
 use super::{escape, write_atomic};
 use crate::error::{Result, TutorError};
 use crate::lessons;
+use crate::t;
 
 /// The page id of the contents page.
 pub const CONTENTS_ID: &str = "contents";
@@ -25,19 +26,16 @@ pub fn claim(page: &Path, id: &str) -> Result<()> {
     }
     let dir = page.parent().unwrap_or(Path::new("."));
     let theirs = if other == CONTENTS_ID {
-        "the course's contents (from `tutor run all`)".to_string()
+        t!("error-claim-contents")
     } else {
-        format!("{other}'s page")
+        t!("error-claim-page", other = other)
     };
     let what = if id == CONTENTS_ID {
-        "`tutor run all` writes the course's contents there; choose another folder with --out".to_string()
+        t!("error-claim-contents-advice")
     } else {
-        format!(
-            "{id}'s page would overwrite it; give {id} a folder of its own, e.g. --out {}",
-            dir.join(id).display()
-        )
+        t!("error-claim-page-advice", id = id, suggestion = dir.join(id).display())
     };
-    Err(TutorError::Invalid(format!("{} is {theirs}: {what}", page.display())))
+    Err(TutorError::Invalid(t!("error-claim", page = page.display(), theirs = theirs, what = what)))
 }
 
 /// A lesson's page in `dir/<folder>/index.html`, when there is one: its link and picture.
@@ -50,15 +48,12 @@ fn found(dir: &Path, folder: &str) -> Option<(String, Option<String>)> {
 /// The contents page for the lessons' pages found in `dir`.
 pub fn contents_page(dir: &Path) -> String {
     let all = lessons::all();
-    let mut h = head("tutor: the rasterization pipeline, lesson by lesson", &[(PAGE_META, CONTENTS_ID)]);
+    let mut h = head(&t!("contents-title"), &[(PAGE_META, CONTENTS_ID)]);
     let _ = writeln!(
         h,
-        "<h1>The rasterization pipeline, lesson by lesson</h1>\n<p class=\"summary\">The course has {} lessons, one stage of \
-         the software rasterizer each (GAMES101 Assignment 3, tinyrenderer), all on the one shared rasterizer. \
-         Each page puts the stage's formulas beside the pictures that show them, with the numbers of this run. \
-         <code>tutor run all --out DIR</code> writes these pages; <code>tutor run all --mine</code> adds your own \
-         version of each lesson beside the reference's.</p>\n<ol class=\"lessons\">",
-        all.len()
+        "<h1>{}</h1>\n<p class=\"summary\">{}</p>\n<ol class=\"lessons\">",
+        t!("contents-heading"),
+        t!("contents-summary", count = all.len())
     );
     for l in all {
         let reference = found(dir, l.id());
@@ -66,7 +61,7 @@ pub fn contents_page(dir: &Path) -> String {
         let link = reference.as_ref().or(mine.as_ref()).map(|(link, _)| link.clone());
         let picture =
             reference.as_ref().and_then(|r| r.1.clone()).or_else(|| mine.as_ref().and_then(|m| m.1.clone()));
-        let title = format!("Lesson {}. {}", l.number(), escape(l.title()));
+        let title = t!("contents-lesson", number = l.number(), title = escape(l.title()));
         h.push_str("<li>");
         if let (Some(link), Some(picture)) = (&link, &picture) {
             let _ = write!(
@@ -82,7 +77,7 @@ pub fn contents_page(dir: &Path) -> String {
                 let _ = write!(h, "<h2><a href=\"{}\">{title}</a></h2>", escape(page));
             }
             (None, Some(page)) => {
-                let _ = write!(h, "<h2><a href=\"{}\">{title}</a> (your version)</h2>", escape(page));
+                let _ = write!(h, "<h2><a href=\"{}\">{title}</a> {}</h2>", escape(page), t!("contents-your-version"));
             }
             (None, None) => {
                 let _ = write!(h, "<h2>{title}</h2>");
@@ -91,20 +86,11 @@ pub fn contents_page(dir: &Path) -> String {
         let _ = write!(h, "<p>{}</p>", escape(&l.in_one_line()));
         match (&reference, &mine) {
             (Some(_), Some((page, _))) => {
-                let _ = write!(
-                    h,
-                    "<p>Your version, drawn with your functions from <code>learner/</code>: <a href=\"{}\">{}</a></p>",
-                    escape(page),
-                    escape(page)
-                );
+                let _ = write!(h, "<p>{}</p>", t!("contents-mine", page = escape(page)));
             }
             (None, None) => {
-                let _ = write!(
-                    h,
-                    "<p class=\"full\">Not written here yet: <code>tutor run {id} --out {}</code></p>",
-                    escape(&dir.join(l.id()).display().to_string()),
-                    id = l.id()
-                );
+                let dir = escape(&dir.join(l.id()).display().to_string());
+                let _ = write!(h, "<p class=\"full\">{}</p>", t!("contents-not-written", id = l.id(), dir = dir));
             }
             _ => {}
         }

@@ -8,6 +8,7 @@
 use std::fmt::Write as _;
 
 use super::{escape, math};
+use crate::t;
 use crate::lesson::{Explanation, Figure, Formula, Lesson, LessonRun, TextBlock};
 
 /// The stylesheet every page carries inline (a page is one self-contained file).
@@ -45,7 +46,8 @@ pub fn meta(page: &str, name: &str) -> Option<String> {
 
 /// The page's head and the opening of its body.
 pub fn head(title: &str, metas: &[(&str, &str)]) -> String {
-    let mut h = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">");
+    let lang = escape(&crate::i18n::current().html_tag());
+    let mut h = format!("<!DOCTYPE html>\n<html lang=\"{lang}\"><head><meta charset=\"utf-8\">");
     h.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
     for (name, content) in metas {
         let _ = write!(h, "<meta name=\"{name}\" content=\"{}\">", escape(content));
@@ -131,11 +133,11 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         }
         h
     };
-    let title = format!("Lesson {}: {}", lesson.number(), lesson.title());
+    let title = t!("page-lesson-title", number = lesson.number(), title = lesson.title());
     let picture = run.figures.first().map(|f| f.file.as_str()).unwrap_or("");
     let mut h = head(&title, &[(PAGE_META, &info.id), (PICTURE_META, picture)]);
     if info.in_course {
-        h.push_str("<p class=\"crumbs\"><a href=\"../index.html\">← All lessons</a></p>\n");
+        let _ = writeln!(h, "<p class=\"crumbs\"><a href=\"../index.html\">{}</a></p>", t!("page-all-lessons"));
     }
     let _ =
         writeln!(h, "<h1>{}</h1>\n<p class=\"summary\">{}</p>", escape(&title), linked(ex.summary, &tags));
@@ -149,21 +151,21 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     h.push_str(&toc(&sections, &run.figures, &places, ex.formulas));
     let look_list = || {
         let items: String = look_general.iter().map(|s| format!("<li>{}</li>\n", linked(s, &tags))).collect();
-        format!("<h2 id=\"look\">What to look at</h2>\n<ul class=\"looks\">\n{items}</ul>\n")
+        format!("<h2 id=\"look\">{}</h2>\n<ul class=\"looks\">\n{items}</ul>\n", t!("page-look"))
     };
     if sections.overview {
         let _ =
-            writeln!(h, "<h2 id=\"overview\">The stage in pictures</h2>\n{}", figures_at(Place::Overview));
+            writeln!(h, "<h2 id=\"overview\">{}</h2>\n{}", t!("page-overview"), figures_at(Place::Overview));
         // What to look at is about these pictures, then.
         if sections.look {
             h.push_str(&look_list());
         }
     }
-    h.push_str("<h2 id=\"steps\">The stage, step by step</h2>\n<ol class=\"steps\">\n");
+    let _ = writeln!(h, "<h2 id=\"steps\">{}</h2>\n<ol class=\"steps\">", t!("page-steps"));
     for s in ex.steps {
         let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
     }
-    h.push_str("</ol>\n<h2 id=\"formulas\">Formulas and pictures</h2>\n");
+    let _ = writeln!(h, "</ol>\n<h2 id=\"formulas\">{}</h2>", t!("page-formulas"));
     for (slot, f) in ex.formulas.iter().enumerate() {
         h.push_str(&formula_html(f, &tags));
         h.push_str(&figures_at(Place::After(slot)));
@@ -177,26 +179,26 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     let exercise = lesson.exercise();
     let _ = writeln!(
         h,
-        "<h2 id=\"yourself\">Write it yourself</h2>\n<p>In <code>{}</code>; <code>tutor check {id} --mine</code> checks it, <code>tutor run {id} --mine</code> draws it.</p>\n<ul>",
-        escape(exercise.file),
-        id = lesson.id()
+        "<h2 id=\"yourself\">{}</h2>\n<p>{}</p>\n<ul>",
+        t!("page-yourself"),
+        t!("page-yourself-where", file = escape(exercise.file), id = lesson.id())
     );
     for t in exercise.tasks {
         let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(t.what, &tags));
     }
     h.push_str("</ul>\n");
     if sections.numbers {
-        h.push_str("<h2 id=\"numbers\">Key numbers</h2>\n");
+        let _ = writeln!(h, "<h2 id=\"numbers\">{}</h2>", t!("page-numbers"));
         h.push_str(&numbers_table(run.numbers.iter().map(|n| (&n.name, &n.value))));
     }
     if sections.blocks {
-        h.push_str("<h2 id=\"blocks\">Matrices and tables</h2>\n");
+        let _ = writeln!(h, "<h2 id=\"blocks\">{}</h2>", t!("page-blocks"));
         for (block, _) in run.blocks.iter().zip(&block_slots).filter(|(_, s)| s.is_none()) {
             h.push_str(&block_html(block, &tags));
         }
     }
     if sections.more {
-        let _ = writeln!(h, "<h2 id=\"more\">More pictures</h2>\n{}", figures_at(Place::More));
+        let _ = writeln!(h, "<h2 id=\"more\">{}</h2>\n{}", t!("page-more"), figures_at(Place::More));
     }
     h.push_str("</main></body></html>\n");
     h
@@ -213,42 +215,43 @@ struct Sections {
 
 /// The table of contents: the sections, and every figure in its own order with where it is.
 fn toc(sections: &Sections, figures: &[Figure], places: &[Place], formulas: &[Formula]) -> String {
-    let mut h = String::from("<nav class=\"toc\"><h2>On this page</h2><ol>\n");
+    let mut h = format!("<nav class=\"toc\"><h2>{}</h2><ol>\n", t!("page-toc"));
     let item = |id: &str, title: &str| format!("<li><a href=\"#{id}\">{title}</a></li>\n");
     if sections.overview {
-        h.push_str(&item("overview", "The stage in pictures"));
+        h.push_str(&item("overview", &t!("page-overview")));
         if sections.look {
-            h.push_str(&item("look", "What to look at"));
+            h.push_str(&item("look", &t!("page-look")));
         }
     }
-    h.push_str(&item("steps", "The stage, step by step"));
-    h.push_str(&item("formulas", "Formulas and pictures"));
-    h.push_str("<li>The figures, where each one is<ol>\n");
+    h.push_str(&item("steps", &t!("page-steps")));
+    h.push_str(&item("formulas", &t!("page-formulas")));
+    let _ = writeln!(h, "<li>{}<ol>", t!("page-toc-figures"));
     for (k, fig) in figures.iter().enumerate() {
         let place = match places[k] {
-            Place::After(s) => format!("after ({})", formulas[s].tag),
-            Place::Overview => "at the top".to_string(),
-            Place::More => "under More pictures".to_string(),
+            Place::After(s) => t!("page-toc-after", tag = formulas[s].tag),
+            Place::Overview => t!("page-toc-top"),
+            Place::More => t!("page-toc-more"),
         };
         let _ = writeln!(
             h,
-            "<li><a href=\"#fig{n}\">Figure {n}. {}</a> <span class=\"where\">{place}</span></li>",
+            "<li><a href=\"#fig{n}\">{} {}</a> <span class=\"where\">{place}</span></li>",
+            t!("page-figure", number = k + 1),
             escape(&fig.title),
             n = k + 1
         );
     }
     h.push_str("</ol></li>\n");
     if sections.look && !sections.overview {
-        h.push_str(&item("look", "What to look at"));
+        h.push_str(&item("look", &t!("page-look")));
     }
-    h.push_str(&item("yourself", "Write it yourself"));
+    h.push_str(&item("yourself", &t!("page-yourself")));
     for (on, id, title) in [
-        (sections.numbers, "numbers", "Key numbers"),
-        (sections.blocks, "blocks", "Matrices and tables"),
-        (sections.more, "more", "More pictures"),
+        (sections.numbers, "numbers", "page-numbers"),
+        (sections.blocks, "blocks", "page-blocks"),
+        (sections.more, "more", "page-more"),
     ] {
         if on {
-            h.push_str(&item(id, title));
+            h.push_str(&item(id, &t!(title)));
         }
     }
     h.push_str("</ol></nav>\n");
@@ -259,7 +262,8 @@ fn toc(sections: &Sections, figures: &[Figure], places: &[Place], formulas: &[Fo
 fn formula_html(f: &Formula, tags: &[&str]) -> String {
     format!(
         "<section class=\"formula\" id=\"eq{tag}\"><div class=\"eq\"><span class=\"tag\"><a href=\"#eq{tag}\">({tag})</a></span>{math}</div>\n\
-         <p class=\"meaning\">{meaning}</p>\n<p class=\"plain\"><span class=\"label\">as text</span><code>{text}</code></p></section>\n",
+         <p class=\"meaning\">{meaning}</p>\n<p class=\"plain\"><span class=\"label\">{as_text}</span><code>{text}</code></p></section>\n",
+        as_text = t!("page-as-text"),
         tag = f.tag,
         math = math::formula_html(f.tex, f.text),
         meaning = linked(f.meaning, tags),
@@ -273,9 +277,9 @@ fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String
         crate::lesson::Picture::Gif(bytes) => gif_size(bytes),
     };
     let shows: Vec<String> = fig.tags.iter().map(|t| format!("<a href=\"#eq{t}\">({t})</a>")).collect();
-    let mut s = format!("<figure id=\"fig{k}\"><h3>Figure {k}. {}", escape(&fig.title));
+    let mut s = format!("<figure id=\"fig{k}\"><h3>{} {}", t!("page-figure", number = k), escape(&fig.title));
     if !shows.is_empty() {
-        let _ = write!(s, "<span class=\"shows\">shows {}</span>", shows.join(" "));
+        let _ = write!(s, "<span class=\"shows\">{} {}</span>", t!("page-shows"), shows.join(" "));
     }
     // Shown at its own size or, in a narrower window, scaled down smoothly; never enlarged
     // (a figure's labels are drawn at the size they read best).
@@ -287,12 +291,12 @@ fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String
     );
     let _ = write!(s, "<p>{}</p>", linked(&fig.caption, tags));
     for l in look {
-        let _ = write!(s, "<p class=\"look\"><b>Look:</b> {}</p>", linked(l, tags));
+        let _ = write!(s, "<p class=\"look\"><b>{}</b> {}</p>", t!("page-look-label"), linked(l, tags));
     }
     if !fig.numbers.is_empty() {
         s.push_str(&numbers_table(fig.numbers.iter().map(|n| (&n.name, &n.value))));
     }
-    let _ = write!(s, "<p class=\"full\"><a href=\"{file}\">{file}</a>, {w} × {h} pixels</p>");
+    let _ = write!(s, "<p class=\"full\"><a href=\"{file}\">{file}</a>, {}</p>", t!("page-pixels", width = w, height = h));
     s.push_str("</figcaption></figure>\n");
     s
 }

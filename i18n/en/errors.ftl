@@ -1,0 +1,28 @@
+# The library's errors (src/error.rs) and the command line's own (src/cli.rs, src/*_cmd.rs,
+# src/report/contents.rs). Placeholders hold paths, numbers and what the system said.
+error-prefix = error:
+error-read = cannot read { $path }: { $cause }
+error-write = cannot write { $path }: { $cause } (check that the folder exists and can be written, or choose another with --out)
+error-obj = { $path }{ $line }: { $what }
+error-image = { $path } is not a readable image: { $what }
+error-scene = { $path }: { $what }
+error-missing = { $path } has no { $what }; { $hint }
+error-budget = { $what } is over the memory budget of { $budget }; { $advice }
+error-time-limit = '{ $value }' is not a time limit; give seconds between 0 and 3600, e.g. --time-limit 30
+error-size = '{ $value }' is not WxH; write e.g. 640x480
+error-lesson-could-not-run = { $lesson } could not run
+error-coordinate = { $name } must be a whole number of pixels ({ $what }), not '{ $typed }'; e.g. `tutor trace 350 300 --shader phong`
+error-coordinate-column = a column, 0 at the left
+error-coordinate-row = a row, 0 at the top
+error-closeup-not-written = the close-up was not written
+error-image-not-written = the image was not written
+error-diff-read = cannot read { $path }: { $cause }; check the path
+error-diff-not-image = { $path } is not a readable image ({ $what }); tutor diff reads PNG and JPEG files
+error-diff-not-png = the heat map is a PNG: name it with .png, e.g. -o { $suggestion }
+error-diff-same-file = -o { $path } is one of the inputs; choose another name for the heat map
+error-diff-sizes = { $a } is { $aw }x{ $ah } but { $b } is { $bw }x{ $bh }; tutor diff compares images of the same size (render both with the same --size)
+error-claim-contents = the course's contents (from `tutor run all`)
+error-claim-page = { $other }'s page
+error-claim-contents-advice = `tutor run all` writes the course's contents there; choose another folder with --out
+error-claim-page-advice = { $id }'s page would overwrite it; give { $id } a folder of its own, e.g. --out { $suggestion }
+error-claim = { $page } is { $theirs }: { $what }

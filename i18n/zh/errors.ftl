@@ -1,0 +1,27 @@
+# 库的错误（src/error.rs）和命令行自己的错误。占位符是路径、数字和系统给出的原因。
+error-prefix = 错误：
+error-read = 无法读取 { $path }：{ $cause }
+error-write = 无法写入 { $path }：{ $cause }（请检查文件夹是否存在且可写，或用 --out 另选一个）
+error-obj = { $path }{ $line }：{ $what }
+error-image = { $path } 不是可读取的图片：{ $what }
+error-scene = { $path }：{ $what }
+error-missing = { $path } 没有{ $what }；{ $hint }
+error-budget = { $what } 超出了 { $budget } 的内存预算；{ $advice }
+error-time-limit = '{ $value }' 不是有效的时间限制；请给出 0 到 3600 之间的秒数，如 --time-limit 30
+error-size = '{ $value }' 不是 WxH 格式；请写成如 640x480
+error-lesson-could-not-run = { $lesson } 无法运行
+error-coordinate = { $name } 必须是整数个像素（{ $what }），而不是 '{ $typed }'；例如 `tutor trace 350 300 --shader phong`
+error-coordinate-column = 列，左端为 0
+error-coordinate-row = 行，顶端为 0
+error-closeup-not-written = 特写图没有写出
+error-image-not-written = 图片没有写出
+error-diff-read = 无法读取 { $path }：{ $cause }；请检查路径
+error-diff-not-image = { $path } 不是可读取的图片（{ $what }）；tutor diff 读取 PNG 和 JPEG 文件
+error-diff-not-png = 热力图是 PNG：请用 .png 命名，如 -o { $suggestion }
+error-diff-same-file = -o { $path } 是输入之一；请为热力图另取一个名字
+error-diff-sizes = { $a } 是 { $aw }x{ $ah }，而 { $b } 是 { $bw }x{ $bh }；tutor diff 只比较尺寸相同的图片（用同样的 --size 渲染两者）
+error-claim-contents = 课程目录（由 `tutor run all` 写出）
+error-claim-page = { $other } 的页面
+error-claim-contents-advice = `tutor run all` 会在那里写课程目录；请用 --out 另选一个文件夹
+error-claim-page-advice = { $id } 的页面会覆盖它；请给 { $id } 单独一个文件夹，如 --out { $suggestion }
+error-claim = { $page } 是{ $theirs }：{ $what }

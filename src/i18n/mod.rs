@@ -1,0 +1,236 @@
+//! The tutor in more than one language. Every string a learner reads lives in the message
+//! catalogue, `i18n/<lang>/*.ftl` (Project Fluent files, embedded at build time by `build.rs`),
+//! so adding a language is adding a folder of files. `i18n/README.md` tells how to add a message
+//! and how a lesson's strings move into the catalogue.
+//!
+//! The language is chosen once, before anything is printed ([`choose`]: `--lang`, then
+//! `TUTOR_LANG`, then the locale), and kept for the process like the C locale: [`set_current`]
+//! takes the first value, and [`current`] is English until then, so the library's own users and
+//! tests read English unless they ask. Functions with `_in` take the language explicitly.
+
+pub mod help;
+mod pick;
+
+use std::collections::BTreeSet;
+use std::sync::OnceLock;
+
+use fluent_bundle::concurrent::FluentBundle;
+use fluent_bundle::{FluentArgs, FluentResource};
+use fluent_syntax::ast;
+
+pub use pick::{choose, flag_in_args, from_args_and_env};
+
+include!(concat!(env!("OUT_DIR"), "/catalogue.rs"));
+
+/// A language of the catalogue, named by its folder in `i18n/` (`en`, `zh`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Lang(&'static str);
+
+impl Lang {
+    /// English, the language of the code's own texts and the fallback for a missing message.
+    pub const ENGLISH: Lang = Lang("en");
+
+    /// The folder name, which is also the value of `--lang` (`en`, `zh`).
+    pub fn code(self) -> &'static str {
+        self.0
+    }
+
+    /// Every language the catalogue has, in folder order.
+    pub fn all() -> Vec<Lang> {
+        catalogue().iter().map(|l| Lang(l.code)).collect()
+    }
+
+    /// The language whose code is `code` exactly.
+    pub fn from_code(code: &str) -> Option<Lang> {
+        catalogue().iter().find(|l| l.code == code).map(|l| Lang(l.code))
+    }
+
+    /// The language's BCP 47 tag for `<html lang>`: its message `lang-tag` (`zh-CN`).
+    pub fn html_tag(self) -> String {
+        text_in(self, "lang-tag", &[])
+    }
+}
+
+/// One language's messages.
+struct Language {
+    code: &'static str,
+    bundle: FluentBundle<FluentResource>,
+    /// The parsed files, kept for the catalogue's tests.
+    resources: Vec<(&'static str, FluentResource)>,
+}
+
+fn catalogue() -> &'static [Language] {
+    static CATALOGUE: OnceLock<Vec<Language>> = OnceLock::new();
+    CATALOGUE.get_or_init(|| {
+        let mut langs: Vec<Language> = Vec::new();
+        for &(code, file, text) in FILES {
+            if !langs.iter().any(|l| l.code == code) {
+                let id = code.parse().unwrap_or_default();
+                let mut bundle = FluentBundle::new_concurrent(vec![id]);
+                // Keep the text as written: no Unicode isolation marks around placeables.
+                bundle.set_use_isolating(false);
+                langs.push(Language { code, bundle, resources: Vec::new() });
+            }
+            let lang = langs.iter_mut().find(|l| l.code == code).expect("pushed above");
+            // A file with a syntax error still gives its good messages; tests/i18n.rs fails on it.
+            let resource = FluentResource::try_new(text.to_string()).unwrap_or_else(|(r, _)| r);
+            lang.resources.push((file, FluentResource::try_new(text.to_string()).unwrap_or_else(|(r, _)| r)));
+            let _ = lang.bundle.add_resource(resource);
+        }
+        langs
+    })
+}
+
+/// The environment variable that chooses the language when `--lang` is not given.
+pub const LANG_VAR: &str = "TUTOR_LANG";
+
+static CURRENT: OnceLock<Lang> = OnceLock::new();
+
+/// Sets the language of this process's texts; only the first call counts. Returns whether this
+/// call set it.
+pub fn set_current(lang: Lang) -> bool {
+    CURRENT.set(lang).is_ok()
+}
+
+/// The language chosen for this process, English until [`set_current`].
+pub fn current() -> Lang {
+    CURRENT.get().copied().unwrap_or(Lang::ENGLISH)
+}
+
+/// The message `key` in `lang` with its placeholders filled from `args` (name, value). A message
+/// `lang` lacks comes from English; one neither has is the key itself, so it shows, not panics.
+pub fn text_in(lang: Lang, key: &str, args: &[(&str, String)]) -> String {
+    let mut fluent_args = FluentArgs::new();
+    for (name, value) in args {
+        fluent_args.set(*name, value.clone());
+    }
+    for code in [lang.0, Lang::ENGLISH.0] {
+        let Some(l) = catalogue().iter().find(|l| l.code == code) else { continue };
+        if let Some(pattern) = l.bundle.get_message(key).and_then(|m| m.value()) {
+            let mut errors = Vec::new();
+            return l.bundle.format_pattern(pattern, Some(&fluent_args), &mut errors).into_owned();
+        }
+    }
+    key.to_string()
+}
+
+/// The message `key` in the [`current`] language; see [`text_in`].
+pub fn text(key: &str, args: &[(&str, String)]) -> String {
+    text_in(current(), key, args)
+}
+
+/// `t!("key")` or `t!("key", name = value, …)`: the message in the current language, each value
+/// turned into text with `to_string()` (so numbers keep the format the code gives them).
+#[macro_export]
+macro_rules! t {
+    ($key:expr) => { $crate::i18n::text($key, &[]) };
+    ($key:expr, $($name:ident = $value:expr),+ $(,)?) => {
+        $crate::i18n::text($key, &[$((stringify!($name), ($value).to_string())),+])
+    };
+}
+
+/// One message of the catalogue as written, for the catalogue's tests and the font script.
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// The file it is in (`cli.ftl`).
+    pub file: &'static str,
+    /// The message id (`error-read`).
+    pub id: String,
+    /// The names of its placeholders (`$path` → `path`).
+    pub placeholders: BTreeSet<String>,
+    /// Its literal text, every variant, without placeholders.
+    pub text: String,
+}
+
+/// Every message of `lang` (terms, `-name`, included with their dash).
+pub fn entries(lang: Lang) -> Vec<Entry> {
+    let Some(l) = catalogue().iter().find(|l| l.code == lang.0) else { return Vec::new() };
+    let mut out = Vec::new();
+    for (file, resource) in &l.resources {
+        for entry in resource.entries() {
+            let (id, pattern) = match entry {
+                ast::Entry::Message(m) => (m.id.name.to_string(), m.value.as_ref()),
+                ast::Entry::Term(t) => (format!("-{}", t.id.name), Some(&t.value)),
+                _ => continue,
+            };
+            let mut e = Entry { file, id, placeholders: BTreeSet::new(), text: String::new() };
+            if let Some(p) = pattern {
+                walk(p, &mut e);
+            }
+            out.push(e);
+        }
+    }
+    out
+}
+
+/// The syntax errors of each catalogue file, as "lang/file: error".
+pub fn syntax_errors() -> Vec<String> {
+    FILES
+        .iter()
+        .filter_map(|&(code, file, text)| {
+            FluentResource::try_new(text.to_string()).err().map(|(_, errs)| format!("{code}/{file}: {errs:?}"))
+        })
+        .collect()
+}
+
+fn walk(pattern: &ast::Pattern<&str>, e: &mut Entry) {
+    for element in &pattern.elements {
+        match element {
+            ast::PatternElement::TextElement { value } => e.text.push_str(value),
+            ast::PatternElement::Placeable { expression } => walk_expression(expression, e),
+        }
+    }
+}
+
+fn walk_expression(expression: &ast::Expression<&str>, e: &mut Entry) {
+    match expression {
+        ast::Expression::Select { selector, variants } => {
+            walk_inline(selector, e);
+            for v in variants {
+                walk(&v.value, e);
+                e.text.push('\n');
+            }
+        }
+        ast::Expression::Inline(inline) => walk_inline(inline, e),
+    }
+}
+
+fn walk_inline(inline: &ast::InlineExpression<&str>, e: &mut Entry) {
+    match inline {
+        ast::InlineExpression::StringLiteral { value } => e.text.push_str(value),
+        ast::InlineExpression::VariableReference { id } => {
+            e.placeholders.insert(id.name.to_string());
+        }
+        ast::InlineExpression::Placeable { expression } => walk_expression(expression, e),
+        _ => {}
+    }
+}
+
+/// `text` ready to stand before more text on a line: "error: " but "错误：" (a full-width
+/// colon has its space in it).
+pub fn lead(mut text: String) -> String {
+    if text.ends_with(|c: char| c.is_ascii()) {
+        text.push(' ');
+    }
+    text
+}
+
+/// The columns `c` takes in a terminal: two for the wide CJK characters, one for the others.
+fn columns(c: char) -> usize {
+    let wide = matches!(c as u32,
+        0x1100..=0x115F | 0x2E80..=0x303E | 0x3041..=0x33FF | 0x3400..=0x4DBF | 0x4E00..=0x9FFF
+        | 0xA000..=0xA4CF | 0xAC00..=0xD7A3 | 0xF900..=0xFAFF | 0xFE30..=0xFE4F | 0xFF00..=0xFF60
+        | 0xFFE0..=0xFFE6);
+    if wide { 2 } else { 1 }
+}
+
+/// `text` padded with spaces on the right to `width` terminal columns (as `{:<width$}` does
+/// for text of one column a character).
+pub fn pad(text: &str, width: usize) -> String {
+    format!("{text}{}", " ".repeat(width.saturating_sub(columns_of(text))))
+}
+
+/// The terminal columns `text` takes (see [`pad`]).
+pub fn columns_of(text: &str) -> usize {
+    text.chars().map(columns).sum()
+}
