@@ -1,52 +1,94 @@
 //! Text for labels. tiny-skia draws no text, so glyphs come from ab_glyph with DejaVu Sans
-//! (embedded by the `dejavu` crate), which has the Greek letters the lessons use (α, β, γ).
+//! (embedded by the `dejavu` crate), which has the Greek letters the lessons use (α, β, γ), and,
+//! for a character DejaVu lacks (Chinese), from a subset of Noto Sans CJK SC
+//! (`assets/fonts/NotoSansSC-tutor.otf`, made by `tools/make_cjk_font.py` from the catalogue's
+//! strings; OFL, `assets/fonts/OFL.txt`). Measuring and drawing lay a line out the same way.
 
 use std::sync::OnceLock;
 
-use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
+use ab_glyph::{Font, FontRef, Glyph, PxScale, ScaleFont};
 use tiny_skia::Pixmap;
 
-fn font() -> &'static FontRef<'static> {
-    static FONT: OnceLock<FontRef<'static>> = OnceLock::new();
-    FONT.get_or_init(|| {
-        FontRef::try_from_slice(dejavu::sans::regular()).expect("DejaVu Sans is a valid font")
+/// The subset of Noto Sans CJK SC that holds the catalogue's Chinese characters.
+const CJK_FONT: &[u8] = include_bytes!("../assets/fonts/NotoSansSC-tutor.otf");
+
+struct Fonts {
+    latin: FontRef<'static>,
+    cjk: Option<FontRef<'static>>,
+}
+
+fn fonts() -> &'static Fonts {
+    static FONTS: OnceLock<Fonts> = OnceLock::new();
+    FONTS.get_or_init(|| Fonts {
+        latin: FontRef::try_from_slice(dejavu::sans::regular()).expect("DejaVu Sans is a valid font"),
+        // A damaged subset draws Chinese as DejaVu's empty boxes rather than stopping the tutor;
+        // tests/i18n.rs fails on it.
+        cjk: FontRef::try_from_slice(CJK_FONT).ok(),
     })
+}
+
+/// The pixel scale that gives `font` the em size DejaVu has at `size` px (ab_glyph's scale is
+/// the font's ascent − descent, which differs between fonts).
+fn scale_for(font: &FontRef<'static>, size: f32) -> PxScale {
+    let latin = &fonts().latin;
+    if std::ptr::eq(font, latin) {
+        return PxScale::from(size);
+    }
+    let em = |f: &FontRef<'static>| f.height_unscaled() / f.units_per_em().unwrap_or(1000.0);
+    PxScale::from(size * em(font) / em(latin))
+}
+
+/// The font that draws `c`: DejaVu when it has the glyph, else the CJK subset when it does.
+fn font_for(c: char) -> &'static FontRef<'static> {
+    let f = fonts();
+    match &f.cjk {
+        Some(cjk) if f.latin.glyph_id(c).0 == 0 && cjk.glyph_id(c).0 != 0 => cjk,
+        _ => &f.latin,
+    }
+}
+
+/// Whether the label fonts have a glyph for `c` (DejaVu or the CJK subset).
+pub fn has_glyph(c: char) -> bool {
+    let f = fonts();
+    f.latin.glyph_id(c).0 != 0 || f.cjk.as_ref().is_some_and(|cjk| cjk.glyph_id(c).0 != 0)
+}
+
+/// One line laid out from (x, baseline): each glyph with its font, and the line's width.
+fn layout(text: &str, size: f32, x: f32, baseline: f32) -> (Vec<(&'static FontRef<'static>, Glyph)>, f32) {
+    let mut glyphs = Vec::new();
+    let mut caret = x;
+    let mut prev: Option<(&'static FontRef<'static>, ab_glyph::GlyphId)> = None;
+    for c in text.chars() {
+        let font = font_for(c);
+        let scale = scale_for(font, size);
+        let scaled = font.as_scaled(scale);
+        let id = scaled.glyph_id(c);
+        // Kerning pairs are within one font.
+        if let Some((_, p)) = prev.filter(|(f, _)| std::ptr::eq(*f, font)) {
+            caret += scaled.kern(p, id);
+        }
+        glyphs.push((font, id.with_scale_and_position(scale, ab_glyph::point(caret, baseline))));
+        caret += scaled.h_advance(id);
+        prev = Some((font, id));
+    }
+    (glyphs, caret - x)
 }
 
 /// The width and height in pixels of `text` at `size` px (one line).
 pub fn measure(text: &str, size: f32) -> (f32, f32) {
-    let scaled = font().as_scaled(PxScale::from(size));
-    let mut width = 0.0;
-    let mut prev = None;
-    for c in text.chars() {
-        let id = scaled.glyph_id(c);
-        if let Some(p) = prev {
-            width += scaled.kern(p, id);
-        }
-        width += scaled.h_advance(id);
-        prev = Some(id);
-    }
+    let scaled = fonts().latin.as_scaled(PxScale::from(size));
+    let (_, width) = layout(text, size, 0.0, 0.0);
     (width, scaled.ascent() - scaled.descent())
 }
 
 /// Draws one line of `text` with its top-left corner at (x, y) in pixmap pixels, in the
 /// colour `rgba` (alpha 255 for opaque), blending glyph coverage over what is there.
 pub fn draw_text(pixmap: &mut Pixmap, x: f32, y: f32, text: &str, size: f32, rgba: [u8; 4]) {
-    let scaled = font().as_scaled(PxScale::from(size));
+    let baseline = y + fonts().latin.as_scaled(PxScale::from(size)).ascent();
     let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
     let data = pixmap.data_mut();
-    let mut caret = x;
-    let baseline = y + scaled.ascent();
-    let mut prev = None;
-    for c in text.chars() {
-        let id = scaled.glyph_id(c);
-        if let Some(p) = prev {
-            caret += scaled.kern(p, id);
-        }
-        let glyph = id.with_scale_and_position(size, ab_glyph::point(caret, baseline));
-        caret += scaled.h_advance(id);
-        prev = Some(id);
-        let Some(outline) = font().outline_glyph(glyph) else { continue };
+    for (font, glyph) in layout(text, size, x, baseline).0 {
+        let Some(outline) = font.outline_glyph(glyph) else { continue };
         let bounds = outline.px_bounds();
         outline.draw(|gx, gy, coverage| {
             let px = bounds.min.x as i32 + gx as i32;

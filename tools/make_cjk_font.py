@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Makes assets/fonts/NotoSansSC-tutor.otf: the glyphs of Noto Sans CJK SC that the message
-catalogue's strings use (every character of i18n/*/*.ftl from U+2000 up, plus the ASCII and
+catalogue's strings and the glossary's terms use (every character of i18n/*/*.ftl and
+i18n/glossary.md from U+2000 up, plus the ASCII and
 Latin-1 letters so a label can be drawn in one font), and assets/fonts/OFL.txt, its licence.
 
 src/text.rs draws a character with DejaVu Sans when DejaVu has it and with this subset when not;
@@ -31,7 +32,7 @@ LICENCE = ROOT / "assets" / "fonts" / "OFL.txt"
 
 def catalogue_characters():
     chars = set(chr(c) for c in range(0x20, 0x7F)) | set(chr(c) for c in range(0xA0, 0x100))
-    for ftl in sorted((ROOT / "i18n").glob("*/*.ftl")):
+    for ftl in sorted((ROOT / "i18n").glob("*/*.ftl")) + [ROOT / "i18n" / "glossary.md"]:
         for line in ftl.read_text(encoding="utf-8").splitlines():
             # Comments are not shown to anyone.
             if not line.lstrip().startswith("#"):
