@@ -9,6 +9,7 @@ use crate::learner::{Functions, Mine};
 use crate::lesson::{Lesson, LessonRun, Number, RunContext, TextBlock};
 use crate::practice::{self, progress, Caught, Report, State, Verdict};
 use crate::runner::CompileFailure;
+use crate::t;
 
 /// Runs the exercise checks of `lesson` on the learner's functions, each within `limit`, and
 /// records the state.
@@ -32,25 +33,17 @@ fn record_state(lesson: &dyn Lesson, state: State) {
     let total = (lesson.exercise().checks)().len();
     let entry = progress::Entry { state, passed: 0, total };
     if let Err(e) = progress::record(lesson.id(), entry) {
-        eprintln!("note: could not record progress in {} ({e})", progress::path().display());
+        eprintln!("{}", t!("learn-progress-not-recorded", path = progress::path().display(), why = e));
     }
 }
 
 /// What `tutor check --mine` and `tutor hint` say of a lesson whose file does not compile.
 pub fn not_compiling_text(lesson: &dyn Lesson, failure: &CompileFailure) -> String {
     let file = crate::runner::learner_file(lesson.number());
-    let mut s = format!(
-        "{}  {} — your functions in {file}
-",
-        lesson.id(),
-        lesson.title()
-    );
-    let _ = writeln!(s, "  DOES NOT COMPILE  {}", failure.summary);
-    let _ = write!(
-        s,
-        "  0/{} checked — fix {file} first (the compiler's messages are above); the other lessons are not affected",
-        (lesson.exercise().checks)().len()
-    );
+    let mut s = format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
+    let _ = writeln!(s, "  {}  {}", t!("learn-not-compiling"), failure.summary);
+    let total = (lesson.exercise().checks)().len();
+    let _ = write!(s, "  {}", t!("learn-not-compiling-total", total = total, file = file));
     s
 }
 
@@ -60,29 +53,22 @@ fn record(lesson: &dyn Lesson, report: &Report) {
     let entry =
         progress::Entry { state: report.state(), passed: report.passed(), total: report.results.len() };
     if let Err(e) = progress::record(lesson.id(), entry) {
-        eprintln!(
-            "note: could not record progress in {} ({e}); set TUTOR_STATE to a file that can be written, or `tutor list` will not show this check",
-            progress::path().display()
-        );
+        eprintln!("{}", t!("learn-progress-not-recorded-advice", path = progress::path().display(), why = e));
     }
 }
 
 /// The text `tutor check LESSON --mine` prints for one lesson.
 pub fn check_text(lesson: &dyn Lesson, report: &Report) -> String {
     let file = crate::runner::learner_file(lesson.number());
-    let mut s = format!("{}  {} — your functions in {file}\n", lesson.id(), lesson.title());
+    let mut s = format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
     s.push_str(&report.text());
-    let _ = write!(s, "  {}/{} passed", report.passed(), report.results.len());
-    match report.state() {
-        State::Passing => s.push_str(" — every check passes. Well done."),
-        State::NotStarted => {
-            let _ =
-                write!(s, " — not written yet: open {file} (`tutor hint {}` says how to start)", lesson.id());
-        }
-        State::Failing | State::NotCompiling => {
-            let _ = write!(s, " — `tutor hint {}` explains the first failure", lesson.id());
-        }
-    }
+    let _ = write!(s, "  {}", t!("learn-passed", passed = report.passed(), total = report.results.len()));
+    let next = match report.state() {
+        State::Passing => t!("learn-all-pass"),
+        State::NotStarted => t!("learn-not-written", file = file, id = lesson.id()),
+        State::Failing | State::NotCompiling => t!("learn-first-failure", id = lesson.id()),
+    };
+    let _ = write!(s, " {next}");
     s
 }
 
@@ -94,53 +80,38 @@ pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> 
     let mut s =
         format!("{}  {} — {}\n\n", lesson.id(), lesson.title(), crate::runner::learner_file(lesson.number()));
     let tasks = |s: &mut String| {
-        s.push_str("The functions to write:\n");
+        let _ = writeln!(s, "{}", t!("hint-tasks"));
         for t in ex.tasks {
             let _ = writeln!(s, "  {}: {}", t.function, t.what);
         }
     };
     match report.first_failure() {
         None => {
-            let _ = writeln!(
-                s,
-                "All {} checks pass with your functions. `tutor run {} --mine` draws the lesson's picture with them \
-                 beside the reference's.",
-                report.results.len(),
-                lesson.id()
-            );
+            let _ = writeln!(s, "{}", t!("hint-all-pass", total = report.results.len(), id = lesson.id()));
         }
         Some((_, Verdict::Stopped(caught @ Caught::NotWritten { .. }))) => {
             let _ = writeln!(s, "{}\n", caught.message());
             tasks(&mut s);
-            let _ = writeln!(s, "\nHow to start: {}", crate::report::wrap(ex.start, 92));
+            let _ = writeln!(s, "\n{}", t!("hint-start", text = crate::report::wrap(ex.start, 92)));
         }
         Some((check, Verdict::Stopped(caught @ Caught::TimedOut { .. }))) => {
-            let _ = writeln!(s, "{} stopped: {}", check.name, caught.message());
-            let _ = writeln!(
-                s,
-                "A function that does not return is stuck in a loop: a `while` whose condition never changes, a \
-                 `loop` without a `break`, a counter that runs the wrong way. What the check does: {}",
-                check.about
-            );
+            let _ = writeln!(s, "{}", t!("hint-stopped", check = check.name, why = caught.message()));
+            let _ = writeln!(s, "{}", t!("hint-stuck", about = check.about));
         }
         Some((check, Verdict::Stopped(caught))) => {
-            let _ = writeln!(s, "{} stopped: {}", check.name, caught.message());
-            let _ = writeln!(
-                s,
-                "A panic is a bug in your function: an index out of range, an unwrap of None, a division of \
-                 integers by zero. The line above says where. What the check does: {}",
-                check.about
-            );
+            let _ = writeln!(s, "{}", t!("hint-stopped", check = check.name, why = caught.message()));
+            let _ = writeln!(s, "{}", t!("hint-panic", about = check.about));
         }
         Some((check, Verdict::Ran(o))) => {
-            let _ = writeln!(s, "{} fails: {}", check.name, check.about);
-            let _ = writeln!(s, "  input:    {}", o.input);
-            let _ = writeln!(s, "  expected: {}", o.expected);
-            let _ = writeln!(s, "  actual:   {}", o.actual);
-            let _ = writeln!(s, "\nHint: {}", crate::report::wrap(&o.hint, 92));
+            let _ = writeln!(s, "{}", t!("hint-fails", check = check.name, about = check.about));
+            let label = |key: &str| crate::i18n::pad(&t!(key), 10);
+            let _ = writeln!(s, "  {}{}", label("check-input"), o.input);
+            let _ = writeln!(s, "  {}{}", label("check-expected"), o.expected);
+            let _ = writeln!(s, "  {}{}", label("check-actual"), o.actual);
+            let _ = writeln!(s, "\n{}", t!("hint-hint", text = crate::report::wrap(&o.hint, 92)));
         }
     }
-    let _ = write!(s, "\n{}/{} checks pass.", report.passed(), report.results.len());
+    let _ = write!(s, "\n{}", t!("hint-total", passed = report.passed(), total = report.results.len()));
     s
 }
 

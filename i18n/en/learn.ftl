@@ -1,0 +1,19 @@
+# What `tutor check --mine` and `tutor hint` say of the learner's functions (src/learn_cmd.rs).
+learn-progress-not-recorded = note: could not record progress in { $path } ({ $why })
+learn-progress-not-recorded-advice = note: could not record progress in { $path } ({ $why }); set TUTOR_STATE to a file that can be written, or `tutor list` will not show this check
+learn-your-functions = your functions in { $file }
+learn-not-compiling = DOES NOT COMPILE
+learn-not-compiling-total = 0/{ $total } checked — fix { $file } first (the compiler's messages are above); the other lessons are not affected
+learn-passed = { $passed }/{ $total } passed
+learn-all-pass = — every check passes. Well done.
+learn-not-written = — not written yet: open { $file } (`tutor hint { $id }` says how to start)
+learn-first-failure = — `tutor hint { $id }` explains the first failure
+hint-tasks = The functions to write:
+hint-all-pass = All { $total } checks pass with your functions. `tutor run { $id } --mine` draws the lesson's picture with them beside the reference's.
+hint-start = How to start: { $text }
+hint-stopped = { $check } stopped: { $why }
+hint-stuck = A function that does not return is stuck in a loop: a `while` whose condition never changes, a `loop` without a `break`, a counter that runs the wrong way. What the check does: { $about }
+hint-panic = A panic is a bug in your function: an index out of range, an unwrap of None, a division of integers by zero. The line above says where. What the check does: { $about }
+hint-fails = { $check } fails: { $about }
+hint-hint = Hint: { $text }
+hint-total = { $passed }/{ $total } checks pass.

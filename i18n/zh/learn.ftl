@@ -1,0 +1,19 @@
+# `tutor check --mine` 和 `tutor hint` 对学习者的函数说的话（src/learn_cmd.rs）。
+learn-progress-not-recorded = 注意：无法把进度记录到 { $path }（{ $why }）
+learn-progress-not-recorded-advice = 注意：无法把进度记录到 { $path }（{ $why }）；请把 TUTOR_STATE 设为一个可写的文件，否则 `tutor list` 不会显示这次检查
+learn-your-functions = 你在 { $file } 中的函数
+learn-not-compiling = 无法编译
+learn-not-compiling-total = 0/{ $total } 项已检查 —— 请先修好 { $file }（编译器的消息在上面）；其他课不受影响
+learn-passed = { $passed }/{ $total } 项通过
+learn-all-pass = —— 每项检查都通过了。干得好。
+learn-not-written = —— 还没有写：打开 { $file }（`tutor hint { $id }` 告诉你如何开始）
+learn-first-failure = —— `tutor hint { $id }` 解释第一个失败
+hint-tasks = 要写的函数：
+hint-all-pass = 用你的函数，全部 { $total } 项检查都通过了。`tutor run { $id } --mine` 用它们画出本课的图，放在参考实现的旁边。
+hint-start = 如何开始：{ $text }
+hint-stopped = { $check } 被停止：{ $why }
+hint-stuck = 不返回的函数卡在了循环里：条件永远不变的 `while`、没有 `break` 的 `loop`、朝错误方向走的计数器。这项检查做的是：{ $about }
+hint-panic = panic 是你函数里的 bug：索引越界、对 None 调用 unwrap、整数除以零。上面一行说明了位置。这项检查做的是：{ $about }
+hint-fails = { $check } 未通过：{ $about }
+hint-hint = 提示：{ $text }
+hint-total = { $passed }/{ $total } 项检查通过。
