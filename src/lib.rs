@@ -26,6 +26,7 @@ pub mod framebuffer;
 #[cfg(feature = "native")]
 pub mod fuzz_checks;
 pub mod games101;
+pub mod i18n;
 #[cfg(feature = "native")]
 pub mod learn_cmd;
 #[cfg(feature = "native")]
