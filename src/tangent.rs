@@ -81,7 +81,7 @@ pub fn height_seen<S: Stages + ?Sized>(
 }
 
 /// (6.2) The course's height differences `(dU, dV)` at `uv`: one texel further along u and
-/// along v (a step of 1/w and 1/h in uv, not 1), minus the height here, scaled by kh·kn.
+/// along v (a step of 1/W and 1/H in uv, not 1), minus the height here, scaled by kh·kn.
 #[inline]
 pub fn height_differences(map: &Texture, uv: Vec2, kh: f32, kn: f32) -> (f32, f32) {
     height_differences_with(&Reference, map, uv, kh, kn)
@@ -100,7 +100,7 @@ pub fn height_differences_with<S: Stages + ?Sized>(
 }
 
 /// [`height_differences_with`] with the scales `(kh, kn)`, telling `seen` each of its three
-/// reads in turn — h(u, v), h(u + 1/w, v), h(u, v + 1/h) — and the height of each.
+/// reads in turn — h(u, v), h(u + 1/W, v), h(u, v + 1/H) — and the height of each.
 #[inline]
 pub fn height_differences_seen<S: Stages + ?Sized>(
     stages: &S,
@@ -113,7 +113,7 @@ pub fn height_differences_seen<S: Stages + ?Sized>(
     let h0 = height_seen(stages, map, uv, &mut seen);
     let h_u = height_seen(stages, map, uv + Vec2::new(1.0 / w, 0.0), &mut seen);
     let h_v = height_seen(stages, map, uv + Vec2::new(0.0, 1.0 / h), &mut seen);
-    // (6.2) dU = kh·kn·(h(u + 1/w, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/h) − h(u, v))
+    // (6.2) dU = kh·kn·(h(u + 1/W, v) − h(u, v)), dV = kh·kn·(h(u, v + 1/H) − h(u, v))
     let d_u = kh * kn * (h_u - h0);
     let d_v = kh * kn * (h_v - h0);
     (d_u, d_v)

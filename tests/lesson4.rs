@@ -41,6 +41,11 @@ fn the_course_adds_the_ambient_once_per_light() {
 }
 
 #[test]
+fn gouraud_loses_the_highlight_between_the_vertices() {
+    common::assert_checkpoint("lesson4", "gouraud_loses_the_highlight_between_the_vertices");
+}
+
+#[test]
 fn rendered_sphere_matches_the_formulas_on_the_true_sphere() {
     common::assert_checkpoint("lesson4", "rendered_sphere_matches_the_formulas_on_the_true_sphere");
 }
@@ -53,15 +58,21 @@ fn every_checkpoint_has_a_test() {
 #[test]
 fn every_formula_converts_to_mathml_and_is_tagged_in_the_shading_code() {
     let lesson = tutor::lessons::find("lesson4").unwrap();
-    // The terms are the stages' reference bodies; the half vector is in the shading code.
-    let shading = [include_str!("../src/shading.rs"), include_str!("../src/stages.rs")].join("\n");
+    // The terms are the stages' reference bodies; the half vector is in the shading code; the
+    // frequencies are the lesson's.
+    let shading = [
+        include_str!("../src/shading.rs"),
+        include_str!("../src/stages.rs"),
+        include_str!("../lessons/lesson4_blinn_phong/frequencies.rs"),
+    ]
+    .join("\n");
     for f in lesson.explanation().formulas {
         let m = latex2mathml::latex_to_mathml(f.tex, latex2mathml::DisplayStyle::Block)
             .unwrap_or_else(|e| panic!("({}) {} does not convert: {e}", f.tag, f.tex));
         assert!(!m.contains('\\'), "({}) left a raw LaTeX command in the MathML: {m}", f.tag);
         assert!(
             shading.contains(&format!("// ({})", f.tag)),
-            "({}) has no `// ({})` line in src/shading.rs or src/stages.rs",
+            "({}) has no `// ({})` line in src/shading.rs, src/stages.rs or the lesson's frequencies.rs",
             f.tag,
             f.tag
         );

@@ -50,6 +50,12 @@ pub fn all() -> Vec<Checkpoint> {
             check: the_course_adds_the_ambient_once_per_light,
         },
         Checkpoint {
+            name: "gouraud_loses_the_highlight_between_the_vertices",
+            about: "on a 22.5°-spaced sphere Phong shading peaks at ks·I/r², Gouraud only at its brightest vertex, \
+                    flat once per facet",
+            check: super::frequencies::gouraud_loses_the_highlight_between_the_vertices,
+        },
+        Checkpoint {
             name: "rendered_sphere_matches_the_formulas_on_the_true_sphere",
             about:
                 "the shaded sphere mesh agrees with Blinn-Phong on the exact sphere under each pixel centre",

@@ -78,7 +78,8 @@ impl Range {
     pub fn text(&self) -> String {
         let show = |v: f32| {
             if v.is_infinite() {
-                if v > 0.0 { "∞" } else { "−∞" }.to_string()
+                // An f32 overflow, not a value: say so rather than print ∞.
+                if v > 0.0 { "> 3.4·10³⁸ (f32 overflow)" } else { "< −3.4·10³⁸ (f32 overflow)" }.to_string()
             } else {
                 format_number(v)
             }

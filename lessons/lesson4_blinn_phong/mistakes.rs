@@ -238,7 +238,7 @@ pub fn diagnose(
 /// Figure (f): the sum as it is, and as five common mistakes make it.
 pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -> crate::lesson::Figure {
     use super::figures::Values;
-    use crate::figure::{panels, Panel};
+    use crate::figure::{format_number, panels, Panel};
     use crate::lesson::{Figure, Number, Picture};
 
     let wrong = |mistake: Mistake, s: super::scene::Surface| -> Vec3 {
@@ -258,21 +258,30 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     let correct = Values::of(g, |s| scene.shade(s));
     let mut list = vec![Panel::rgb(&correct.image(1.0), "correct: (4.1)–(4.4) as written")];
     let mut numbers = Vec::new();
-    let mut add = |label: &str, values: Values| {
+    // h = l + v: (n·(l + v))^150 passes f32's largest value, 3.4·10³⁸, so the render holds +∞
+    // there; its panel says how large the value is, computed in f64.
+    let (peak, power) = unnormalized_half_peak(scene, g);
+    let overflowed =
+        g.pixels().filter(|&(_, _, s)| !wrong(Mistake::UnnormalizedHalf, s).x.is_finite()).count();
+    let mut add = |label: &str, values: Values, max_in_f64: Option<f64>| {
         let (r, n) = (values.range(), values.changed_from(&correct));
-        list.push(Panel::rgb(&values.image(1.0), format!("{label}: {}", r.text())));
-        numbers.push(Number::new(
-            format!("{label}: red min … max; pixels changed"),
-            format!("{}; {n}", r.text()),
-        ));
+        let range = match max_in_f64 {
+            Some(max) => format!("{} … {}", format_number(r.min), scientific(max)),
+            None => r.text(),
+        };
+        list.push(Panel::rgb(&values.image(1.0), format!("{label}: {range}")));
+        numbers.push(Number::new(format!("{label}: red min … max; pixels changed"), format!("{range}; {n}")));
         n
     };
     for mistake in [Mistake::NoClamp, Mistake::OverR, Mistake::UnnormalizedHalf, Mistake::PhongReflect] {
-        add(mistake.label(), Values::of(g, |s| wrong(mistake, s)));
+        let max = (mistake == Mistake::UnnormalizedHalf).then_some(peak);
+        add(mistake.label(), Values::of(g, |s| wrong(mistake, s)), max);
     }
-    let n = add("n not re-normalized", Values::of(g, not_renormalized));
+    let n = add("n not re-normalized", Values::of(g, not_renormalized), None);
     let shortest = g.pixels().map(|(_, _, s)| s.n_interpolated.length()).fold(f32::INFINITY, f32::min);
     numbers.push(Number::new("shortest interpolated normal", format!("{shortest:.5}")));
+    numbers.push(Number::new("h = l + v: largest (n·h)^p, in f64", scientific(power)));
+    numbers.push(Number::new("h = l + v: pixels where (n·h)^p passes f32's largest value 3.4·10³⁸", overflowed));
     Figure {
         file: "lesson4_mistakes.png".into(),
         title: "What the common mistakes look like".into(),
@@ -281,15 +290,70 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
              the red channel's min … max before clamping. Without max(0, ·) a light behind the surface subtracts \
              light: the side facing away from one light goes darker than the ambient, and values go negative. \
              Dividing by r instead of r² makes the light r times too strong (r ≈ 29 and 39 here), so nearly all is white. An \
-             unnormalized h = l + v has a length near 2, so (n·h)^150 explodes into a white disc. Phong's reflect \
+             unnormalized h = l + v has a length near 2, so (n·h)^150 explodes into a white disc: (n·h)^150 reaches {}, past \
+             f32's largest value 3.4·10³⁸, on {overflowed} pixels, where a float render holds +∞ (the panel's \
+             maximum, {}, is the sum computed in f64). Phong's reflect \
              vector with the same p gives a smaller highlight: the angle between r and v is about twice the angle \
              between n and h. Shading with the interpolated normal without re-normalizing it (shortest {shortest:.4}) \
              dims the highlight between vertices ({n} pixels change). The checkpoints' hints name these mistakes \
              when your numbers reproduce one.",
+            scientific(power),
+            scientific(peak),
             n = n
         ),
         tags: vec!["4.2", "4.3", "4.4"],
         numbers,
         picture: Picture::Png(panels(&list, 3)),
     }
+}
+
+/// The largest red value of the sum with h = l + v not normalized, over the pixels of `g`,
+/// and the largest power (n·(l + v))^p on the way, both computed in f64: in f32 the power
+/// overflows to +∞.
+fn unnormalized_half_peak(scene: &super::scene::Scene, g: &super::scene::GBuffer) -> (f64, f64) {
+    let mut power = 0.0f64;
+    let c = &scene.course;
+    let m = &c.material;
+    let d = |v: Vec3| v.as_dvec3();
+    let peak = g
+        .pixels()
+        .map(|(_, _, s)| {
+            let (p, n) = (d(s.p), d(s.n));
+            let v = (d(c.eye) - p).normalize();
+            c.lights
+                .iter()
+                .map(|light| {
+                    let to_light = d(light.position) - p;
+                    let r2 = to_light.length_squared();
+                    let l = to_light / r2.sqrt();
+                    let falloff = light.intensity.x as f64 / r2;
+                    let h = l + v;
+                    let lobe = n.dot(h).max(0.0).powf(m.p as f64);
+                    power = power.max(lobe);
+                    m.ka.x as f64 * c.ambient.x as f64
+                        + m.kd.x as f64 * falloff * n.dot(l).max(0.0)
+                        + m.ks.x as f64 * falloff * lobe
+                })
+                .sum::<f64>()
+        })
+        .fold(0.0, f64::max);
+    (peak, power)
+}
+
+/// `1.2·10⁴⁴`: a large number in scientific notation with a superscript exponent.
+pub fn scientific(x: f64) -> String {
+    if x.abs() < 1e5 {
+        return format!("{x:.3}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    let mantissa = x / 10f64.powi(e);
+    let sup: String = e
+        .to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d.to_digit(10).unwrap_or(0) as usize],
+        })
+        .collect();
+    format!("{mantissa:.1}·10{sup}")
 }

@@ -6,11 +6,13 @@
 //! - `scene.rs`: the course's lights and constants, the render, the side view, the probe.
 //! - `figures.rs`: the terms, the probe's vectors, the exponents.
 //! - `plots.rs`: the lobe (n·h)^p against the angle, the 1/r² falloff on a plane.
+//! - `frequencies.rs`: flat, Gouraud and Phong shading on a coarse sphere.
 //! - `mistakes.rs`: wrong versions of the terms, for the mistakes figure and the hints.
 //! - `checks.rs`: the checkpoints.
 
 mod checks;
 mod figures;
+pub mod frequencies;
 mod mistakes;
 mod plots;
 pub mod practice;
@@ -65,6 +67,28 @@ const FORMULAS: &[Formula] = &[
         meaning: "The half vector, halfway between the unit directions to the light and to the eye: n = h exactly \
                   when the surface would mirror the light into the eye.",
     },
+    Formula {
+        tag: "4.5",
+        text: "flat: c_triangle = L(p_centroid, n_face), n_face = normalize((p1 − p0) × (p2 − p0)), every pixel of the triangle",
+        tex: r"c_{\triangle} = L(\mathbf{p}_{\text{centroid}}, \mathbf{n}_{\text{face}}),\quad \mathbf{n}_{\text{face}} = \frac{(\mathbf{p}_1 - \mathbf{p}_0) \times (\mathbf{p}_2 - \mathbf{p}_0)}{\| (\mathbf{p}_1 - \mathbf{p}_0) \times (\mathbf{p}_2 - \mathbf{p}_0) \|}",
+        meaning: "Flat shading evaluates the light L = La + Ld + Ls once per triangle, with the normal of its plane: \
+                  every facet shows one colour.",
+    },
+    Formula {
+        tag: "4.6",
+        text: "Gouraud: ci = L(pi, ni) at each vertex, c = α·c0 + β·c1 + γ·c2 at the pixel",
+        tex: r"c_i = L(\mathbf{p}_i, \mathbf{n}_i),\quad c = \alpha\, c_0 + \beta\, c_1 + \gamma\, c_2",
+        meaning: "Gouraud shading evaluates L at the vertices, with the vertex normals, and interpolates the colours: \
+                  the colour inside a triangle never exceeds its brightest vertex, so a highlight smaller than the \
+                  triangles is lost.",
+    },
+    Formula {
+        tag: "4.7",
+        text: "Phong: n = normalize(α·n0 + β·n1 + γ·n2), c = L(p, n) at every pixel",
+        tex: r"\mathbf{n} = \frac{\alpha\, \mathbf{n}_0 + \beta\, \mathbf{n}_1 + \gamma\, \mathbf{n}_2}{\| \alpha\, \mathbf{n}_0 + \beta\, \mathbf{n}_1 + \gamma\, \mathbf{n}_2 \|},\quad c = L(\mathbf{p}, \mathbf{n})",
+        meaning: "Phong shading (not the Phong reflection model) interpolates the normal, re-normalizes it and \
+                  evaluates L at every pixel: what the course's fragment shader and the rest of this lesson do.",
+    },
 ];
 
 const EXPLANATION: Explanation = Explanation {
@@ -90,6 +114,9 @@ const EXPLANATION: Explanation = Explanation {
         "(4.4) h = normalize(l + v), then (4.3) Ls = ks·(I/r²)·max(0, n·h)^p.",
         "Add La + Ld + Ls over the lights (the course adds La inside the loop, once per light), scale by 255 and \
          clamp.",
+        "Where to evaluate it: once per triangle (flat, (4.5)), once per vertex with the colours interpolated \
+         (Gouraud, (4.6)), or once per pixel with the normal interpolated (Phong shading, (4.7)) — the last is what \
+         the course's fragment shader does.",
         "Note: (4.3) has no n·l > 0 factor. With the eye in front and a light just behind the horizon, h can \
          still face out: for l = (0.6, 0, −0.8) and v = (0, 0, 1), n·h = 0.32, a factor 10⁻⁵ for p = 10 and \
          10⁻⁷⁵ for p = 150. Many renderers multiply Ls by (n·l > 0); the course does not.",
@@ -103,6 +130,9 @@ const EXPLANATION: Explanation = Explanation {
         "Exponents: the peak stays ks·I/r² for every p; only the size of the highlight changes, with θ½ = \
          acos(0.5^(1/p)) (21° for p = 10, 5.5° for p = 150).",
         "Falloff: on the plane the measured falloff lies on I/r², a quarter at twice the distance, not on I/r.",
+        "Frequencies: flat shading shows the facets; Gouraud is smooth but its highlight is only as bright as the \
+         brightest vertex, so on the coarse sphere it is dim or gone; Phong shading finds the full peak ks·I/r² \
+         between the vertices.",
         "Mistakes: no max(0, ·) darkens below the ambient; I/r and an unnormalized h wash out to white; Phong's \
          reflect vector with the same p makes a smaller highlight.",
     ],
@@ -152,6 +182,7 @@ impl Lesson for BlinnPhong {
             terms_figure,
             figures::probe_figure(&scene, &g, &probe),
             figures::exponents_figure(&scene, &g),
+            frequencies::frequencies_figure(size),
             plots::lobe_figure(size),
             plots::falloff_figure(&plane, size),
             mistakes::mistakes_figure(&scene, &g),

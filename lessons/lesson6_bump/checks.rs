@@ -149,12 +149,12 @@ fn known_slope_gives_a_known_normal() -> Outcome {
     let want_v = Vec3::new(0.0, -step, 1.0).normalize();
     let wrong_step = COURSE.kh * COURSE.kn * (height(&ramp_u, s_u.uv + Vec2::X) - height(&ramp_u, s_u.uv));
     let hint = format!(
-        "dU = kh·kn·(h(u + 1/w, v) − h(u, v)) = 0.02·2√3 = {step:.5}; stepping by 1 instead of 1/w, h(u + 1, v) clamps to the last column and gives dU = {wrong_step:.3}. ln = (−dU, −dV, 1): the normal leans away from the uphill side, so with t = +x, b = +y it is (−{step:.4}, 0, 1) normalized (without normalizing, n'.z stays 1)"
+        "dU = kh·kn·(h(u + 1/W, v) − h(u, v)) = 0.02·2√3 = {step:.5}; stepping by 1 instead of 1/W, h(u + 1, v) clamps to the last column and gives dU = {wrong_step:.3}. ln = (−dU, −dV, 1): the normal leans away from the uphill side, so with t = +x, b = +y it is (−{step:.4}, 0, 1) normalized (without normalizing, n'.z stays 1)"
     );
     Outcome::all([
         Outcome::close("u ramp: dU at texel 10", d_u as f64, step as f64, 1e-4, hint.clone()),
         Outcome::close("u ramp: dV (rows are equal)", d_v_flat as f64, 0.0, 1e-6, hint.clone()),
-        Outcome::close("v ramp: dV at row 43 (v grows upward)", d_v as f64, step as f64, 1e-4, "v runs bottom to top, so h(u, v + 1/h) is the texel one row UP (row − 1); a negative dV means the rows were read top-down"),
+        Outcome::close("v ramp: dV at row 43 (v grows upward)", d_v as f64, step as f64, 1e-4, "v runs bottom to top, so h(u, v + 1/H) is the texel one row UP (row − 1); a negative dV means the rows were read top-down"),
         Outcome::close("v ramp: dU (columns are equal)", d_u_flat as f64, 0.0, 1e-6, hint.clone()),
         Outcome::close(format!("u ramp: n'.x, n' = {}", v3(n_u)), n_u.x as f64, want_u.x as f64, 1e-5, hint.clone()),
         Outcome::close(format!("u ramp: n'.z, n' = {}", v3(n_u)), n_u.z as f64, want_u.z as f64, 1e-5, hint.clone()),

@@ -160,53 +160,26 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
     o.text_size = 15.0;
     // Each label beside its own square: h(u, v) to the left, the step along u below-right,
     // the step along v above-right.
-    o.label(
-        centre(i, j) - Vec2::new(0.5, 0.0),
-        &format!("h(u, v) = {}", format_number(h0)),
-        Anchor::AboveLeft,
-    );
-    o.label(
-        centre(iu, ju) + Vec2::new(0.5, -0.5),
-        &format!("h(u + 1/w, v) = {}", format_number(h_u)),
-        Anchor::BelowRight,
-    );
-    o.label(
-        centre(iv, jv) + Vec2::new(0.5, 0.5),
-        &format!("h(u, v + 1/h) = {}", format_number(h_v)),
-        Anchor::AboveRight,
-    );
+    o.label(centre(i, j) - Vec2::new(0.5, 0.0), &format!("h(u, v) = {h0:.3}"), Anchor::AboveLeft);
+    o.label(centre(iu, ju) + Vec2::new(0.5, -0.5), &format!("h(u + 1/W, v) = {h_u:.3}"), Anchor::BelowRight);
+    o.label(centre(iv, jv) + Vec2::new(0.5, 0.5), &format!("h(u, v + 1/H) = {h_v:.3}"), Anchor::AboveRight);
     let (d_u, d_v) = probe.slopes(map);
     let (cw, ch) = o.size();
     let lines = [
-        format!(
-            "dU = {}·({} − {}) = {:.3}",
-            format_number(COURSE.kh * COURSE.kn),
-            format_number(h_u),
-            format_number(h0),
-            d_u
-        ),
-        format!(
-            "dV = {}·({} − {}) = {:.3}",
-            format_number(COURSE.kh * COURSE.kn),
-            format_number(h_v),
-            format_number(h0),
-            d_v
-        ),
+        format!("dU = {}·({h_u:.3} − {h0:.3}) = {d_u:.4}", format_number(COURSE.kh * COURSE.kn)),
+        format!("dV = {}·({h_v:.3} − {h0:.3}) = {d_v:.4}", format_number(COURSE.kh * COURSE.kn)),
     ];
     let _ = cw;
     o.text_box(6.0, 6.0, "one square = one texel; u →, v ↑", [255, 255, 255, 255]);
     o.text_box(6.0, ch as f32 - 52.0, &lines[0], [255, 255, 255, 255]);
     o.text_box(6.0, ch as f32 - 26.0, &lines[1], [255, 255, 255, 255]);
     let caption = format!(
-        "The texels around the probe's uv ({:.4}, {:.4}), each a square (map {}×{}). (6.2) steps one texel: u + 1/w is the next texel to the right (red), v + 1/h the next one up (green; v grows upward, image rows downward). Stepping by 1 instead of 1/w would clamp u to the map's edge and read a texel far away.",
+        "The texels around the probe's uv ({:.4}, {:.4}), each a square (map {}×{}). (6.2) steps one texel: u + 1/W is the next texel to the right (red), v + 1/H the next one up (green; v grows upward, image rows downward), W × H the map's size. The heights are written to three decimals, so 0.02 times their difference is the dU and dV written below it. Stepping by 1 instead of 1/W would clamp u to the map's edge and read a texel far away.",
         probe.uv.x, probe.uv.y, map.width, map.height
     );
     let numbers = vec![
         Number::new("texel of (u, v)", format!("column {i}, row {j}")),
-        Number::new(
-            "h(u, v), h(u + 1/w, v), h(u, v + 1/h)",
-            format!("{}, {}, {}", format_number(h0), format_number(h_u), format_number(h_v)),
-        ),
+        Number::new("h(u, v), h(u + 1/W, v), h(u, v + 1/H)", format!("{h0:.3}, {h_u:.3}, {h_v:.3}")),
         Number::new("dU, dV", format!("{d_u:.4}, {d_v:.4}")),
     ];
     Figure::png(
@@ -269,7 +242,7 @@ pub fn shading_figure(samples: &Samples, map: &Texture, texture: Option<&Texture
     ];
     let kd = if texture.is_some() { "kd from --texture" } else { "kd = the course's (148, 121, 92)/255" };
     let caption = format!(
-        "Blinn-Phong (lesson 4) with the course's material and two lights at its positions, taken in view space with the eye at the view-space origin; {kd}. Only the normal changes between the panels — the surface does not move (that is lesson 7) — so the outline stays smooth. Compare how the brick edges catch the light: in the uv frame an edge facing up-left is lit from the upper lights; the course's frame turns each tilt by about 90° and loses it on its collapse bands."
+        "Blinn-Phong (lesson 4) with the course's material and two lights at its positions, and its eye (0, 0, 10), all used as view-space numbers as the course's framework does, exactly as lessons 4 and 7 shade; {kd}. Only the normal changes between the panels — the surface does not move (that is lesson 7) — so the outline stays smooth. Compare how the brick edges catch the light: in the uv frame an edge facing up-left is lit from the upper lights; the course's frame turns each tilt by about 90° and loses it on its collapse bands."
     );
     let numbers = vec![
         Number::new(

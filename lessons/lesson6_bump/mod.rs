@@ -38,9 +38,9 @@ const FORMULAS: &[Formula] = &[
     },
     Formula {
         tag: "6.2",
-        text: "dU = kh·kn·(h(u + 1/w, v) − h(u, v)),  dV = kh·kn·(h(u, v + 1/h) − h(u, v))",
-        tex: r"dU = k_h k_n \left( h\left(u + \frac{1}{w}, v\right) - h(u,v) \right), \quad dV = k_h k_n \left( h\left(u, v + \frac{1}{h}\right) - h(u,v) \right)",
-        meaning: "How much the height rises one texel further along u and along v (w, h: the map's size in texels), scaled by kh·kn = 0.2·0.1 = 0.02.",
+        text: "dU = kh·kn·(h(u + 1/W, v) − h(u, v)),  dV = kh·kn·(h(u, v + 1/H) − h(u, v))",
+        tex: r"dU = k_h k_n \left( h\left(u + \frac{1}{W}, v\right) - h(u,v) \right), \quad dV = k_h k_n \left( h\left(u, v + \frac{1}{H}\right) - h(u,v) \right)",
+        meaning: "How much the height rises one texel further along u and along v (W × H: the map's size in texels; h is the height), scaled by kh·kn = 0.2·0.1 = 0.02.",
     },
     Formula {
         tag: "6.3",
@@ -76,7 +76,7 @@ const FORMULAS: &[Formula] = &[
 
 const STEPS: &[&str] = &[
     "Rasterize the model as in lessons 1–3: per pixel the view-space position p, the normal n, the uv and — for the uv frame — the vertex tangent (t, w), all interpolated perspective-correctly.",
-    "(6.1) Read the height at uv, one texel to the right (u + 1/w) and one texel up (v + 1/h).",
+    "(6.1) Read the height at uv, one texel to the right (u + 1/W) and one texel up (v + 1/H), W × H the map's size.",
     "(6.2) dU and dV: the rises, times kh·kn.",
     "Build a tangent frame: the course's from n alone (6.4), or the one from the uv layout — per triangle (6.6), summed at each vertex, orthonormalized (6.7), carried to view space with the model-view matrix, interpolated and orthonormalized again per pixel.",
     "(6.3) n' = normalize(TBN·(−dU, −dV, 1)), TBN with t, b, n as its columns.",

@@ -11,7 +11,6 @@ use crate::games101::COURSE;
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Matrices};
 use crate::raster::{draw_capture, DrawStats, Fragment, PixelMap, RasterSettings};
-use crate::shading::blinn_phong;
 use crate::tangent::{course_tbn, height_differences, orthonormal_frame, perturbed_normal, vertex_tangents};
 use crate::texture::Texture;
 use crate::transform::{rotate_x, rotate_y};
@@ -208,13 +207,12 @@ pub fn normal_image(
     samples.image(background, |s| (normal_of(s, map, shown) + Vec3::ONE) / 2.0)
 }
 
-/// The lesson's Blinn-Phong: the course's material and lights, the lights placed in view space
-/// and the eye at the view-space origin; kd from `texture` when given, else the course's
-/// vertex colour.
+/// The lesson's Blinn-Phong: [`COURSE`]'s, as lessons 4 and 7 shade — its material, its lights
+/// and its eye (0, 0, 10), all used as view-space numbers as the course's framework does; kd
+/// from `texture` when given, else the course's vertex colour.
 pub fn shade(s: &Sample, n: Vec3, texture: Option<&Texture>) -> Vec3 {
     let kd = texture.map_or(COURSE.material.kd, |t| t.nearest(s.uv).truncate());
-    let c = &COURSE;
-    blinn_phong(&Reference, s.p_view, n, Vec3::ZERO, &c.lights, c.ambient, &c.with_kd(kd))
+    COURSE.blinn_phong(&Reference, s.p_view, n, kd)
 }
 
 /// Angle between two vectors in degrees (0 when either is zero).
