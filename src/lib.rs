@@ -17,6 +17,7 @@ pub mod learn_cmd;
 pub mod learner;
 pub mod lesson;
 pub mod mesh;
+pub mod mipmap;
 pub mod npy;
 pub mod overlay;
 pub mod pipeline;

@@ -13,7 +13,7 @@ use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
 use crate::raster::{draw_capture, DrawStats, Fragment, PixelMap, RasterSettings};
 use crate::shading::{blinn_phong, Light, Material};
-use crate::texture::{Filter, Texture};
+use crate::texture::{Filter, Texture, OUT_OF_RANGE};
 use crate::transform::{rotate_y, scale};
 
 /// The model's turn about y, in degrees: GAMES101's 140°, which shows Spot from the side.
@@ -71,6 +71,9 @@ pub enum Lookup {
     NearestWithoutVFlip,
     /// Nearest with uv wrapped into [0, 1) instead of clamped ("repeat"), for comparison only.
     NearestRepeat,
+    /// The course's `getColor`: no clamp, the flat index `row·W + col` ([`course_get_color`]);
+    /// magenta ([`OUT_OF_RANGE`]) past the buffer.
+    CourseGetColor,
 }
 
 /// The colour of `texture` at `uv` by `lookup`.
@@ -80,6 +83,7 @@ pub fn sample(texture: &Texture, uv: Vec2, lookup: Lookup) -> Vec3 {
         Lookup::NearestWithoutVFlip => nearest_without_v_flip(texture, uv).truncate(),
         // Repeat keeps the fractional part: u = 1.25 reads as u = 0.25. Not tutor's convention.
         Lookup::NearestRepeat => texture.nearest(uv - uv.floor()).truncate(),
+        Lookup::CourseGetColor => course_get_color(texture, uv).unwrap_or(OUT_OF_RANGE.truncate()),
     }
 }
 
@@ -214,4 +218,39 @@ pub fn texture_image(texture: &Texture) -> image::RgbImage {
     image::RgbImage::from_fn(texture.width, texture.height, |i, j| {
         image::Rgb(crate::framebuffer::to_rgb8(texture.texel(i as i64, j as i64).truncate()))
     })
+}
+
+/// Where the course's `getColor(u, v)` reads, for one uv: its texel index and what it finds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CourseRead {
+    /// Column and row as the course computes them: `u·W` and `(1 − v)·H`, truncated toward 0.
+    pub col_row: (i64, i64),
+    /// The flat index `row·W + col` into the texels, rows top-down.
+    pub flat: i64,
+    /// The texel (column, row) that index lands on, `None` past either end of the buffer.
+    pub lands_on: Option<(i64, i64)>,
+}
+
+/// THE COURSE'S READ, for the out-of-range figure only: GAMES101's `Texture::getColor` does
+/// `image_data.at<cv::Vec3b>((1 − v)·height, u·width)` — no clamp, and the float indices
+/// truncated toward zero on their way to `int`. OpenCV stores the rows one after another, so
+/// the read goes to the flat index `row·W + col`: a column past the right edge reads the next
+/// row, a negative one the previous row, and an index outside [0, W·H) reads outside the
+/// image's memory (undefined: another buffer's bytes, or a crash).
+pub fn course_get_color_index(uv: Vec2, width: u32, height: u32) -> CourseRead {
+    let (w, h) = (width as i64, height as i64);
+    // `auto u_img = u * width; auto v_img = (1 - v) * height;` then at<>(v_img, u_img): to int.
+    let col = (uv.x * width as f32) as i64;
+    let row = ((1.0 - uv.y) * height as f32) as i64;
+    let flat = row * w + col;
+    let lands_on = (0..w * h).contains(&flat).then(|| (flat % w, flat / w));
+    CourseRead { col_row: (col, row), flat, lands_on }
+}
+
+/// What the course's read returns at `uv`: the texel its flat index lands on, or `None` past
+/// the buffer (see [`course_get_color_index`]).
+pub fn course_get_color(texture: &Texture, uv: Vec2) -> Option<Vec3> {
+    course_get_color_index(uv, texture.width, texture.height)
+        .lands_on
+        .map(|(i, j)| texture.texel(i, j).truncate())
 }
