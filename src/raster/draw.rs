@@ -24,12 +24,16 @@ pub struct RasterSettings {
 pub struct DrawStats {
     /// Triangles submitted.
     pub triangles: usize,
-    /// Triangles that were cut by the near plane.
+    /// Triangles that were cut by a clip plane (near, far, the guard band, w > 0).
     pub clipped: usize,
     /// Skipped for NaN or infinite coordinates.
     pub non_finite: usize,
     /// Skipped as entirely behind the near plane.
     pub behind_near: usize,
+    /// Skipped as entirely beyond the far plane.
+    pub beyond_far: usize,
+    /// Skipped as outside the view volume otherwise (far off to a side, w ≤ 0).
+    pub outside: usize,
     /// Skipped for zero area.
     pub degenerate: usize,
     /// Dropped by back-face culling.
@@ -43,13 +47,15 @@ pub struct DrawStats {
 impl DrawStats {
     /// Triangles skipped for any reason.
     pub fn skipped(&self) -> usize {
-        self.non_finite + self.behind_near + self.degenerate + self.culled
+        self.non_finite + self.behind_near + self.beyond_far + self.outside + self.degenerate + self.culled
     }
 
     fn count(&mut self, skip: Skip) {
         match skip {
             Skip::NonFinite => self.non_finite += 1,
             Skip::BehindNear => self.behind_near += 1,
+            Skip::BeyondFar => self.beyond_far += 1,
+            Skip::Outside => self.outside += 1,
             Skip::Degenerate => self.degenerate += 1,
             Skip::Culled => self.culled += 1,
         }
@@ -75,8 +81,12 @@ pub struct Fragment<'a> {
     pub varyings: Varyings,
     /// Index of the triangle in the draw.
     pub triangle: usize,
-    /// The attributes at the three vertices (of the clipped piece).
+    /// The attributes at the three vertices (of the clipped piece), for perspective-correct
+    /// interpolation.
     pub vertices: &'a [Varyings; 3],
+    /// The same for screen-space interpolation: `vertices`, except at a vertex made by
+    /// clipping (see [`super::Prepared::noperspective`]).
+    pub vertices_noperspective: &'a [Varyings; 3],
     /// 1/w at the three vertices.
     pub inv_w: Vec3,
 }
@@ -84,7 +94,11 @@ pub struct Fragment<'a> {
 impl Fragment<'_> {
     /// The attributes interpolated with `mode`, whatever mode the draw used.
     pub fn interpolate(&self, mode: Interpolation) -> Varyings {
-        Varyings::weighted(self.vertices, weights(self.bary_screen, self.inv_w, mode))
+        let vertices = match mode {
+            Interpolation::Naive => self.vertices_noperspective,
+            Interpolation::PerspectiveCorrect => self.vertices,
+        };
+        Varyings::weighted(vertices, weights(self.bary_screen, self.inv_w, mode))
     }
 }
 
@@ -153,7 +167,16 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
     w: Vec3,
     inv_w: Vec3,
 ) -> (Vec3, f32) {
-    let (corrected, view_depth) = perspective_weights(bary_screen, inv_w);
+    // On a sliver a few pixels wide and thousands long, f32 edge functions may give a weight
+    // over 1; times a 1/w near 1/W_MIN that would overflow to ∞ and the weights to NaN.
+    let (mut corrected, mut view_depth) = perspective_weights(bary_screen.min(Vec3::ONE), inv_w);
+    // There, too, α/w0 + β/w1 + γ/w2 may underflow to 0: fall back to the screen weights.
+    if !view_depth.is_finite() {
+        let b = bary_screen.min(Vec3::ONE);
+        let sum = b.x + b.y + b.z;
+        corrected = if sum > 0.0 { b / sum } else { Vec3::splat(1.0 / 3.0) };
+        view_depth = 1.0 / inv_w.max_element();
+    }
     let bary = match mode {
         Interpolation::Naive => bary_screen,
         Interpolation::PerspectiveCorrect if fast => corrected,
@@ -183,7 +206,9 @@ pub(crate) fn depth_step<S: Stages + ?Sized>(
     stored: &mut f32,
 ) -> DepthStep {
     // (3.4) NDC z is affine in screen space: screen weights interpolate it exactly.
-    let z_ndc = bary_screen.dot(z);
+    // Clipping keeps the corners in [−1, 1]; rounding may step past it on a sliver, and
+    // OpenGL clamps depth to the range.
+    let z_ndc = bary_screen.dot(z).clamp(-1.0, 1.0);
     let before = *stored;
     let passed = stages.depth_test(z_ndc, before);
     if passed {
@@ -213,13 +238,15 @@ impl Paths {
 
     /// Pass 2 at pixel `(x, y)` of the piece that won it, whose depth is `z_ndc`: the
     /// barycentrics again (the same bits pass 1 saw), the weights of `mode` and the
-    /// interpolated attributes. `own` is the piece's points and w when `keep_stages`.
+    /// interpolated attributes. `own` is the piece's points and w when `keep_stages`;
+    /// `noperspective` holds the screen-space attributes of the pieces that have them.
     #[inline(always)]
     pub(crate) fn fragment<'p, S: Stages + ?Sized>(
         self,
         stages: &S,
         mode: Interpolation,
         piece: &'p Piece,
+        noperspective: &'p [[Varyings; 3]],
         own: Option<&PieceStages>,
         (x, y): (u32, u32),
         z_ndc: f32,
@@ -237,6 +264,12 @@ impl Paths {
             None => (piece.scan.barycentric_at(x, y), Vec3::ZERO),
         };
         let (bary, view_depth) = stage_weights(stages, self.fast_weights, mode, bary_screen, w, piece.inv_w);
+        let vertices_noperspective =
+            noperspective.get(piece.noperspective as usize).unwrap_or(&piece.varyings);
+        let own_vertices = match mode {
+            Interpolation::Naive => vertices_noperspective,
+            Interpolation::PerspectiveCorrect => &piece.varyings,
+        };
         Fragment {
             x,
             y,
@@ -244,21 +277,41 @@ impl Paths {
             bary_screen,
             bary,
             view_depth,
-            varyings: Varyings::weighted(&piece.varyings, bary),
+            varyings: Varyings::weighted(own_vertices, bary),
             triangle: piece.triangle,
             vertices: &piece.varyings,
+            vertices_noperspective,
             inv_w: piece.inv_w,
         }
     }
 }
 
 /// What pass 2 of [`draw`] keeps of a piece: its scan setup, to recompute a pixel's
-/// barycentrics to the same bits, its 1/w and attributes, and its triangle's index.
+/// barycentrics to the same bits, its 1/w and attributes, its triangle's index and, for a piece
+/// with a vertex made by clipping, where its screen-space attributes are kept.
 pub(crate) struct Piece {
     pub(crate) scan: Scan,
     pub(crate) inv_w: Vec3,
     pub(crate) varyings: [Varyings; 3],
     pub(crate) triangle: usize,
+    /// Index into the draw's screen-space attributes, or [`SAME`] when they are `varyings`.
+    pub(crate) noperspective: u32,
+}
+
+/// [`Piece::noperspective`] of a piece whose attributes are the same for both interpolations.
+pub(crate) const SAME: u32 = u32::MAX;
+
+/// Keeps `piece`'s screen-space attributes in `store` when it has its own: their index, or
+/// [`SAME`].
+#[inline]
+pub(crate) fn keep_noperspective(store: &mut Vec<[Varyings; 3]>, piece: &super::Prepared) -> u32 {
+    match &piece.noperspective {
+        None => SAME,
+        Some(v) => {
+            store.push(*v);
+            store.len() as u32 - 1
+        }
+    }
 }
 
 /// What pass 2 needs of a piece besides [`Piece`] when the stages are not all the reference's:
@@ -277,6 +330,8 @@ pub struct DrawScratch {
     pieces: Vec<Piece>,
     /// Their points and w, for stages that are not the reference's.
     piece_stages: Vec<PieceStages>,
+    /// The screen-space attributes of the pieces with a vertex made by clipping.
+    noperspective: Vec<[Varyings; 3]>,
     /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
     /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
     /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
@@ -327,10 +382,11 @@ where
     let map = ScreenMapping::new(stages, width, height);
     let paths = Paths::new(stages);
     let (fast_scan, keep_stages) = (paths.fast_scan, paths.keep_stages);
-    let DrawScratch { pieces, piece_stages, winner } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, winner } = scratch;
     let triangles = triangles.into_iter();
     pieces.clear();
     piece_stages.clear();
+    noperspective.clear();
     // Room for a piece per triangle up front, instead of growing (and copying) as they come.
     pieces.reserve(triangles.size_hint().0);
     winner.resize(fb.depth.len(), NO_WINNER);
@@ -358,7 +414,14 @@ where
                 Coverage::Scan(scan) => scan,
                 Coverage::Stages(..) => Scan::new(&piece.screen),
             };
-            pieces.push(Piece { scan, inv_w: piece.inv_w, varyings: piece.varyings, triangle: id });
+            let own_noperspective = keep_noperspective(noperspective, piece);
+            pieces.push(Piece {
+                scan,
+                inv_w: piece.inv_w,
+                varyings: piece.varyings,
+                triangle: id,
+                noperspective: own_noperspective,
+            });
             if keep_stages {
                 piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
             }
@@ -376,7 +439,15 @@ where
             let k = std::mem::replace(&mut winner[i], NO_WINNER);
             let Some(piece) = pieces.get(k as usize) else { continue };
             let own = if paths.keep_stages { Some(&piece_stages[k as usize]) } else { None };
-            let fragment = paths.fragment(stages, settings.interpolation, piece, own, (x, y), fb.depth[i]);
+            let fragment = paths.fragment(
+                stages,
+                settings.interpolation,
+                piece,
+                noperspective,
+                own,
+                (x, y),
+                fb.depth[i],
+            );
             fb.color[i] = shade(&fragment);
             stats.shaded += 1;
         }
