@@ -118,3 +118,43 @@ pub fn uv_derivatives(uv: &PixelMap<Vec2>) -> PixelMap<(Vec2, Vec2)> {
         Some((step(here, at(x + 1, y), at(x - 1, y)), step(here, at(x, y + 1), at(x, y - 1))))
     })
 }
+
+/// How a minified texture is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Minify {
+    /// Level 0, the texel the point falls in (5.1): one texel stands for the whole footprint.
+    Nearest,
+    /// Level 0, bilinear (5.3): four texels stand for it.
+    Bilinear,
+    /// Trilinear mipmapping (5.8) at the level D of (5.7).
+    Trilinear,
+}
+
+/// What the texture pass found at one pixel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MipSample {
+    /// The filtered colour.
+    pub colour: Vec4,
+    /// The level D of (5.7) at the pixel (whatever the filter; only trilinear reads it).
+    pub level: f32,
+}
+
+impl Mipmap {
+    /// The texture pass after a draw that kept each pixel's uv: the level D from the uv
+    /// derivatives ([`uv_derivatives`]) and the colour read by `minify`, at every pixel that
+    /// has a uv.
+    pub fn texture_pass(&self, uv: &PixelMap<Vec2>, minify: Minify) -> PixelMap<MipSample> {
+        let derivatives = uv_derivatives(uv);
+        PixelMap::from_fn(uv.width(), uv.height(), |x, y| {
+            let uv = *uv.at(x, y)?;
+            let (duv_dx, duv_dy) = *derivatives.at(x, y)?;
+            let level = self.level_of(duv_dx, duv_dy);
+            let colour = match minify {
+                Minify::Nearest => self.levels[0].nearest(uv),
+                Minify::Bilinear => self.levels[0].bilinear(uv),
+                Minify::Trilinear => self.trilinear(uv, level),
+            };
+            Some(MipSample { colour, level })
+        })
+    }
+}

@@ -53,6 +53,36 @@ fn kd_from_the_texture_changes_only_the_diffuse_term() {
 }
 
 #[test]
+fn the_course_get_color_reads_the_next_row_or_outside_the_image() {
+    common::assert_checkpoint("lesson5", "the_course_get_color_reads_the_next_row_or_outside_the_image");
+}
+
+#[test]
+fn each_mip_level_is_the_mean_of_two_by_two_texels() {
+    common::assert_checkpoint("lesson5", "each_mip_level_is_the_mean_of_two_by_two_texels");
+}
+
+#[test]
+fn a_quad_shrunk_four_times_reads_level_two() {
+    common::assert_checkpoint("lesson5", "a_quad_shrunk_four_times_reads_level_two");
+}
+
+#[test]
+fn trilinear_blends_the_two_levels_around_d() {
+    common::assert_checkpoint("lesson5", "trilinear_blends_the_two_levels_around_d");
+}
+
+#[test]
+fn the_level_on_the_ground_plane_matches_the_ray_cast_footprint() {
+    common::assert_checkpoint("lesson5", "the_level_on_the_ground_plane_matches_the_ray_cast_footprint");
+}
+
+#[test]
+fn trilinear_turns_the_far_checker_grey() {
+    common::assert_checkpoint("lesson5", "trilinear_turns_the_far_checker_grey");
+}
+
+#[test]
 fn every_checkpoint_has_a_test() {
     common::assert_every_checkpoint_is_tested("lesson5", include_str!("lesson5.rs"));
 }
@@ -70,7 +100,12 @@ fn every_formula_converts_to_mathml() {
 #[test]
 fn every_formula_tag_sits_above_its_code() {
     let code =
-        [include_str!("../src/texture.rs"), include_str!("../lessons/lesson5_texture/scene.rs")].join("\n");
+        [
+        include_str!("../src/texture.rs"),
+        include_str!("../src/mipmap.rs"),
+        include_str!("../lessons/lesson5_texture/scene.rs"),
+    ]
+    .join("\n");
     let lesson = lessons::find("lesson5").unwrap();
     for f in lesson.explanation().formulas {
         let tag = format!("({})", f.tag);
@@ -78,7 +113,7 @@ fn every_formula_tag_sits_above_its_code() {
             let l = l.trim_start();
             (l.starts_with("//") || l.starts_with("///")) && l.contains(&tag)
         });
-        assert!(tagged, "no comment carries the tag {tag} in src/texture.rs or the lesson's scene.rs");
+        assert!(tagged, "no comment carries the tag {tag} in src/texture.rs, src/mipmap.rs or the lesson's scene.rs");
     }
 }
 

@@ -9,7 +9,7 @@ use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel};
 use crate::lesson::{Figure, Number, Picture};
 use crate::mesh::Mesh;
 use crate::overlay::{Anchor, Overlay, Style};
-use crate::texture::{Filter, Texture};
+use crate::texture::{Filter, Texture, OUT_OF_RANGE};
 
 /// Texels across the close-up of figure 3.
 const CLOSEUP_TEXELS: u32 = 8;
@@ -166,6 +166,24 @@ fn clamp_panel(texture: &Texture, side: u32, lookup: Lookup) -> (image::RgbaImag
         }
         return (o.into_image(), render);
     }
+    if lookup == Lookup::CourseGetColor {
+        let regions: [(Vec2, &[&str]); 4] = [
+            (at(-0.25, 0.5), &["u < 0: the row", "above, its end"]),
+            (at(1.25, 0.5), &["u ≥ 1: the next", "row, its start"]),
+            (at(0.5, 1.25), &["v > 1: outside", "the image"]),
+            (at(0.5, -0.09), &["v < 0: outside the image"]),
+        ];
+        for (p, lines) in &regions {
+            let lines: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            centred_lines(&mut o, *p, &lines);
+        }
+        let legend = ["magenta: an index outside the image", "(in C++: other memory, or a crash)"];
+        let (_, th) = crate::text::measure(legend[0], o.text_size);
+        for (k, line) in legend.iter().enumerate() {
+            o.text_box(8.0, s - (2 - k) as f32 * (th + 8.0) - 4.0, line, [255, 150, 255, 255]);
+        }
+        return (o.into_image(), render);
+    }
     let regions: [(Vec2, [String; 2]); 8] = [
         (at(-0.25, 0.5), ["u < 0:".into(), "column 0".into()]),
         (at(1.25, 0.5), ["u > 1:".into(), format!("column {lw}")]),
@@ -202,39 +220,53 @@ pub fn clamp(texture: &Texture) -> Figure {
     let small = distinct_texels();
     let (clamped, _) = clamp_panel(&small, side, Lookup::Shared(Filter::Nearest));
     let (repeated, _) = clamp_panel(&small, side, Lookup::NearestRepeat);
-    let (own, render) = clamp_panel(texture, side, Lookup::Shared(Filter::Nearest));
+    let (course, render) = clamp_panel(&small, side, Lookup::CourseGetColor);
     let raw = |u: f32, n: u32| (u * n as f32).floor() as i64;
+    // Spot's most negative u on its 1024×1024 texture, at mid height.
+    let spot = scene::course_get_color_index(Vec2::new(-0.052, 0.5), 1024, 1024);
+    let outside = render.framebuffer.color.iter().filter(|c| (**c - OUT_OF_RANGE.truncate()).abs().max_element() < 1e-6).count();
     let finite = render.framebuffer.color.iter().all(|c| c.is_finite());
     let picture = panels(
         &[
-            Panel::new(clamped, "clamp to edge (5.1): tutor, GAMES101"),
+            Panel::new(clamped, "clamp to edge (5.1), tutor's lookup"),
             Panel::new(repeated, "repeat, for comparison only"),
-            Panel::new(own, format!("clamp, the lesson's {}×{} texture", texture.width, texture.height)),
+            Panel::new(course, "the course's getColor: no clamp"),
         ],
         3,
     );
     Figure {
         file: "lesson5_clamp.png".into(),
-        title: "uv outside [0, 1] is clamped to the edge".into(),
+        title: "uv outside [0, 1]: clamped by tutor, not by the course's getColor".into(),
         caption: format!(
             "A quad whose uv runs from −0.5 to 1.5 in both directions, nearest filtering; the dashed square is \
              uv [0, 1]², the texture itself. Outside it, (5.1) clamps u and v to [0, 1] first, so every pixel \
              left of the square reads column 0, every pixel above it row 0 and so on: the edge texels are \
              smeared outward as stripes, and each corner shows a single texel. Without the clamp, u = −0.5 would \
              ask for column {} and u = 1.5 for column {} of a {}-texel-wide texture: a read outside the image. \
-             Left: 64 distinct texels make the stripes easy to follow. Middle, for comparison only: \
-             \"repeat\" (GL_REPEAT) would wrap uv instead and tile the texture; tutor and GAMES101 clamp. \
-             Right: the lesson's texture clamped; where its edge texels are all alike (uv_grid.png has black \
-             lines on its border) the stripes merge into one colour.",
-            raw(-0.5, texture.width),
-            raw(1.5, texture.width),
-            texture.width
+             The texture has 64 distinct texels and no border, so every stripe shows which texel it repeats. \
+             Middle, for comparison only: \"repeat\" (GL_REPEAT) would wrap uv instead and tile the texture. \
+             Right: the course framework's Texture::getColor, which does not clamp: it reads \
+             image_data.at(row, col) with col = u·W and row = (1 − v)·H truncated toward zero, and OpenCV's \
+             rows follow one another in memory, so a column past the right edge reads the start of the next \
+             row, a negative column the end of the row above, and a row outside the image memory that is not \
+             the texture's ({outside} pixels here, magenta). The read a student hits: Spot's uvs reach \
+             u = −0.052, which on its 1024-texel-wide texture is column {}, the end of the row above; its \
+             v = 1.00065 gives row −0.67, which truncation toward zero turns into row 0 and hides.",
+            raw(-0.5, small.width),
+            raw(1.5, small.width),
+            small.width,
+            spot.col_row.0,
         ),
         tags: vec!["5.1"],
         numbers: vec![
             Number::new("u = −0.5 → column", format!("⌊u·W⌋ = {} → clamped {}", raw(-0.5, texture.width), texture.texel_index(Vec2::new(-0.5, 0.5)).0)),
             Number::new("u = 1.5 → column", format!("⌊u·W⌋ = {} → clamped {}", raw(1.5, texture.width), texture.texel_index(Vec2::new(1.5, 0.5)).0)),
             Number::new("all pixels finite (no panic, no garbage)", finite),
+            Number::new("course's getColor, pixels reading outside the image", outside),
+            Number::new(
+                "course's getColor at Spot's u = −0.052, v = 0.5 (1024²)",
+                format!("column {}, row {}: flat index {} = texel {:?}", spot.col_row.0, spot.col_row.1, spot.flat, spot.lands_on.unwrap_or((-1, -1))),
+            ),
         ],
         picture: Picture::Png(picture),
     }

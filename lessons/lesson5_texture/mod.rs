@@ -8,7 +8,9 @@
 //! - `checks.rs`: the checkpoints.
 
 mod checks;
+mod checks_mipmap;
 mod closeups;
+pub mod minify;
 mod figures;
 pub mod practice;
 pub mod scene;
@@ -62,6 +64,34 @@ const FORMULAS: &[Formula] = &[
                   decide how bright a point is, the texture decides what colour it reflects; ka and ks stay constant, \
                   so highlights keep the light's colour.",
     },
+    Formula {
+        tag: "5.5",
+        text: "c_{k+1}(i, j) = ¼·[c_k(2i, 2j) + c_k(2i+1, 2j) + c_k(2i, 2j+1) + c_k(2i+1, 2j+1)],  level k+1 is ⌊W/2^(k+1)⌋ × ⌊H/2^(k+1)⌋ (at least 1)",
+        tex: r"c_{k+1}(i, j) = \frac{1}{4}\left[c_k(2i, 2j) + c_k(2i{+}1, 2j) + c_k(2i, 2j{+}1) + c_k(2i{+}1, 2j{+}1)\right]",
+        meaning: "A mipmap: level 0 is the texture, each further level half as wide and high, each of its texels \
+                  the mean of the 2×2 texels below it, down to one texel (a 1024² texture has 11 levels).",
+    },
+    Formula {
+        tag: "5.6",
+        text: "L = max( |(∂u/∂x·W, ∂v/∂x·H)|, |(∂u/∂y·W, ∂v/∂y·H)| ),  ∂/∂x: the change to the next pixel right, ∂/∂y: up",
+        tex: r"L = \max\left( \left\| \left(\frac{\partial u}{\partial x} W,\ \frac{\partial v}{\partial x} H\right) \right\|,\ \left\| \left(\frac{\partial u}{\partial y} W,\ \frac{\partial v}{\partial y} H\right) \right\| \right)",
+        meaning: "How many level-0 texels one pixel spans: the uv step to the neighbouring pixel, in texels, the \
+                  longer of the two directions. The course's lecture draws it as the pixel's footprint in the texture.",
+    },
+    Formula {
+        tag: "5.7",
+        text: "D = log2 L, clamped to [0, last level]  (L ≤ 1: magnification, level 0)",
+        tex: r"D = \operatorname{clamp}\left(\log_2 L,\ 0,\ \text{levels} - 1\right)",
+        meaning: "The level whose texels are the pixel's size: a footprint of 4 texels reads level 2, whose texels \
+                  each average 4×4 texels of level 0.",
+    },
+    Formula {
+        tag: "5.8",
+        text: "c = (1 − t)·bilinear_⌊D⌋(u, v) + t·bilinear_⌊D⌋+1(u, v),  t = D − ⌊D⌋",
+        tex: r"c = (1 - t)\,\operatorname{bilinear}_{\lfloor D \rfloor}(u, v) + t\,\operatorname{bilinear}_{\lfloor D \rfloor + 1}(u, v),\quad t = D - \lfloor D \rfloor",
+        meaning: "Trilinear filtering: bilinear (5.3) on the two levels around D, blended by D's fraction, so the \
+                  level changes smoothly from pixel to pixel instead of in visible bands.",
+    },
 ];
 
 const EXPLANATION: Explanation = Explanation {
@@ -71,7 +101,12 @@ const EXPLANATION: Explanation = Explanation {
               texel: column ⌊u·W⌋ and row ⌊(1 − v)·H⌋ (5.1), the v flipped because image rows run top-down \
               (5.2). uv outside [0, 1] is clamped to the edge texel, never an index −1 or W. Nearest filtering \
               returns that one texel; bilinear filtering blends the four texel centres around the point (5.3), \
-              which matters when a texel covers many pixels. The colour found becomes kd in Blinn-Phong (5.4).",
+              which matters when a texel covers many pixels. The colour found becomes kd in Blinn-Phong (5.4). The \
+              course's framework (`Texture::getColor`) does not clamp: a uv just outside [0, 1] reads the next row \
+              of the image or memory outside it, so clamp before the lookup. When instead one pixel covers many \
+              texels (minification: a plane receding to the horizon), one texel or four cannot stand for them \
+              all and the texture aliases; a mipmap keeps the texture at halved sizes (5.5) and each pixel reads \
+              the level whose texels match its footprint (5.6), (5.7), blending two levels (5.8).",
     steps: &[
         "Load a model whose vertices have uvs (OBJ `vt` lines) and a W×H texture.",
         "The vertex stage passes each vertex's uv on with its position and normal.",
@@ -80,6 +115,10 @@ const EXPLANATION: Explanation = Explanation {
         "Nearest: take that texel. Bilinear: shift by −0.5 to texel centres, take the 2×2 texels around the point \
          and blend them with the weights s, t (5.3).",
         "Use the colour as kd in Blinn-Phong, with the lights, ka and ks as in lesson 4 (5.4).",
+        "For minification, build the mipmap once: each level the 2×2 means of the one below, down to 1×1 (5.5).",
+        "After the draw, take each pixel's uv step to its right and upper neighbours, in texels; L is the longer \
+         (5.6) and D = log2 L (5.7).",
+        "Read bilinear on levels ⌊D⌋ and ⌊D⌋ + 1 and blend them by D − ⌊D⌋ (5.8).",
     ],
     formulas: FORMULAS,
     look_for: &[
@@ -89,8 +128,12 @@ const EXPLANATION: Explanation = Explanation {
         "Figure 3: with texels larger than pixels, nearest gives flat 7×7 blocks and bilinear smooth ramps; the \
          difference is 0 at texel centres (rings) and largest on texel borders.",
         "Figure 4: outside the outlined [0, 1]² the edge texels are repeated as stripes, and each corner texel \
-         fills its whole corner; \"repeat\", shown for comparison, would tile the texture instead.",
+         fills its whole corner; \"repeat\", shown for comparison, would tile the texture instead; the course's \
+         unclamped getColor reads the neighbouring row right and left of the square, and magenta (outside the \
+         image) above and below it.",
         "Figure 5: only with the flip does the checker's blue square, uv (0, 0), land at the bottom-left.",
+        "Figure 6: far away nearest and bilinear turn the checker into moiré; trilinear turns it grey, its mean. \
+         The level map grows toward the horizon; near the camera it is 0 (magnification).",
     ],
 };
 
@@ -160,11 +203,16 @@ impl Lesson for TextureMapping {
         run.figures.push(figure);
         run.figures.push(closeups::clamp(&texture));
         run.figures.push(closeups::v_flip(&mesh, &texture, &checker, size));
+        let figure = minify::figure();
+        run.numbers.extend(figure.numbers.iter().cloned());
+        run.figures.push(figure);
         Ok(run)
     }
 
     fn checkpoints(&self) -> Vec<Checkpoint> {
-        checks::all()
+        let mut all = checks::all();
+        all.extend(checks_mipmap::all());
+        all
     }
 
     fn exercise(&self) -> crate::practice::Exercise {
