@@ -10,6 +10,7 @@ pub mod lesson4_blinn_phong;
 pub mod lesson5_texture;
 pub mod lesson6_bump;
 pub mod lesson7_displacement;
+pub mod lesson8_antialiasing;
 
 /// Every lesson, in teaching order.
 pub fn all() -> Vec<&'static dyn Lesson> {
@@ -21,6 +22,7 @@ pub fn all() -> Vec<&'static dyn Lesson> {
         &lesson5_texture::TextureMapping,
         &lesson6_bump::BumpMapping,
         &lesson7_displacement::Displacement,
+        &lesson8_antialiasing::Antialiasing,
     ]
 }
 

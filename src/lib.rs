@@ -7,6 +7,7 @@
 
 pub mod budget;
 pub mod cli;
+pub mod antialias;
 pub mod compare;
 pub mod delegate;
 pub mod diff_cmd;

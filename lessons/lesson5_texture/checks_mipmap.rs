@@ -92,7 +92,8 @@ fn each_mip_level_is_the_mean_of_two_by_two_texels() -> Outcome {
         Mipmap::new(&scene::texture_from_fn(1024, 1024, |_, _| Vec3::ZERO)).levels.len(),
         Mipmap::new(&scene::texture_from_fn(5, 3, |_, _| Vec3::ZERO)).levels.len(),
     ];
-    let err = (t.x - 0.625).abs().max((t.y - 0.0625).abs()).max((all.x - 0.375).abs()).max((all.y - 0.1875).abs());
+    let err =
+        (t.x - 0.625).abs().max((t.y - 0.0625).abs()).max((all.x - 0.375).abs()).max((all.y - 0.1875).abs());
     Outcome::check(
         err <= 1e-6 && counts == [11, 3] && mip.levels.len() == 3,
         "4×4 texture, texel (i, j) = (0.25·i, 0.125·j, 0.5); and the level counts of 1024×1024 and 5×3",
@@ -117,7 +118,9 @@ fn a_quad_shrunk_four_times_reads_level_two() -> Outcome {
     let mip = Mipmap::new(&texture);
     let render = scene::render_quad(&texture, Vec2::ZERO, Vec2::ONE, 64, Lookup::Shared(Filter::Nearest));
     let pass = mip.texture_pass(&render.uv, Minify::Trilinear);
-    let (lo, hi) = pass.values().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), s| (lo.min(s.level), hi.max(s.level)));
+    let (lo, hi) = pass
+        .values()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), s| (lo.min(s.level), hi.max(s.level)));
     // Level 2 of a one-texel checker is a uniform 0.5: the trilinear colour too.
     let grey = pass.values().map(|s| (s.colour.x - 0.5).abs()).fold(0.0, f32::max);
     Outcome::check(
@@ -150,15 +153,21 @@ fn trilinear_blends_the_two_levels_around_d() -> Outcome {
 
 fn the_level_on_the_ground_plane_matches_the_ray_cast_footprint() -> Outcome {
     let size = minify::PANEL;
-    let mip = Mipmap::new(&scene::texture_from_fn(minify::CHECKER_TEXELS, minify::CHECKER_TEXELS, |_, _| Vec3::ONE));
+    let mip = Mipmap::new(&scene::texture_from_fn(minify::CHECKER_TEXELS, minify::CHECKER_TEXELS, |_, _| {
+        Vec3::ONE
+    }));
     let pass = mip.texture_pass(&minify::ground_uv(size), Minify::Trilinear);
     let texels = mip.size();
     let (mut worst, mut worst_at, mut compared) = (0f32, (0, 0), 0);
     for x in [13u32, 200, 371] {
         for y in (0..size.1).step_by(7) {
             let Some(s) = pass.at(x, y) else { continue };
-            let c = |dx: f32, dy: f32| minify::ray_cast_uv(Vec2::new(x as f32 + 0.5 + dx, y as f32 + 0.5 + dy), size);
-            let (Some(here), Some(right), Some(up)) = (c(0.0, 0.0), c(1.0, 0.0), c(0.0, 1.0)) else { continue };
+            let c = |dx: f32, dy: f32| {
+                minify::ray_cast_uv(Vec2::new(x as f32 + 0.5 + dx, y as f32 + 0.5 + dy), size)
+            };
+            let (Some(here), Some(right), Some(up)) = (c(0.0, 0.0), c(1.0, 0.0), c(0.0, 1.0)) else {
+                continue;
+            };
             // Where the neighbours are off the plane the render takes the other side's difference.
             if pass.at(x + 1, y).is_none() || pass.at(x, y + 1).is_none() {
                 continue;

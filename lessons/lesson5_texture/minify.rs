@@ -11,7 +11,7 @@ use super::scene::{self, Look, Lookup};
 use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel};
 use crate::lesson::{Figure, Number, Picture};
 use crate::mesh::Mesh;
-use crate::mipmap::{MipSample, Minify, Mipmap};
+use crate::mipmap::{Minify, MipSample, Mipmap};
 use crate::overlay::{Overlay, Style};
 use crate::pipeline::{Camera, Matrices};
 use crate::raster::PixelMap;
@@ -80,7 +80,15 @@ pub fn matrices(size: (u32, u32)) -> Matrices {
 /// The plane drawn by the shared rasterizer, keeping every pixel's perspective-correct uv.
 pub fn ground_uv(size: (u32, u32)) -> PixelMap<Vec2> {
     let texture = Texture { width: 1, height: 1, texels: vec![Vec4::ONE] };
-    scene::render(&ground(), &matrices(size), size, &texture, Look::TextureOnly, Lookup::Shared(Filter::Nearest)).uv
+    scene::render(
+        &ground(),
+        &matrices(size),
+        size,
+        &texture,
+        Look::TextureOnly,
+        Lookup::Shared(Filter::Nearest),
+    )
+    .uv
 }
 
 /// The exact uv where the view ray through screen point `p` (pixels, y up) meets the plane,
@@ -143,7 +151,12 @@ fn closeup(img: &image::RgbImage, x0: u32, y0: u32, cols: u32, rows: u32) -> ima
     // Screen rows are y up; the image's rows are top-down (one flip, as viewport.rs does it).
     let top = h - (y0 + rows).min(h);
     let crop = image::imageops::crop_imm(img, x0, top, cols, rows).to_image();
-    let big = image::imageops::resize(&crop, cols * CLOSEUP_ZOOM, rows * CLOSEUP_ZOOM, image::imageops::FilterType::Nearest);
+    let big = image::imageops::resize(
+        &crop,
+        cols * CLOSEUP_ZOOM,
+        rows * CLOSEUP_ZOOM,
+        image::imageops::FilterType::Nearest,
+    );
     image::DynamicImage::ImageRgb8(big).to_rgba8()
 }
 
@@ -239,7 +252,8 @@ pub fn figure() -> Figure {
 fn stack(top: &image::RgbaImage, bottom: &image::RgbaImage) -> image::RgbaImage {
     let w = top.width().max(bottom.width());
     let [r, g, b] = crate::figure::BACKGROUND;
-    let mut out = image::RgbaImage::from_pixel(w, top.height() + bottom.height(), image::Rgba([r, g, b, 255]));
+    let mut out =
+        image::RgbaImage::from_pixel(w, top.height() + bottom.height(), image::Rgba([r, g, b, 255]));
     image::imageops::overlay(&mut out, top, 0, 0);
     image::imageops::overlay(&mut out, bottom, 0, top.height() as i64);
     out
