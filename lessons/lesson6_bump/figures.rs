@@ -166,8 +166,9 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
     let (d_u, d_v) = probe.slopes(map);
     let (cw, ch) = o.size();
     let lines = [
-        format!("dU = {}·({h_u:.3} − {h0:.3}) = {d_u:.4}", format_number(COURSE.kh * COURSE.kn)),
-        format!("dV = {}·({h_v:.3} − {h0:.3}) = {d_v:.4}", format_number(COURSE.kh * COURSE.kn)),
+        // U+2212 for the minus sign, as in the formulas.
+        format!("dU = {}·({h_u:.3} − {h0:.3}) = {}", format_number(COURSE.kh * COURSE.kn), format!("{d_u:.4}").replace('-', "−")),
+        format!("dV = {}·({h_v:.3} − {h0:.3}) = {}", format_number(COURSE.kh * COURSE.kn), format!("{d_v:.4}").replace('-', "−")),
     ];
     let _ = cw;
     o.text_box(6.0, 6.0, "one square = one texel; u →, v ↑", [255, 255, 255, 255]);
@@ -207,8 +208,15 @@ pub fn normals_figure(samples: &Samples, map: &Texture, probe: Option<(u32, u32)
         (NormalShown::Bumped(TangentFrame::Course), "n' in the course's frame"),
         (NormalShown::Bumped(TangentFrame::UvDerivatives), "n' in the uv frame"),
     ];
-    let list: Vec<Panel> =
+    let mut list: Vec<Panel> =
         shown.iter().map(|&(s, c)| Panel::new(ring(normal_image(samples, map, s, bg)), c)).collect();
+    // The colouring's legend, in the first panel's top-left corner (the sphere leaves it empty).
+    {
+        let mut o = Overlay::from_image(&image::DynamicImage::ImageRgba8(list[0].image.clone()).to_rgb8(), 1);
+        o.text_size = 13.0;
+        o.legend(&["colour = (n + 1)/2, view space:", "red x →, green y ↑, blue z to the eye", "white ring: the probe"]);
+        list[0].image = o.into_image();
+    }
     let changed = samples
         .iter()
         .filter(|(_, _, s)| angle_degrees(s.bumped_normal(map, TangentFrame::UvDerivatives), s.n) > 5.0)
