@@ -85,6 +85,18 @@ pub fn lessons(
     command: &LessonCommand,
     limit: Duration,
 ) -> anyhow::Result<bool> {
+    for l in lessons.iter().filter(|l| !l.has_own_exercise()) {
+        println!(
+            "{}  {}: no exercise of its own yet; it runs lesson 2's inside test at every sample, so `tutor check lesson2 --mine` checks yours\n",
+            l.id(),
+            l.title()
+        );
+    }
+    let lessons: Vec<&'static dyn Lesson> = lessons.iter().copied().filter(|l| l.has_own_exercise()).collect();
+    if lessons.is_empty() {
+        return Ok(true);
+    }
+    let lessons = &lessons[..];
     let numbers: Vec<u32> = lessons.iter().map(|l| l.number()).collect();
     let files: Vec<String> = numbers.iter().map(|&n| runner::learner_file(n)).collect();
     building(&files.join(", "));

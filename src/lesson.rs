@@ -368,6 +368,13 @@ pub trait Lesson: Sync {
     /// The functions a learner writes for this stage, their checks and the stage's picture.
     fn exercise(&self) -> crate::practice::Exercise;
 
+    /// Whether the learner writes this lesson's stage in a file of its own
+    /// (`learner/lessonN.rs`); a lesson that reuses another lesson's exercise says `false`, and
+    /// `--mine` commands skip it with a note.
+    fn has_own_exercise(&self) -> bool {
+        true
+    }
+
     /// The inputs its run reads; `tutor run` refuses the others for this lesson alone rather
     /// than ignore them (and, for `all`, says which lessons run without them).
     fn inputs(&self) -> &'static [Input] {

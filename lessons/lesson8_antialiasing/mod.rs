@@ -123,6 +123,10 @@ impl Lesson for Antialiasing {
         checks::all()
     }
 
+    fn has_own_exercise(&self) -> bool {
+        false
+    }
+
     fn exercise(&self) -> crate::practice::Exercise {
         // Antialiasing runs lesson 2's inside test at more points: the learner's coverage
         // functions are the ones to write.
