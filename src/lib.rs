@@ -13,6 +13,7 @@ pub mod assets;
 pub mod budget;
 #[cfg(feature = "native")]
 pub mod cli;
+pub mod antialias;
 pub mod compare;
 #[cfg(feature = "native")]
 pub mod delegate;
@@ -36,6 +37,7 @@ pub mod lesson;
 pub mod mesh;
 #[cfg(feature = "native")]
 mod mesh_stream;
+pub mod mipmap;
 #[cfg(feature = "native")]
 pub mod npy;
 #[cfg(feature = "native")]
