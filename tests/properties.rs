@@ -1,16 +1,14 @@
 //! Properties of the shared rasterizer on random inputs (proptest): watertight meshes under the
 //! top-left rule, perspective-correct interpolation against the exact ray–plane value, weights
 //! that sum to 1, clipping that leaves visible triangles alone, results independent of the
-//! vertex order, and depth ties kept by the earlier triangle.
-//!
-//! Not here yet: that the result does not depend on the number of threads; it belongs with the
-//! issue that makes the draw parallel (#8).
+//! vertex order, depth ties kept by the earlier triangle, and results independent of the
+//! number of threads the draw runs on.
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use proptest::prelude::*;
 use tutor::raster::{prepare, ClipVertex, Cull, RasterSettings};
 use tutor::transform::{perspective, Frustum};
-use tutor::{draw, Framebuffer, Interpolation, Reference, Varyings};
+use tutor::{draw, draw_threads, DrawScratch, Framebuffer, Interpolation, Reference, Varyings};
 
 /// `cases` random cases (or `PROPTEST_CASES`, to search harder), from a fresh seed each run.
 fn config(cases: u32) -> ProptestConfig {
@@ -270,5 +268,36 @@ proptest! {
         let mut fb = Framebuffer::new(20, 20);
         draw(&Reference, &mut fb, vec![tri; copies], &RasterSettings::default(), |_| Vec3::ONE);
         prop_assert!(fb.id.iter().all(|&id| id <= 0), "a later copy won a tie: {:?}", fb.id);
+    }
+
+    #[test]
+    fn the_result_does_not_depend_on_the_number_of_threads(
+        g in grid(false),
+        threads in 2usize..9,
+        copies in 1usize..3,
+        naive in any::<bool>(),
+    ) {
+        // The grid's triangles, some repeated (depth ties), over frames that several tiles cut.
+        let triangles: Vec<[ClipVertex; 3]> =
+            g.triangles.iter().flat_map(|t| std::iter::repeat_n(*t, copies)).collect();
+        let interpolation = if naive { Interpolation::Naive } else { Interpolation::PerspectiveCorrect };
+        let settings = RasterSettings { interpolation, cull: Cull::None };
+        let (width, height) = (g.width * 3, g.height * 3);
+        let draw_on = |n: usize| {
+            let mut fb = Framebuffer::new(width, height);
+            let stats = draw_threads(&Reference, &mut fb, &mut DrawScratch::default(), triangles.iter().copied(), &settings, n, |f| {
+                Vec3::new(f.varyings.attr.x, f.z_ndc, f.bary.y)
+            });
+            (fb, stats)
+        };
+        let (one, one_stats) = draw_on(1);
+        let (many, many_stats) = draw_on(threads);
+        prop_assert_eq!(one_stats, many_stats);
+        prop_assert_eq!(&one.id, &many.id);
+        let bits = |fb: &Framebuffer| {
+            (fb.depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
+             fb.color.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>())
+        };
+        prop_assert!(bits(&one) == bits(&many), "{} threads changed a depth or a colour", threads);
     }
 }
