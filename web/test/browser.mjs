@@ -49,7 +49,7 @@ async function canvasHash(page) {
 const browser = await launch();
 try {
   const pages = readdirSync(o.site).filter((f) => f.endsWith('.html')).sort();
-  check(pages.length === 8, 'the site has index.html and seven lesson pages', pages.join(' '));
+  check(pages.length === 9, 'the site has index.html and eight lesson pages', pages.join(' '));
   const bytes = readdirSync(o.site).reduce((sum, f) => sum + statSync(join(o.site, f)).size, 0);
   check(bytes <= 8e6, 'the site is at most 8 MB', `${(bytes / 1e6).toFixed(2)} MB`);
   for (const name of pages) {

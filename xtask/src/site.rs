@@ -39,6 +39,7 @@ fn live(id: &str) -> Live {
         "lesson4" => ("frame", "phong", "correct", "Drag the light (switch the drag to 'light') and watch the highlight (4.3) follow the half vector (4.4); the exponent slider narrows or widens it.", &["4.1", "4.2", "4.3", "4.4"]),
         "lesson5" => ("frame", "texture", "correct", "The brick texture looked up at the interpolated uv (5.1), (5.2). Toggle naive interpolation to see the mortar lines bend; click a pixel for the texel it read.", &["5.1", "5.2"]),
         "lesson6" => ("frame", "bump", "correct", "The bumped normal as colour: kh and kn scale the height differences (6.2) that tilt the normal in the course's frame (6.3), (6.4).", &["6.2", "6.3", "6.4"]),
+        "lesson8" => ("frame", "normal", "correct", "One sample per pixel, at its centre, is (8.1) with n = 1: drag to turn the sphere and watch the staircase along its silhouette, the jaggies that averaging N samples (8.2) smooths. The still figures of tutor run lesson8 compare 2×2 and 4×4 SSAA with MSAA.", &["8.1", "8.2"]),
         _ => ("frame", "displacement", "correct", "The point moved along the normal by kn·h (7.1) and shaded with the bumped normal; change kn and drag the light.", &["7.1"]),
     };
     let model = if figure == "error" { "cube" } else { "sphere" };
