@@ -15,8 +15,8 @@ use crate::lesson::Outcome;
 use crate::lesson::{self, Lesson, RunContext};
 use crate::practice::{Report, State, Verdict};
 use crate::render_cmd;
-use crate::t;
 use crate::stages::Reference;
+use crate::t;
 use crate::{delegate, learn_cmd, lessons, report};
 
 /// A tutor for the software rasterization pipeline (GAMES101 Assignment 3, tinyrenderer).
@@ -271,7 +271,10 @@ fn run_each(
     for (l, result, written, dir, elapsed) in finished {
         say!("{}", report::run_text(&result, &written));
         let seconds = format!("{:.2}", elapsed.as_secs_f64());
-        say!("{}\n", t!("run-done", lesson = l.id(), seconds = seconds, page = dir.join("index.html").display()));
+        say!(
+            "{}\n",
+            t!("run-done", lesson = l.id(), seconds = seconds, page = dir.join("index.html").display())
+        );
     }
     Ok(())
 }

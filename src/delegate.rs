@@ -92,7 +92,8 @@ pub fn lessons(
             l.title()
         );
     }
-    let lessons: Vec<&'static dyn Lesson> = lessons.iter().copied().filter(|l| l.has_own_exercise()).collect();
+    let lessons: Vec<&'static dyn Lesson> =
+        lessons.iter().copied().filter(|l| l.has_own_exercise()).collect();
     if lessons.is_empty() {
         return Ok(true);
     }
@@ -150,7 +151,10 @@ pub fn whole(limit: Duration) -> anyhow::Result<bool> {
     }
     let list: Vec<String> = failed.keys().map(|n| n.to_string()).collect();
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
-    let env = [(NOT_COMPILING_VAR, list.join(",")), (crate::i18n::LANG_VAR, crate::i18n::current().code().to_string())];
+    let env = [
+        (NOT_COMPILING_VAR, list.join(",")),
+        (crate::i18n::LANG_VAR, crate::i18n::current().code().to_string()),
+    ];
     let ended = runner::run(&program, &args, limit, &env)?;
     Ok(ended_well(ended, "the render with your code", limit))
 }

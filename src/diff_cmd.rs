@@ -61,8 +61,8 @@ pub fn default_out(a: &Path, b: &Path) -> PathBuf {
 
 /// Loads an image as 8-bit RGB (alpha is dropped), with a message that says what to do.
 fn load(path: &Path) -> anyhow::Result<image::RgbImage> {
-    let bytes =
-        std::fs::read(path).map_err(|e| anyhow!(crate::t!("error-diff-read", path = path.display(), cause = e)))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| anyhow!(crate::t!("error-diff-read", path = path.display(), cause = e)))?;
     let img = crate::texture::decode_within_budget(path, &bytes).map_err(|e| match e {
         crate::TutorError::Image { what, .. } => {
             anyhow!(crate::t!("error-diff-not-image", path = path.display(), what = what))

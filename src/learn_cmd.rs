@@ -40,7 +40,8 @@ fn record_state(lesson: &dyn Lesson, state: State) {
 /// What `tutor check --mine` and `tutor hint` say of a lesson whose file does not compile.
 pub fn not_compiling_text(lesson: &dyn Lesson, failure: &CompileFailure) -> String {
     let file = crate::runner::learner_file(lesson.number());
-    let mut s = format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
+    let mut s =
+        format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
     let _ = writeln!(s, "  {}  {}", t!("learn-not-compiling"), failure.summary);
     let total = (lesson.exercise().checks)().len();
     let _ = write!(s, "  {}", t!("learn-not-compiling-total", total = total, file = file));
@@ -60,7 +61,8 @@ fn record(lesson: &dyn Lesson, report: &Report) {
 /// The text `tutor check LESSON --mine` prints for one lesson.
 pub fn check_text(lesson: &dyn Lesson, report: &Report) -> String {
     let file = crate::runner::learner_file(lesson.number());
-    let mut s = format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
+    let mut s =
+        format!("{}  {} — {}\n", lesson.id(), lesson.title(), t!("learn-your-functions", file = file));
     s.push_str(&report.text());
     let _ = write!(s, "  {}", t!("learn-passed", passed = report.passed(), total = report.results.len()));
     let next = match report.state() {

@@ -9,11 +9,11 @@
 
 #![warn(missing_docs)]
 
+pub mod antialias;
 pub mod assets;
 pub mod budget;
 #[cfg(feature = "native")]
 pub mod cli;
-pub mod antialias;
 pub mod compare;
 #[cfg(feature = "native")]
 pub mod delegate;

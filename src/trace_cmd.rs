@@ -53,9 +53,10 @@ pub struct TraceOutput {
 
 /// A pixel coordinate as typed: a whole number, or a one-line error saying what it is.
 fn coordinate(name: &str, typed: &str, what: &str) -> anyhow::Result<i64> {
-    typed.trim().parse::<i64>().map_err(|_| {
-        anyhow::anyhow!(crate::t!("error-coordinate", name = name, what = what, typed = typed))
-    })
+    typed
+        .trim()
+        .parse::<i64>()
+        .map_err(|_| anyhow::anyhow!(crate::t!("error-coordinate", name = name, what = what, typed = typed)))
 }
 
 /// Loads the inputs, traces the pixel — with the reference's stages, or with the learner's

@@ -64,7 +64,12 @@ fn every_help_text_has_a_message_and_the_english_one_says_what_the_doc_comment_s
     let english = by_id(Lang::ENGLISH);
     for (key, doc) in &texts {
         let en = english.get(key).unwrap_or_else(|| panic!("no message {key} (its text: {doc})"));
-        assert_eq!(i18n::text_in(Lang::ENGLISH, key, &[]), *doc, "{key} ({}) differs from the doc comment", en.file);
+        assert_eq!(
+            i18n::text_in(Lang::ENGLISH, key, &[]),
+            *doc,
+            "{key} ({}) differs from the doc comment",
+            en.file
+        );
     }
 }
 
@@ -73,7 +78,8 @@ fn a_missing_message_falls_back_to_english_then_to_its_key() {
     assert_eq!(i18n::text_in(zh(), "no-such-message", &[]), "no-such-message");
     let read = i18n::text_in(zh(), "error-read", &[("path", "a.obj".into()), ("cause", "gone".into())]);
     assert_eq!(read, "无法读取 a.obj：gone");
-    let en = i18n::text_in(Lang::ENGLISH, "error-read", &[("path", "a.obj".into()), ("cause", "gone".into())]);
+    let en =
+        i18n::text_in(Lang::ENGLISH, "error-read", &[("path", "a.obj".into()), ("cause", "gone".into())]);
     assert_eq!(en, "cannot read a.obj: gone");
     assert_eq!(zh().html_tag(), "zh-CN");
     assert_eq!(Lang::ENGLISH.html_tag(), "en");
@@ -103,18 +109,33 @@ fn without_code(text: &str) -> String {
 /// Whether `form` occurs in `text` (lowercase) as a phrase: not inside a longer word.
 fn has_phrase(text: &str, form: &str) -> bool {
     let word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric());
-    text.match_indices(form).any(|(at, _)| {
-        !word(text[..at].chars().next_back()) && !word(text[at + form.len()..].chars().next())
-    })
+    text.match_indices(form)
+        .any(|(at, _)| !word(text[..at].chars().next_back()) && !word(text[at + form.len()..].chars().next()))
 }
 
 #[test]
 fn the_glossary_has_the_courses_terms() {
     let terms: Vec<String> = glossary().into_iter().map(|(t, _)| t).collect();
     for t in [
-        "视口变换", "投影变换", "重心坐标", "透视校正插值", "深度缓冲", "法线", "切线空间", "凹凸贴图",
-        "位移贴图", "纹理映射", "双线性插值", "光栅化", "左上规则", "半程向量", "环境光", "漫反射",
-        "高光", "超采样", "反走样",
+        "视口变换",
+        "投影变换",
+        "重心坐标",
+        "透视校正插值",
+        "深度缓冲",
+        "法线",
+        "切线空间",
+        "凹凸贴图",
+        "位移贴图",
+        "纹理映射",
+        "双线性插值",
+        "光栅化",
+        "左上规则",
+        "半程向量",
+        "环境光",
+        "漫反射",
+        "高光",
+        "超采样",
+        "反走样",
     ] {
         assert!(terms.iter().any(|x| x == t), "the glossary has no row for {t}");
     }
@@ -145,7 +166,8 @@ fn chinese_messages_use_the_glossary_term_where_english_uses_the_english_one() {
 fn every_character_of_the_catalogue_has_a_glyph_in_the_label_fonts() {
     for lang in Lang::all() {
         for e in i18n::entries(lang) {
-            let missing: String = e.text.chars().filter(|c| !c.is_control() && !tutor::text::has_glyph(*c)).collect();
+            let missing: String =
+                e.text.chars().filter(|c| !c.is_control() && !tutor::text::has_glyph(*c)).collect();
             assert!(
                 missing.is_empty(),
                 "{}/{} {}: no glyph for {missing:?}; run python3 tools/make_cjk_font.py",
@@ -176,9 +198,7 @@ fn the_cjk_subset_is_small_and_has_its_licence_beside_it() {
 
 /// The columns of `img` with ink (alpha over 128) in rows y0..y1.
 fn inked_columns(img: &tiny_skia::Pixmap, y0: u32, y1: u32) -> Vec<u32> {
-    (0..img.width())
-        .filter(|&x| (y0..y1).any(|y| img.pixel(x, y).unwrap().alpha() > 128))
-        .collect()
+    (0..img.width()).filter(|&x| (y0..y1).any(|y| img.pixel(x, y).unwrap().alpha() > 128)).collect()
 }
 
 #[test]
@@ -274,7 +294,11 @@ fn the_flag_is_found_in_either_spelling_and_not_after_a_double_dash() {
 
 fn tutor(args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_tutor"));
-    cmd.args(args).env_remove("TUTOR_LANG").env_remove("LC_ALL").env_remove("LC_MESSAGES").env("LANG", "C.UTF-8");
+    cmd.args(args)
+        .env_remove("TUTOR_LANG")
+        .env_remove("LC_ALL")
+        .env_remove("LC_MESSAGES")
+        .env("LANG", "C.UTF-8");
     for (k, v) in env {
         cmd.env(k, v);
     }
@@ -331,7 +355,11 @@ fn errors_in_chinese_are_one_clean_line() {
     assert!(err(&o).ends_with("；请检查路径\n"), "{}", err(&o));
     let o = tutor(&["--lang", "zh", "run", "lesson1", "--size", "abc"], &[]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(err(&o).starts_with("错误：'abc' 不是 '--size <WxH>' 的有效值：'abc' 不是 WxH 格式"), "{}", err(&o));
+    assert!(
+        err(&o).starts_with("错误：'abc' 不是 '--size <WxH>' 的有效值：'abc' 不是 WxH 格式"),
+        "{}",
+        err(&o)
+    );
     let o = tutor(&["--lang", "zh", "--bogus"], &[]);
     assert!(err(&o).starts_with("错误：没有参数 '--bogus'"), "{}", err(&o));
     assert!(!err(&o).contains("panicked"));
@@ -356,7 +384,9 @@ fn a_page_in_chinese_says_so_and_has_chinese_headings() {
     assert!(out(&o).contains("lesson1 完成，用时"), "{}", out(&o));
     let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(page.starts_with("<!DOCTYPE html>\n<html lang=\"zh-CN\">"));
-    for heading in ["<h2>本页内容</h2>", ">本阶段的步骤</h2>", ">公式与图</h2>", ">自己动手写</h2>", "<title>第 1 课："] {
+    for heading in
+        ["<h2>本页内容</h2>", ">本阶段的步骤</h2>", ">公式与图</h2>", ">自己动手写</h2>", "<title>第 1 课："]
+    {
         assert!(page.contains(heading), "no {heading}");
     }
 }

@@ -99,8 +99,7 @@ fn every_formula_converts_to_mathml() {
 
 #[test]
 fn every_formula_tag_sits_above_its_code() {
-    let code =
-        [
+    let code = [
         include_str!("../src/texture.rs"),
         include_str!("../src/mipmap.rs"),
         include_str!("../lessons/lesson5_texture/scene.rs"),
@@ -113,7 +112,10 @@ fn every_formula_tag_sits_above_its_code() {
             let l = l.trim_start();
             (l.starts_with("//") || l.starts_with("///")) && l.contains(&tag)
         });
-        assert!(tagged, "no comment carries the tag {tag} in src/texture.rs, src/mipmap.rs or the lesson's scene.rs");
+        assert!(
+            tagged,
+            "no comment carries the tag {tag} in src/texture.rs, src/mipmap.rs or the lesson's scene.rs"
+        );
     }
 }
 

@@ -281,7 +281,8 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     let shortest = g.pixels().map(|(_, _, s)| s.n_interpolated.length()).fold(f32::INFINITY, f32::min);
     numbers.push(Number::new("shortest interpolated normal", format!("{shortest:.5}")));
     numbers.push(Number::new("h = l + v: largest (n·h)^p, in f64", scientific(power)));
-    numbers.push(Number::new("h = l + v: pixels where (n·h)^p passes f32's largest value 3.4·10³⁸", overflowed));
+    numbers
+        .push(Number::new("h = l + v: pixels where (n·h)^p passes f32's largest value 3.4·10³⁸", overflowed));
     Figure {
         file: "lesson4_mistakes.png".into(),
         title: "What the common mistakes look like".into(),

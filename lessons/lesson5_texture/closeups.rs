@@ -224,7 +224,12 @@ pub fn clamp(texture: &Texture) -> Figure {
     let raw = |u: f32, n: u32| (u * n as f32).floor() as i64;
     // Spot's most negative u on its 1024×1024 texture, at mid height.
     let spot = scene::course_get_color_index(Vec2::new(-0.052, 0.5), 1024, 1024);
-    let outside = render.framebuffer.color.iter().filter(|c| (**c - OUT_OF_RANGE.truncate()).abs().max_element() < 1e-6).count();
+    let outside = render
+        .framebuffer
+        .color
+        .iter()
+        .filter(|c| (**c - OUT_OF_RANGE.truncate()).abs().max_element() < 1e-6)
+        .count();
     let finite = render.framebuffer.color.iter().all(|c| c.is_finite());
     let picture = panels(
         &[

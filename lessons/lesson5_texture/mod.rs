@@ -10,8 +10,8 @@
 mod checks;
 mod checks_mipmap;
 mod closeups;
-pub mod minify;
 mod figures;
+pub mod minify;
 pub mod practice;
 pub mod scene;
 

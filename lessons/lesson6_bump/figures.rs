@@ -167,8 +167,16 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
     let (cw, ch) = o.size();
     let lines = [
         // U+2212 for the minus sign, as in the formulas.
-        format!("dU = {}·({h_u:.3} − {h0:.3}) = {}", format_number(COURSE.kh * COURSE.kn), format!("{d_u:.4}").replace('-', "−")),
-        format!("dV = {}·({h_v:.3} − {h0:.3}) = {}", format_number(COURSE.kh * COURSE.kn), format!("{d_v:.4}").replace('-', "−")),
+        format!(
+            "dU = {}·({h_u:.3} − {h0:.3}) = {}",
+            format_number(COURSE.kh * COURSE.kn),
+            format!("{d_u:.4}").replace('-', "−")
+        ),
+        format!(
+            "dV = {}·({h_v:.3} − {h0:.3}) = {}",
+            format_number(COURSE.kh * COURSE.kn),
+            format!("{d_v:.4}").replace('-', "−")
+        ),
     ];
     let _ = cw;
     o.text_box(6.0, 6.0, "one square = one texel; u →, v ↑", [255, 255, 255, 255]);
@@ -214,7 +222,11 @@ pub fn normals_figure(samples: &Samples, map: &Texture, probe: Option<(u32, u32)
     {
         let mut o = Overlay::from_image(&image::DynamicImage::ImageRgba8(list[0].image.clone()).to_rgb8(), 1);
         o.text_size = 13.0;
-        o.legend(&["colour = (n + 1)/2, view space:", "red x →, green y ↑, blue z to the eye", "white ring: the probe"]);
+        o.legend(&[
+            "colour = (n + 1)/2, view space:",
+            "red x →, green y ↑, blue z to the eye",
+            "white ring: the probe",
+        ]);
         list[0].image = o.into_image();
     }
     let changed = samples

@@ -110,9 +110,14 @@ impl Lesson for Antialiasing {
             "lesson 8 draws close-ups of the scene and needs at least 16×16 pixels; try --size 140x140"
         );
         let mut run = LessonRun::default();
-        run.numbers.push(Number::new("scene", "the course's Assignment 2: a green triangle at z = −2 in front of a blue one at z = −5"));
+        run.numbers.push(Number::new(
+            "scene",
+            "the course's Assignment 2: a green triangle at z = −2 in front of a blue one at z = −5",
+        ));
         run.numbers.push(Number::new("image", format!("{}×{} pixels", size.0, size.1)));
-        for figure in [figures::jaggies(size), figures::patterns(size), figures::msaa(size), figures::black_edges(size)] {
+        for figure in
+            [figures::jaggies(size), figures::patterns(size), figures::msaa(size), figures::black_edges(size)]
+        {
             run.numbers.extend(figure.numbers.iter().cloned());
             run.figures.push(figure);
         }

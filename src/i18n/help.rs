@@ -80,7 +80,8 @@ pub fn localize(mut cmd: Command, lang: Lang) -> Command {
     }
     cmd.build();
     let usage = super::lead(text_in(lang, "heading-usage", &[]));
-    let template = format!("{{before-help}}{{about-with-newline}}\n{usage}{{usage}}\n\n{{all-args}}{{after-help}}");
+    let template =
+        format!("{{before-help}}{{about-with-newline}}\n{usage}{{usage}}\n\n{{all-args}}{{after-help}}");
     apply(cmd, &mut Vec::new(), lang, &template)
 }
 
@@ -103,7 +104,11 @@ fn apply(mut cmd: Command, path: &mut Vec<String>, lang: Lang, template: &str) -
     for id in ids {
         let key = {
             let global = cmd.get_arguments().any(|a| a.get_id() == id.as_str() && a.is_global_set());
-            if global { arg_key(&[], &id) } else { arg_key(&p, &id) }
+            if global {
+                arg_key(&[], &id)
+            } else {
+                arg_key(&p, &id)
+            }
         };
         cmd = cmd.mut_arg(&id, |a| localize_arg(a, &key, lang));
     }
@@ -181,9 +186,7 @@ pub fn error_text(err: &clap::Error, lang: Lang) -> Option<String> {
         }
         ErrorKind::MissingRequiredArgument => t("clap-missing-argument", &[("arg", arg)]),
         ErrorKind::ArgumentConflict => t("clap-conflict", &[("arg", arg)]),
-        ErrorKind::TooManyValues => {
-            t("clap-repeated", &[("arg", arg)])
-        }
+        ErrorKind::TooManyValues => t("clap-repeated", &[("arg", arg)]),
         _ => return None,
     };
     Some(format!("{}{line}\n\n{}", super::lead(t("error-prefix", &[])), t("clap-more-info", &[])))

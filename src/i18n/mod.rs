@@ -169,7 +169,9 @@ pub fn syntax_errors() -> Vec<String> {
     FILES
         .iter()
         .filter_map(|&(code, file, text)| {
-            FluentResource::try_new(text.to_string()).err().map(|(_, errs)| format!("{code}/{file}: {errs:?}"))
+            FluentResource::try_new(text.to_string())
+                .err()
+                .map(|(_, errs)| format!("{code}/{file}: {errs:?}"))
         })
         .collect()
 }
@@ -222,7 +224,11 @@ fn columns(c: char) -> usize {
         0x1100..=0x115F | 0x2E80..=0x303E | 0x3041..=0x33FF | 0x3400..=0x4DBF | 0x4E00..=0x9FFF
         | 0xA000..=0xA4CF | 0xAC00..=0xD7A3 | 0xF900..=0xFAFF | 0xFE30..=0xFE4F | 0xFF00..=0xFF60
         | 0xFFE0..=0xFFE6);
-    if wide { 2 } else { 1 }
+    if wide {
+        2
+    } else {
+        1
+    }
 }
 
 /// `text` padded with spaces on the right to `width` terminal columns (as `{:<width$}` does

@@ -25,11 +25,8 @@ pub fn claim(page: &Path, id: &str) -> Result<()> {
         return Ok(());
     }
     let dir = page.parent().unwrap_or(Path::new("."));
-    let theirs = if other == CONTENTS_ID {
-        t!("error-claim-contents")
-    } else {
-        t!("error-claim-page", other = other)
-    };
+    let theirs =
+        if other == CONTENTS_ID { t!("error-claim-contents") } else { t!("error-claim-page", other = other) };
     let what = if id == CONTENTS_ID {
         t!("error-claim-contents-advice")
     } else {
@@ -77,7 +74,12 @@ pub fn contents_page(dir: &Path) -> String {
                 let _ = write!(h, "<h2><a href=\"{}\">{title}</a></h2>", escape(page));
             }
             (None, Some(page)) => {
-                let _ = write!(h, "<h2><a href=\"{}\">{title}</a> {}</h2>", escape(page), t!("contents-your-version"));
+                let _ = write!(
+                    h,
+                    "<h2><a href=\"{}\">{title}</a> {}</h2>",
+                    escape(page),
+                    t!("contents-your-version")
+                );
             }
             (None, None) => {
                 let _ = write!(h, "<h2>{title}</h2>");
@@ -90,7 +92,8 @@ pub fn contents_page(dir: &Path) -> String {
             }
             (None, None) => {
                 let dir = escape(&dir.join(l.id()).display().to_string());
-                let _ = write!(h, "<p class=\"full\">{}</p>", t!("contents-not-written", id = l.id(), dir = dir));
+                let _ =
+                    write!(h, "<p class=\"full\">{}</p>", t!("contents-not-written", id = l.id(), dir = dir));
             }
             _ => {}
         }

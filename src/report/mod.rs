@@ -59,7 +59,12 @@ pub fn prepare_dir(dir: &Path) -> Result<()> {
 
 /// Every figure of a lesson run and its `index.html` (the page `info`), encoded, with their
 /// paths in `dir`.
-pub fn lesson_files(dir: &Path, lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -> Vec<(PathBuf, Vec<u8>)> {
+pub fn lesson_files(
+    dir: &Path,
+    lesson: &dyn Lesson,
+    run: &LessonRun,
+    info: &PageInfo,
+) -> Vec<(PathBuf, Vec<u8>)> {
     let mut files: Vec<(PathBuf, Vec<u8>)> = run
         .figures
         .iter()
@@ -83,7 +88,12 @@ pub fn write_lesson(dir: &Path, lesson: &dyn Lesson, run: &LessonRun) -> Result<
 
 /// [`write_lesson`] for the page `info`. Fails, before writing anything, when
 /// `dir/index.html` is another page of the tutor's (see [`contents::claim`]).
-pub fn write_lesson_as(dir: &Path, lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -> Result<Vec<PathBuf>> {
+pub fn write_lesson_as(
+    dir: &Path,
+    lesson: &dyn Lesson,
+    run: &LessonRun,
+    info: &PageInfo,
+) -> Result<Vec<PathBuf>> {
     contents::claim(&dir.join("index.html"), &info.id)?;
     let mut set = crate::output_set::OutputSet::new();
     for (path, bytes) in lesson_files(dir, lesson, run, info) {

@@ -8,8 +8,8 @@
 use std::fmt::Write as _;
 
 use super::{escape, math};
-use crate::t;
 use crate::lesson::{Explanation, Figure, Formula, Lesson, LessonRun, TextBlock};
+use crate::t;
 
 /// The stylesheet every page carries inline (a page is one self-contained file).
 pub const STYLE: &str = include_str!("page.css");
@@ -137,7 +137,8 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     let picture = run.figures.first().map(|f| f.file.as_str()).unwrap_or("");
     let mut h = head(&title, &[(PAGE_META, &info.id), (PICTURE_META, picture)]);
     if info.in_course {
-        let _ = writeln!(h, "<p class=\"crumbs\"><a href=\"../index.html\">{}</a></p>", t!("page-all-lessons"));
+        let _ =
+            writeln!(h, "<p class=\"crumbs\"><a href=\"../index.html\">{}</a></p>", t!("page-all-lessons"));
     }
     let _ =
         writeln!(h, "<h1>{}</h1>\n<p class=\"summary\">{}</p>", escape(&title), linked(ex.summary, &tags));
@@ -297,7 +298,11 @@ fn figure_html(k: usize, fig: &Figure, look: &[String], tags: &[&str]) -> String
     if !fig.numbers.is_empty() {
         s.push_str(&numbers_table(fig.numbers.iter().map(|n| (&n.name, &n.value))));
     }
-    let _ = write!(s, "<p class=\"full\"><a href=\"{file}\">{file}</a>, {}</p>", t!("page-pixels", width = w, height = h));
+    let _ = write!(
+        s,
+        "<p class=\"full\"><a href=\"{file}\">{file}</a>, {}</p>",
+        t!("page-pixels", width = w, height = h)
+    );
     s.push_str("</figcaption></figure>\n");
     s
 }
