@@ -1,40 +1,18 @@
 //! `tutor render` on the tutor's own assets (the GAMES101 parity is in games101_parity.rs):
 //! every shader draws a frame, and bad input gets a clear error and writes nothing.
 
+mod common;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-/// Runs `tutor` on the tutor's own assets: without `TUTOR_GAMES101_DIR`, which would make
-/// `tutor render` pick the course's Spot instead.
-fn tutor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tutor"))
-        .args(args)
-        .env_remove("TUTOR_GAMES101_DIR")
-        .output()
-        .expect("tutor runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("render").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn assert_fails_naming(o: &Output, needle: &str) {
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "expected failure");
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(err.starts_with("error: ") && err.contains(needle), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-}
+use std::process::Command;
 
 #[test]
 fn every_shader_draws_the_sphere_centred_on_the_image() {
-    let dir = scratch("shaders");
+    let dir = common::scratch("render", "shaders");
     for shader in ["normal", "phong", "texture", "bump", "displacement"] {
         let out = dir.join(format!("{shader}.png"));
-        let o = tutor(&["render", "--shader", shader, "--size", "200x200", "-o", out.to_str().unwrap()]);
+        let o =
+            common::tutor(&["render", "--shader", shader, "--size", "200x200", "-o", out.to_str().unwrap()]);
         assert!(o.status.success(), "{shader}: {}", String::from_utf8_lossy(&o.stderr));
         let img = image::open(&out).unwrap().to_rgb8();
         let covered: Vec<(u32, u32)> =
@@ -50,11 +28,11 @@ fn every_shader_draws_the_sphere_centred_on_the_image() {
 
 #[test]
 fn a_model_without_uvs_is_refused_by_the_shaders_that_need_them() {
-    let dir = scratch("no_uvs");
+    let dir = common::scratch("render", "no_uvs");
     let obj = dir.join("flat.obj");
     std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&[
+    let o = common::tutor(&[
         "render",
         "--shader",
         "texture",
@@ -63,9 +41,9 @@ fn a_model_without_uvs_is_refused_by_the_shaders_that_need_them() {
         "-o",
         out.to_str().unwrap(),
     ]);
-    assert_fails_naming(&o, "no texture coordinates");
+    common::assert_fails_in_one_line(&o, "no texture coordinates");
     assert!(!out.exists());
-    let o = tutor(&[
+    let o = common::tutor(&[
         "render",
         "--shader",
         "phong",
@@ -79,11 +57,11 @@ fn a_model_without_uvs_is_refused_by_the_shaders_that_need_them() {
 
 #[test]
 fn a_missing_or_unreadable_texture_is_named_and_nothing_is_written() {
-    let dir = scratch("bad_texture");
+    let dir = common::scratch("render", "bad_texture");
     let not_image = dir.join("notes.png");
     std::fs::write(&not_image, "not an image").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&[
+    let o = common::tutor(&[
         "render",
         "--shader",
         "texture",
@@ -92,20 +70,27 @@ fn a_missing_or_unreadable_texture_is_named_and_nothing_is_written() {
         "-o",
         out.to_str().unwrap(),
     ]);
-    assert_fails_naming(&o, "notes.png is not a readable image");
-    let o =
-        tutor(&["render", "--shader", "bump", "--height-map", "nowhere/h.jpg", "-o", out.to_str().unwrap()]);
-    assert_fails_naming(&o, "nowhere/h.jpg");
+    common::assert_fails_in_one_line(&o, "notes.png is not a readable image");
+    let o = common::tutor(&[
+        "render",
+        "--shader",
+        "bump",
+        "--height-map",
+        "nowhere/h.jpg",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    common::assert_fails_in_one_line(&o, "nowhere/h.jpg");
     assert!(!out.exists());
 }
 
 #[test]
 fn zero_normals_are_counted_and_said_not_drawn_black_silently() {
-    let dir = scratch("zero_normals");
+    let dir = common::scratch("render", "zero_normals");
     let obj = dir.join("zero.obj");
     std::fs::write(&obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n").unwrap();
     let out = dir.join("x.png");
-    let o = tutor(&[
+    let o = common::tutor(&[
         "render",
         "--shader",
         "phong",
@@ -120,23 +105,23 @@ fn zero_normals_are_counted_and_said_not_drawn_black_silently() {
 
 #[test]
 fn an_unwritable_output_is_reported() {
-    let dir = scratch("unwritable");
+    let dir = common::scratch("render", "unwritable");
     let file = dir.join("file");
     std::fs::write(&file, "keep").unwrap();
-    let o = tutor(&["render", "--shader", "normal", "-o", file.join("x.png").to_str().unwrap()]);
-    assert_fails_naming(&o, "cannot write");
+    let o = common::tutor(&["render", "--shader", "normal", "-o", file.join("x.png").to_str().unwrap()]);
+    common::assert_fails_in_one_line(&o, "cannot write");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
 }
 
 #[test]
 fn without_an_assets_folder_the_built_in_assets_draw_the_same_frame() {
-    let dir = scratch("built_in");
+    let dir = common::scratch("render", "built_in");
     let (on_disk, built_in) = (dir.join("on_disk.png"), dir.join("built_in.png"));
     let args = |out: &PathBuf| {
         ["render", "--shader", "displacement", "--size", "96x72", "-o", out.to_str().unwrap()]
             .map(String::from)
     };
-    assert!(tutor(&args(&on_disk).each_ref().map(String::as_str)).status.success());
+    assert!(common::tutor(&args(&on_disk).each_ref().map(String::as_str)).status.success());
     // An installed tutor whose clone is gone: no folder holds the assets.
     let o = Command::new(env!("CARGO_BIN_EXE_tutor"))
         .args(args(&built_in))

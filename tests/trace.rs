@@ -3,8 +3,9 @@
 //! hand-worked ones; two traces name the first stage that differs; the command works end to
 //! end and answers bad input with one line.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use glam::{Mat4, Vec2, Vec3};
 use tutor::games101::{render_with, Frame, Inputs, Shader};
@@ -366,43 +367,20 @@ fn the_readable_stage_bodies_trace_like_the_reference_within_the_tolerance() {
     }
 }
 
-fn tutor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tutor"))
-        .args(args)
-        .env_remove("TUTOR_GAMES101_DIR")
-        .output()
-        .expect("tutor runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("trace").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn assert_fails_in_one_line(o: &Output, needle: &str) {
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "expected failure");
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(err.starts_with("error: ") && err.contains(needle), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-}
-
 #[test]
 fn the_command_prints_text_json_and_a_closeup_of_the_pixel_render_writes() {
-    let dir = scratch("cli");
+    let dir = common::scratch("trace", "cli");
     let (png, closeup) = (dir.join("frame.png"), dir.join("closeup.png"));
     let flags = ["--shader", "texture", "--size", "200x150", "--angle", "-20", "--interp", "naive"];
-    let o = tutor(&[&["render", "-o", png.to_str().unwrap()], &flags[..]].concat());
+    let o = common::tutor(&[&["render", "-o", png.to_str().unwrap()], &flags[..]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let frame = image::open(&png).unwrap().to_rgb8();
-    let o = tutor(&[&["trace", "90", "70", "--json"], &flags[..]].concat());
+    let o = common::tutor(&[&["trace", "90", "70", "--json"], &flags[..]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["colour"], serde_json::json!(frame.get_pixel(90, 70).0));
     assert_eq!(doc["covered"], serde_json::json!(true));
-    let o = tutor(&[&["trace", "90", "70", "-o", closeup.to_str().unwrap()], &flags[..]].concat());
+    let o = common::tutor(&[&["trace", "90", "70", "-o", closeup.to_str().unwrap()], &flags[..]].concat());
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let [r, g, b] = frame.get_pixel(90, 70).0;
@@ -425,18 +403,18 @@ fn the_command_prints_text_json_and_a_closeup_of_the_pixel_render_writes() {
 
 #[test]
 fn bad_input_gets_one_line_and_a_non_zero_exit() {
-    let o = tutor(&["trace", "200", "10", "--shader", "phong", "--size", "200x150"]);
-    assert_fails_in_one_line(&o, "pixel (200, 10) is outside the 200x150 image");
-    let o = tutor(&["trace", "10", "-1", "--shader", "phong", "--size", "200x150"]);
-    assert_fails_in_one_line(&o, "outside the 200x150 image");
-    let o = tutor(&["trace", "ten", "10", "--shader", "phong"]);
-    assert_fails_in_one_line(&o, "X must be a whole number of pixels");
-    let o = tutor(&["trace", "10", "4.5", "--shader", "phong"]);
-    assert_fails_in_one_line(&o, "Y must be a whole number of pixels");
-    let o = tutor(&["trace", "10", "10", "--shader", "phong", "--model", "/no/such/model.obj"]);
-    assert_fails_in_one_line(&o, "/no/such/model.obj");
-    let o = tutor(&["trace", "10", "10", "--shader", "phong", "-o", "/no/such/dir/x.png"]);
-    assert_fails_in_one_line(&o, "cannot write");
+    let o = common::tutor(&["trace", "200", "10", "--shader", "phong", "--size", "200x150"]);
+    common::assert_fails_in_one_line(&o, "pixel (200, 10) is outside the 200x150 image");
+    let o = common::tutor(&["trace", "10", "-1", "--shader", "phong", "--size", "200x150"]);
+    common::assert_fails_in_one_line(&o, "outside the 200x150 image");
+    let o = common::tutor(&["trace", "ten", "10", "--shader", "phong"]);
+    common::assert_fails_in_one_line(&o, "X must be a whole number of pixels");
+    let o = common::tutor(&["trace", "10", "4.5", "--shader", "phong"]);
+    common::assert_fails_in_one_line(&o, "Y must be a whole number of pixels");
+    let o = common::tutor(&["trace", "10", "10", "--shader", "phong", "--model", "/no/such/model.obj"]);
+    common::assert_fails_in_one_line(&o, "/no/such/model.obj");
+    let o = common::tutor(&["trace", "10", "10", "--shader", "phong", "-o", "/no/such/dir/x.png"]);
+    common::assert_fails_in_one_line(&o, "cannot write");
 }
 
 #[test]

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 use std::path::PathBuf;
+use std::process::{Command, Output};
 
 use tutor::lessons;
 
@@ -87,4 +88,32 @@ pub fn assert_golden(name: &str, actual: &image::RgbaImage, tol: u8, max_bad_sha
             dp.display()
         );
     }
+}
+
+/// Runs the `tutor` binary in English on the tutor's own assets: without
+/// `TUTOR_GAMES101_DIR`, which would make `tutor render` pick the course's Spot instead.
+pub fn tutor(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .args(args)
+        .env_remove("TUTOR_GAMES101_DIR")
+        .env("TUTOR_LANG", "en")
+        .output()
+        .expect("tutor runs")
+}
+
+/// A fresh, empty folder `area/name` in the tests' temporary folder.
+pub fn scratch(area: &str, name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(area).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Asserts that `o` failed with one line on stderr, `error: …` naming `needle`, and no panic.
+pub fn assert_fails_in_one_line(o: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "expected failure");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.starts_with("error: ") && err.contains(needle), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
 }
