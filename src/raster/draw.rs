@@ -323,6 +323,32 @@ pub(crate) fn keep_noperspective(store: &mut Vec<[Varyings; 3]>, piece: &super::
     }
 }
 
+/// Keeps what pass 2 needs of `piece` (triangle `id`, its coverage set up as `scan`): its
+/// [`Piece`], its screen-space attributes when it has its own, and its [`PieceStages`] when
+/// `keep_stages`.
+#[inline]
+pub(crate) fn keep_piece(
+    pieces: &mut Vec<Piece>,
+    piece_stages: &mut Vec<PieceStages>,
+    noperspective: &mut Vec<[Varyings; 3]>,
+    piece: &super::Prepared,
+    scan: Scan,
+    id: usize,
+    keep_stages: bool,
+) {
+    let own_noperspective = keep_noperspective(noperspective, piece);
+    pieces.push(Piece {
+        scan,
+        inv_w: piece.inv_w,
+        varyings: piece.varyings,
+        triangle: id,
+        noperspective: own_noperspective,
+    });
+    if keep_stages {
+        piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
+    }
+}
+
 /// What pass 2 needs of a piece besides [`Piece`] when the stages are not all the reference's:
 /// its screen points (for their `barycentric`) and clip w (for their `perspective_weights`).
 pub(crate) struct PieceStages {
@@ -431,17 +457,7 @@ where
                 Coverage::Scan(scan) => scan,
                 Coverage::Stages(..) => Scan::new(&piece.screen),
             };
-            let own_noperspective = keep_noperspective(noperspective, piece);
-            pieces.push(Piece {
-                scan,
-                inv_w: piece.inv_w,
-                varyings: piece.varyings,
-                triangle: id,
-                noperspective: own_noperspective,
-            });
-            if keep_stages {
-                piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
-            }
+            keep_piece(pieces, piece_stages, noperspective, piece, scan, id, keep_stages);
         });
         match prepared {
             Ok(clipped) => stats.clipped += clipped as usize,

@@ -16,8 +16,8 @@ use glam::{Vec3, Vec3A};
 use super::clip::{prepare_each, ClipVertex, ScreenMapping};
 use super::coverage::PixelRect;
 use super::draw::{
-    depth_step, draw_with, keep_noperspective, Coverage, DrawScratch, DrawStats, Fragment, Paths, Piece,
-    PieceStages, RasterSettings, NO_WINNER,
+    depth_step, draw_with, keep_piece, Coverage, DrawScratch, DrawStats, Fragment, Paths, Piece, PieceStages,
+    RasterSettings, NO_WINNER,
 };
 use super::scan::Scan;
 use crate::framebuffer::Framebuffer;
@@ -207,17 +207,7 @@ where
             }
             let z = Vec3A::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
             boxes.push(PieceBox { rect, z });
-            let own_noperspective = keep_noperspective(noperspective, piece);
-            pieces.push(Piece {
-                scan,
-                inv_w: piece.inv_w,
-                varyings: piece.varyings,
-                triangle: id,
-                noperspective: own_noperspective,
-            });
-            if keep_stages {
-                piece_stages.push(PieceStages { points: piece.screen.points(), w: piece.w });
-            }
+            keep_piece(pieces, piece_stages, noperspective, piece, scan, id, keep_stages);
         });
         stats.record(prepared);
     }
