@@ -46,6 +46,8 @@ pub mod output_set;
 pub mod overlay;
 pub mod pipeline;
 #[cfg(feature = "native")]
+pub mod placement;
+#[cfg(feature = "native")]
 pub mod practice;
 pub mod raster;
 #[cfg(feature = "native")]

@@ -50,7 +50,9 @@ pub fn checkers(run: &PlaneRun) -> Figure {
     let tri = scene.clip_triangles();
     let corners = scene.screen_triangles();
     let panel = |render: &PlaneRender, with_w: bool| {
-        let mut o = Overlay::from_image(&with_sky(render), 1);
+        let img = with_sky(render);
+        // A small image is shown enlarged, so the corners' labels have room beside their dots.
+        let mut o = Overlay::from_image(&img, (200 / img.width().max(1)).clamp(1, 4));
         o.text_size = 13.0;
         if with_w {
             draw_edges(&mut o, scene, EDGE_DASHED);
