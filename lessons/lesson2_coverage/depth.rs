@@ -224,6 +224,25 @@ pub fn precision_figure() -> Figure {
             .map(|&z| (view_depth(n, f, z), format!("z = {z} at d = {:.2}", view_depth(n, f, z))))
             .collect(),
     };
+    // The inset: the first few units of depth, where the curve does all its climbing and is
+    // a near-vertical line at the full chart's scale.
+    let zoom_to = 2.0 * view_depth(n, f, 0.9);
+    let near_ds: Vec<f32> = (0..=200).map(|i| n + (zoom_to - n) * i as f32 / 200.0).collect();
+    let zoom_chart = Chart {
+        size: (440, 300),
+        x_label: "view depth d = −z_view".into(),
+        y_label: "z_ndc".into(),
+        series: vec![Series {
+            label: format!("z_ndc for d from {n} to {zoom_to:.1} (2.8)"),
+            points: near_ds.iter().map(|&d| Vec2::new(d, ndc_z_of_the_pipeline(n, f, d))).collect(),
+            style: Style::solid([90, 200, 255, 255], 2.5),
+            mark: Mark::Line,
+        }],
+        x_marks: vec![
+            (view_depth(n, f, 0.0), format!("z = 0 at d = {:.2}", view_depth(n, f, 0.0))),
+            (view_depth(n, f, 0.9), format!("z = 0.9 at d = {:.2}", view_depth(n, f, 0.9))),
+        ],
+    };
     let step = |near: f32, d: f32| depth_resolution(near, f, d, f32_step(ndc_z(near, f, d)));
     let res_chart = Chart {
         size: (440, 300),
@@ -254,6 +273,7 @@ pub fn precision_figure() -> Figure {
         &panels(
             &[
                 Panel::new(z_chart.draw(), "(2.8) z_ndc against view depth"),
+                Panel::new(zoom_chart.draw(), format!("zoomed: d from {n} to {zoom_to:.1}")),
                 Panel::new(res_chart.draw(), "(2.9) what one f32 step of z resolves"),
                 Panel::rgb(
                     &course.to_image(),
@@ -261,7 +281,7 @@ pub fn precision_figure() -> Figure {
                 ),
                 Panel::rgb(&pushed.to_image(), format!("near 1: {} px", wrong(&pushed_px))),
             ],
-            2,
+            3,
         ),
         &[
             (Swatch::Fill([230, 77, 64]), "the poster, drawn second, should hide the wall"),
@@ -275,7 +295,8 @@ pub fn precision_figure() -> Figure {
         format!(
             "Top left: NDC z of a point at view depth d, through the pipeline's projection with the course's \
              near {n} and far {f}. It is (2.8), a hyperbola: half of [−1, 1] is used up by d = {d0:.3}, z = 0.9 \
-             is reached at d = {d9:.2} and 0.99 at d = {d99:.1}; everything beyond shares the last 1%. Top right: \
+             is reached at d = {d9:.2} and 0.99 at d = {d99:.1}; everything beyond shares the last 1%. Top middle: \
+             the same curve for d up to {zoom_to:.1}, where it does all its climbing. Top right: \
              the depth difference that one step of an f32 z spans, (2.9): it grows as d², to {:.1e} at d = {f} \
              with near {n}; moving the near plane out to 1 makes it about ten times finer. Bottom: a red poster \
              {GAP:e} in front of a blue wall, both from depth 2 to 50 on the right, drawn wall first. Where the \

@@ -112,12 +112,17 @@ pub fn signed(v: f32) -> String {
     format!("{v:+.2}").replace('-', "−")
 }
 
-/// A label at `distance` output pixels outward from corner k (away from the figure's centre),
-/// centred there, so that it never covers the overlap at the corner.
+/// A label for corner k, `distance` output pixels outward from it sideways (away from the
+/// figure's centre), and above or below all three triangles, so that it covers neither the
+/// overlap at the corner nor a triangle's edge.
 fn corner_label(ov: &mut Overlay, k: usize, distance: f32, text: &str) {
     let c = corner_screen(k);
     let out = (c - Vec2::new(SIZE.0 as f32, SIZE.1 as f32) / 2.0).normalize_or_zero();
-    ov.label(c + out * distance, text, Anchor::Centre);
+    let ys = (0..3).flat_map(screen_points).map(|p| p.y);
+    let (low, high) = ys.fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+    // Screen y is up: a corner below the centre gets its label under the lowest point.
+    let y = if out.y < 0.0 { (low - 14.0).max(12.0) } else { (high + 14.0).min(SIZE.1 as f32 - 12.0) };
+    ov.label(Vec2::new(c.x + out.x * distance * 0.5, y), text, Anchor::Centre);
 }
 
 fn rgb(c: [u8; 3]) -> Vec3 {
