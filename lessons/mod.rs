@@ -11,6 +11,7 @@ pub mod lesson5_texture;
 pub mod lesson6_bump;
 pub mod lesson7_displacement;
 pub mod lesson8_antialiasing;
+pub mod shown;
 
 /// Every lesson, in teaching order.
 pub fn all() -> Vec<&'static dyn Lesson> {

@@ -2,6 +2,8 @@
 //! formulas' LaTeX and tags, and a golden image of the shaded sphere.
 
 mod common;
+#[path = "common/products.rs"]
+mod products;
 
 use tutor::lessons::lesson4_blinn_phong::{sum_image, Scene};
 
@@ -94,4 +96,59 @@ fn shaded_sphere_matches_the_golden_image() {
     let mesh = tutor::Mesh::load(&tutor::lesson::assets_dir().join("sphere.obj")).unwrap();
     let img = sum_image(mesh, (128, 128));
     common::assert_golden("lesson4_sphere_sum_128", &img, 3, 0.002);
+}
+
+/// The checker itself: the old lesson 2 figure's "0.020·(171 − 241) = −1.386" is caught, the
+/// right value passes, and RGB triples are recomputed channel by channel.
+#[test]
+fn the_arithmetic_checker_catches_a_wrong_product() {
+    let wrong = products::checks("E = 0.020·(171 − 241) = −1.386");
+    assert_eq!(wrong.len(), 1, "{wrong:?}");
+    assert!(!wrong[0].ok && (wrong[0].recomputed[0] + 1.4).abs() < 1e-9);
+    assert!(products::checks("E = 0.020·(171 − 241) = −1.400").iter().all(|c| c.ok));
+    let rgb = products::checks("Ld = (0.580, 0.475, 0.361)·0.32834·0.87840 = (0.167, 0.137, 0.104)");
+    assert!(rgb.len() == 1 && rgb[0].ok, "{rgb:?}");
+    let rgb = products::checks("Ld = (0.580, 0.475, 0.361)·0.32834·0.87840 = (0.167, 0.139, 0.104)");
+    assert!(rgb.len() == 1 && !rgb[0].ok, "{rgb:?}");
+    assert!(products::checks("×1.98 = 1/0.505").iter().all(|c| c.ok));
+    assert!(!products::checks("×1.94 = 1/0.505").iter().all(|c| c.ok));
+}
+
+/// A display scale ×k is 1 over the printed peak, so "×k = 1/peak" recomputes for every peak.
+#[test]
+fn display_scale_is_one_over_the_printed_peak() {
+    use tutor::lessons::shown::Scale;
+    let s = Scale::of(0.504_97);
+    assert_eq!((s.peak.text.as_str(), s.k.text.as_str()), ("0.505", "1.98"));
+    assert_eq!(s.text(), "×1.98 = 1/0.505");
+    let mut peak = 0.0011f32;
+    while peak < 500.0 {
+        let s = Scale::of(peak);
+        assert_eq!(s.k.text, tutor::figure::format_number(1.0 / s.peak.value), "peak {peak}");
+        assert!(products::checks(&s.text()).iter().all(|c| c.ok), "{}", s.text());
+        peak *= 1.0137;
+    }
+}
+
+/// Every product lesson 4 prints, in its text and on the probe figure's numbers panel,
+/// recomputes from the printed digits: "Ld = kd·(I/r²)·max(0, n·l) = 0.580·0.3283·0.8784 =
+/// 0.167", "(n·h)^p = 0.99394^150 = 0.4018", the sums of the terms.
+#[test]
+fn lesson4_printed_arithmetic_recomputes_from_the_printed_digits() {
+    use tutor::lesson::RunContext;
+    use tutor::lessons::lesson4_blinn_phong::{probe_lines, scene::choose_probe};
+    for size in [(400, 400), (97, 61)] {
+        let ctx = RunContext { size: Some(size), ..RunContext::default() };
+        let run = tutor::lessons::find("lesson4").unwrap().run(&ctx).expect("lesson 4 runs");
+        let mut texts = products::texts(&run);
+        let mesh = tutor::Mesh::load(&ctx.assets.join("sphere.obj")).unwrap();
+        let scene = Scene::course(mesh, size);
+        let g = scene.render();
+        let probe = choose_probe(&scene, &g).expect("the sphere covers a pixel");
+        let lines: Vec<String> = probe_lines(&scene, &probe).into_iter().map(|(l, _)| l).collect();
+        assert!(lines.iter().any(|l| l.starts_with("(4.2) Ld = kd·(I/r²)·max(0, n·l) = ")), "{lines:?}");
+        texts.extend(lines);
+        let n = products::assert_products_recompute(&format!("lesson4 at {size:?}"), &texts);
+        assert!(n >= 20, "only {n} equations found in lesson 4's text at {size:?}");
+    }
 }

@@ -2,6 +2,8 @@
 //! formulas' LaTeX and tags, and one golden image of the truly displaced sphere.
 
 mod common;
+#[path = "common/products.rs"]
+mod products;
 
 use tutor::lessons::lesson7_displacement::golden_image;
 use tutor::Lesson;
@@ -99,4 +101,18 @@ fn every_formula_tag_sits_above_its_code() {
 fn truly_displaced_sphere_matches_its_golden_image() {
     let img = image::DynamicImage::ImageRgb8(golden_image(128).expect("the assets load")).to_rgba8();
     common::assert_golden("lesson7_displaced_sphere", &img, 8, 0.005);
+}
+
+/// Every product and count lesson 7 prints recomputes from its printed digits: the level
+/// table's V + E, 2·E + 3·T and 4·T, kn = 0.08·R in model and view units, the largest move
+/// kn·h_max, the covered pixels before + gained − lost.
+#[test]
+fn lesson7_printed_arithmetic_recomputes_from_the_printed_digits() {
+    let ctx = tutor::lesson::RunContext { size: Some((97, 61)), ..Default::default() };
+    let run = tutor::lessons::find("lesson7").unwrap().run(&ctx).expect("lesson 7 runs");
+    let texts = products::texts(&run);
+    let n = products::assert_products_recompute("lesson7", &texts);
+    assert!(n >= 12, "only {n} equations found in lesson 7's text");
+    let table = &run.blocks[0].body;
+    assert!(table.contains("2·3430 + 3·2208 = 13484") && table.contains("4·2208 = 8832"), "{table}");
 }

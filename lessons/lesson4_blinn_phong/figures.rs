@@ -4,12 +4,14 @@
 use glam::{Vec2, Vec3};
 
 use super::scene::{GBuffer, Probe, ProbeKind, Projector, Scene, Surface};
-use crate::figure::{format_number, panels, Panel, BACKGROUND};
+use crate::figure::{panels, Panel, BACKGROUND};
 use crate::lesson::{Figure, Number, Picture};
 use crate::overlay::{Anchor, Overlay, Style};
 use crate::raster::{PixelMap, PixelRect};
 use crate::shading::{shading_vectors, Material, Terms};
 use crate::text;
+
+use crate::lessons::shown::{Scale, Shown};
 
 /// The background of pixels the model does not cover.
 fn background() -> Vec3 {
@@ -81,25 +83,16 @@ impl Range {
                 // An f32 overflow, not a value: say so rather than print ∞.
                 if v > 0.0 { "> 3.4·10³⁸ (f32 overflow)" } else { "< −3.4·10³⁸ (f32 overflow)" }.to_string()
             } else {
-                format_number(v)
+                Shown::sig(v).text
             }
         };
         format!("{} … {}", show(self.min), show(self.max))
-    }
-
-    /// The display scale that maps the peak to 1.
-    pub fn scale(&self) -> f32 {
-        if self.peak > 0.0 {
-            1.0 / self.peak
-        } else {
-            1.0
-        }
     }
 }
 
 /// `(0.31, −0.52, 0.79)`.
 pub fn vec_text(v: Vec3) -> String {
-    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z).replace('-', "−")
 }
 
 /// Figure (a): La, Ld, Ls and their sum over the model, each scaled so its largest channel
@@ -114,23 +107,28 @@ pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
     ];
     let [ambient, diffuse, specular, sum] = [0, 1, 2, 3].map(|k| values[k].range());
     let clamped = terms.values().filter(|t| t.sum().max_element() > 1.0).count();
-    let panel = |tag: &str, name: &str, values: &Values, r: &Range, k: f32| {
-        let k_text = if k == 1.0 { "1".to_string() } else { format_number(k) };
-        let caption = format!("{tag} {name}, shown ×{k_text}: red {}", r.text());
+    // Each term ×k = 1/(its printed peak); the sum as written.
+    let panel = |tag: &str, name: &str, values: &Values, r: &Range, scale: Option<Scale>| {
+        let (k, k_text) = match &scale {
+            Some(s) => (s.factor(), s.text()),
+            None => (1.0, "×1".to_string()),
+        };
+        let caption = format!("{tag} {name} {k_text}: red {}", r.text());
         Panel::rgb(&values.image(k), caption)
     };
     let list = [
-        panel("(4.1)", "La", &values[0], &ambient, ambient.scale()),
-        panel("(4.2)", "Ld", &values[1], &diffuse, diffuse.scale()),
-        panel("(4.3)", "Ls", &values[2], &specular, specular.scale()),
-        panel("sum", "La+Ld+Ls", &values[3], &sum, 1.0),
+        panel("(4.1)", "La", &values[0], &ambient, Some(Scale::of(ambient.peak))),
+        panel("(4.2)", "Ld", &values[1], &diffuse, Some(Scale::of(diffuse.peak))),
+        panel("(4.3)", "Ls", &values[2], &specular, Some(Scale::of(specular.peak))),
+        panel("sum", "La+Ld+Ls", &values[3], &sum, None),
     ];
     let caption = format!(
         "The three terms of (4.1)–(4.3), each summed over the course's two lights, and their sum, which is the \
-         frame the shader writes. Each term panel is multiplied by the factor written after its name so that its \
-         largest channel shows as full brightness (the ambient, a constant, becomes flat white); the sum is shown as \
-         written, ×1, clamped at 1 ({clamped} pixels clip). The numbers after the colon are the red channel's min and \
-         max over the model. The ambient is 2·ka·Ia = 2·0.005·10 = 0.1 everywhere: the course adds it once per light. \
+         frame the shader writes. Each term panel is multiplied by the factor k written after its name, k = 1/peak with \
+         peak the term's largest value in any channel, so that the peak shows as full brightness (the ambient, a \
+         constant, becomes flat white); the sum is shown as written, ×1, clamped at 1 ({clamped} pixels clip). The \
+         numbers after “red” are the red channel's min and max over the model (for these colours red is also the \
+         largest channel, so its max is the peak). The ambient is 2·ka·Ia = 2·0.005·10 = 0.1 everywhere: the course adds it once per light. \
          The diffuse is 0 where both lights are behind the surface; the specular is two small spots, one per light."
     );
     let numbers = vec![
@@ -228,6 +226,55 @@ fn draw_arrows(ov: &mut Overlay, proj: &Projector, p: Vec3, arrows: &Arrows, ord
     ov.point(from, 2.0, Style::MARK);
 }
 
+/// The numbers panel of the probe figure, line by line with each line's colour. Every product
+/// is computed from its factors as printed (see [`Shown`]), so the printed digits multiply out.
+pub fn probe_lines(scene: &Scene, probe: &Probe) -> Vec<(String, [u8; 4])> {
+    let s = probe.surface;
+    let light = scene.course.lights[0];
+    let m = scene.course.material;
+    let sv = shading_vectors(s.p, light.position, scene.course.eye);
+    let white = [235, 235, 235, 255];
+    let r2 = Shown::fixed(sv.r2, 1);
+    let intensity = Shown::sig(light.intensity.x);
+    let falloff = Shown::fixed(intensity.value / r2.value, 4);
+    let n_dot_l = Shown::fixed(s.n.dot(sv.l), 4);
+    let n_dot_h = Shown::fixed(s.n.dot(sv.h), 5);
+    let power = Shown::fixed(n_dot_h.value.max(0.0).powf(m.p), 4);
+    let (ka, ia) = (Shown::sig(m.ka.x), Shown::sig(scene.course.ambient.x));
+    let (kd, ks) = (Shown::fixed(m.kd.x, 3), Shown::fixed(m.ks.x, 4));
+    let la = Shown::fixed(ka.value * ia.value, 3);
+    let ld = Shown::fixed(kd.value * falloff.value * n_dot_l.value.max(0.0), 3);
+    let ls = Shown::fixed(ks.value * falloff.value * power.value, 3);
+    let sum1 = Shown::fixed(la.value + ld.value + ls.value, 3);
+    let other: f32 = (1..scene.course.lights.len()).map(|k| scene.light_terms(s, k).sum().x).sum();
+    let sum2 = Shown::fixed(other, 3);
+    let total = Shown::fixed(sum1.value + sum2.value, 3);
+    let p = Shown::sig(m.p);
+    vec![
+        (format!("probe pixel ({}, {}); light 1 at (20, 20, 20), I = {intensity}", probe.x, probe.y), white),
+        (format!("p = {} (view space)", vec_text(s.p)), white),
+        (format!("n = {}", vec_text(s.n)), Style::NORMAL.rgba),
+        (format!("l = {}", vec_text(sv.l)), Style::LIGHT.rgba),
+        (format!("v = {}", vec_text(sv.v)), Style::VIEW.rgba),
+        (format!("h = {}", vec_text(sv.h)), Style::HALF.rgba),
+        (format!("r² = {r2},  I/r² = {intensity}/{r2} = {falloff}"), white),
+        (format!("n·l = {n_dot_l},  n·h = {n_dot_h}"), white),
+        (format!("(n·h)^p = {n_dot_h}^{p} = {power}"), white),
+        (format!("(4.1) La = ka·Ia = {ka}·{ia} = {la}"), white),
+        (
+            format!(
+                "(4.2) Ld = kd·(I/r²)·max(0, n·l) = {kd}·{falloff}·{} = {ld}",
+                Shown::fixed(n_dot_l.value.max(0.0), 4)
+            ),
+            white,
+        ),
+        (format!("(4.3) Ls = ks·(I/r²)·max(0, n·h)^p = {ks}·{falloff}·{power} = {ls}"), white),
+        (format!("light 1: La + Ld + Ls = {la} + {ld} + {ls} = {sum1}"), white),
+        (format!("both lights: light 1 + light 2 = {sum1} + {sum2} = {total}"), white),
+        ("(values: red channel, each from the digits above it)".into(), [170, 170, 170, 255]),
+    ]
+}
+
 /// Figure (b): n, l, v and h at the probe, on the camera's view (whole and zoomed) and on a
 /// side view, with the numbers of each term.
 pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
@@ -293,31 +340,7 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
 
     let mut numbers = Overlay::blank(w.max(420), h.max(420), BACKGROUND, 1.0);
     numbers.text_size = (w.max(420) as f32 / 30.0).clamp(11.0, 15.0);
-    let white = [235, 235, 235, 255];
-    let lines: Vec<(String, [u8; 4])> = vec![
-        (format!("probe pixel ({}, {}); light 1 at (20, 20, 20)", probe.x, probe.y), white),
-        (format!("p = {} (view space)", vec_text(s.p)), white),
-        (format!("n = {}", vec_text(s.n)), Style::NORMAL.rgba),
-        (format!("l = {}", vec_text(sv.l)), Style::LIGHT.rgba),
-        (format!("v = {}", vec_text(sv.v)), Style::VIEW.rgba),
-        (format!("h = {}", vec_text(sv.h)), Style::HALF.rgba),
-        (format!("r² = {:.1},  I/r² = {:.4}", sv.r2, light.intensity.x / sv.r2), white),
-        (format!("n·l = {n_dot_l:.4},  n·h = {n_dot_h:.5}"), white),
-        (
-            format!(
-                "(n·h)^p = {:.4}  (p = {})",
-                n_dot_h.max(0.0).powf(scene.course.material.p),
-                scene.course.material.p
-            ),
-            white,
-        ),
-        (format!("(4.1) La = ka·Ia = {}", format_number(t.ambient.x)), white),
-        (format!("(4.2) Ld = kd·(I/r²)·max(0, n·l) = {}", format_number(t.diffuse.x)), white),
-        (format!("(4.3) Ls = ks·(I/r²)·max(0, n·h)^p = {}", format_number(t.specular.x)), white),
-        (format!("light 1: La + Ld + Ls = {}", format_number(t.sum().x)), white),
-        (format!("both lights: the pixel = {}", format_number(scene.shade(s).x)), white),
-        ("(values: red channel)".into(), [170, 170, 170, 255]),
-    ];
+    let lines = probe_lines(scene, probe);
     let step = ((h.max(420) as f32 - 12.0) / lines.len() as f32).min(numbers.text_size * 1.9);
     for (k, (line, rgba)) in lines.iter().enumerate() {
         numbers.text_box(8.0, 8.0 + k as f32 * step, line, *rgba);
@@ -336,7 +359,9 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
             "light 1's brightest specular pixel (this model shows no clear highlight at this p)"
         }
     };
-    let factor = n_dot_h.max(0.0).powf(scene.course.material.p);
+    // The caption's n·h as printed, raised to p: the printed factor is its power.
+    let nh_shown = Shown::fixed(n_dot_h, 5);
+    let factor = nh_shown.value.max(0.0).powf(scene.course.material.p);
     let bright = if factor > 0.05 {
         "which is why this pixel is bright in the specular term"
     } else {
@@ -351,10 +376,11 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
          point (0, 0, 10) is used in view space, so v is {angle_to_camera:.1}° off the true direction to the camera \
          at the view origin. Bottom left: a side view seen from −x with an orthographic projection, which keeps the \
          y and z parts of each arrow at true length (the x parts are not shown). h lies halfway between l and v; \
-         n·h = {n_dot_h:.4}, about {:.1}° between n and h, gives (n·h)^{} = {factor:.3}, {bright}.",
+         n·h = {nh_shown}, about {:.1}° between n and h, gives (n·h)^{} = {nh_shown}^{} = {factor:.3}, {bright}.",
         probe.x,
         probe.y,
         n_dot_h.clamp(-1.0, 1.0).acos().to_degrees(),
+        scene.course.material.p,
         scene.course.material.p
     );
     Figure {
@@ -380,6 +406,31 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     }
 }
 
+/// At the pixel where the specular term of `m` (both lights) is largest, each light's share.
+fn lobe_overlap(scene: &Scene, g: &GBuffer, m: &Material) -> (f32, f32) {
+    let c = &scene.course;
+    let spec = |s: &Surface, k: usize| {
+        crate::shading::blinn_phong_terms(
+            &crate::stages::Reference,
+            s.p,
+            s.n,
+            c.eye,
+            &c.lights[k],
+            c.ambient,
+            m,
+        )
+        .specular
+        .x
+    };
+    g.pixels().map(|(_, _, s)| (spec(&s, 0), spec(&s, 1))).fold((0.0, 0.0), |best, v| {
+        if v.0 + v.1 > best.0 + best.1 {
+            v
+        } else {
+            best
+        }
+    })
+}
+
 /// The exponents of figure (c).
 pub const EXPONENTS: [f32; 3] = [10.0, 50.0, 150.0];
 
@@ -400,7 +451,9 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
         })
         .collect();
     let peak = per_exponent.iter().map(|(_, spec)| spec.range().peak).fold(0.0, f32::max);
-    let k = if peak > 0.0 { 1.0 / peak } else { 1.0 };
+    // One scale for the row: 1 over the largest printed peak of the three.
+    let scale = Scale::of(peak);
+    let k = scale.factor();
     let light = scene.course.lights[0];
     let mut sums = Vec::new();
     let mut speculars = Vec::new();
@@ -417,15 +470,23 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
         areas.push(area);
         let r = spec.range();
         sums.push(Panel::rgb(&sum.image(1.0), format!("p = {}: the sum, ×1", m.p)));
+        let shown_as = if Shown::sig(r.peak).text == scale.peak.text {
+            scale.text()
+        } else {
+            format!("×{}, the row's scale", scale.k)
+        };
         speculars.push(Panel::rgb(
             &spec.image(k),
-            format!("p = {}: Ls ×{}, max {}", m.p, format_number(k), format_number(r.max)),
+            format!("p = {}: Ls max {}, {shown_as}", m.p, Shown::sig(r.max)),
         ));
         numbers.push(Number::new(
             format!("p = {}: θ½ = acos(0.5^(1/p)); light 1's highlight (n·h)^p ≥ ½", m.p),
             format!("{:.2}°; {area} px", half_angle(m.p)),
         ));
     }
+    // Where the broadest lobe (p = 10) peaks, how much of it each light gives: its two lobes
+    // overlap, so its max is a little above one light's ks·I/r².
+    let (l1, l2) = lobe_overlap(scene, g, &materials[0]);
     let predicted = (half_angle(EXPONENTS[0]) / half_angle(EXPONENTS[2])).powi(2);
     let measured = areas[0] as f32 / areas[2].max(1) as f32;
     numbers.push(Number::new(
@@ -435,12 +496,15 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
     sums.extend(speculars);
     let caption = format!(
         "The exponent p of (4.3) sets the highlight's size, not its peak: at n = h, (n·h)^p = 1 for every p, so the \
-         peak is ks·I/r² in all three (bottom row, one shared scale ×{}). (n·h)^p falls to one half at θ½ = \
+         peak is ks·I/r² in all three (bottom row, one shared scale {}, 1 over the largest max). p = 10's max is a \
+         little higher because its broad lobes overlap: at its brightest pixel light 1 gives {} and light 2 adds {}. (n·h)^p falls to one half at θ½ = \
          acos(0.5^(1/p)) between n and h: {:.1}° for p = 10, {:.1}° for p = 50, {:.1}° for p = 150 (the course's \
          value). Light 1's highlight covers {} / {} / {} pixels where (n·h)^p ≥ ½; the area ratio {measured:.1} \
          between p = 10 and p = 150 is close to (θ½ ratio)² = {predicted:.1}, as a small spot's area grows with its \
          angular radius squared.",
-        format_number(k),
+        scale.text(),
+        Shown::fixed(l1, 3),
+        Shown::fixed(l2, 3),
         half_angle(10.0),
         half_angle(50.0),
         half_angle(150.0),

@@ -185,7 +185,9 @@ pub fn frequencies_figure(size: (u32, u32)) -> crate::lesson::Figure {
     let speculars = Frequency::ALL.map(|f| render(&scene, f, |t| t.specular).0);
     let peaks = speculars.each_ref().map(peak);
     let (phong_peak, phong_at) = peaks[2];
-    let k = if phong_peak > 0.0 { 1.0 / phong_peak } else { 1.0 };
+    // One scale for the bottom row: 1 over Phong's printed peak, the largest of the three.
+    let scale = crate::lessons::shown::Scale::of(phong_peak);
+    let k = scale.factor();
     let ring_at = Vec2::new(phong_at.0 as f32 + 0.5, phong_at.1 as f32 + 0.5);
     let vertices = front_vertices(&scene);
     let nearest = vertices.iter().map(|(p, _)| p.distance(ring_at)).fold(f32::INFINITY, f32::min);
@@ -210,7 +212,12 @@ pub fn frequencies_figure(size: (u32, u32)) -> crate::lesson::Figure {
             }
             o.legend(&["yellow dots: the vertices, where", "Gouraud evaluates (4.3)"]);
         }
-        let caption = format!("{}: Ls ×{}, peak {}", f.name(), format_number(k), format_number(peaks[k_f].0));
+        if k_f == 0 {
+            let one = format!("one scale for this row: {}, Phong's peak", scale.text());
+            o.legend(&[&one]);
+        }
+        let peak = crate::lessons::shown::Shown::sig(peaks[k_f].0);
+        let caption = format!("{}: Ls peak {peak}, shown ×{}", f.name(), scale.k);
         list.push(Panel::new(o.into_image(), caption));
     }
     let numbers = vec![
@@ -228,14 +235,15 @@ pub fn frequencies_figure(size: (u32, u32)) -> crate::lesson::Figure {
          with its face normal: every facet one colour. Gouraud (4.6): once per vertex, and the rasterizer \
          interpolates the colours: smooth, but a highlight can only be as bright as the brightest vertex. Phong \
          (4.7): the normal is interpolated and re-normalized and the terms evaluated at every pixel, as in the rest \
-         of this lesson. Bottom row: the specular term alone, one shared scale ×{}. With p = 150 the highlight is \
+         of this lesson. Bottom row: the specular term alone, all three multiplied by one scale {}, so that \
+         Phong's peak is full white and the others' peaks show how much of it they keep. With p = 150 the highlight is \
          about 11° wide (twice θ½) while the vertices are 22.5° apart; the nearest vertex is {nearest:.0} px from \
          Phong's peak, so Gouraud's highlight peaks at {} (the largest Ls at any front vertex, {}) instead of {}: \
          it is lost between the vertices. Flat shading's peak, {}, is that of the best-facing facet's centroid.",
         scene.mesh.triangles.len(),
         SEGMENTS,
         RINGS,
-        format_number(k),
+        scale.text(),
         format_number(peaks[1].0),
         format_number(best_vertex),
         format_number(phong_peak),

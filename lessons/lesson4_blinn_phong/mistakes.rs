@@ -238,7 +238,7 @@ pub fn diagnose(
 /// Figure (f): the sum as it is, and as five common mistakes make it.
 pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -> crate::lesson::Figure {
     use super::figures::Values;
-    use crate::figure::{format_number, panels, Panel};
+    use crate::figure::{panels, Panel};
     use crate::lesson::{Figure, Number, Picture};
 
     let wrong = |mistake: Mistake, s: super::scene::Surface| -> Vec3 {
@@ -266,10 +266,10 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     let mut add = |label: &str, values: Values, max_in_f64: Option<f64>| {
         let (r, n) = (values.range(), values.changed_from(&correct));
         let range = match max_in_f64 {
-            Some(max) => format!("{} … {}", format_number(r.min), scientific(max)),
+            Some(max) => format!("{} … {}", crate::lessons::shown::Shown::sig(r.min), scientific(max)),
             None => r.text(),
         };
-        list.push(Panel::rgb(&values.image(1.0), format!("{label}: {range}")));
+        list.push(Panel::rgb(&values.image(1.0), format!("{label}: red {range}")));
         numbers.push(Number::new(format!("{label}: red min … max; pixels changed"), format!("{range}; {n}")));
         n
     };

@@ -23,10 +23,10 @@ use glam::Vec3;
 
 pub use scene::{GBuffer, Probe, Scene, Surface};
 
-use crate::figure::format_number;
 use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
 use crate::mesh::Mesh;
 use crate::shading::shading_vectors;
+pub use figures::probe_lines;
 use figures::vec_text;
 
 /// The lesson.
@@ -251,52 +251,67 @@ impl Lesson for BlinnPhong {
     }
 }
 
-/// The probe's arithmetic for each light, as a student would write it out.
-fn worked_probe(scene: &Scene, probe: &Probe) -> String {
+/// The probe's arithmetic for each light, as a student would write it out: every result is
+/// computed from its factors as printed, so the printed digits multiply out.
+pub fn worked_probe(scene: &Scene, probe: &Probe) -> String {
+    use crate::lessons::shown::{self, vec_fixed, vec_value, Shown};
+    let vt = |v: &[Shown; 3]| shown::vec_text(v);
     let s = probe.surface;
     let m = scene.course.material;
     let mut out =
         format!("p = {}   n = {}   eye = {}\n", vec_text(s.p), vec_text(s.n), vec_text(scene.course.eye));
     let mut total = Vec3::ZERO;
+    let ia = Shown::sig(scene.course.ambient.x);
+    let ka = [m.ka.x, m.ka.y, m.ka.z].map(Shown::sig);
+    let kd = vec_fixed(m.kd, 3);
+    let ks = vec_fixed(m.ks, 4);
+    let p = Shown::sig(m.p);
     for (k, light) in scene.course.lights.iter().enumerate() {
         let sv = shading_vectors(s.p, light.position, scene.course.eye);
-        let t = scene.light_terms(s, k);
-        let (nl, nh) = (s.n.dot(sv.l), s.n.dot(sv.h));
-        let falloff = light.intensity.x / sv.r2;
-        total += t.sum();
+        let intensity = Shown::sig(light.intensity.x);
+        let r2 = Shown::fixed(sv.r2, 3);
+        let falloff = Shown::fixed(intensity.value / r2.value, 5);
+        let nl = Shown::fixed(s.n.dot(sv.l), 5);
+        let nl_plus = Shown::fixed(nl.value.max(0.0), 5);
+        let nh = Shown::fixed(s.n.dot(sv.h), 6);
+        let power = Shown::fixed(nh.value.max(0.0).powf(m.p), 5);
+        let la = vec_fixed(vec_value(&ka) * ia.value, 3);
+        let ld = vec_fixed(vec_value(&kd) * falloff.value * nl_plus.value, 3);
+        let ls = vec_fixed(vec_value(&ks) * falloff.value * power.value, 3);
+        let sum = vec_fixed(vec_value(&la) + vec_value(&ld) + vec_value(&ls), 3);
+        total += vec_value(&sum);
         out += &format!(
-            "\nlight {} at {}, I = {}\n  l = {}   r² = {:.3}   I/r² = {:.5}\n  v = {}   h = normalize(l + v) = {}\n  \
-             (4.1) La = ka·Ia = {}·{} = {}\n  (4.2) n·l = {:.5}   Ld = kd·(I/r²)·max(0, n·l) = {}·{:.5}·{:.5} = {}\n  \
-             (4.3) n·h = {:.6}   (n·h)^{} = {:.5}   Ls = ks·(I/r²)·(n·h)^p = {}·{:.5}·{:.5} = {}\n",
+            "\nlight {} at {}, I = {intensity}\n  l = {}   r² = {r2}   I/r² = {intensity}/{r2} = {falloff}\n  \
+             v = {}   h = normalize(l + v) = {}\n  \
+             (4.1) La = ka·Ia = {}·{ia} = {}\n  \
+             (4.2) n·l = {nl}   Ld = kd·(I/r²)·max(0, n·l) = {}·{falloff}·{nl_plus} = {}\n  \
+             (4.3) n·h = {nh}   (n·h)^p = {nh}^{p} = {power}   Ls = ks·(I/r²)·(n·h)^p = {}·{falloff}·{power} = {}\n  \
+             light {}: La + Ld + Ls = {} + {} + {} = {}\n",
             k + 1,
             vec_text(light.position),
-            format_number(light.intensity.x),
             vec_text(sv.l),
-            sv.r2,
-            falloff,
             vec_text(sv.v),
             vec_text(sv.h),
-            m.ka.x,
-            scene.course.ambient.x,
-            vec_text(t.ambient),
-            nl,
-            vec_text(m.kd),
-            falloff,
-            nl.max(0.0),
-            vec_text(t.diffuse),
-            nh,
-            m.p,
-            nh.max(0.0).powf(m.p),
-            m.ks.x,
-            falloff,
-            nh.max(0.0).powf(m.p),
-            vec_text(t.specular),
+            vt(&ka),
+            vt(&la),
+            vt(&kd),
+            vt(&ld),
+            vt(&ks),
+            vt(&ls),
+            k + 1,
+            vt(&la),
+            vt(&ld),
+            vt(&ls),
+            vt(&sum),
         );
     }
+    let total = vec_fixed(total, 3);
+    let bytes = vec_fixed(vec_value(&total) * 255.0, 1);
     out += &format!(
-        "\nsum over both lights (ambient twice) = {}   ×255 = {}\n",
-        vec_text(total),
-        vec_text(total * 255.0)
+        "\nsum over both lights (ambient twice) = {}\n  in 8-bit steps {}·255 = {}\n",
+        vt(&total),
+        vt(&total),
+        vt(&bytes)
     );
     out
 }

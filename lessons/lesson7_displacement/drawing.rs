@@ -4,6 +4,7 @@
 use glam::{Vec2, Vec3, Vec4Swizzles};
 use image::RgbImage;
 
+use crate::figure::{with_key, Swatch};
 use crate::framebuffer::{buffer_to_image, to_rgb8, Framebuffer};
 use crate::games101::{self, Frame};
 use crate::lesson::{Figure, Number, Picture};
@@ -220,18 +221,31 @@ pub fn midpoint_figure() -> Figure {
     let lines = [
         "a b c and b d c share edge bc: ONE midpoint m_bc for both".to_string(),
         format!(
-            "V' = V + E = {} + {} = {},  T' = 4T = {}",
+            "V' = V + E = {} + {} = {},  T' = 4T = 4·{} = {}",
             mesh.positions.len(),
             5,
             sub.positions.len(),
+            mesh.triangles.len(),
             sub.triangles.len()
         ),
         format!(
-            "{} edges: {} inner ones shared by two triangles, {} on the border",
-            shared.edges, shared.shared_by_two, shared.open
+            "E' = 2E + 3T = 2·5 + 3·{} = {}: {} inner, shared by two triangles; {} on the border",
+            mesh.triangles.len(),
+            shared.edges,
+            shared.shared_by_two,
+            shared.open
         ),
     ];
     o.legend(&lines.iter().map(String::as_str).collect::<Vec<_>>());
+    let key = [
+        (Swatch::Line(Style::EDGE.with_width(2.5)), "the two triangles abc, bdc"),
+        (Swatch::Dot(Style::MARK), "a new vertex at each edge's midpoint"),
+        (Swatch::Ring(Style::MARK), "m_bc, shared by both"),
+        (Swatch::Fill([150, 100, 80]), "abc's four children"),
+        (Swatch::Fill([70, 110, 150]), "bdc's four children"),
+        (Swatch::Line(Style::WIRE), "1–3 keep a corner, 4 is the middle one"),
+    ];
+    let picture = with_key(&o.into_image(), &key);
     Figure {
         file: "lesson7_midpoint_rule.png".into(),
         title: "The midpoint rule (7.4): one new vertex per edge, four triangles per triangle".into(),
@@ -245,7 +259,8 @@ pub fn midpoint_figure() -> Figure {
             Number::new("vertices before → after", format!("{} → {}", mesh.positions.len(), sub.positions.len())),
             Number::new("triangles before → after", format!("{} → {}", mesh.triangles.len(), sub.triangles.len())),
             Number::new("edges of the two triangles", 5),
+            Number::new("edges after: E' = 2E + 3T", shared.edges),
         ],
-        picture: Picture::Png(o.into_image()),
+        picture: Picture::Png(picture),
     }
 }

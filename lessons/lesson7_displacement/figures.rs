@@ -12,7 +12,7 @@ use super::shade::{
     displace_tutor, frame, radius, render_mapped, render_phong, subdivide_counting,
     view_units_per_model_unit, HeightScale, Level, Mapped, Mode, AMPLITUDE,
 };
-use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel};
+use crate::figure::{format_number, heatmap, panels, with_colorbar, with_key, Panel, Swatch};
 use crate::framebuffer::{to_rgb8, Framebuffer};
 use crate::lesson::{Figure, LessonRun, Number, Picture, TextBlock};
 use crate::mesh::Mesh;
@@ -20,6 +20,8 @@ use crate::overlay::{Overlay, Style};
 use crate::raster::PixelMap;
 use crate::subdivide::{edge_sharing, levels_within, weld, Displaced};
 use crate::texture::Texture;
+
+use crate::lessons::shown::Shown;
 
 /// Subdivide until about this many triangles, at most [`MAX_LEVELS`] times.
 pub const TRIANGLE_BUDGET: usize = 150_000;
@@ -99,20 +101,25 @@ fn max_move(m: &Mapped) -> f32 {
 
 /// The level table as text.
 fn level_table(rows: &[Level]) -> String {
-    let mut s = format!("{:>5}  {:>9}  {:>9}  {:>9}  {}\n", "level", "V", "E", "T", "V = V_prev + E_prev");
+    let mut s = format!(
+        "{:>5}  {:>9}  {:>9}  {:>9}  {:<22}  {:<28}  {}\n",
+        "level", "V", "E", "T", "V = V_prev + E_prev", "E = 2·E_prev + 3·T_prev", "T = 4·T_prev"
+    );
     for (k, r) in rows.iter().enumerate() {
-        let check = match k {
-            0 => "(as loaded)".to_string(),
-            _ => format!(
-                "{} + {} = {}",
-                rows[k - 1].vertices,
-                rows[k - 1].edges,
-                rows[k - 1].vertices + rows[k - 1].edges
-            ),
+        let (v, e, t) = match k {
+            0 => ("(as loaded)".to_string(), String::new(), String::new()),
+            _ => {
+                let p = rows[k - 1];
+                (
+                    format!("{} + {} = {}", p.vertices, p.edges, p.vertices + p.edges),
+                    format!("2·{} + 3·{} = {}", p.edges, p.triangles, 2 * p.edges + 3 * p.triangles),
+                    format!("4·{} = {}", p.triangles, 4 * p.triangles),
+                )
+            }
         };
         s.push_str(&format!(
-            "{:>5}  {:>9}  {:>9}  {:>9}  {}\n",
-            r.level, r.vertices, r.edges, r.triangles, check
+            "{:>5}  {:>9}  {:>9}  {:>9}  {v:<22}  {e:<28}  {t}\n",
+            r.level, r.vertices, r.edges, r.triangles
         ));
     }
     s
@@ -166,18 +173,32 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     let last = rows.last().copied().expect("level 0 is always there");
     let first = rows[0];
 
+    // The largest move is kn·h_max (n is a unit vector): printed as its factors, the product
+    // from the printed digits.
+    let kn_shown = Shown::fixed(kn_view, 3);
+    let h_max = Shown::fixed(if kn_view > 0.0 { max_move(&shader) / kn_view } else { 0.0 }, 3);
+    let moved_shown = Shown::fixed(kn_shown.value * h_max.value, 3);
+    let view_scale = Shown::fixed(view_units_per_model_unit(&frame), 2);
+    let r_shown = Shown::fixed(r, 3);
+    let kn_model_shown = Shown::fixed(AMPLITUDE * r_shown.value, 3);
+    let kn_text = format!(
+        "kn = {AMPLITUDE}·R = {AMPLITUDE}·{r_shown} = {kn_model_shown} model units = {kn_model_shown}·{view_scale} = {} \
+         view units ({view_scale} view units per model unit: the model matrix's scale)",
+        Shown::fixed(kn_model_shown.value * view_scale.value, 3)
+    );
     let mut figures = Vec::new();
     figures.push(shader_figure(
         "lesson7_shader_displacement.png",
         "Bump against displacement in the shader, the tutor's scale: same outline, slightly different light",
         format!(
             "{name}, {}×{}. Left: Blinn-Phong with the bump normal at the interpolated point p. Middle: the same \
-             normal at p' = p + kn·n·h (7.1) (7.2), kn = {} view units (8 % of the radius), so points move by up \
-             to {}. Right: the difference of the 8-bit colours, mean {:.2} and at most {}/255: rounding noise, \
+             normal at p' = p + kn·n·h (7.1) (7.2), kn = {} view units (8 % of the radius, see the key numbers), so \
+             points move by up to kn·h_max = {}·{} = {}, h_max being the largest height the drawn pixels read. \
+             Right: the difference of the 8-bit colours, mean {:.2} and at most {}/255: rounding noise, \
              and the bevels' highlights, where the moved p changed l, v and r² the most. A move of {} next to \
              lights about 40 units away barely changes the light. The outline is identical, pixel for pixel: the \
              rasterizer had decided coverage before the shader ran.",
-            size.0, size.1, format_number(kn_view), format_number(max_move(&shader)), tutor_diff.mean, tutor_diff.max,
+            size.0, size.1, format_number(kn_view), kn_shown, h_max, moved_shown, tutor_diff.mean, tutor_diff.max,
             format_number(max_move(&shader))
         ),
         &bump,
@@ -247,7 +268,12 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     full.pixel_rect(rect, Style::BBOX);
     let legend = [
         format!("green: gained {gained} px   magenta: lost {lost} px"),
+        format!(
+            "grey: covered by both ({} px), the displaced render dimmed",
+            displaced.covered_count() - gained
+        ),
         "cyan: original outline   yellow: displaced outline".to_string(),
+        format!("dashed orange: the region shown ×{zoom} on the right"),
     ];
     let full = with_lines_below(full.into_image(), &legend);
     let mut close = Overlay::zoomed(&silhouette_image(original, &displaced, false), rect, zoom);
@@ -260,8 +286,11 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
             "From the id buffers of the two renders. Grey: covered by both (the displaced render, dimmed). Green: \
              pixels true displacement gained, {gained}; magenta: pixels it lost, {lost}. Cyan is the outline of \
              the original coverage (which the displacement shader keeps exactly), yellow that of the displaced \
-             mesh. Right: the dashed box, ×{zoom}. The heights are all ≥ 0 here, so the surface only grows; \
-             the yellow line dips where h is low (the mortar of the default bricks)."
+             mesh. Right: the dashed box, ×{zoom}. Covered pixels: {covered} originally, + {gained} gained − {lost} lost \
+             = {after} after. The heights are all ≥ 0 here, so the surface only grows; the yellow line dips where h \
+             is low (the mortar of the default bricks).",
+            covered = original.covered_count(),
+            after = displaced.covered_count()
         ),
         tags: vec!["7.1", "7.3"],
         numbers: vec![
@@ -304,6 +333,14 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
         ],
         3,
     );
+    let wire = with_key(
+        &wire,
+        &[
+            (Swatch::Line(Style::EDGE), "the asset's triangles, dots: their vertices"),
+            (Swatch::Line(Style::solid([235, 235, 235, 255], 1.0)), "the subdivided triangles"),
+            (Swatch::Line(style_of(ORIGINAL_OUTLINE, 3.0)), "the original outline"),
+        ],
+    );
     figures.push(Figure {
         file: "lesson7_wireframe.png".into(),
         title: "Close-up at the outline: the triangles before and after subdivision and displacement".into(),
@@ -330,11 +367,11 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
         Number::new("height map", format!("{}×{}", map.width, map.height)),
         Number::new("radius R (model units)", format_number(r)),
         Number::new("kd", "the course's vertex colour (148, 121, 92)/255 — its displacement shader reads no colour texture, so --texture is not used"),
-        Number::new("kn, tutor's scale (7.5)", format!("{} model units = {} view units = 0.08·R", format_number(kn_model), format_number(kn_view))),
+        Number::new("kn, tutor's scale (7.5)", kn_text),
         Number::new("subdivision levels", levels),
         Number::new("vertices before → after", format!("{} → {}", first.vertices, last.vertices)),
         Number::new("triangles before → after", format!("{} → {}", first.triangles, last.triangles)),
-        Number::new("vertices at uv seams (moved together)", seam_vertices),
+        Number::new("vertices after subdivision that repeat another's position (uv seam copies, moved together)", seam_vertices),
         Number::new("open edges (seams welded), before → after displacement", format!("{} → {}", closed_before.open, closed_after.open)),
         Number::new("max vertex displacement (model units)", format!("{} ({:.1} % of R)", format_number(max_vertex_move), 100.0 * max_vertex_move / r)),
         Number::new("max shading-point move, tutor / course (view units)", format!("{} / {}", format_number(max_move(&shader)), format_number(max_move(&course_shader)))),
@@ -343,7 +380,7 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
         Number::new("mean |bump − displacement|, tutor / course (0–255)", format!("{:.2} / {:.2}", tutor_diff.mean, course_diff.mean)),
     ];
     let blocks = vec![TextBlock {
-        title: "Subdivision levels (7.4): V' = V + E, T' = 4T".into(),
+        title: "Subdivision levels (7.4): V' = V + E, E' = 2E + 3T (each edge splits in two, each triangle adds three inner edges), T' = 4T".into(),
         body: level_table(&rows),
     }];
     Ok(LessonRun { figures, numbers, blocks, ..Default::default() })
