@@ -2,6 +2,8 @@
 //! `tutor check lesson1` runs; the golden image pins down one rasterized frame of the chain.
 
 mod common;
+#[path = "common/products.rs"]
+mod products;
 
 use glam::Vec3;
 use tutor::lesson::{Lesson, RunContext};
@@ -13,6 +15,11 @@ use tutor::Mesh;
 #[test]
 fn look_at_puts_the_eye_at_the_origin_looking_down_minus_z() {
     common::assert_checkpoint("lesson1", "look_at_puts_the_eye_at_the_origin_looking_down_minus_z");
+}
+
+#[test]
+fn a_vertex_lands_on_the_near_plane_at_its_ndc_times_t() {
+    common::assert_checkpoint("lesson1", "a_vertex_lands_on_the_near_plane_at_its_ndc_times_t");
 }
 
 #[test]
@@ -136,7 +143,7 @@ fn every_formula_tag_is_implemented_in_the_code() {
 fn run_with_a_tiny_size_gives_every_figure() {
     let ctx = RunContext { size: Some((3, 2)), ..RunContext::default() };
     let run = Transforms.run(&ctx).expect("lesson 1 runs at 3×2");
-    assert_eq!(run.figures.len(), 5);
+    assert_eq!(run.figures.len(), 6);
     assert!(run.figures.iter().all(|f| !f.title.is_empty() && !f.caption.is_empty() && !f.tags.is_empty()));
 }
 
@@ -145,4 +152,54 @@ fn a_missing_model_is_an_error_naming_the_file() {
     let ctx = RunContext { model: Some("/no/such/model.obj".into()), ..RunContext::default() };
     let err = Transforms.run(&ctx).err().expect("a missing model fails").to_string();
     assert!(err.contains("/no/such/model.obj"), "{err}");
+}
+
+/// The frustum figure of the default scene: t = 1.5·tan 22.5° = 0.62132, r = t·W/H, and the top
+/// vertex's point on the near plane, n·(x, y)/(−z), divided by (r, t), is its NDC x, y.
+#[test]
+fn frustum_figure_pins_t_r_and_the_projected_vertex() {
+    use tutor::lessons::lesson1_transforms::figures_frustum::FrustumSide;
+    for (size, aspect) in [((512, 512), 1.0f32), ((97, 61), 97.0 / 61.0)] {
+        let scene = torus_scene(size);
+        let s = FrustumSide::of(&scene).expect("the torus has a top vertex");
+        assert!((s.t - 0.621_320_3).abs() < 1e-5, "t = {}", s.t);
+        assert!((s.r - 0.621_320_3 * aspect).abs() < 1e-5, "r = {} at {size:?}", s.r);
+        let p = s.vertex.p_view;
+        assert!((s.on_near.y - 1.5 * p.y / -p.z).abs() < 1e-6 && (s.on_near.z + 1.5).abs() < 1e-6);
+        let ndc = s.ndc_from_near();
+        assert!(
+            (ndc - s.vertex.p_ndc.truncate()).abs().max_element() < 1e-5,
+            "near-plane point / (r, t) = {ndc}, the chain's NDC {}",
+            s.vertex.p_ndc
+        );
+        // The printed numbers: r from the printed t and aspect, y′/t from the printed y′ and t.
+        let pr = s.printed();
+        assert_eq!(pr.t.text, "0.62132");
+        assert!((pr.r.value - pr.t.value * pr.aspect.value).abs() < 0.5e-5);
+        assert!(
+            (pr.y_ndc.value - s.vertex.p_ndc.y).abs() <= 1e-4,
+            "y′/t {} vs NDC y {}",
+            pr.y_ndc,
+            s.vertex.p_ndc.y
+        );
+    }
+    // The default scene's vertex nearest the upper-right corner, (0.6160, 0.1887, −3.1140) in
+    // view space, meets the near plane at y′ = 1.5·0.1887/3.1140 = 0.09090 and x′ =
+    // 1.5·0.6160/3.1140 = 0.29672: NDC y 0.09090/0.62132 = 0.1463, x 0.29672/0.62132 = 0.4776.
+    let s = FrustumSide::of(&torus_scene((512, 512))).unwrap();
+    let pr = s.printed();
+    assert_eq!((pr.x.text.as_str(), pr.y.text.as_str(), pr.d.text.as_str()), ("0.6160", "0.1887", "3.1140"));
+    assert_eq!((pr.y_near.text.as_str(), pr.y_ndc.text.as_str()), ("0.09090", "0.1463"));
+    assert_eq!((pr.x_near.text.as_str(), pr.x_ndc.text.as_str()), ("0.29672", "0.4776"));
+}
+
+/// Every product, quotient and sum lesson 1 prints recomputes from its printed digits.
+#[test]
+fn lesson1_printed_arithmetic_recomputes_from_the_printed_digits() {
+    for size in [None, Some((97, 61))] {
+        let ctx = RunContext { size, ..RunContext::default() };
+        let run = Transforms.run(&ctx).expect("lesson 1 runs");
+        let n = products::assert_products_recompute("lesson1", &products::texts(&run));
+        assert!(n >= 5, "only {n} equations found in lesson 1's text");
+    }
 }

@@ -29,6 +29,11 @@ pub fn all() -> Vec<Checkpoint> {
             check: lecture_perspective_is_the_tutors_with_ndc_z_flipped,
         },
         Checkpoint {
+            name: "a_vertex_lands_on_the_near_plane_at_its_ndc_times_t",
+            about: "(1.8, 1.4, 1.7) fov 45°, aspect 1.5, near 1.5: t = 0.621320, r = 0.931981; (0.4, 0.3, −2.5) meets the near plane at (0.24, 0.18) = (x_ndc·r, y_ndc·t)",
+            check: a_vertex_lands_on_the_near_plane_at_its_ndc_times_t,
+        },
+        Checkpoint {
             name: "normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale",
             about: "normals go through the inverse transpose",
             check: normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale,
@@ -471,5 +476,31 @@ fn lecture_perspective_is_the_tutors_with_ndc_z_flipped() -> Outcome {
             v3(b, 4)
         ),
         "(1.9) the lecture's n, f are coordinates (n = −near); its squish is −1 times (1.4) and its orthographic step scales z by 2/(n − f) > 0",
+    )
+}
+
+/// The frustum figure's arithmetic on one point: the near plane's half sizes t and r (1.8), the
+/// ray through the eye meeting the near plane at n·(x, y)/(−z) (similar triangles), and that
+/// point divided by (r, t) being the NDC x, y that the projection and the divide give.
+fn a_vertex_lands_on_the_near_plane_at_its_ndc_times_t() -> Outcome {
+    let f = Frustum::from_fov(45.0, 1.5, 1.5, 4.5);
+    let p_view = Vec3::new(0.4, 0.3, -2.5);
+    let p_clip = perspective(&f) * p_view.extend(1.0);
+    let p_ndc = p_clip.truncate() / p_clip.w;
+    // Hand-worked: t = 1.5·tan 22.5° = 0.621320, r = 1.5·t = 0.931981; x′ = 1.5·0.4/2.5 = 0.24,
+    // y′ = 1.5·0.3/2.5 = 0.18; x_ndc = 0.24/0.931981 = 0.257515, y_ndc = 0.18/0.621320 = 0.289706.
+    let (t, r) = (0.621_320_3, 0.931_980_5);
+    let want = Vec3::new(0.24 / r, 0.18 / t, p_ndc.z);
+    let ok = (f.t - t).abs() < 1e-5
+        && (f.r - r).abs() < 1e-5
+        && (p_ndc.x - 0.257_515).abs() < 1e-5
+        && (p_ndc.y - 0.289_706).abs() < 1e-5
+        && (p_ndc.truncate() - want.truncate()).abs().max_element() < 1e-5;
+    Outcome::check(
+        ok,
+        "fov_y 45°, aspect 1.5, near 1.5, far 4.5; p_view = (0.4, 0.3, −2.5)",
+        "t = 0.621320, r = 0.931981; NDC x = 0.24/r = 0.257515, y = 0.18/t = 0.289706 (±1e-5)",
+        format!("t = {:.6}, r = {:.6}; NDC {}", f.t, f.r, v3(p_ndc, 6)),
+        "(1.8) t = n·tan(fov_y/2), r = t·aspect; the projection must scale x by n/(r·(−z)) and y by n/(t·(−z)) (1.5), and the divide is by w = −z (1.7)",
     )
 }

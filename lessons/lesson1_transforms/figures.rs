@@ -3,7 +3,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::plot::{observe, observed_bounds, thin_line, wire_style, Plot, FRAME, FRUSTUM};
+use super::plot::{observe, observed_bounds, thin_line, wire_style, Plot, FRAME, FRUSTUM, OBLIQUE};
 use super::scene::{frustum_corners, unique_edges, v3, Projection, Scene, Stages, BOX_EDGES};
 use crate::figure::{panels, Panel};
 use crate::framebuffer::Framebuffer;
@@ -28,15 +28,18 @@ pub fn spaces_figure(scene: &Scene) -> Figure {
         file: "lesson1_spaces.png".into(),
         title: "One model, four spaces".into(),
         caption: format!(
-            "The same wireframe after each matrix of the chain (1.1). The three 3-D panels are seen by a fixed \
-             outside observer through an oblique (cabinet) projection: x to the right, y up, z drawn toward the \
-             lower left at half length; it is not the camera's projection, only a way to look at each space. \
-             World: the model placed by M, the camera at {eye} with its own small axes and its frustum (orange, \
-             near {n}, far {f}). View: V (1.2) moved the camera to the origin and turned it to look down −z; the \
-             frustum now lies along −z. NDC: P (1.3–1.5) and the divide (1.7) squeezed the frustum into the cube; \
-             the part of the model nearer the camera grew. NDC z points away from the camera (near → −1, far → +1), \
-             so the near face is drawn up-right. Screen: the viewport (1.6) stretched x and y to {w}×{h} pixels, y up; \
-             z is kept for the depth test. Axes: x red, y green, z blue.",
+            "The same wireframe after each matrix of the chain (1.1). The 3-D panels are drawn by an outside \
+             observer, not by the camera: world space obliquely (x to the right, y up, z toward the lower left at \
+             half length); view space and NDC from the camera's right (the depth in front of the camera to the \
+             right, y up, x toward the reader, drawn to the lower left at half length), so that the camera looks to \
+             the right in both. World: the model placed by M, the camera at {eye} (red dot) with its own small axes \
+             and its frustum (orange, near {n}, far {f}). View: V (1.2) moved the camera to the origin and turned it \
+             to look down −z: the frustum opens to the right, its near rectangle at z = −{n} between the camera and \
+             the far one at z = −{f}. NDC: P (1.3–1.5) and the divide (1.7) squeezed the frustum into the cube: the \
+             near rectangle became the near face z = −1 (orange, on the camera's side), the far one the far face \
+             z = +1, and the side of the model nearer the camera (left) is drawn larger than the far side, which \
+             the frustum's far end shrank most. Screen: the viewport (1.6) stretched x and y to {w}×{h} pixels, \
+             y up; z is kept for the depth test. Axes: x red, y green, z blue.",
             eye = v3(scene.camera.eye, 1),
             n = scene.camera.near,
             f = scene.camera.far,
@@ -64,17 +67,55 @@ fn wireframe(plot: &mut Plot, points: &[Vec3], edges: &[[u32; 2]]) {
     }
 }
 
-fn frustum_lines(plot: &mut Plot, corners: &[Vec3; 8], apex: Option<Vec3>) {
+/// The frustum's edges as `see` draws them: the near and far rectangles, and, with an apex,
+/// the four lines from the eye through the near corners to the far ones.
+fn frustum_lines(plot: &mut Plot, corners: &[Vec3; 8], apex: Option<Vec3>, see: impl Fn(Vec3) -> Vec2) {
     for [a, b] in BOX_EDGES {
         if apex.is_some() && a < 4 && b >= 4 {
             continue;
         }
-        plot.segment3(corners[a], corners[b], FRUSTUM);
+        plot.segment(see(corners[a]), see(corners[b]), FRUSTUM);
     }
     if let Some(eye) = apex {
         for far in &corners[4..] {
-            plot.segment3(eye, *far, FRUSTUM.with_width(1.0));
+            plot.segment(see(eye), see(*far), FRUSTUM.with_width(1.0));
         }
+    }
+}
+
+/// The observer of the view and NDC panels: the depth in front of the camera to the right, y
+/// up, and x toward the reader, drawn to the lower left at half length (a cabinet projection
+/// seen from the camera's right). The camera looks to the right, so the near plane sits
+/// between it and the far plane and never on top of it.
+fn from_the_side(p: Vec3, depth: f32) -> Vec2 {
+    Vec2::new(depth - OBLIQUE * p.x, p.y - OBLIQUE * p.x)
+}
+
+/// View space from the side: depth = −z_view.
+fn view_side(p: Vec3) -> Vec2 {
+    from_the_side(p, -p.z)
+}
+
+/// NDC from the side: depth = z_ndc, which grows away from the camera.
+fn ndc_side(p: Vec3) -> Vec2 {
+    from_the_side(p, p.z)
+}
+
+fn side_bounds(points: impl Iterator<Item = Vec2>) -> (Vec2, Vec2) {
+    points.fold((Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)), |(lo, hi), p| {
+        (lo.min(p), hi.max(p))
+    })
+}
+
+/// Three labelled axes from `origin` as `see` draws them (x red, y green, z blue).
+fn axes_seen(plot: &mut Plot, see: &dyn Fn(Vec3) -> Vec2, origin: Vec3, length: [f32; 3], names: [&str; 3]) {
+    let styles = [Style::AXIS_X, Style::AXIS_Y, Style::AXIS_Z];
+    // Label offsets in canvas pixels (dy down): x's tip is lower left, y's up, z's to one side.
+    let offsets = [(-18.0, 4.0), (6.0, -10.0), (-6.0, 6.0)];
+    for k in 0..3 {
+        let tip = origin + Vec3::AXES[k] * length[k];
+        plot.arrow(see(origin), see(tip), styles[k]);
+        plot.colored(see(tip), offsets[k], names[k], styles[k].rgba);
     }
 }
 
@@ -88,7 +129,7 @@ fn world_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::R
     let (lo, hi) = observed_bounds(points.iter().chain(&corners).chain(&extra).copied());
     let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
     wireframe(&mut plot, &points, edges);
-    frustum_lines(&mut plot, &corners, Some(eye));
+    frustum_lines(&mut plot, &corners, Some(eye), observe);
     plot.axes3(Vec3::ZERO, 1.6, ["x", "y", "z"]);
     // The camera's own axes (right, up, back): the rotation of (1.2) turns them onto x, y, z.
     let styles = [Style::AXIS_X, Style::AXIS_Y, Style::AXIS_Z];
@@ -98,7 +139,10 @@ fn world_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::R
     }
     plot.point(observe(eye), 4.0, Style::MARK);
     plot.colored(observe(eye), (-85.0, 44.0), &format!("eye {}", v3(eye, 1)), [255, 255, 255, 255]);
-    plot.overlay().legend(&["world space", "orange: the camera's frustum"]);
+    plot.overlay().legend(&[
+        "world space, seen obliquely (z to the lower left)",
+        "orange: the camera's frustum; red dot: the eye",
+    ]);
     plot.into_image()
 }
 
@@ -106,16 +150,29 @@ fn view_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::Rg
     let f = scene.frustum();
     let corners = frustum_corners(&f, Projection::Perspective);
     let points: Vec<Vec3> = stages.iter().map(|s| s.p_view).collect();
-    let extra = [Vec3::ZERO, Vec3::Z * 1.2];
-    let (lo, hi) = observed_bounds(points.iter().chain(&corners).chain(&extra).copied());
-    let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
-    wireframe(&mut plot, &points, edges);
-    frustum_lines(&mut plot, &corners, Some(Vec3::ZERO));
-    plot.axes3(Vec3::ZERO, 0.5, ["x", "y", "z"]);
-    plot.point(Vec2::ZERO, 4.0, Style::MARK);
-    plot.label(observe(corners[1]), &format!("near z = −{}", f.near), Anchor::BelowRight);
-    plot.label(observe(corners[5]), &format!("far z = −{}", f.far), Anchor::BelowRight);
-    plot.overlay().legend(&["view space: the camera (red dot) at the origin,", "looking down −z"]);
+    let axis = [1.2, 0.9, 0.6];
+    // The line of sight, −z, drawn past the far plane so that its label has room there.
+    let sight = Vec3::new(0.0, 0.0, -1.3 * f.far);
+    let extra = [Vec3::ZERO, Vec3::X * axis[0], Vec3::Y * axis[1], Vec3::Z * axis[2], sight];
+    let (lo, hi) = side_bounds(points.iter().chain(&corners).chain(&extra).map(|&p| view_side(p)));
+    let mut plot = Plot::with_margins(PANEL, PANEL, lo, hi, [28.0, 28.0, 28.0, 70.0]);
+    for &[a, b] in edges {
+        let (a, b) = (points[a as usize], points[b as usize]);
+        if a.is_finite() && b.is_finite() {
+            plot.wire(view_side(a), view_side(b), wire_style(edges.len()));
+        }
+    }
+    frustum_lines(&mut plot, &corners, Some(Vec3::ZERO), view_side);
+    axes_seen(&mut plot, &view_side, Vec3::ZERO, axis, ["x", "y", "z"]);
+    plot.point(Vec2::ZERO, 4.5, Style::MARK);
+    // Up and to the left of the camera: the quadrant no axis and no frustum edge crosses.
+    plot.colored(Vec2::ZERO, (-136.0, -34.0), "camera (0, 0, 0)", Style::MARK.rgba);
+    plot.arrow(Vec2::ZERO, view_side(sight), FRUSTUM.with_width(1.0));
+    plot.colored(view_side(sight), (-104.0, -26.0), "line of sight −z", FRUSTUM.rgba);
+    plot.label(view_side(corners[1]), &format!("near z = −{}", f.near), Anchor::BelowRight);
+    plot.label(view_side(corners[6]), &format!("far z = −{}", f.far), Anchor::AboveLeft);
+    plot.overlay()
+        .legend(&["view space, seen from the camera's right:", "depth −z to the right, y up, x toward you"]);
     plot.into_image()
 }
 
@@ -125,18 +182,30 @@ fn ndc_panel(stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
         Projection::Orthographic,
     );
     let points: Vec<Vec3> = stages.iter().map(|s| s.p_ndc).collect();
-    let extra = [Vec3::X * 1.5, Vec3::Y * 1.5, Vec3::Z * 1.5];
-    let (lo, hi) = observed_bounds(points.iter().chain(&cube).chain(&extra).copied());
-    let mut plot = Plot::new(PANEL, PANEL, lo, hi, 28.0);
-    wireframe(&mut plot, &points, edges);
-    for [a, b] in BOX_EDGES {
-        plot.segment3(cube[a], cube[b], FRAME.with_width(1.0));
+    let axis = [1.4, 1.4, 1.4];
+    let extra = [Vec3::X * axis[0], Vec3::Y * axis[1], Vec3::Z * axis[2]];
+    let (lo, hi) = side_bounds(points.iter().chain(&cube).chain(&extra).map(|&p| ndc_side(p)));
+    let mut plot = Plot::with_margins(PANEL, PANEL, lo, hi, [28.0, 28.0, 40.0, 70.0]);
+    for &[a, b] in edges {
+        let (a, b) = (points[a as usize], points[b as usize]);
+        if a.is_finite() && b.is_finite() {
+            plot.wire(ndc_side(a), ndc_side(b), wire_style(edges.len()));
+        }
     }
-    plot.axes3(Vec3::ZERO, 1.5, ["x", "y", "z"]);
-    plot.label(observe(cube[2]), "near face z = −1", Anchor::AboveLeft);
-    plot.label(observe(cube[4]), "far face z = +1", Anchor::BelowRight);
-    plot.label(observe(cube[0]), "(−1, −1, −1)", Anchor::BelowRight);
-    plot.overlay().legend(&["NDC: the cube [−1, 1]³"]);
+    for [a, b] in BOX_EDGES {
+        plot.segment(ndc_side(cube[a]), ndc_side(cube[b]), FRAME.with_width(1.0));
+    }
+    // The near face (z = −1), where the near plane went, in the frustum's colour.
+    for k in 0..4 {
+        plot.segment(ndc_side(cube[k]), ndc_side(cube[(k + 1) % 4]), FRUSTUM.with_width(2.0));
+    }
+    axes_seen(&mut plot, &ndc_side, Vec3::ZERO, axis, ["x", "y", "z"]);
+    // The cube's corners: 0–3 the near face z = −1, 4–7 the far face z = +1.
+    plot.label(ndc_side(cube[3]), "near face z = −1", Anchor::AboveLeft);
+    plot.label(ndc_side(cube[7]), "far face z = +1", Anchor::AboveLeft);
+    plot.label(ndc_side(cube[1]), "(1, −1, −1)", Anchor::BelowRight);
+    plot.overlay()
+        .legend(&["NDC, seen like view space: z to the right", "(away from the camera), y up, x toward you"]);
     plot.into_image()
 }
 
@@ -219,10 +288,17 @@ fn annotated_render(scene: &Scene, projection: Projection, fb: &Framebuffer, nam
     for (e, what) in [(near, "near edge"), (far, "far edge")] {
         let (a, b) = (corners[e[0]], corners[e[1]]);
         overlay.segment(a, b, Style::MARK.with_width(2.5));
-        overlay.label((a + b) / 2.0, &format!("{what} {:.0} px", (a - b).length()), Anchor::AboveRight);
+        // The edge's depth in front of the camera at its midpoint, w = −z_view.
+        let d = -(box_stages[e[0]].p_view.z + box_stages[e[1]].p_view.z) / 2.0;
+        overlay.label(
+            (a + b) / 2.0,
+            &format!("{what} {:.0} px, depth {d:.2}", (a - b).length()),
+            Anchor::AboveRight,
+        );
     }
     overlay.legend(&[
         name,
+        "colour: view-space normal, (n + 1)/2 as RGB",
         "yellow: the model's bounding box",
         "red: its nearest and farthest vertical edges",
     ]);
@@ -273,7 +349,11 @@ pub fn projections_figure(scene: &Scene, persp: &Framebuffer, ortho: &Framebuffe
              [{:.2}, {:.2}]×[{:.2}, {:.2}] (the frustum's cross-section at the target, so the sizes match): \
              the bounding box's parallel edges stay parallel and its nearest and farthest vertical edges (red) have \
              the same length in pixels. Right, perspective: the squish (1.4) shrinks x and y by near/(−z), so the \
-             parallel edges converge and the nearer edge is drawn longer, by the ratio of the two distances.",
+             parallel edges converge and the nearer edge is drawn longer: x and y are divided by the depth. Beside each \
+             red edge are its length and its depth at the middle; their ratios differ, because the camera looks \
+             down on the box and sees each edge at another slant. The law is exact for a segment facing the camera: \
+             the numbers below give the pixels per unit of a small view-space y segment at the nearest and at the \
+             farthest vertex, and their ratio is the ratio of the two depths.",
             ortho_box.l, ortho_box.r, ortho_box.b, ortho_box.t
         ),
         tags: vec!["1.3", "1.4", "1.5"],

@@ -91,9 +91,8 @@ fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) ->
         let (a, b) = (side(Vec3::new(0.0, -h, -d), &f, which), side(Vec3::new(0.0, h, -d), &f, which));
         plot.segment(a, b, Style::solid(c, 2.0));
         let text = match which {
-            Side::View => format!("{d:.2}"),
-            Side::Box => format!("{:.2}", a.x),
-            Side::Ndc => format!("{:.2}", a.x),
+            Side::View => signed(d, 2),
+            Side::Box | Side::Ndc => signed(a.x, 2),
         };
         // Even slices labelled below, odd ones above, so neighbours do not collide.
         if k % 2 == 0 {
@@ -174,7 +173,7 @@ pub fn ndc_depth(near: f32, far: f32, d: f32) -> f32 {
 fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::RgbaImage {
     let lo = Vec2::new(0.0, -1.0);
     let hi = Vec2::new(far, 1.0);
-    let mut plot = Plot::stretched(520, 340, lo, hi, [56.0, 24.0, 46.0, 64.0]);
+    let mut plot = Plot::stretched(520, 360, lo, hi, [56.0, 24.0, 46.0, 92.0]);
     // Axes and the grid lines z = −1, 0, +1.
     for (y, t) in [(-1.0f32, "−1"), (0.0, "0"), (1.0, "+1")] {
         plot.segment(Vec2::new(0.0, y), Vec2::new(far, y), Style::GRID);
@@ -192,12 +191,16 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
     ];
     plot.polygon(&band, Style::solid([255, 220, 60, 90], 1.0), Some([255, 220, 60, 40]));
     let (z0, z1) = (ndc_depth(near, far, model.0), ndc_depth(near, far, model.1));
-    plot.colored(
-        Vec2::new(model.1, -0.35),
-        (6.0, -9.0),
-        &format!("model: z ∈ [{z0:.3}, {z1:.3}]"),
-        Style::EDGE.rgba,
-    );
+    // The band's labels: its distances, then its NDC z and the share of [−1, 1] it takes,
+    // from the printed z (exact in two decimals of a percent).
+    let lines = [
+        format!("model: d ∈ [{:.2}, {:.2}]", model.0, model.1),
+        format!("→ z ∈ [{}, {}]", signed(z0, 3), signed(z1, 3)),
+        format!("= {}% of [−1, 1]", share_text(z0, z1)),
+    ];
+    for (k, line) in lines.iter().enumerate() {
+        plot.colored(Vec2::new(model.1, -0.35), (6.0, -9.0 + 20.0 * k as f32), line, Style::EDGE.rgba);
+    }
     // Orthographic: z is linear in d. Perspective: z = (f+n)/(f−n) − 2fn/((f−n)·d).
     plot.segment(
         Vec2::new(near, -1.0),
@@ -215,7 +218,11 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
     plot.point(Vec2::new(far, 1.0), 4.0, Style::MARK);
     plot.label(Vec2::new(near, -1.0), &format!("near {near} → −1"), Anchor::AboveRight);
     plot.label(Vec2::new(far, 1.0), &format!("far {far} → +1"), Anchor::BelowRight);
-    plot.overlay().legend(&[title, "NDC z against distance; blue: perspective, dashed: orthographic"]);
+    plot.overlay().legend(&[
+        title,
+        "NDC z against distance; blue: perspective, dashed: orthographic",
+        "yellow band: the model's distances",
+    ]);
     plot.into_image()
 }
 
@@ -239,8 +246,7 @@ pub fn depth_figure(scene: &Scene) -> Figure {
         ],
         2,
     );
-    let share =
-        |near: f32, far: f32| (ndc_depth(near, far, d_max) - ndc_depth(near, far, d_min)) / 2.0 * 100.0;
+    let share = |near: f32, far: f32| share_text(ndc_depth(near, far, d_min), ndc_depth(near, far, d_max));
     Figure {
         file: "lesson1_depth.png".into(),
         title: "Near → −1, far → +1, and the uneven spread in between".into(),
@@ -249,7 +255,7 @@ pub fn depth_figure(scene: &Scene) -> Figure {
              far plane to +1 (red dots). The orthographic z (dashed) is linear in the distance; the perspective z \
              (blue) is (f+n)/(f−n) − 2fn/((f−n)·d), a hyperbola in d: most of [−1, 1] is spent just behind the near \
              plane. The yellow band is the model's distance range [{d_min:.2}, {d_max:.2}]: with this lesson's near and \
-             far it spans {:.0}% of the depth range; with the course's near 0.1 and far 50 it is squeezed into {:.1}% \
+             far it spans {}% of the depth range [−1, 1] (half the length of its z interval, as labelled); with the course's near 0.1 and far 50 it is squeezed into {}% \
              near +1, which is why a tight near plane matters for depth precision.",
             share(n, f),
             share(cn, cf)
@@ -268,4 +274,16 @@ pub fn depth_figure(scene: &Scene) -> Figure {
         ],
         picture: Picture::Png(picture),
     }
+}
+
+/// `v` with `digits` decimals and a true minus sign (U+2212), not an ASCII hyphen.
+pub fn signed(v: f32, digits: usize) -> String {
+    format!("{v:.digits$}").replace('-', "−")
+}
+
+/// The share of [−1, 1] that [z0, z1] takes, in percent, from z0 and z1 printed with three
+/// decimals: (z1 − z0)/2 of the printed values, exact in two decimals.
+pub fn share_text(z0: f32, z1: f32) -> String {
+    let milli = |z: f32| (z as f64 * 1000.0).round() as i64;
+    format!("{:.2}", (milli(z1) - milli(z0)) as f64 / 20.0)
 }

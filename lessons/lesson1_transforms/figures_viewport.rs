@@ -12,7 +12,7 @@ use crate::text;
 use crate::viewport::image_row;
 
 /// Margins around the frame in output pixels: left, right, bottom, top.
-const MARGINS: [u32; 4] = [170, 40, 110, 56];
+const MARGINS: [u32; 4] = [170, 40, 132, 56];
 
 /// Where the model origin lands: screen point, pixel column and image row.
 pub fn model_origin_pixel(scene: &Scene) -> (Vec3, u32, i64) {
@@ -114,6 +114,7 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
             px(s.y),
             s.y.floor()
         ),
+        "colour: the view-space normal n as RGB, (n + 1)/2".to_string(),
     ];
     for (k, line) in lines.iter().enumerate() {
         put(&mut o, bottom, (0.0, 36.0 + 22.0 * k as f32), line, white);
@@ -127,7 +128,8 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
              Screen y grows upward from the bottom edge (green), as in the math; a PNG stores rows top-down \
              (dashed pink). The two meet in one place only, row = H − 1 − floor(y), applied when the image is \
              written; forgetting it, or applying it twice, draws the model upside down. The yellow ring is \
-             the vertex highest on screen: the largest y, so the smallest row."
+             the vertex highest on screen: the largest y, so the smallest row. The frame is shaded by the \
+             view-space normal, (n + 1)/2 as RGB, as the last line under it says."
         ),
         tags: vec!["1.6"],
         numbers: vec![

@@ -7,6 +7,7 @@
 mod checkpoints;
 mod figures;
 mod figures_depth;
+pub mod figures_frustum;
 mod figures_viewport;
 mod mistakes;
 mod plot;
@@ -104,6 +105,7 @@ const STEPS: &[&str] = &[
 
 const LOOK_FOR: &[&str] = &[
     "lesson1_spaces.png: the wireframe in world, view, NDC and screen space. In view space the camera is at the origin and the frustum lies along −z; in NDC the frustum has become the cube and the near part of the model has grown; the screen panel is the 2-D photo.",
+    "lesson1_frustum.png: the frustum from the side: the near plane at n, its top at t = n·tan(fov_y/2), the far plane at f; the ray from the eye through a vertex meets the near plane at y′ = n·y/(−z), and y′/t is the vertex's NDC y.",
     "lesson1_ortho_vs_persp.png: the yellow bounding box keeps its parallel edges parallel in the orthographic frame and converges in the perspective one; its red nearest and farthest vertical edges have equal pixel lengths only in the orthographic frame.",
     "lesson1_viewport.png: NDC (−1, −1) lands on pixel corner (0, 0) at the BOTTOM left and (1, 1) on (W, H) at the top right; screen y goes up, image rows go down.",
     "lesson1_squish.png: the rays through the eye become parallel after the squish; the near and far slices stay put while the middle ones move toward far.",
@@ -150,13 +152,14 @@ impl Lesson for Transforms {
         let scene = Scene::new(mesh, size);
         let persp = scene.render(Projection::Perspective);
         let ortho = scene.render(Projection::Orthographic);
-        let figures = vec![
-            figures::spaces_figure(&scene),
+        let mut figures = vec![figures::spaces_figure(&scene)];
+        figures.extend(figures_frustum::frustum_figure(&scene));
+        figures.extend([
             figures::projections_figure(&scene, &persp, &ortho),
             figures_viewport::viewport_figure(&scene, &persp),
             figures_depth::squish_figure(&scene),
             figures_depth::depth_figure(&scene),
-        ];
+        ]);
         Ok(LessonRun { figures, numbers: key_numbers(&scene), blocks: blocks(&scene), ..Default::default() })
     }
 
@@ -230,11 +233,8 @@ fn blocks(scene: &Scene) -> Vec<TextBlock> {
     let (centre, radius) = scene.bounds;
     let k = if radius > 0.0 { RADIUS / radius } else { 1.0 };
     let mvp = m.clip_from_model();
-    // The vertex at the top of the model in the world, followed through every space.
-    let top = scene.follow_all(m).into_iter().fold(None, |best: Option<scene::Stages>, s| match best {
-        Some(b) if b.p_world.y >= s.p_world.y => Some(b),
-        _ => Some(s),
-    });
+    // One vertex, the frustum figure's, followed through every space.
+    let top = figures_frustum::top_vertex(scene);
     let mut out = vec![
         TextBlock {
             title: format!("M = world_from_model = R_y({YAW}°) · S({k:.4}) · T(−c), c = {}  (1.2)", v3(centre, 4)),
@@ -284,7 +284,7 @@ fn blocks(scene: &Scene) -> Vec<TextBlock> {
                 s.p_screen.z
             ),
             format!(
-                "pixel     column {}, image row {} − 1 − {} = {}",
+                "pixel     column {}, image row = {} − 1 − {} = {}",
                 s.p_screen.x.floor(),
                 h,
                 s.p_screen.y.floor(),
@@ -292,7 +292,8 @@ fn blocks(scene: &Scene) -> Vec<TextBlock> {
             ),
         ];
         out.push(TextBlock {
-            title: "One vertex (the top of the model) through the chain  (1.1)".into(),
+            title: "One vertex (the frustum figure's, nearest the picture's upper-right corner) through the chain  (1.1)"
+                .into(),
             body: body.join("\n"),
         });
     }

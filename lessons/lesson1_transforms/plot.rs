@@ -108,11 +108,6 @@ impl Plot {
         self.overlay().segment(a, b, style);
     }
 
-    /// A 3-D segment through the observer's projection.
-    pub fn segment3(&mut self, a: Vec3, b: Vec3, style: Style) {
-        self.segment(observe(a), observe(b), style);
-    }
-
     /// An arrow between data points.
     pub fn arrow(&mut self, a: Vec2, b: Vec2, style: Style) {
         let (a, b) = (self.at(a), self.at(b));
