@@ -59,7 +59,7 @@ fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) ->
         Side::View | Side::Box => (Vec2::new(0.0, -tf), Vec2::new(f.far, tf)),
         Side::Ndc => (Vec2::new(-1.0, -1.0), Vec2::new(1.0, 1.0)),
     };
-    let margins = [24.0, 24.0, 58.0, 80.0];
+    let margins = [24.0, 24.0, 58.0, 100.0];
     // The box is thin (the near plane's height); it is stretched vertically to be readable.
     let mut plot = match which {
         Side::Box => {
@@ -120,7 +120,12 @@ fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) ->
     } else {
         xlabel.to_string()
     };
-    plot.overlay().legend(&[title, &axes]);
+    let key = match which {
+        Side::View => "orange: rays through the eye; faint: the model",
+        Side::Box => "orange: the same rays, now parallel",
+        Side::Ndc => "orange: the same rays",
+    };
+    plot.overlay().legend(&[title, &axes, key]);
     plot.into_image()
 }
 

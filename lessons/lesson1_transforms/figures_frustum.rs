@@ -178,7 +178,6 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
     };
     plot.arrow(eye, Vec2::new(depth, 0.0), axis_right.with_width(1.5));
     plot.arrow(eye, Vec2::new(0.0, extent * 0.92), axis_up.with_width(1.5));
-    plot.colored(Vec2::new(depth, 0.0), (-150.0, 6.0), "−z_view (depth) →", axis_right.rgba);
     plot.colored(Vec2::new(0.0, extent * 0.92), (6.0, -4.0), &format!("{name_up} ↑"), axis_up.rgba);
 
     // The field of view: an arc between the two rays, at the eye.
@@ -205,6 +204,13 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
         plot.colored(Vec2::new(d, below), (-60.0, -22.0), &text, DIMENSION.rgba);
     }
     plot.segment(Vec2::new(0.0, below - extent * 0.03), Vec2::new(0.0, below + extent * 0.03), DIMENSION);
+    // The depth axis is named under the n and f dimension lines, which measure along it.
+    plot.colored(
+        Vec2::new(0.0, below),
+        (0.0, 10.0),
+        "−z_view: the depth in front of the camera →",
+        axis_right.rgba,
+    );
 
     // t (or r) on the near plane: the half-height from the axis to the top edge, named above
     // the ray, between the eye and the near plane.

@@ -266,7 +266,9 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
     let mut add = |label: &str, values: Values, max_in_f64: Option<f64>| {
         let (r, n) = (values.range(), values.changed_from(&correct));
         let range = match max_in_f64 {
-            Some(max) => format!("{} … {}", crate::lessons::shown::Shown::sig(r.min), scientific(max)),
+            Some(max) => {
+                format!("{} … {} (in f64)", crate::lessons::shown::Shown::sig(r.min), scientific(max))
+            }
             None => r.text(),
         };
         list.push(Panel::rgb(&values.image(1.0), format!("{label}: red {range}")));

@@ -208,17 +208,21 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
             Number::new("largest move of the shading point (view units)", format_number(max_move(&shader))),
         ],
     ));
+    // The course's kn = 0.1 on 0–255 heights: h_max from the largest move, to one decimal.
+    let course_h = Shown::fixed(max_move(&course_shader) / 0.1, 1);
     figures.push(shader_figure(
         "lesson7_course_scale.png",
         "The same with the course's constants: h on 0–255, kn = 0.1 — huge moves, still the same outline",
         format!(
             "GAMES101's displacement shader as the assignment has it: h = |RGB| of the nearest texel on the \
              0–255 scale (up to 441), kn = 0.1, kh = 0.2, the course's tangent frame (6.4). The shading point \
-             moves by up to {} view units — the camera is only 10 away. High points (the brick faces of the \
+             moves by up to kn·h_max = 0.1·{} = {} view units (h_max, the largest |RGB| the drawn pixels read) — \
+             the camera is only 10 away. High points (the brick faces of the \
              default map, h ≈ 350) jump past the camera and the lights' depth, are lit from behind and go \
              dark; low ones (the mortar, h ≈ 70) keep some light. The coverage still changes in {} pixels: \
              moving p in the shader moves no pixel.",
-            format_number(max_move(&course_shader)),
+            course_h,
+            Shown::fixed(0.1 * course_h.value, 1),
             course_diff.coverage_changed
         ),
         &course_bump,
