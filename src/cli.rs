@@ -309,10 +309,10 @@ fn check(key: &str, mine: Option<(Functions, Duration)>) -> anyhow::Result<bool>
                 Verdict::Ran(o) => o.clone(),
                 Verdict::Stopped(caught) => Outcome::check(false, "", "", caught.message(), ""),
             };
-            (c.name, c.about, o)
+            (c.name, c.about_text(), o)
         });
         for (name, about, o) in
-            l.checkpoints().into_iter().map(|c| (c.name, c.about, (c.check)())).chain(exercise)
+            l.checkpoints().into_iter().map(|c| (c.name, c.about_text(), (c.check)())).chain(exercise)
         {
             if o.passed {
                 passed += 1;

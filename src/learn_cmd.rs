@@ -84,7 +84,7 @@ pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> 
     let tasks = |s: &mut String| {
         let _ = writeln!(s, "{}", t!("hint-tasks"));
         for t in ex.tasks {
-            let _ = writeln!(s, "  {}: {}", t.function, t.what);
+            let _ = writeln!(s, "  {}: {}", t.function, crate::i18n::localized(t.what));
         }
     };
     match report.first_failure() {
@@ -94,18 +94,18 @@ pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> 
         Some((_, Verdict::Stopped(caught @ Caught::NotWritten { .. }))) => {
             let _ = writeln!(s, "{}\n", caught.message());
             tasks(&mut s);
-            let _ = writeln!(s, "\n{}", t!("hint-start", text = crate::report::wrap(ex.start, 92)));
+            let _ = writeln!(s, "\n{}", t!("hint-start", text = crate::report::wrap(&crate::i18n::localized(ex.start), 92)));
         }
         Some((check, Verdict::Stopped(caught @ Caught::TimedOut { .. }))) => {
             let _ = writeln!(s, "{}", t!("hint-stopped", check = check.name, why = caught.message()));
-            let _ = writeln!(s, "{}", t!("hint-stuck", about = check.about));
+            let _ = writeln!(s, "{}", t!("hint-stuck", about = check.about_text()));
         }
         Some((check, Verdict::Stopped(caught))) => {
             let _ = writeln!(s, "{}", t!("hint-stopped", check = check.name, why = caught.message()));
-            let _ = writeln!(s, "{}", t!("hint-panic", about = check.about));
+            let _ = writeln!(s, "{}", t!("hint-panic", about = check.about_text()));
         }
         Some((check, Verdict::Ran(o))) => {
-            let _ = writeln!(s, "{}", t!("hint-fails", check = check.name, about = check.about));
+            let _ = writeln!(s, "{}", t!("hint-fails", check = check.name, about = check.about_text()));
             let label = |key: &str| crate::i18n::pad(&t!(key), 10);
             let _ = writeln!(s, "  {}{}", label("check-input"), o.input);
             let _ = writeln!(s, "  {}{}", label("check-expected"), o.expected);

@@ -8,30 +8,100 @@ use crate::error::{Result, TutorError};
 use crate::mesh::Mesh;
 use crate::texture::Texture;
 
-/// A numbered formula: the tag (`3.2`), a plain-text form for the terminal, LaTeX for the page.
-#[derive(Clone, Copy, Debug)]
+/// A numbered formula: the tag (`3.2`), a plain-text form for the terminal, LaTeX for the page,
+/// and what it means in the chosen language.
+#[derive(Clone, Debug)]
 pub struct Formula {
     /// The tag, e.g. "3.2"; the code that implements it has `// (3.2)` above it.
     pub tag: &'static str,
-    /// The formula in plain Unicode.
+    /// The formula in plain Unicode (the same in every language).
     pub text: &'static str,
     /// The same formula in LaTeX (rendered as MathML on the page).
     pub tex: &'static str,
     /// What it says, in one sentence.
+    pub meaning: String,
+}
+
+impl Formula {
+    /// The formula `tag` of `lesson` ("lesson3"), its meaning the catalogue's message
+    /// `lesson3-formula-3_2-meaning` (the tag with `.` as `_`).
+    pub fn in_catalogue(lesson: &str, tag: &'static str, text: &'static str, tex: &'static str) -> Formula {
+        let key = format!("{lesson}-formula-{}-meaning", tag.replace('.', "_"));
+        Formula { tag, text, tex, meaning: crate::i18n::text(&key, &[]) }
+    }
+}
+
+/// The lesson's text: what `tutor explain` prints and the page opens with, in the chosen
+/// language.
+#[derive(Clone, Debug)]
+pub struct Explanation {
+    /// A paragraph on the stage.
+    pub summary: String,
+    /// The steps of the stage, in order.
+    pub steps: Vec<String>,
+    /// The numbered formulas.
+    pub formulas: Vec<Formula>,
+    /// What to look at in the pictures.
+    pub look_for: Vec<String>,
+}
+
+impl Explanation {
+    /// The explanation of `lesson` ("lesson3") from the catalogue: `lesson3-summary`, the steps
+    /// `lesson3-step-1`, `-2`, … and what to look at `lesson3-look-1`, … (as many as English
+    /// has), with `formulas`.
+    pub fn in_catalogue(lesson: &str, formulas: Vec<Formula>) -> Explanation {
+        Explanation {
+            summary: crate::i18n::text(&format!("{lesson}-summary"), &[]),
+            steps: crate::i18n::numbered(&format!("{lesson}-step")),
+            formulas,
+            look_for: crate::i18n::numbered(&format!("{lesson}-look")),
+        }
+    }
+}
+
+/// A formula as a lesson whose texts are not yet in the catalogue writes it: English constants.
+#[derive(Clone, Copy, Debug)]
+pub struct StaticFormula {
+    /// The tag, e.g. "3.2".
+    pub tag: &'static str,
+    /// The formula in plain Unicode.
+    pub text: &'static str,
+    /// The same formula in LaTeX.
+    pub tex: &'static str,
+    /// What it says, in English.
     pub meaning: &'static str,
 }
 
-/// The lesson's text: what `tutor explain` prints and the page opens with.
+/// An explanation as a lesson whose texts are not yet in the catalogue writes it: English
+/// constants, turned into an [`Explanation`] with `.into()`.
 #[derive(Clone, Copy, Debug)]
-pub struct Explanation {
+pub struct StaticExplanation {
     /// A paragraph on the stage.
     pub summary: &'static str,
     /// The steps of the stage, in order.
     pub steps: &'static [&'static str],
     /// The numbered formulas.
-    pub formulas: &'static [Formula],
+    pub formulas: &'static [StaticFormula],
     /// What to look at in the pictures.
     pub look_for: &'static [&'static str],
+}
+
+impl From<StaticFormula> for Formula {
+    fn from(f: StaticFormula) -> Formula {
+        Formula { tag: f.tag, text: f.text, tex: f.tex, meaning: f.meaning.to_string() }
+    }
+}
+
+impl From<StaticExplanation> for Explanation {
+    fn from(e: StaticExplanation) -> Explanation {
+        let strings = |v: &[&str]| v.iter().map(|s| s.to_string()).collect();
+        Explanation {
+            summary: e.summary.to_string(),
+            steps: strings(e.steps),
+            formulas: e.formulas.iter().map(|&f| f.into()).collect(),
+            look_for: strings(e.look_for),
+        }
+    }
 }
 
 /// A key number of a run or a figure.
@@ -355,10 +425,19 @@ impl Outcome {
 pub struct Checkpoint {
     /// A sentence in snake case, the same as the test's name.
     pub name: &'static str,
-    /// What it pins down, in one line.
+    /// What it pins down, in one line: a message id of the catalogue
+    /// (`lesson3-check-<name>-about`), or, in a lesson whose texts are not yet there, the
+    /// English itself; [`Checkpoint::about_text`] gives the text.
     pub about: &'static str,
     /// The check itself.
     pub check: fn() -> Outcome,
+}
+
+impl Checkpoint {
+    /// What it pins down, in the chosen language.
+    pub fn about_text(&self) -> String {
+        crate::i18n::localized(self.about)
+    }
 }
 
 /// A stage of the pipeline, taught.
@@ -367,8 +446,8 @@ pub trait Lesson: Sync {
     fn id(&self) -> &'static str;
     /// The short name, e.g. "interpolation".
     fn name(&self) -> &'static str;
-    /// The title.
-    fn title(&self) -> &'static str;
+    /// The title, in the chosen language.
+    fn title(&self) -> String;
     /// The text: summary, steps, formulas, what to look at.
     fn explanation(&self) -> Explanation;
     /// Renders the lesson's figures and numbers.
@@ -394,7 +473,7 @@ pub trait Lesson: Sync {
     /// The lesson in one line, for the course's contents: by default its summary's first
     /// sentence, up to a colon.
     fn in_one_line(&self) -> String {
-        first_clause(self.explanation().summary)
+        first_clause(&self.explanation().summary)
     }
 
     /// The lesson's number (from its id).

@@ -23,7 +23,7 @@ use crate::stages::{Reference, Stages};
 pub struct Task {
     /// Its name in `learner/lessonN.rs`.
     pub function: &'static str,
-    /// What it computes, with the formula's tag.
+    /// What it computes, with the formula's tag: a message id of the catalogue or the English.
     pub what: &'static str,
 }
 
@@ -32,10 +32,17 @@ pub struct Task {
 pub struct PracticeCheck {
     /// A sentence in snake case, the same as its test's name.
     pub name: &'static str,
-    /// What it pins down, in one line.
+    /// What it pins down, in one line: a message id of the catalogue or the English.
     pub about: &'static str,
     /// The check, run on the stages given.
     pub check: fn(&dyn Stages) -> Outcome,
+}
+
+impl PracticeCheck {
+    /// What it checks, in the chosen language (`about` is a message id or the English).
+    pub fn about_text(&self) -> String {
+        crate::i18n::localized(self.about)
+    }
 }
 
 /// A lesson's exercise: the functions to write, the checks, and the stage's picture.
@@ -45,7 +52,7 @@ pub struct Exercise {
     pub file: &'static str,
     /// The functions in it.
     pub tasks: &'static [Task],
-    /// How to start, for `tutor hint` before anything is written.
+    /// How to start, for `tutor hint` before anything is written (a message id or the English).
     pub start: &'static str,
     /// The checks, in teaching order.
     pub checks: fn() -> Vec<PracticeCheck>,
@@ -351,10 +358,10 @@ impl Report {
         for (c, v) in &self.results {
             match v {
                 Verdict::Ran(o) if o.passed => {
-                    let _ = writeln!(s, "  PASS  {}  ({}: {})", c.name, o.actual, c.about);
+                    let _ = writeln!(s, "  PASS  {}  ({}: {})", c.name, o.actual, c.about_text());
                 }
                 Verdict::Ran(o) => {
-                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about);
+                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about_text());
                     let _ = writeln!(s, "        input:    {}", o.input);
                     let _ = writeln!(s, "        expected: {}", o.expected);
                     let _ = writeln!(s, "        actual:   {}", o.actual);
@@ -364,7 +371,7 @@ impl Report {
                     let _ = writeln!(s, "  TODO  {}  — {}", c.name, caught.message());
                 }
                 Verdict::Stopped(caught) => {
-                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about);
+                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about_text());
                     let _ = writeln!(s, "        {}", caught.message());
                     let hint = match caught {
                         Caught::TimedOut { .. } | Caught::NotRun { .. } => {
@@ -435,7 +442,7 @@ pub fn comparison_figure(
     let picture = panels(&[panel, Panel::rgb(&reference, "reference"), Panel::new(diff, "difference")], 3);
     let caption = format!(
         "{} Left: drawn with your functions from {}; middle: the same with the reference functions; right: the largest channel difference per pixel (black = equal, pale yellow = 32/255 or more).",
-        exercise.picture_caption, exercise.file
+        crate::i18n::localized(exercise.picture_caption), exercise.file
     );
     Ok((Figure::png(file, title, caption, &[], numbers, picture), stopped))
 }

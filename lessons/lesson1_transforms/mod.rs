@@ -15,7 +15,8 @@ pub mod scene;
 
 use self::scene::{format_matrix, px, ranges, v3, v4, Projection, Scene, RADIUS, YAW};
 use crate::lesson::{
-    check_size, Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock,
+    check_size, Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula, TextBlock,
 };
 use crate::transform::{orthographic, persp_to_ortho, perspective_closed_form};
 use crate::viewport::image_row;
@@ -118,8 +119,8 @@ impl Lesson for Transforms {
     fn name(&self) -> &'static str {
         "transforms"
     }
-    fn title(&self) -> &'static str {
-        "MVP transforms and the viewport matrix"
+    fn title(&self) -> String {
+        "MVP transforms and the viewport matrix".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model]
@@ -127,7 +128,7 @@ impl Lesson for Transforms {
     fn in_one_line(&self) -> String {
         "Every point goes through one chain of 4×4 matrices (model, view, projection), then the viewport matrix onto the pixels.".into()
     }
-    fn explanation(&self) -> Explanation {
+    fn explanation(&self) -> crate::lesson::Explanation {
         Explanation {
             summary: "A mesh is a list of points in its own model space. To photograph it, every point goes through \
                       one chain of 4×4 matrices: the model matrix places it in the world; the view matrix moves the \
@@ -142,6 +143,7 @@ impl Lesson for Transforms {
             formulas: FORMULAS,
             look_for: LOOK_FOR,
         }
+        .into()
     }
 
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {

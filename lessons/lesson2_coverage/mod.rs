@@ -14,7 +14,7 @@
 
 use glam::{Vec2, Vec4};
 
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
+use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
 use crate::raster::ClipVertex;
 
 pub mod checkpoints;
@@ -144,14 +144,14 @@ impl Lesson for Coverage {
     fn name(&self) -> &'static str {
         "coverage"
     }
-    fn title(&self) -> &'static str {
-        "The inside test and barycentric coordinates"
+    fn title(&self) -> String {
+        "The inside test and barycentric coordinates".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Scene, crate::lesson::Input::Model]
     }
-    fn explanation(&self) -> Explanation {
-        EXPLANATION
+    fn explanation(&self) -> crate::lesson::Explanation {
+        EXPLANATION.into()
     }
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {
         let input = Input::from_context(ctx)?;

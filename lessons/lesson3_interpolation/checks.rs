@@ -2,6 +2,7 @@
 //! with hints that recognise the usual mistakes by the numbers they produce.
 
 use glam::{Vec2, Vec3};
+use crate::t;
 
 use super::lines::bend;
 use super::measure::{chart_line, measure, Line, PlaneErrors};
@@ -23,63 +24,63 @@ pub fn checkpoints() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "one_over_w_from_the_plane_equation_equals_the_interpolated_one",
-            about: "(3.6) on each triangle of the quad, (A·x_ndc + B·y_ndc + C)/D equals α/w0 + β/w1 + γ/w2 (3.5) at 4 screen points, relative 1e-6",
+            about: "lesson3-check-one_over_w_from_the_plane_equation_equals_the_interpolated_one-about",
             check: one_over_w_from_the_plane_equation_equals_the_interpolated_one,
         },
         Checkpoint {
             name: "the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex",
-            about: "w = (1, 2, 4), (α, β, γ) = (0.5, 0.3, 0.2): Z = 1/0.7 = 1.428571 (3.3); 1/(α/w2 + β/w1 + γ/w0) = 1/0.475 = 2.105263; at α = 1 it gives w2 = 4, not w0 = 1",
+            about: "lesson3-check-the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex-about",
             check: the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex,
         },
         Checkpoint {
             name: "perspective_correct_uv_matches_the_ray_plane_value",
-            about: "(3.2) uv at every covered pixel equals the exact uv of the ray–plane hit, to 1e-4",
+            about: "lesson3-check-perspective_correct_uv_matches_the_ray_plane_value-about",
             check: perspective_correct_uv_matches_the_ray_plane_value,
         },
         Checkpoint {
             name: "naive_uv_is_off_on_the_grazing_plane",
-            about: "(3.1) the screen weights put uv more than 0.2 off somewhere on the grazing quad",
+            about: "lesson3-check-naive_uv_is_off_on_the_grazing_plane-about",
             check: naive_uv_is_off_on_the_grazing_plane,
         },
         Checkpoint {
             name: "interpolated_depth_matches_the_exact_view_depth",
-            about: "(3.3) Z = 1/(α/w0+β/w1+γ/w2) equals the ray–plane distance along −z, relative 1e-4",
+            about: "lesson3-check-interpolated_depth_matches_the_exact_view_depth-about",
             check: interpolated_depth_matches_the_exact_view_depth,
         },
         Checkpoint {
             name: "ndc_depth_with_screen_weights_is_exact",
-            about: "(3.4) the depth-tested z_ndc equals the hit point's NDC z, to 1e-5",
+            about: "lesson3-check-ndc_depth_with_screen_weights_is_exact-about",
             check: ndc_depth_with_screen_weights_is_exact,
         },
         Checkpoint {
             name: "both_modes_agree_under_an_orthographic_camera",
-            about: "every w is 1 under an orthographic camera, so (3.1) = (3.2) = the exact uv",
+            about: "lesson3-check-both_modes_agree_under_an_orthographic_camera-about",
             check: both_modes_agree_under_an_orthographic_camera,
         },
         Checkpoint {
             name: "corrected_weights_sum_to_one",
-            about: "the weights (3.2) used at every pixel sum to 1, to 1e-5",
+            about: "lesson3-check-corrected_weights_sum_to_one-about",
             check: corrected_weights_sum_to_one,
         },
         Checkpoint {
             name: "at_the_vertices_both_modes_give_the_vertex_values",
-            about: "with (α, β, γ) = (1, 0, 0) etc. both modes return the vertex's own attributes",
+            about: "lesson3-check-at_the_vertices_both_modes_give_the_vertex_values-about",
             check: at_the_vertices_both_modes_give_the_vertex_values,
         },
         Checkpoint {
             name: "draw_interpolates_with_the_mode_it_is_given",
-            about: "draw's Naive gives (3.1) and its PerspectiveCorrect gives (3.2) at every pixel",
+            about: "lesson3-check-draw_interpolates_with_the_mode_it_is_given-about",
             check: draw_interpolates_with_the_mode_it_is_given,
         },
         Checkpoint {
             name: "one_over_w_is_affine_on_screen_but_w_is_not",
             about:
-                "(3.5) along a column, exact 1/Z lies on a straight line (1e-9) and Z bends off it by > 5%",
+                "lesson3-check-one_over_w_is_affine_on_screen_but_w_is_not-about",
             check: one_over_w_is_affine_on_screen_but_w_is_not,
         },
         Checkpoint {
             name: "corrected_view_position_lies_on_the_pixel_ray",
-            about: "on the torus, the corrected p_view projects back into its pixel centre (< 0.01 px)",
+            about: "lesson3-check-corrected_view_position_lies_on_the_pixel_ray-about",
             check: corrected_view_position_lies_on_the_pixel_ray,
         },
     ]
@@ -95,10 +96,7 @@ fn quad(mode: Interpolation) -> (PlaneScene, PlaneRender, PlaneErrors) {
 }
 
 fn input(scene: &PlaneScene, e: &PlaneErrors) -> String {
-    format!(
-        "the 6×6 ground quad (2 triangles) at a grazing angle, {}×{}, all {} covered pixels",
-        scene.width, scene.height, e.covered
-    )
+    t!("lesson3-check-input-1", width = scene.width, height = scene.height, covered = e.covered)
 }
 
 /// What the common mistakes would have given at one pixel, from the clip-space vertices.
@@ -130,20 +128,20 @@ fn suspects(tri: &[ClipVertex; 3], s: &Sample) -> Suspects {
 
 /// The hint for a wrong corrected uv: the suspect that matches, or the general advice.
 fn uv_hint(scene: &PlaneScene, r: &PlaneRender, at: (u32, u32)) -> String {
-    let general = "the uv is neither (3.2) nor a known mistake: check perspective_weights (varyings.rs) and that prepare keeps inv_w = 1/w of each vertex (src/raster/clip.rs)".to_string();
+    let general = t!("lesson3-check-uv-hint-1");
     let Some(s) = r.at(at.0, at.1) else { return general };
     let tri = scene.clip_triangles()[s.triangle];
     let sus = suspects(&tri, s);
     let found = [
-        (sus.naive, "it equals the naive value (3.1): w was forced to 1 (the course's toVector4() trap: Vector4f(x, y, z, 1) drops w) or the screen weights were used"),
-        (sus.by_z_ndc, "it matches weights α/z_ndc: divided by z_ndc instead of w (w is the clip w, the view distance; NDC z is already divided)"),
-        (sus.unnormalized, "it matches α·f0/w0 + β·f1/w1 + γ·f2/w2 alone: forgot to divide by the sum of the weights α/w0 + β/w1 + γ/w2 (i.e. to multiply by Z, (3.3))"),
-        (sus.times_w, "it matches weights α·w: multiplied by w instead of dividing (pass 1/w, the reciprocal, into the weights)"),
+        (sus.naive, t!("lesson3-check-uv-hint-2")),
+        (sus.by_z_ndc, t!("lesson3-check-uv-hint-3")),
+        (sus.unnormalized, t!("lesson3-check-uv-hint-4")),
+        (sus.times_w, t!("lesson3-check-uv-hint-5")),
     ];
     let best = found.iter().min_by(|a, b| (a.0 - s.uv).length().total_cmp(&(b.0 - s.uv).length()));
     match best {
         Some((value, hint)) if (*value - s.uv).length() < 1e-3 => {
-            format!("at pixel ({}, {}) {hint}", at.0, at.1)
+            t!("lesson3-check-uv-hint-6", v1 = at.0, v2 = at.1, hint = hint)
         }
         _ => general,
     }
@@ -156,8 +154,8 @@ pub fn perspective_correct_uv_matches_the_ray_plane_value() -> Outcome {
     Outcome::check(
         passed,
         input(&scene, &e),
-        format!("max |uv − uv_exact| ≤ {UV_TOL:e}"),
-        format!("max {:.3e} uv at pixel {:?}", e.drawn_max, e.drawn_worst),
+        t!("lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-1", UV_TOL = format!("{:e}", UV_TOL)),
+        t!("lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-2", drawn_max = format!("{:.3e}", e.drawn_max), drawn_worst = format!("{:?}", e.drawn_worst)),
         uv_hint(&scene, &r, e.drawn_worst),
     )
 }
@@ -167,15 +165,15 @@ pub fn naive_uv_is_off_on_the_grazing_plane() -> Outcome {
     let (scene, _, e) = quad(Interpolation::Naive);
     let passed = e.drawn_max > NAIVE_MARGIN;
     let hint = if e.drawn_max < UV_TOL {
-        "the Naive mode matches the exact uv, so it is dividing by w: check that draw uses the screen weights bary_screen for Interpolation::Naive (src/raster/draw.rs)"
+        t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-1")
     } else {
-        "the naive error is smaller than expected: is the camera perspective, and is the quad still two big triangles?"
+        t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-2")
     };
     Outcome::check(
         passed,
         input(&scene, &e),
-        format!("max |uv_naive − uv_exact| > {NAIVE_MARGIN}"),
-        format!("max {:.4} uv at pixel {:?} (mean {:.4})", e.drawn_max, e.drawn_worst, e.naive_mean),
+        t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-3", NAIVE_MARGIN = NAIVE_MARGIN),
+        t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-4", drawn_max = format!("{:.4}", e.drawn_max), drawn_worst = format!("{:?}", e.drawn_worst), naive_mean = format!("{:.4}", e.naive_mean)),
         hint,
     )
 }
@@ -185,7 +183,7 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
     let (scene, r, e) = quad(Interpolation::PerspectiveCorrect);
     let passed = e.covered > 0 && e.depth_max_rel <= DEPTH_TOL;
     let mut hint =
-        "Z must be 1/(α/w0 + β/w1 + γ/w2) (3.3): check perspective_weights (varyings.rs)".to_string();
+        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-1");
     if let (Some(s), Some(exact)) =
         (r.at(e.depth_worst.0, e.depth_worst.1), scene.exact(e.depth_worst.0, e.depth_worst.1))
     {
@@ -193,21 +191,21 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
         let w = Vec3::from_array(tri.map(|v| v.p_clip.w));
         let near = |v: f32| (v as f64 - s.view_depth as f64).abs() <= 1e-4 * exact.view_depth;
         if (s.view_depth - 1.0).abs() < 1e-6 {
-            hint = "Z is 1: every w was forced to 1 (the course's toVector4() trap: Vector4f(x, y, z, 1) drops w); keep 1/w of each vertex from the divide".into();
+            hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-2");
         } else if near(s.bary_screen.dot(w)) {
-            hint = "Z equals α·w0 + β·w1 + γ·w2: w was interpolated with the screen weights; interpolate 1/w and take the reciprocal (3.3)".into();
+            hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-3");
         } else if near(1.0 / s.bary_screen.dot(Vec3::from_array(tri.map(|v| v.p_clip.w / v.p_clip.z)))) {
-            hint = "Z matches 1/(α/z0 + β/z1 + γ/z2) with NDC z: divided by z_ndc instead of w (3.3)".into();
+            hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-4");
         } else if near(s.bary_screen.dot(Vec3::ONE / w)) {
             hint =
-                "Z equals α/w0 + β/w1 + γ/w2: forgot the reciprocal, Z = 1/(α/w0 + β/w1 + γ/w2) (3.3)".into();
+                t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-5");
         }
     }
     Outcome::check(
         passed,
         input(&scene, &e),
-        format!("max |Z − Z_exact| / Z_exact ≤ {DEPTH_TOL:e}"),
-        format!("max {:.3e} at pixel {:?}", e.depth_max_rel, e.depth_worst),
+        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-6", DEPTH_TOL = format!("{:e}", DEPTH_TOL)),
+        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-7", depth_max_rel = format!("{:.3e}", e.depth_max_rel), depth_worst = format!("{:?}", e.depth_worst)),
         hint,
     )
 }
@@ -216,22 +214,22 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
 pub fn ndc_depth_with_screen_weights_is_exact() -> Outcome {
     let (scene, r, e) = quad(Interpolation::PerspectiveCorrect);
     let passed = e.covered > 0 && e.z_ndc_max <= 1e-5;
-    let mut hint = "z_ndc must be α·z0 + β·z1 + γ·z2 with the screen weights and NDC z of the vertices (3.4): check draw_with (src/raster/draw.rs)".to_string();
+    let mut hint = t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-1");
     if let Some(s) = r.at(e.z_ndc_worst.0, e.z_ndc_worst.1) {
         let tri = scene.clip_triangles()[s.triangle];
         let z = Vec3::from_array(tri.map(|v| v.p_clip.z / v.p_clip.w));
         let q = s.bary_screen * Vec3::from_array(tri.map(|v| 1.0 / v.p_clip.w));
         if (q.dot(z) / (q.x + q.y + q.z) - s.z_ndc).abs() < 1e-6 {
-            hint = "z_ndc was perspective-corrected: NDC z is already divided by w and affine on screen, so it takes the plain screen weights (3.4)".into();
+            hint = t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-2");
         } else if (s.z_ndc - s.view_depth).abs() < 1e-4 {
-            hint = "the depth buffer holds the view depth Z, not z_ndc (3.4)".into();
+            hint = t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-3");
         }
     }
     Outcome::check(
         passed,
         input(&scene, &e),
-        "max |z_ndc − z_ndc_exact| ≤ 1e-5",
-        format!("max {:.3e} at pixel {:?}", e.z_ndc_max, e.z_ndc_worst),
+        t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-4"),
+        t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-5", z_ndc_max = format!("{:.3e}", e.z_ndc_max), z_ndc_worst = format!("{:?}", e.z_ndc_worst)),
         hint,
     )
 }
@@ -246,10 +244,10 @@ pub fn both_modes_agree_under_an_orthographic_camera() -> Outcome {
         e.covered > 0 && e.naive_vs_correct_max <= 1e-5 && e.drawn_max <= UV_TOL && e.naive_max <= UV_TOL;
     Outcome::check(
         passed,
-        format!("the quad under an orthographic camera, {w}×{h}, all {} covered pixels", e.covered),
-        "max |uv_naive − uv_correct| ≤ 1e-5, both within 1e-4 of the exact uv",
-        format!("|naive − correct| {:.2e}, correct vs exact {:.2e}, naive vs exact {:.2e}", e.naive_vs_correct_max, e.drawn_max, e.naive_max),
-        "with every w = 1, (3.2) is (3.1): a difference means the corrected weights are not normalized by their sum, or w is not the clip w (is it taken from z?)",
+        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-1", w = w, h = h, covered = e.covered),
+        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-2"),
+        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-3", naive_vs_correct_max = format!("{:.2e}", e.naive_vs_correct_max), drawn_max = format!("{:.2e}", e.drawn_max), naive_max = format!("{:.2e}", e.naive_max)),
+        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-4"),
     )
 }
 
@@ -259,9 +257,9 @@ pub fn corrected_weights_sum_to_one() -> Outcome {
     Outcome::check(
         e.covered > 0 && e.weight_sum_max <= 1e-5,
         input(&scene, &e),
-        "max |Σ weights − 1| ≤ 1e-5",
-        format!("max {:.3e}", e.weight_sum_max),
-        "the weights Z·(α/w0, β/w1, γ/w2) sum to one only when divided by their sum: forgot to divide by α/w0 + β/w1 + γ/w2 (3.2)",
+        t!("lesson3-check-corrected-weights-sum-to-one-1"),
+        t!("lesson3-check-corrected-weights-sum-to-one-2", weight_sum_max = format!("{:.3e}", e.weight_sum_max)),
+        t!("lesson3-check-corrected-weights-sum-to-one-3"),
     )
 }
 
@@ -278,17 +276,17 @@ pub fn at_the_vertices_both_modes_give_the_vertex_values() -> Outcome {
                 let v = Varyings::weighted(&vertices, weights(corner, inv_w, mode));
                 let d = (v.uv - vertices[i].uv).length().max((v.p_view - vertices[i].p_view).length());
                 if d >= worst.0 {
-                    worst = (d, format!("{mode:?} at vertex {i}"));
+                    worst = (d, t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-1", mode = format!("{:?}", mode), i = i));
                 }
             }
         }
     }
     Outcome::check(
         worst.0 <= 1e-5,
-        "the quad's two triangles, (α, β, γ) = (1, 0, 0), (0, 1, 0), (0, 0, 1), both modes",
-        "uv and p_view equal the vertex's, to 1e-5",
-        format!("largest difference {:.2e} ({})", worst.0, worst.1),
-        "at a vertex the corrected weights are (1/w0, 0, 0)·w0 = (1, 0, 0): a different value means the weights are not divided by their sum, or 1/w belongs to another vertex (order of inv_w)",
+        t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-2"),
+        t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-3"),
+        t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-4", v1 = format!("{:.2e}", worst.0), v2 = worst.1),
+        t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-5"),
     )
 }
 
@@ -309,10 +307,10 @@ pub fn draw_interpolates_with_the_mode_it_is_given() -> Outcome {
     }
     Outcome::check(
         worst.0 <= 1e-6,
-        "the grazing quad drawn with each mode; Fragment::varyings against Fragment::interpolate(mode)",
-        "equal to 1e-6",
-        format!("largest difference {:.2e} (mode {})", worst.0, worst.1),
-        "draw picks its weights by the mode in draw_with (src/raster/draw.rs): are Naive and PerspectiveCorrect swapped, or one mode always used?",
+        t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-1"),
+        t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-2"),
+        t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-3", v1 = format!("{:.2e}", worst.0), v2 = worst.1),
+        t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-4"),
     )
 }
 
@@ -330,20 +328,20 @@ pub fn one_over_w_is_affine_on_screen_but_w_is_not() -> Outcome {
     if depths.len() < 3 {
         return Outcome::check(
             false,
-            format!("column x = {x}"),
-            "covered pixels",
-            "fewer than 3",
-            "the quad covers too few pixels in this column: is the camera still the lesson's?",
+            t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-1", x = x),
+            t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-2"),
+            t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-3"),
+            t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-4"),
         );
     }
     // (3.5)
     let (inv, z) = (bend(&depths, |_, z| 1.0 / z), bend(&depths, |_, z| z));
     Outcome::check(
         inv <= 1e-9 && z > 0.05,
-        format!("the exact view depth at the {} covered pixel centres of column x = {x}", depths.len()),
-        "1/Z off the straight line through its ends ≤ 1e-9 of its range, Z off it by > 0.05",
-        format!("1/Z {inv:.2e}, Z {z:.3}"),
-        "the ray–plane values come from the inverse of clip_from_view: is the projection's w row (0, 0, −1, 0), so that w = −z_view (transform.rs, (1.4))?",
+        t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-5", v1 = depths.len(), x = x),
+        t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-6"),
+        t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-7", inv = format!("{:.2e}", inv), z = format!("{:.3}", z)),
+        t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-8"),
     )
 }
 
@@ -355,9 +353,9 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
             return Outcome::check(
                 false,
                 "assets/torus.obj",
-                "a model",
+                t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-1"),
                 e.to_string(),
-                "the tutor's assets are missing: set TUTOR_ASSETS or run from the source tree",
+                t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-2"),
             )
         }
     };
@@ -368,18 +366,15 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
     let same =
         r.covered().map(|s| (s.correct_offset_px - s.naive_offset_px).abs()).fold(0.0, f32::max) < 1e-3;
     let hint = if same && naive > 0.01 {
-        "the corrected p_view is the naive one: w was forced to 1 (the course's toVector4() trap) or the screen weights were used (3.1)"
+        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-3")
     } else {
-        "p_view must be interpolated with the corrected weights (3.2): a shading point off the pixel's ray means its weights are not Z·(α/w0, β/w1, γ/w2), e.g. not divided by their sum"
+        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-4")
     };
     Outcome::check(
         r.covered().count() > 0 && correct < 0.01,
-        format!(
-            "assets/torus.obj at {w}×{h}, {} covered pixels: p_view projected with clip_from_view and the viewport",
-            r.covered().count()
-        ),
-        "corrected p_view within 0.01 px of its pixel centre",
-        format!("corrected {correct:.4} px, naive {naive:.3} px"),
+        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-5", w = w, h = h, v3 = r.covered().count()),
+        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-6"),
+        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-7", correct = format!("{:.4}", correct), naive = format!("{:.3}", naive)),
         hint,
     )
 }
@@ -407,16 +402,16 @@ pub fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() -> Outco
             let from_plane = super::lines::inv_w_on_plane(clip, p.x, p.y);
             worst = worst.max((from_plane - interpolated).abs() / interpolated.abs());
             if shown.len() < 3 {
-                shown.push(format!("({:.3}, {:.3}): {from_plane:.6} vs {interpolated:.6}", p.x, p.y));
+                shown.push(t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-1", x = format!("{:.3}", p.x), y = format!("{:.3}", p.y), from_plane = format!("{:.6}", from_plane), interpolated = format!("{:.6}", interpolated)));
             }
         }
     }
     Outcome::check(
         worst < 1e-6,
-        "the grazing quad's two triangles, at the screen points with weights (⅓, ⅓, ⅓), (0.7, 0.2, 0.1), (0.1, 0.1, 0.8), (0.25, 0.6, 0.15)",
-        "1/w from the plane A·x + B·y + C·w = D through the clip-space corners, (A·x_ndc + B·y_ndc + C)/D, equal to α/w0 + β/w1 + γ/w2, relative 1e-6",
-        format!("worst relative difference {worst:.2e}; {}", shown.join(", ")),
-        "(3.6) divide the plane equation by w: A·x/w + B·y/w + C = D/w; x/w and y/w are the NDC coordinates, so 1/w is affine on screen",
+        t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-2"),
+        t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-3"),
+        t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-4", worst = format!("{:.2e}", worst), v2 = shown.join(", ")),
+        t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-5"),
     )
 }
 
@@ -434,9 +429,9 @@ pub fn the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex() -> Outcome 
         && (swapped_vertex - 4.0).abs() < 1e-6;
     Outcome::check(
         ok,
-        "w = (1, 2, 4) at vertices 0, 1, 2; (α, β, γ) = (0.5, 0.3, 0.2), and the vertex 0 itself (1, 0, 0)",
-        "(3.3): 1/(0.5/1 + 0.3/2 + 0.2/4) = 1/0.7 = 1.428571 and 1 at vertex 0; swapped: 1/(0.5/4 + 0.3/2 + 0.2/1) = 1/0.475 = 2.105263 and 4 at vertex 0",
-        format!("(3.3) {z:.6}, at vertex 0 {z_vertex:.6}; swapped {:.6}, at vertex 0 {swapped_vertex:.6}", swapped(bary)),
-        "α belongs to vertex 0, so it divides by w0: Z = 1/(α/w0 + β/w1 + γ/w2); the swapped form agrees only where w0 = w2",
+        t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-1"),
+        t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-2"),
+        t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-3", z = format!("{:.6}", z), z_vertex = format!("{:.6}", z_vertex), v3 = format!("{:.6}", swapped(bary)), swapped_vertex = format!("{:.6}", swapped_vertex)),
+        t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-4"),
     )
 }

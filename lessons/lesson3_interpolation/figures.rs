@@ -2,6 +2,7 @@
 //! figure: picture, title, caption, formula tags and key numbers.
 
 use glam::{Vec2, Vec3};
+use crate::t;
 use image::{DynamicImage, RgbImage, RgbaImage};
 
 use super::measure::{Line, PlaneErrors};
@@ -74,47 +75,28 @@ pub fn checkers(run: &PlaneRun) -> Figure {
     let (tess, tess_errors) = run.tessellated;
     let picture = panels(
         &[
-            Panel::new(panel(run.naive, true), "naive (3.1): α·uv0 + β·uv1 + γ·uv2"),
-            Panel::new(panel(run.correct, true), "perspective-correct (3.2)"),
-            Panel::new(panel(tess, false), "naive, plane.obj (512 triangles)"),
+            Panel::new(panel(run.naive, true), t!("lesson3-label-naive-uv")),
+            Panel::new(panel(run.correct, true), t!("lesson3-label-corrected")),
+            Panel::new(panel(tess, false), t!("lesson3-label-naive-plane-obj")),
         ],
         3,
     );
     let e = run.errors;
     Figure::png(
         "lesson3_checkers.png",
-        "The checkerboard at a grazing angle, naive and perspective-correct",
-        format!(
-            "The same two triangles (dashed: their edges; dots: the corners with their clip w = −z_view, \
-             the depth in front of the camera) textured with uv interpolated by (3.1) and by (3.2). \
-             Naively each triangle is mapped affinely: the checker lines stay straight inside a \
-             triangle and kink where they cross the diagonal, and the squares do not shrink with \
-             distance. Divided by w, the lines run straight across both triangles. Right: naive \
-             interpolation on plane.obj's 512 small triangles: the kinks are still there, only \
-             smaller (the PlayStation's workaround). Worst naive error: {} uv with 2 triangles, {} uv \
-             with 512.",
-            format_number(e.naive_max as f32),
-            format_number(tess_errors.naive_max as f32)
-        ),
+        t!("lesson3-figure-checkers-title"),
+        t!("lesson3-figure-checkers-caption", two = format_number(e.naive_max as f32), many = format_number(tess_errors.naive_max as f32)),
         &["3.1", "3.2"],
         vec![
             Number::new(
-                "naive max error (2 triangles)",
-                format!(
-                    "{} uv = {} texels",
-                    format_number(e.naive_max as f32),
-                    format_number(e.naive_max_texels as f32)
-                ),
+                t!("lesson3-number-naive-max-2"),
+                t!("lesson3-uv-texels", uv = format_number(e.naive_max as f32), texels = format_number(e.naive_max_texels as f32)),
             ),
             Number::new(
-                "naive max error (512 triangles)",
-                format!(
-                    "{} uv = {} texels",
-                    format_number(tess_errors.naive_max as f32),
-                    format_number(tess_errors.naive_max_texels as f32)
-                ),
+                t!("lesson3-number-naive-max-512"),
+                t!("lesson3-uv-texels", uv = format_number(tess_errors.naive_max as f32), texels = format_number(tess_errors.naive_max_texels as f32)),
             ),
-            Number::new("corrected max error", format!("{} uv", format_number(e.correct_max as f32))),
+            Number::new(t!("lesson3-number-corrected-max"), t!("lesson3-uv", uv = format_number(e.correct_max as f32))),
         ],
         picture,
     )
@@ -135,44 +117,21 @@ pub fn error_map(run: &PlaneRun) -> Figure {
     draw_edges(&mut o, scene, Style::WIRE.with_width(1.5));
     let worst = Vec2::new(e.naive_worst.0 as f32 + 0.5, e.naive_worst.1 as f32 + 0.5);
     o.ring(worst, 6.0, Style::EDGE_2);
-    o.legend(&[&format!(
-        "ring: the worst pixel, {} uv = {} texels",
-        format_number(e.naive_max as f32),
-        format_number(e.naive_max_texels as f32)
-    )]);
-    let picture = with_colorbar(&rgb(&o.into_image()), range, "|Δuv| (uv)");
+    o.legend(&[&t!("lesson3-label-worst-ring", uv = format_number(e.naive_max as f32), texels = format_number(e.naive_max_texels as f32))]);
+    let picture = with_colorbar(&rgb(&o.into_image()), range, &t!("lesson3-label-delta-uv"));
     Figure::png(
         "lesson3_error_map.png",
-        "How wrong the naive uv is",
-        format!(
-            "|uv_naive − uv_correct| at every covered pixel, in uv units (the colour bar; 1 uv = {} \
-             texels of the {}×{} texture). The error is zero at the four corners, where both \
-             modes give the vertex values, and largest along the diagonal: that edge joins the \
-             nearest and the farthest corner (w = {} and {}, figure 1), and the naive weights \
-             run along it evenly in screen space. White: the triangles' edges; ring: the worst \
-             pixel. Mean {} uv = {} texels over {} covered pixels.",
-            run.texels.0,
-            run.texels.0,
-            run.texels.1,
-            format_number(w_min),
-            format_number(w_max),
-            format_number(e.naive_mean as f32),
-            format_number(e.naive_mean_texels as f32),
-            e.covered
-        ),
+        t!("lesson3-figure-error_map-title"),
+        t!("lesson3-figure-error_map-caption", texels = run.texels.0, width = run.texels.0, height = run.texels.1, wmin = format_number(w_min), wmax = format_number(w_max), mean = format_number(e.naive_mean as f32), meantexels = format_number(e.naive_mean_texels as f32), covered = e.covered),
         &["3.1", "3.2"],
         vec![
             Number::new(
-                "max |naive − correct|",
-                format!("{} uv", format_number(e.naive_vs_correct_max as f32)),
+                t!("lesson3-number-max-naive-correct"),
+                t!("lesson3-uv", uv = format_number(e.naive_vs_correct_max as f32)),
             ),
             Number::new(
-                "mean naive error",
-                format!(
-                    "{} uv = {} texels",
-                    format_number(e.naive_mean as f32),
-                    format_number(e.naive_mean_texels as f32)
-                ),
+                t!("lesson3-number-mean-naive"),
+                t!("lesson3-uv-texels", uv = format_number(e.naive_mean as f32), texels = format_number(e.naive_mean_texels as f32)),
             ),
         ],
         picture,
@@ -211,45 +170,32 @@ pub fn depth(run: &PlaneRun) -> Figure {
     let err = heatmap(w, h, err_range, z_error);
     let picture = panels(
         &[
-            Panel::new(with_colorbar(&z, z_range, "Z (view units)"), "Z = 1/(α/w0 + β/w1 + γ/w2)  (3.3)"),
+            Panel::new(with_colorbar(&z, z_range, &t!("lesson3-label-z-view-units")), t!("lesson3-label-z-formula")),
             Panel::new(
-                with_colorbar(&err, err_range, "relative × 1e-7"),
-                "|Z − Z_exact| / Z_exact (ray–plane)",
+                with_colorbar(&err, err_range, &t!("lesson3-label-relative-1e7")),
+                t!("lesson3-label-z-error"),
             ),
-            Panel::new(with_colorbar(&naive, rel_range, "error (%)"), "α·w0 + β·w1 + γ·w2 as depth: error"),
-            Panel::new(with_colorbar(&ndc, ndc_range, "z_ndc"), "z_ndc with screen weights (3.4)"),
+            Panel::new(with_colorbar(&naive, rel_range, &t!("lesson3-label-error-percent")), t!("lesson3-label-naive-w-depth")),
+            Panel::new(with_colorbar(&ndc, ndc_range, "z_ndc"), t!("lesson3-label-z-ndc")),
         ],
         2,
     );
     Figure::png(
         "lesson3_depth.png",
-        "Depth: view depth Z, naive w, and NDC z",
-        format!(
-            "Top left: the view depth Z (3.3) at each pixel, from {} to {} view units. Top right: \
-             its relative difference from the ray–plane distance along −z, at most {} — float \
-             rounding. Bottom left: interpolating w itself with the screen weights is wrong, by up \
-             to {}%: w is not affine on screen, its reciprocal is. Bottom right: NDC z, interpolated \
-             with the plain screen weights (3.4), is exact (to {}): it was divided by w already and \
-             is affine on screen. It crowds toward +1 with distance, which is why depth-buffer \
-             precision falls off far away.",
-            format_number(z_range.0),
-            format_number(z_range.1),
-            format_number(e.depth_max_rel as f32),
-            format_number(100.0 * e.naive_depth_max_rel as f32),
-            format_number(e.z_ndc_max as f32)
-        ),
+        t!("lesson3-figure-depth-title"),
+        t!("lesson3-figure-depth-caption", zmin = format_number(z_range.0), zmax = format_number(z_range.1), zerror = format_number(e.depth_max_rel as f32), naive = format_number(100.0 * e.naive_depth_max_rel as f32), ndc = format_number(e.z_ndc_max as f32)),
         &["3.3", "3.4"],
         vec![
             Number::new(
-                "Z range",
-                format!("{} … {} view units", format_number(z_range.0), format_number(z_range.1)),
+                t!("lesson3-number-z-range"),
+                t!("lesson3-z-range-value", min = format_number(z_range.0), max = format_number(z_range.1)),
             ),
-            Number::new("max relative error of Z", format_number(e.depth_max_rel as f32)),
+            Number::new(t!("lesson3-number-z-error"), format_number(e.depth_max_rel as f32)),
             Number::new(
-                "max relative error of naive w",
+                t!("lesson3-number-naive-w-error"),
                 format!("{}%", format_number(100.0 * e.naive_depth_max_rel as f32)),
             ),
-            Number::new("max |z_ndc − exact|", format_number(e.z_ndc_max as f32)),
+            Number::new(t!("lesson3-number-z-ndc-error"), format_number(e.z_ndc_max as f32)),
         ],
         picture,
     )
@@ -287,15 +233,15 @@ fn shading_panels(render: &ModelRender, edges: &[[Vec2; 3]]) -> (RgbaImage, [f32
     let max_correct_off = render.covered().map(|s| s.correct_offset_px).fold(0.0, f32::max);
     let picture = panels(
         &[
-            Panel::new(shade(&|s| s.naive), "naive p_view and normal (3.1)"),
-            Panel::new(shade(&|s| s.correct), "perspective-correct (3.2)"),
+            Panel::new(shade(&|s| s.naive), t!("lesson3-label-naive-p-view")),
+            Panel::new(shade(&|s| s.correct), t!("lesson3-label-corrected")),
             Panel::new(
-                with_colorbar(&diff_map, diff_range, "|Δ colour| (1/255)"),
-                "difference of the two shadings",
+                with_colorbar(&diff_map, diff_range, &t!("lesson3-label-delta-colour")),
+                t!("lesson3-label-shading-difference"),
             ),
             Panel::new(
-                with_colorbar(&off_map, off_range, "offset (px)"),
-                "naive p_view: distance off its pixel",
+                with_colorbar(&off_map, off_range, &t!("lesson3-label-offset-px")),
+                t!("lesson3-label-naive-offset"),
             ),
         ],
         2,
@@ -305,11 +251,11 @@ fn shading_panels(render: &ModelRender, edges: &[[Vec2; 3]]) -> (RgbaImage, [f32
 
 fn shading_numbers(v: [f32; 5]) -> Vec<Number> {
     vec![
-        Number::new("max |Δ colour|", format!("{} / 255", format_number(v[0]))),
-        Number::new("mean |Δ colour|", format!("{} / 255", format_number(v[1]))),
-        Number::new("max |Δp_view|", format!("{} view units", format_number(v[2]))),
-        Number::new("naive p_view off its pixel (max)", format!("{} px", format_number(v[3]))),
-        Number::new("corrected p_view off its pixel (max)", format!("{} px", format_number(v[4]))),
+        Number::new(t!("lesson3-number-max-delta-colour"), t!("lesson3-of-255", value = format_number(v[0]))),
+        Number::new(t!("lesson3-number-mean-delta-colour"), t!("lesson3-of-255", value = format_number(v[1]))),
+        Number::new(t!("lesson3-number-max-delta-p-view"), t!("lesson3-view-units", value = format_number(v[2]))),
+        Number::new(t!("lesson3-number-naive-off"), t!("lesson3-px", value = format_number(v[3]))),
+        Number::new(t!("lesson3-number-corrected-off"), t!("lesson3-px", value = format_number(v[4]))),
     ]
 }
 
@@ -318,22 +264,8 @@ pub fn model(render: &ModelRender, model_name: &str) -> Figure {
     let (picture, v) = shading_panels(render, &[]);
     Figure::png(
         "lesson3_model.png",
-        "The forum's question on a model: interpolate the shading position how?",
-        format!(
-            "The shader gets the view-space position (GAMES101's interpolated_shadingcoords) — must \
-             it be interpolated perspective-correctly too? Top: {model_name} shaded with Blinn-Phong \
-             at the naive and at the corrected p_view and normal. Bottom left: their difference, at \
-             most {} and on average {} of 255 — invisible, because its {} triangles are small, so \
-             the w of their corners hardly differ. Bottom right: the naive p_view projects back up \
-             to {} px away from the pixel it shades (the corrected one {} px): it is not on the \
-             pixel's ray, so it is not the surface point seen there. Figure 7 asks the same of two \
-             big triangles.",
-            format_number(v[0]),
-            format_number(v[1]),
-            render.stats.triangles,
-            format_number(v[3]),
-            format_number(v[4])
-        ),
+        t!("lesson3-figure-model-title"),
+        t!("lesson3-figure-model-caption", model = model_name, max = format_number(v[0]), mean = format_number(v[1]), triangles = render.stats.triangles, naive = format_number(v[3]), corrected = format_number(v[4])),
         &["3.1", "3.2"],
         shading_numbers(v),
         picture,
@@ -345,18 +277,8 @@ pub fn quad_shading(render: &ModelRender, scene: &PlaneScene) -> Figure {
     let (picture, v) = shading_panels(render, &scene.screen_triangles());
     Figure::png(
         "lesson3_quad_shading.png",
-        "The same question on two big triangles: the highlight moves",
-        format!(
-            "The quad of figure 1 (dashed: its two triangles), untextured, lit by a point light just \
-             above it and shaded with Blinn-Phong at the naive and at the corrected p_view and \
-             normal. With corners at very different w, the naive shading point lies far from the \
-             surface point seen through the pixel (up to {} px away on screen, bottom right), so the \
-             pool of light is drawn in the wrong place and stretched: up to {} of 255 apart. The \
-             answer to the forum's question: yes, interpolate p_view (like every attribute) with \
-             (3.2); the error is small on dense meshes and large on big triangles.",
-            format_number(v[3]),
-            format_number(v[0])
-        ),
+        t!("lesson3-figure-quad_shading-title"),
+        t!("lesson3-figure-quad_shading-caption", offset = format_number(v[3]), max = format_number(v[0])),
         &["3.1", "3.2"],
         shading_numbers(v),
         picture,

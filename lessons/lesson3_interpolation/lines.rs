@@ -2,6 +2,7 @@
 //! exact), and why dividing by w works (1/Z is straight along a column, Z is not).
 
 use glam::{DVec2, DVec3, Vec2};
+use crate::t;
 use image::RgbaImage;
 
 use super::chart::{Chart, Mark, Series};
@@ -70,8 +71,8 @@ const EXACT: Style = Style::solid([255, 255, 255, 255], 1.8);
 
 fn axis_name(line: Line) -> String {
     match line {
-        Line::Row(y) => format!("pixel x along row y = {y}"),
-        Line::Column(x) => format!("pixel y along column x = {x}"),
+        Line::Row(y) => t!("lesson3-label-axis-row", y = y),
+        Line::Column(x) => t!("lesson3-label-axis-column", x = x),
     }
 }
 
@@ -84,25 +85,25 @@ fn u_chart(points: &[LinePoint], line: Line, size: (u32, u32)) -> RgbaImage {
         y_label: "u".into(),
         series: vec![
             Series {
-                label: "naive (3.1)".into(),
+                label: t!("lesson3-label-naive-short"),
                 points: along(&|p| p.naive),
                 style: NAIVE,
                 mark: Mark::Line,
             },
             Series {
-                label: "perspective-correct (3.2)".into(),
+                label: t!("lesson3-label-corrected"),
                 points: along(&|p| p.correct),
                 style: CORRECT,
                 mark: Mark::Line,
             },
             Series {
-                label: "exact (ray–plane)".into(),
+                label: t!("lesson3-label-exact"),
                 points: along(&|p| p.exact_u as f32),
                 style: EXACT,
                 mark: Mark::Dots(6),
             },
         ],
-        x_marks: diagonal_crossings(points).into_iter().map(|t| (t, "diagonal".to_string())).collect(),
+        x_marks: diagonal_crossings(points).into_iter().map(|t| (t, t!("lesson3-label-diagonal"))).collect(),
     }
     .draw()
 }
@@ -131,8 +132,8 @@ pub fn scanlines(run: &PlaneRun) -> Figure {
         on_picture(&mut o, &col_pts, &|t| Vec2::new(x as f32 + 0.5, t));
     }
     let lines_name = match (row, column) {
-        (Line::Row(y), Line::Column(x)) => format!("red: row y = {y}, column x = {x}"),
-        _ => "red: the row and the column".into(),
+        (Line::Row(y), Line::Column(x)) => t!("lesson3-label-red-row-column", y = y, x = x),
+        _ => t!("lesson3-label-red-lines"),
     };
     let size = (r.fb.width.max(300), r.fb.height.max(225));
     let (row_naive, col_naive) = (max_error(&row_pts, |p| p.naive), max_error(&col_pts, |p| p.naive));
@@ -141,35 +142,20 @@ pub fn scanlines(run: &PlaneRun) -> Figure {
     let picture = panels(
         &[
             Panel::new(o.into_image(), lines_name),
-            Panel::new(u_chart(&row_pts, row, size), "u along the row"),
-            Panel::new(u_chart(&col_pts, column, size), "u along the column"),
+            Panel::new(u_chart(&row_pts, row, size), t!("lesson3-label-u-row")),
+            Panel::new(u_chart(&col_pts, column, size), t!("lesson3-label-u-column")),
         ],
         3,
     );
     Figure::png(
         "lesson3_scanlines.png",
-        "u along a row and a column: naive, corrected and exact",
-        format!(
-            "Left: a row and a column of pixels (red) through the quad; yellow rings mark where they \
-             cross the diagonal. Middle and right: u at each pixel centre of the line. The exact value \
-             (white dots) comes from casting the pixel centre's ray back through the inverse \
-             projection and view and intersecting it with the plane. Naive u (3.1) is straight within \
-             each triangle and kinks at the diagonal. Along the row the plane's depth is constant \
-             (the camera does not roll), so the exact u is a straight line there too — the naive one \
-             is still wrong, because its weights come from corners at other depths. Along the column \
-             depth changes and the exact u bends; corrected u (3.2) follows it. Naive is off by up to \
-             {} uv ({} texels) on the row and {} uv ({} texels) on the column; corrected by {} uv.",
-            format_number(row_naive as f32),
-            texels(row_naive),
-            format_number(col_naive as f32),
-            texels(col_naive),
-            format_number(correct as f32)
-        ),
+        t!("lesson3-figure-scanlines-title"),
+        t!("lesson3-figure-scanlines-caption", row = format_number(row_naive as f32), rowtexels = texels(row_naive), column = format_number(col_naive as f32), columntexels = texels(col_naive), corrected = format_number(correct as f32)),
         &["3.1", "3.2"],
         vec![
-            Number::new("max naive error on the row", format!("{} uv", format_number(row_naive as f32))),
-            Number::new("max naive error on the column", format!("{} uv", format_number(col_naive as f32))),
-            Number::new("max corrected error on both", format!("{} uv", format_number(correct as f32))),
+            Number::new(t!("lesson3-number-naive-row"), t!("lesson3-uv", uv = format_number(row_naive as f32))),
+            Number::new(t!("lesson3-number-naive-column"), t!("lesson3-uv", uv = format_number(col_naive as f32))),
+            Number::new(t!("lesson3-number-corrected-both"), t!("lesson3-uv", uv = format_number(correct as f32))),
         ],
         picture,
     )
@@ -195,8 +181,8 @@ pub fn why(run: &PlaneRun) -> Figure {
     let (Some(a), Some(b)) = (points.first(), points.last()) else {
         return Figure::png(
             "lesson3_why.png",
-            "Why dividing by w works",
-            "The column has no covered pixels at this size.",
+            t!("lesson3-figure-why-title-short"),
+            t!("lesson3-figure-why-empty"),
             &["3.5"],
             vec![],
             RgbaImage::new(1, 1),
@@ -208,21 +194,21 @@ pub fn why(run: &PlaneRun) -> Figure {
     let chord =
         |f: &dyn Fn(&LinePoint) -> f64| vec![Vec2::new(a.t, f(a) as f32), Vec2::new(b.t, f(b) as f32)];
     let marks: Vec<(f32, String)> =
-        diagonal_crossings(&points).into_iter().map(|t| (t, "diagonal".to_string())).collect();
+        diagonal_crossings(&points).into_iter().map(|t| (t, t!("lesson3-label-diagonal"))).collect();
     let size = ((run.correct.fb.width.max(300) as f32 * 1.3) as u32, run.correct.fb.height.max(225) + 40);
     let z_chart = Chart {
         size,
         x_label: axis_name(column),
-        y_label: "Z (view units)".into(),
+        y_label: t!("lesson3-label-z-view-units"),
         series: vec![
             Series {
-                label: "straight line through the ends".into(),
+                label: t!("lesson3-label-chord"),
                 points: chord(&|p| p.exact_z),
                 style: CHORD,
                 mark: Mark::Line,
             },
             Series {
-                label: "α·w0 + β·w1 + γ·w2 (naive)".into(),
+                label: t!("lesson3-label-naive-w"),
                 points: along(&|p| p.naive_w as f64),
                 style: NAIVE,
                 mark: Mark::Line,
@@ -234,7 +220,7 @@ pub fn why(run: &PlaneRun) -> Figure {
                 mark: Mark::Line,
             },
             Series {
-                label: "exact (ray–plane)".into(),
+                label: t!("lesson3-label-exact"),
                 points: along(&|p| p.exact_z),
                 style: EXACT,
                 mark: Mark::Dots(6),
@@ -245,10 +231,10 @@ pub fn why(run: &PlaneRun) -> Figure {
     let inv_chart = Chart {
         size,
         x_label: axis_name(column),
-        y_label: "1/Z (1 / view units)".into(),
+        y_label: t!("lesson3-label-inv-z-units"),
         series: vec![
             Series {
-                label: "straight line through the ends".into(),
+                label: t!("lesson3-label-chord"),
                 points: chord(&|p| 1.0 / p.exact_z),
                 style: CHORD,
                 mark: Mark::Line,
@@ -260,7 +246,7 @@ pub fn why(run: &PlaneRun) -> Figure {
                 mark: Mark::Line,
             },
             Series {
-                label: "exact (ray–plane)".into(),
+                label: t!("lesson3-label-exact"),
                 points: along(&|p| 1.0 / p.exact_z),
                 style: EXACT,
                 mark: Mark::Dots(6),
@@ -283,13 +269,13 @@ pub fn why(run: &PlaneRun) -> Figure {
         y_label: "u".into(),
         series: vec![
             Series {
-                label: "straight line through the ends".into(),
+                label: t!("lesson3-label-chord"),
                 points: chord(&|p| p.exact_u),
                 style: CHORD,
                 mark: Mark::Line,
             },
             Series {
-                label: "exact u (ray–plane)".into(),
+                label: t!("lesson3-label-exact-u"),
                 points: along(&|p| p.exact_u),
                 style: EXACT,
                 mark: Mark::Dots(6),
@@ -300,16 +286,16 @@ pub fn why(run: &PlaneRun) -> Figure {
     let u_over_z_chart = Chart {
         size,
         x_label: axis_name(column),
-        y_label: "u/Z (1 / view units)".into(),
+        y_label: t!("lesson3-label-u-over-z-units"),
         series: vec![
             Series {
-                label: "straight line through the ends".into(),
+                label: t!("lesson3-label-chord"),
                 points: chord(&|p| p.exact_u / p.exact_z),
                 style: CHORD,
                 mark: Mark::Line,
             },
             Series {
-                label: "exact u/Z (ray–plane)".into(),
+                label: t!("lesson3-label-exact-u-over-z"),
                 points: along(&|p| p.exact_u / p.exact_z),
                 style: EXACT,
                 mark: Mark::Dots(6),
@@ -319,35 +305,23 @@ pub fn why(run: &PlaneRun) -> Figure {
     };
     let picture = panels(
         &[
-            Panel::new(z_chart.draw(), "Z along the column: curved"),
-            Panel::new(inv_chart.draw(), "1/Z along the column: straight"),
-            Panel::new(u_chart.draw(), "u along the column: curved"),
-            Panel::new(u_over_z_chart.draw(), "u/Z along the column: straight"),
+            Panel::new(z_chart.draw(), t!("lesson3-label-z-curved")),
+            Panel::new(inv_chart.draw(), t!("lesson3-label-inv-z-straight")),
+            Panel::new(u_chart.draw(), t!("lesson3-label-u-curved")),
+            Panel::new(u_over_z_chart.draw(), t!("lesson3-label-u-over-z-straight")),
         ],
         2,
     );
     Figure::png(
         "lesson3_why.png",
-        "Why dividing by w works: 1/w is affine on screen",
-        format!(
-            "Along the column of figure 3 (where the depth changes). Left: the view depth Z is not \
-             affine in screen y — it sags below the straight line through its ends by up to {} of its \
-             range — so no screen-space weights can interpolate it; interpolating the corners' w \
-             naively (orange) is far off and kinks at the diagonal. Top right: 1/Z lies on its straight \
-             line (to {}). Bottom: u bends away from its chord ({}) while u/Z lies on its own ({}). That is (3.5): interpolate 1/w \
-             and u/w with the screen weights and divide, u = (u/w)/(1/w), which is (3.2); Z is the \
-             reciprocal of the first (3.3).",
-            format_number(z_bend as f32),
-            format_number(inv_bend as f32),
-            format_number(u_bend as f32),
-            format_number(u_over_z_bend as f32)
-        ),
+        t!("lesson3-figure-why-title"),
+        t!("lesson3-figure-why-caption", z = format_number(z_bend as f32), inv = format_number(inv_bend as f32), u = format_number(u_bend as f32), uoverz = format_number(u_over_z_bend as f32)),
         &["3.5", "3.6", "3.3", "3.2"],
         vec![
-            Number::new("bend of Z (share of its range)", format_number(z_bend as f32)),
-            Number::new("bend of 1/Z", format_number(inv_bend as f32)),
-            Number::new("bend of u", format_number(u_bend as f32)),
-            Number::new("bend of u/Z", format_number(u_over_z_bend as f32)),
+            Number::new(t!("lesson3-number-bend-z"), format_number(z_bend as f32)),
+            Number::new(t!("lesson3-number-bend-inv-z"), format_number(inv_bend as f32)),
+            Number::new(t!("lesson3-number-bend-u"), format_number(u_bend as f32)),
+            Number::new(t!("lesson3-number-bend-u-over-z"), format_number(u_over_z_bend as f32)),
         ],
         picture,
     )

@@ -2,6 +2,7 @@
 //! checks with the mistakes they recognise, and the stage's picture.
 
 use super::scene::{ground_quad, render_with, with_sky, PlaneScene};
+use crate::t;
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
@@ -12,7 +13,7 @@ use glam::Vec3;
 
 const TASKS: &[Task] = &[Task {
     function: "perspective_weights",
-    what: "(3.2) the perspective-correct weights from the screen weights (α, β, γ) and the three vertices' clip w: (α/w0, β/w1, γ/w2), divided by their sum",
+    what: "lesson3-practice-task-perspective_weights",
 }];
 
 /// The lesson's exercise.
@@ -20,13 +21,11 @@ pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson3.rs",
         tasks: TASKS,
-        start: "Each weight is the screen weight divided by its vertex's w: q = (α/w0, β/w1, γ/w2). \
-                Those are proportional to the right weights but do not sum to 1; divide q by \
-                q.x + q.y + q.z (that sum is 1/Z, (3.3)). Vec3 divides component-wise: `bary_screen / w`.",
+        start: "lesson3-practice-start",
         checks,
         picture,
         picture_caption:
-            "The grazing checkerboard quad of the lesson, its uv interpolated with perspective_weights.",
+            "lesson3-practice-picture-caption",
     }
 }
 
@@ -35,22 +34,22 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "weights_match_hand_computed_values",
-            about: "(3.2) α, β, γ = (0.2, 0.3, 0.5) with w = (1, 2, 4) give (0.421053, 0.315789, 0.263158)",
+            about: "lesson3-practice-weights_match_hand_computed_values-about",
             check: weights_match_hand_computed_values,
         },
         PracticeCheck {
             name: "weights_sum_to_one",
-            about: "(3.3) the weights sum to 1 for any w, to 1e-5",
+            about: "lesson3-practice-weights_sum_to_one-about",
             check: weights_sum_to_one,
         },
         PracticeCheck {
             name: "equal_w_leaves_the_screen_weights",
-            about: "with w0 = w1 = w2 there is no perspective: the weights are α, β, γ",
+            about: "lesson3-practice-equal_w_leaves_the_screen_weights-about",
             check: equal_w_leaves_the_screen_weights,
         },
         PracticeCheck {
             name: "grazing_quad_uv_matches_the_ray_plane_value",
-            about: "uv from your weights equals the exact ray–plane uv at every pixel of the lesson's quad, to 1e-4",
+            about: "lesson3-practice-grazing_quad_uv_matches_the_ray_plane_value-about",
             check: grazing_quad_uv_matches_the_ray_plane_value,
         },
     ]
@@ -62,35 +61,28 @@ fn suspects(b: Vec3, w: Vec3) -> Vec<(Vec3, &'static str)> {
     vec![
         (
             b,
-            "these are the screen weights (3.1): w was forced to 1 — the course framework's toVector4() \
-             trap, Vector4f(x, y, z, 1.0), drops the real w — or w was not used at all; divide each weight \
-             by its vertex's w",
+            "lesson3-practice-suspects-1",
         ),
         (
             b / w,
-            "α/w0, β/w1, γ/w2 are right up to a factor: divide them by their sum α/w0 + β/w1 + γ/w2 \
-             (i.e. multiply by Z, (3.3)) so they sum to 1",
+            "lesson3-practice-suspects-2",
         ),
         (
             normalized(b * w),
-            "multiplied by w instead of dividing: the weights are α/w0, β/w1, γ/w2 (1/w is affine on \
-             screen, w is not, (3.5))",
+            "lesson3-practice-suspects-3",
         ),
-        (b * w, "multiplied by w instead of dividing, and not normalized: use α/wi, then divide by the sum"),
+        (b * w, "lesson3-practice-suspects-4"),
         (
             normalized(b / (w * w)),
-            "divided by w twice: the screen weights already went through one divide by w (the \
-             projection); divide by w once more, not twice",
+            "lesson3-practice-suspects-5",
         ),
         (
             b / w / (w.x + w.y + w.z),
-            "divided by the sum of the w's: the sum to divide by is that of the quotients, \
-             α/w0 + β/w1 + γ/w2 (it is 1/Z, (3.3))",
+            "lesson3-practice-suspects-6",
         ),
         (
             b / w * b.dot(w),
-            "Z was interpolated linearly, as α·w0 + β·w1 + γ·w2: on screen 1/w is affine, not w, so \
-             Z = 1/(α/w0 + β/w1 + γ/w2) (3.3), (3.5)",
+            "lesson3-practice-suspects-7",
         ),
     ]
 }
@@ -99,16 +91,10 @@ fn suspects(b: Vec3, w: Vec3) -> Vec<(Vec3, &'static str)> {
 fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
     let expected = Reference.perspective_weights(b, w);
     suspect(&actual, &expected, &suspects(b, w), |a, s| close3(*a, *s, 1e-5))
-        .map(str::to_string)
+        .map(crate::i18n::localized)
         .unwrap_or_else(|| {
             let q = b / w;
-            format!(
-                "the weights are neither (3.2) nor a known mistake: here q = bary_screen / w = {}, their sum \
-                 {:.6}, and q over that sum is {}",
-                v3(q),
-                q.x + q.y + q.z,
-                v3(expected)
-            )
+            t!("lesson3-practice-hint-1", q = v3(q), sum = format!("{:.6}", q.x + q.y + q.z), normalized = v3(expected))
         })
 }
 
@@ -121,7 +107,7 @@ fn compare_with(b: Vec3, w: Vec3, expected: Vec3, stages: &dyn Stages) -> Outcom
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
         passed,
-        format!("perspective_weights(bary_screen = {}, w = {})", v3(b), v3(w)),
+        t!("lesson3-practice-compare-with-1", v1 = v3(b), v2 = v3(w)),
         format!("{} ± 1e-5", v3(expected)),
         v3(actual),
         if passed { String::new() } else { hint(b, w, actual) },
@@ -149,8 +135,8 @@ fn weights_sum_to_one(stages: &dyn Stages) -> Outcome {
         Outcome::check(
             passed && o.passed,
             o.input,
-            format!("weights summing to 1 ± 1e-5: {}", o.expected),
-            format!("{} (sum {sum:.6})", o.actual),
+            t!("lesson3-practice-weights-sum-to-one-1", expected = o.expected),
+            t!("lesson3-practice-weights-sum-to-one-2", actual = o.actual, sum = format!("{:.6}", sum)),
             if passed && o.passed { String::new() } else { hint(b, w, actual) },
         )
     }))
@@ -185,24 +171,16 @@ fn grazing_quad_uv_matches_the_ray_plane_value(stages: &dyn Stages) -> Outcome {
     });
     let (err, (x, y), b, w, uv, exact) = worst;
     let passed = covered > 0 && err <= 1e-4;
-    let actual = format!(
-        "largest |uv − uv_exact| {err:.6} at pixel ({x}, {y}): uv ({:.5}, {:.5}) against ({:.5}, {:.5})",
-        uv.x, uv.y, exact.x, exact.y
-    );
+    let actual = t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-1", err = format!("{:.6}", err), x = x, y = y, x2 = format!("{:.5}", uv.x), y2 = format!("{:.5}", uv.y), x3 = format!("{:.5}", exact.x), y3 = format!("{:.5}", exact.y));
     let hint = if passed {
         String::new()
     } else {
-        format!(
-            "at that pixel (α, β, γ) = {}, w = {}: {}",
-            v3(b),
-            v3(w),
-            hint(b, w, stages.perspective_weights(b, w))
-        )
+        t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-2", v1 = v3(b), v2 = v3(w), v3 = hint(b, w, stages.perspective_weights(b, w)))
     };
     Outcome::check(
         passed,
-        format!("the lesson's grazing quad at {width}×{height}, {covered} covered pixels, uv = weighted vertex uvs"),
-        "max |uv − uv_exact| ≤ 1e-4",
+        t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-3", width = width, height = height, covered = covered),
+        t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-4"),
         actual,
         hint,
     )

@@ -24,7 +24,7 @@ use glam::Vec3;
 pub use scene::{GBuffer, Probe, Scene, Surface};
 
 use crate::figure::format_number;
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
+use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, TextBlock, StaticExplanation as Explanation, StaticFormula as Formula};
 use crate::mesh::Mesh;
 use crate::shading::shading_vectors;
 use figures::vec_text;
@@ -145,14 +145,14 @@ impl Lesson for BlinnPhong {
     fn name(&self) -> &'static str {
         "blinn-phong"
     }
-    fn title(&self) -> &'static str {
-        "The Blinn-Phong terms"
+    fn title(&self) -> String {
+        "The Blinn-Phong terms".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model]
     }
-    fn explanation(&self) -> Explanation {
-        EXPLANATION
+    fn explanation(&self) -> crate::lesson::Explanation {
+        EXPLANATION.into()
     }
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {
         let size = ctx.size_or(DEFAULT_SIZE);

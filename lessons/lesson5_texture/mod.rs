@@ -15,7 +15,7 @@ pub mod minify;
 pub mod practice;
 pub mod scene;
 
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
+use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
 
 pub use scene::render_textured;
 
@@ -143,14 +143,14 @@ impl Lesson for TextureMapping {
     fn name(&self) -> &'static str {
         "texture"
     }
-    fn title(&self) -> &'static str {
-        "Texture mapping"
+    fn title(&self) -> String {
+        "Texture mapping".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model, crate::lesson::Input::Texture]
     }
-    fn explanation(&self) -> Explanation {
-        EXPLANATION
+    fn explanation(&self) -> crate::lesson::Explanation {
+        EXPLANATION.into()
     }
 
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {

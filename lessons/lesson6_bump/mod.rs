@@ -18,7 +18,7 @@ use anyhow::Context;
 
 use crate::figure::format_number;
 use crate::games101::COURSE;
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
+use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, TextBlock, StaticExplanation as Explanation, StaticFormula as Formula};
 use crate::tangent::height;
 use crate::texture::Texture;
 
@@ -98,19 +98,20 @@ impl Lesson for BumpMapping {
     fn name(&self) -> &'static str {
         "bump"
     }
-    fn title(&self) -> &'static str {
-        "Bump mapping with the TBN matrix"
+    fn title(&self) -> String {
+        "Bump mapping with the TBN matrix".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model, crate::lesson::Input::Texture, crate::lesson::Input::HeightMap]
     }
-    fn explanation(&self) -> Explanation {
+    fn explanation(&self) -> crate::lesson::Explanation {
         Explanation {
             summary: "Bump mapping makes a smooth surface look rough without moving it: a height map h(u, v) says how the surface would rise, its differences along u and v say which way it would lean, and the normal is tilted that way before shading. The tilt is written in a tangent frame — t along u, b along v, n out of the surface — and the matrix TBN = [t b n] takes it to view space. The course builds t from the normal alone, a shortcut: it ignores the uv layout, so bumps come out turned against the texture, it is not even perpendicular to n away from the equator, and it divides by zero where x = z = 0. This lesson follows the course's steps exactly (kh = 0.2, kn = 0.1, h = |RGB| on the 0–255 scale) and then builds the frame properly from each triangle's uv derivatives, showing both side by side.",
             steps: STEPS,
             formulas: FORMULAS,
             look_for: LOOK_FOR,
         }
+        .into()
     }
 
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {

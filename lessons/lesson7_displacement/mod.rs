@@ -13,7 +13,7 @@ mod figures;
 pub mod practice;
 pub mod shade;
 
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, RunContext};
+use crate::lesson::{Checkpoint, Lesson, LessonRun, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
 
 /// The lesson.
 pub struct Displacement;
@@ -101,14 +101,14 @@ impl Lesson for Displacement {
     fn name(&self) -> &'static str {
         "displacement"
     }
-    fn title(&self) -> &'static str {
-        "Displacement mapping"
+    fn title(&self) -> String {
+        "Displacement mapping".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model, crate::lesson::Input::HeightMap]
     }
-    fn explanation(&self) -> Explanation {
-        Explanation { summary: SUMMARY, steps: STEPS, formulas: FORMULAS, look_for: LOOK_FOR }
+    fn explanation(&self) -> crate::lesson::Explanation {
+        Explanation { summary: SUMMARY, steps: STEPS, formulas: FORMULAS, look_for: LOOK_FOR }.into()
     }
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {
         let size = ctx.size_or(DEFAULT_SIZE);

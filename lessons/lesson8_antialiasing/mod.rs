@@ -13,7 +13,7 @@ mod figures;
 pub mod naive;
 pub mod scene;
 
-use crate::lesson::{Checkpoint, Explanation, Formula, Input, Lesson, LessonRun, Number, RunContext};
+use crate::lesson::{Checkpoint, Input, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
 
 /// The render size when `--size` is not given: Assignment 2's 700×700, a fifth of it.
 pub const DEFAULT_SIZE: (u32, u32) = (140, 140);
@@ -93,14 +93,14 @@ impl Lesson for Antialiasing {
     fn name(&self) -> &'static str {
         "antialiasing"
     }
-    fn title(&self) -> &'static str {
-        "Antialiasing: supersampling and multisampling"
+    fn title(&self) -> String {
+        "Antialiasing: supersampling and multisampling".into()
     }
     fn inputs(&self) -> &'static [Input] {
         &[]
     }
-    fn explanation(&self) -> Explanation {
-        EXPLANATION
+    fn explanation(&self) -> crate::lesson::Explanation {
+        EXPLANATION.into()
     }
 
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {

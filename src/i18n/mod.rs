@@ -120,6 +120,27 @@ pub fn text(key: &str, args: &[(&str, String)]) -> String {
     text_in(current(), key, args)
 }
 
+/// Whether English, the fallback, has the message `key`.
+pub fn has(key: &str) -> bool {
+    catalogue().iter().any(|l| l.code == Lang::ENGLISH.0 && l.bundle.has_message(key))
+}
+
+/// `text` when it is a message id of the catalogue (`lesson3-check-…-about`), else `text` itself:
+/// a `&'static str` field holds either an id or, in a lesson whose texts are not yet in the
+/// catalogue, the English.
+pub fn localized(text: &str) -> String {
+    if has(text) {
+        self::text(text, &[])
+    } else {
+        text.to_string()
+    }
+}
+
+/// The messages `prefix-1`, `prefix-2`, … in the current language, as many as English has.
+pub fn numbered(prefix: &str) -> Vec<String> {
+    (1..).map(|k| format!("{prefix}-{k}")).take_while(|key| has(key)).map(|key| self::text(&key, &[])).collect()
+}
+
 /// `t!("key")` or `t!("key", name = value, …)`: the message in the current language, each value
 /// turned into text with `to_string()` (so numbers keep the format the code gives them).
 #[macro_export]

@@ -58,7 +58,7 @@ pub fn contents_page(dir: &Path) -> String {
         let link = reference.as_ref().or(mine.as_ref()).map(|(link, _)| link.clone());
         let picture =
             reference.as_ref().and_then(|r| r.1.clone()).or_else(|| mine.as_ref().and_then(|m| m.1.clone()));
-        let title = t!("contents-lesson", number = l.number(), title = escape(l.title()));
+        let title = t!("contents-lesson", number = l.number(), title = escape(&l.title()));
         h.push_str("<li>");
         if let (Some(link), Some(picture)) = (&link, &picture) {
             let _ = write!(

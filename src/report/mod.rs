@@ -110,7 +110,7 @@ pub fn escape(s: &str) -> String {
 /// The run's own list of what to look at, or else the lesson's.
 fn look_for(lesson: &dyn Lesson, own: &[String]) -> Vec<String> {
     if own.is_empty() {
-        lesson.explanation().look_for.iter().map(|s| s.to_string()).collect()
+        lesson.explanation().look_for
     } else {
         own.to_vec()
     }
@@ -125,8 +125,8 @@ pub fn explanation_text(lesson: &dyn Lesson) -> String {
 pub fn explanation_text_with(lesson: &dyn Lesson, own_look_for: &[String]) -> String {
     let ex = lesson.explanation();
     let mut s =
-        format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(ex.summary, 92));
-    for f in ex.formulas {
+        format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(&ex.summary, 92));
+    for f in &ex.formulas {
         let _ = writeln!(s, "  ({}) {}\n        {}", f.tag, f.text, f.meaning);
     }
     s.push_str("\nSteps\n");
@@ -145,7 +145,7 @@ pub fn explanation_text_with(lesson: &dyn Lesson, own_look_for: &[String]) -> St
         lesson.id()
     );
     for t in exercise.tasks {
-        let _ = writeln!(s, "  - {}: {}", t.function, t.what);
+        let _ = writeln!(s, "  - {}: {}", t.function, crate::i18n::localized(t.what));
     }
     s
 }

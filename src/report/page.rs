@@ -124,8 +124,8 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
     let tags: Vec<&str> = ex.formulas.iter().map(|f| f.tag).collect();
     let look = super::look_for(lesson, &run.look_for);
     let (look_at_figure, look_general) = split_look_for(&look, &run.figures);
-    let places: Vec<Place> = run.figures.iter().map(|f| place_of(f, ex.formulas)).collect();
-    let block_slots: Vec<Option<usize>> = run.blocks.iter().map(|b| slot_of_block(b, ex.formulas)).collect();
+    let places: Vec<Place> = run.figures.iter().map(|f| place_of(f, &ex.formulas)).collect();
+    let block_slots: Vec<Option<usize>> = run.blocks.iter().map(|b| slot_of_block(b, &ex.formulas)).collect();
     let figures_at = |place: Place| {
         let mut h = String::new();
         for (k, fig) in run.figures.iter().enumerate().filter(|(k, _)| places[*k] == place) {
@@ -141,7 +141,7 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
             writeln!(h, "<p class=\"crumbs\"><a href=\"../index.html\">{}</a></p>", t!("page-all-lessons"));
     }
     let _ =
-        writeln!(h, "<h1>{}</h1>\n<p class=\"summary\">{}</p>", escape(&title), linked(ex.summary, &tags));
+        writeln!(h, "<h1>{}</h1>\n<p class=\"summary\">{}</p>", escape(&title), linked(&ex.summary, &tags));
     let sections = Sections {
         overview: places.contains(&Place::Overview),
         look: !look_general.is_empty(),
@@ -149,7 +149,7 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         blocks: block_slots.iter().any(Option::is_none),
         more: places.contains(&Place::More),
     };
-    h.push_str(&toc(&sections, &run.figures, &places, ex.formulas));
+    h.push_str(&toc(&sections, &run.figures, &places, &ex.formulas));
     let look_list = || {
         let items: String = look_general.iter().map(|s| format!("<li>{}</li>\n", linked(s, &tags))).collect();
         format!("<h2 id=\"look\">{}</h2>\n<ul class=\"looks\">\n{items}</ul>\n", t!("page-look"))
@@ -163,7 +163,7 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         }
     }
     let _ = writeln!(h, "<h2 id=\"steps\">{}</h2>\n<ol class=\"steps\">", t!("page-steps"));
-    for s in ex.steps {
+    for s in &ex.steps {
         let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
     }
     let _ = writeln!(h, "</ol>\n<h2 id=\"formulas\">{}</h2>", t!("page-formulas"));
@@ -185,7 +185,7 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         t!("page-yourself-where", file = escape(exercise.file), id = lesson.id())
     );
     for t in exercise.tasks {
-        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(t.what, &tags));
+        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(&crate::i18n::localized(t.what), &tags));
     }
     h.push_str("</ul>\n");
     if sections.numbers {
@@ -268,7 +268,7 @@ pub fn formula_section(f: &Formula, tags: &[&str]) -> String {
         as_text = t!("page-as-text"),
         tag = f.tag,
         math = math::formula_html(f.tex, f.text),
-        meaning = linked(f.meaning, tags),
+        meaning = linked(&f.meaning, tags),
         text = escape(f.text)
     )
 }

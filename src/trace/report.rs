@@ -16,7 +16,7 @@ const HEADING: usize = 28;
 fn formula(tag: &str) -> Option<&'static str> {
     crate::lessons::all()
         .into_iter()
-        .flat_map(|l| l.explanation().formulas.iter())
+        .flat_map(|l| l.explanation().formulas)
         .find(|f| f.tag == tag)
         .map(|f| f.text)
 }
