@@ -94,7 +94,11 @@ pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> 
         Some((_, Verdict::Stopped(caught @ Caught::NotWritten { .. }))) => {
             let _ = writeln!(s, "{}\n", caught.message());
             tasks(&mut s);
-            let _ = writeln!(s, "\n{}", t!("hint-start", text = crate::report::wrap(&crate::i18n::localized(ex.start), 92)));
+            let _ = writeln!(
+                s,
+                "\n{}",
+                t!("hint-start", text = crate::report::wrap(&crate::i18n::localized(ex.start), 92))
+            );
         }
         Some((check, Verdict::Stopped(caught @ Caught::TimedOut { .. }))) => {
             let _ = writeln!(s, "{}", t!("hint-stopped", check = check.name, why = caught.message()));

@@ -19,6 +19,8 @@ page-toc-more = under More pictures
 page-figure = Figure { $number }.
 page-shows = shows
 page-look-label = Look:
+# The prefix of a "what to look at" item about one figure, which the page shows beside it.
+page-look-figure = Figure { $number }:
 page-as-text = as text
 page-pixels = { $width } × { $height } pixels
 contents-title = tutor: the rasterization pipeline, lesson by lesson

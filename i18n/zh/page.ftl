@@ -17,6 +17,7 @@ page-toc-top = 在顶部
 page-toc-more = 在“更多图片”中
 page-figure = 图 { $number }
 page-shows = 展示
+page-look-figure = 图 { $number }：
 page-look-label = 看：
 page-as-text = 纯文本
 page-pixels = { $width } × { $height } 像素

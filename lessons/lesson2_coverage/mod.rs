@@ -14,7 +14,10 @@
 
 use glam::{Vec2, Vec4};
 
-use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula,
+};
 use crate::raster::ClipVertex;
 
 pub mod checkpoints;

@@ -1,8 +1,8 @@
 //! The checkpoints: the rasterizer's uv, depth and weights against the exact ray–plane values,
 //! with hints that recognise the usual mistakes by the numbers they produce.
 
-use glam::{Vec2, Vec3};
 use crate::t;
+use glam::{Vec2, Vec3};
 
 use super::lines::bend;
 use super::measure::{chart_line, measure, Line, PlaneErrors};
@@ -74,8 +74,7 @@ pub fn checkpoints() -> Vec<Checkpoint> {
         },
         Checkpoint {
             name: "one_over_w_is_affine_on_screen_but_w_is_not",
-            about:
-                "lesson3-check-one_over_w_is_affine_on_screen_but_w_is_not-about",
+            about: "lesson3-check-one_over_w_is_affine_on_screen_but_w_is_not-about",
             check: one_over_w_is_affine_on_screen_but_w_is_not,
         },
         Checkpoint {
@@ -154,8 +153,15 @@ pub fn perspective_correct_uv_matches_the_ray_plane_value() -> Outcome {
     Outcome::check(
         passed,
         input(&scene, &e),
-        t!("lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-1", UV_TOL = format!("{:e}", UV_TOL)),
-        t!("lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-2", drawn_max = format!("{:.3e}", e.drawn_max), drawn_worst = format!("{:?}", e.drawn_worst)),
+        t!(
+            "lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-1",
+            UV_TOL = format!("{:e}", UV_TOL)
+        ),
+        t!(
+            "lesson3-check-perspective-correct-uv-matches-the-ray-plane-value-2",
+            drawn_max = format!("{:.3e}", e.drawn_max),
+            drawn_worst = format!("{:?}", e.drawn_worst)
+        ),
         uv_hint(&scene, &r, e.drawn_worst),
     )
 }
@@ -173,7 +179,12 @@ pub fn naive_uv_is_off_on_the_grazing_plane() -> Outcome {
         passed,
         input(&scene, &e),
         t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-3", NAIVE_MARGIN = NAIVE_MARGIN),
-        t!("lesson3-check-naive-uv-is-off-on-the-grazing-plane-4", drawn_max = format!("{:.4}", e.drawn_max), drawn_worst = format!("{:?}", e.drawn_worst), naive_mean = format!("{:.4}", e.naive_mean)),
+        t!(
+            "lesson3-check-naive-uv-is-off-on-the-grazing-plane-4",
+            drawn_max = format!("{:.4}", e.drawn_max),
+            drawn_worst = format!("{:?}", e.drawn_worst),
+            naive_mean = format!("{:.4}", e.naive_mean)
+        ),
         hint,
     )
 }
@@ -182,8 +193,7 @@ pub fn naive_uv_is_off_on_the_grazing_plane() -> Outcome {
 pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
     let (scene, r, e) = quad(Interpolation::PerspectiveCorrect);
     let passed = e.covered > 0 && e.depth_max_rel <= DEPTH_TOL;
-    let mut hint =
-        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-1");
+    let mut hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-1");
     if let (Some(s), Some(exact)) =
         (r.at(e.depth_worst.0, e.depth_worst.1), scene.exact(e.depth_worst.0, e.depth_worst.1))
     {
@@ -197,15 +207,21 @@ pub fn interpolated_depth_matches_the_exact_view_depth() -> Outcome {
         } else if near(1.0 / s.bary_screen.dot(Vec3::from_array(tri.map(|v| v.p_clip.w / v.p_clip.z)))) {
             hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-4");
         } else if near(s.bary_screen.dot(Vec3::ONE / w)) {
-            hint =
-                t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-5");
+            hint = t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-5");
         }
     }
     Outcome::check(
         passed,
         input(&scene, &e),
-        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-6", DEPTH_TOL = format!("{:e}", DEPTH_TOL)),
-        t!("lesson3-check-interpolated-depth-matches-the-exact-view-depth-7", depth_max_rel = format!("{:.3e}", e.depth_max_rel), depth_worst = format!("{:?}", e.depth_worst)),
+        t!(
+            "lesson3-check-interpolated-depth-matches-the-exact-view-depth-6",
+            DEPTH_TOL = format!("{:e}", DEPTH_TOL)
+        ),
+        t!(
+            "lesson3-check-interpolated-depth-matches-the-exact-view-depth-7",
+            depth_max_rel = format!("{:.3e}", e.depth_max_rel),
+            depth_worst = format!("{:?}", e.depth_worst)
+        ),
         hint,
     )
 }
@@ -229,7 +245,11 @@ pub fn ndc_depth_with_screen_weights_is_exact() -> Outcome {
         passed,
         input(&scene, &e),
         t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-4"),
-        t!("lesson3-check-ndc-depth-with-screen-weights-is-exact-5", z_ndc_max = format!("{:.3e}", e.z_ndc_max), z_ndc_worst = format!("{:?}", e.z_ndc_worst)),
+        t!(
+            "lesson3-check-ndc-depth-with-screen-weights-is-exact-5",
+            z_ndc_max = format!("{:.3e}", e.z_ndc_max),
+            z_ndc_worst = format!("{:?}", e.z_ndc_worst)
+        ),
         hint,
     )
 }
@@ -244,9 +264,19 @@ pub fn both_modes_agree_under_an_orthographic_camera() -> Outcome {
         e.covered > 0 && e.naive_vs_correct_max <= 1e-5 && e.drawn_max <= UV_TOL && e.naive_max <= UV_TOL;
     Outcome::check(
         passed,
-        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-1", w = w, h = h, covered = e.covered),
+        t!(
+            "lesson3-check-both-modes-agree-under-an-orthographic-camera-1",
+            w = w,
+            h = h,
+            covered = e.covered
+        ),
         t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-2"),
-        t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-3", naive_vs_correct_max = format!("{:.2e}", e.naive_vs_correct_max), drawn_max = format!("{:.2e}", e.drawn_max), naive_max = format!("{:.2e}", e.naive_max)),
+        t!(
+            "lesson3-check-both-modes-agree-under-an-orthographic-camera-3",
+            naive_vs_correct_max = format!("{:.2e}", e.naive_vs_correct_max),
+            drawn_max = format!("{:.2e}", e.drawn_max),
+            naive_max = format!("{:.2e}", e.naive_max)
+        ),
         t!("lesson3-check-both-modes-agree-under-an-orthographic-camera-4"),
     )
 }
@@ -258,7 +288,10 @@ pub fn corrected_weights_sum_to_one() -> Outcome {
         e.covered > 0 && e.weight_sum_max <= 1e-5,
         input(&scene, &e),
         t!("lesson3-check-corrected-weights-sum-to-one-1"),
-        t!("lesson3-check-corrected-weights-sum-to-one-2", weight_sum_max = format!("{:.3e}", e.weight_sum_max)),
+        t!(
+            "lesson3-check-corrected-weights-sum-to-one-2",
+            weight_sum_max = format!("{:.3e}", e.weight_sum_max)
+        ),
         t!("lesson3-check-corrected-weights-sum-to-one-3"),
     )
 }
@@ -276,7 +309,14 @@ pub fn at_the_vertices_both_modes_give_the_vertex_values() -> Outcome {
                 let v = Varyings::weighted(&vertices, weights(corner, inv_w, mode));
                 let d = (v.uv - vertices[i].uv).length().max((v.p_view - vertices[i].p_view).length());
                 if d >= worst.0 {
-                    worst = (d, t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-1", mode = format!("{:?}", mode), i = i));
+                    worst = (
+                        d,
+                        t!(
+                            "lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-1",
+                            mode = format!("{:?}", mode),
+                            i = i
+                        ),
+                    );
                 }
             }
         }
@@ -285,7 +325,11 @@ pub fn at_the_vertices_both_modes_give_the_vertex_values() -> Outcome {
         worst.0 <= 1e-5,
         t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-2"),
         t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-3"),
-        t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-4", v1 = format!("{:.2e}", worst.0), v2 = worst.1),
+        t!(
+            "lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-4",
+            v1 = format!("{:.2e}", worst.0),
+            v2 = worst.1
+        ),
         t!("lesson3-check-at-the-vertices-both-modes-give-the-vertex-values-5"),
     )
 }
@@ -309,7 +353,11 @@ pub fn draw_interpolates_with_the_mode_it_is_given() -> Outcome {
         worst.0 <= 1e-6,
         t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-1"),
         t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-2"),
-        t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-3", v1 = format!("{:.2e}", worst.0), v2 = worst.1),
+        t!(
+            "lesson3-check-draw-interpolates-with-the-mode-it-is-given-3",
+            v1 = format!("{:.2e}", worst.0),
+            v2 = worst.1
+        ),
         t!("lesson3-check-draw-interpolates-with-the-mode-it-is-given-4"),
     )
 }
@@ -340,7 +388,11 @@ pub fn one_over_w_is_affine_on_screen_but_w_is_not() -> Outcome {
         inv <= 1e-9 && z > 0.05,
         t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-5", v1 = depths.len(), x = x),
         t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-6"),
-        t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-7", inv = format!("{:.2e}", inv), z = format!("{:.3}", z)),
+        t!(
+            "lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-7",
+            inv = format!("{:.2e}", inv),
+            z = format!("{:.3}", z)
+        ),
         t!("lesson3-check-one-over-w-is-affine-on-screen-but-w-is-not-8"),
     )
 }
@@ -372,9 +424,18 @@ pub fn corrected_view_position_lies_on_the_pixel_ray() -> Outcome {
     };
     Outcome::check(
         r.covered().count() > 0 && correct < 0.01,
-        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-5", w = w, h = h, v3 = r.covered().count()),
+        t!(
+            "lesson3-check-corrected-view-position-lies-on-the-pixel-ray-5",
+            w = w,
+            h = h,
+            v3 = r.covered().count()
+        ),
         t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-6"),
-        t!("lesson3-check-corrected-view-position-lies-on-the-pixel-ray-7", correct = format!("{:.4}", correct), naive = format!("{:.3}", naive)),
+        t!(
+            "lesson3-check-corrected-view-position-lies-on-the-pixel-ray-7",
+            correct = format!("{:.4}", correct),
+            naive = format!("{:.3}", naive)
+        ),
         hint,
     )
 }
@@ -402,7 +463,13 @@ pub fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() -> Outco
             let from_plane = super::lines::inv_w_on_plane(clip, p.x, p.y);
             worst = worst.max((from_plane - interpolated).abs() / interpolated.abs());
             if shown.len() < 3 {
-                shown.push(t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-1", x = format!("{:.3}", p.x), y = format!("{:.3}", p.y), from_plane = format!("{:.6}", from_plane), interpolated = format!("{:.6}", interpolated)));
+                shown.push(t!(
+                    "lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-1",
+                    x = format!("{:.3}", p.x),
+                    y = format!("{:.3}", p.y),
+                    from_plane = format!("{:.6}", from_plane),
+                    interpolated = format!("{:.6}", interpolated)
+                ));
             }
         }
     }
@@ -410,7 +477,11 @@ pub fn one_over_w_from_the_plane_equation_equals_the_interpolated_one() -> Outco
         worst < 1e-6,
         t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-2"),
         t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-3"),
-        t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-4", worst = format!("{:.2e}", worst), v2 = shown.join(", ")),
+        t!(
+            "lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-4",
+            worst = format!("{:.2e}", worst),
+            v2 = shown.join(", ")
+        ),
         t!("lesson3-check-one-over-w-from-the-plane-equation-equals-the-interpolated-one-5"),
     )
 }
@@ -431,7 +502,13 @@ pub fn the_swapped_depth_formula_pairs_alpha_with_the_wrong_vertex() -> Outcome 
         ok,
         t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-1"),
         t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-2"),
-        t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-3", z = format!("{:.6}", z), z_vertex = format!("{:.6}", z_vertex), v3 = format!("{:.6}", swapped(bary)), swapped_vertex = format!("{:.6}", swapped_vertex)),
+        t!(
+            "lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-3",
+            z = format!("{:.6}", z),
+            z_vertex = format!("{:.6}", z_vertex),
+            v3 = format!("{:.6}", swapped(bary)),
+            swapped_vertex = format!("{:.6}", swapped_vertex)
+        ),
         t!("lesson3-check-the-swapped-depth-formula-pairs-alpha-with-the-wrong-vertex-4"),
     )
 }

@@ -1,8 +1,8 @@
 //! The lesson's pictures. Each takes the renders and measurements and returns a finished
 //! figure: picture, title, caption, formula tags and key numbers.
 
-use glam::{Vec2, Vec3};
 use crate::t;
+use glam::{Vec2, Vec3};
 use image::{DynamicImage, RgbImage, RgbaImage};
 
 use super::measure::{Line, PlaneErrors};
@@ -85,18 +85,33 @@ pub fn checkers(run: &PlaneRun) -> Figure {
     Figure::png(
         "lesson3_checkers.png",
         t!("lesson3-figure-checkers-title"),
-        t!("lesson3-figure-checkers-caption", two = format_number(e.naive_max as f32), many = format_number(tess_errors.naive_max as f32)),
+        t!(
+            "lesson3-figure-checkers-caption",
+            two = format_number(e.naive_max as f32),
+            many = format_number(tess_errors.naive_max as f32)
+        ),
         &["3.1", "3.2"],
         vec![
             Number::new(
                 t!("lesson3-number-naive-max-2"),
-                t!("lesson3-uv-texels", uv = format_number(e.naive_max as f32), texels = format_number(e.naive_max_texels as f32)),
+                t!(
+                    "lesson3-uv-texels",
+                    uv = format_number(e.naive_max as f32),
+                    texels = format_number(e.naive_max_texels as f32)
+                ),
             ),
             Number::new(
                 t!("lesson3-number-naive-max-512"),
-                t!("lesson3-uv-texels", uv = format_number(tess_errors.naive_max as f32), texels = format_number(tess_errors.naive_max_texels as f32)),
+                t!(
+                    "lesson3-uv-texels",
+                    uv = format_number(tess_errors.naive_max as f32),
+                    texels = format_number(tess_errors.naive_max_texels as f32)
+                ),
             ),
-            Number::new(t!("lesson3-number-corrected-max"), t!("lesson3-uv", uv = format_number(e.correct_max as f32))),
+            Number::new(
+                t!("lesson3-number-corrected-max"),
+                t!("lesson3-uv", uv = format_number(e.correct_max as f32)),
+            ),
         ],
         picture,
     )
@@ -117,12 +132,26 @@ pub fn error_map(run: &PlaneRun) -> Figure {
     draw_edges(&mut o, scene, Style::WIRE.with_width(1.5));
     let worst = Vec2::new(e.naive_worst.0 as f32 + 0.5, e.naive_worst.1 as f32 + 0.5);
     o.ring(worst, 6.0, Style::EDGE_2);
-    o.legend(&[&t!("lesson3-label-worst-ring", uv = format_number(e.naive_max as f32), texels = format_number(e.naive_max_texels as f32))]);
+    o.legend(&[&t!(
+        "lesson3-label-worst-ring",
+        uv = format_number(e.naive_max as f32),
+        texels = format_number(e.naive_max_texels as f32)
+    )]);
     let picture = with_colorbar(&rgb(&o.into_image()), range, &t!("lesson3-label-delta-uv"));
     Figure::png(
         "lesson3_error_map.png",
         t!("lesson3-figure-error_map-title"),
-        t!("lesson3-figure-error_map-caption", texels = run.texels.0, width = run.texels.0, height = run.texels.1, wmin = format_number(w_min), wmax = format_number(w_max), mean = format_number(e.naive_mean as f32), meantexels = format_number(e.naive_mean_texels as f32), covered = e.covered),
+        t!(
+            "lesson3-figure-error_map-caption",
+            texels = run.texels.0,
+            width = run.texels.0,
+            height = run.texels.1,
+            wmin = format_number(w_min),
+            wmax = format_number(w_max),
+            mean = format_number(e.naive_mean as f32),
+            meantexels = format_number(e.naive_mean_texels as f32),
+            covered = e.covered
+        ),
         &["3.1", "3.2"],
         vec![
             Number::new(
@@ -131,7 +160,11 @@ pub fn error_map(run: &PlaneRun) -> Figure {
             ),
             Number::new(
                 t!("lesson3-number-mean-naive"),
-                t!("lesson3-uv-texels", uv = format_number(e.naive_mean as f32), texels = format_number(e.naive_mean_texels as f32)),
+                t!(
+                    "lesson3-uv-texels",
+                    uv = format_number(e.naive_mean as f32),
+                    texels = format_number(e.naive_mean_texels as f32)
+                ),
             ),
         ],
         picture,
@@ -170,12 +203,18 @@ pub fn depth(run: &PlaneRun) -> Figure {
     let err = heatmap(w, h, err_range, z_error);
     let picture = panels(
         &[
-            Panel::new(with_colorbar(&z, z_range, &t!("lesson3-label-z-view-units")), t!("lesson3-label-z-formula")),
+            Panel::new(
+                with_colorbar(&z, z_range, &t!("lesson3-label-z-view-units")),
+                t!("lesson3-label-z-formula"),
+            ),
             Panel::new(
                 with_colorbar(&err, err_range, &t!("lesson3-label-relative-1e7")),
                 t!("lesson3-label-z-error"),
             ),
-            Panel::new(with_colorbar(&naive, rel_range, &t!("lesson3-label-error-percent")), t!("lesson3-label-naive-w-depth")),
+            Panel::new(
+                with_colorbar(&naive, rel_range, &t!("lesson3-label-error-percent")),
+                t!("lesson3-label-naive-w-depth"),
+            ),
             Panel::new(with_colorbar(&ndc, ndc_range, "z_ndc"), t!("lesson3-label-z-ndc")),
         ],
         2,
@@ -183,7 +222,14 @@ pub fn depth(run: &PlaneRun) -> Figure {
     Figure::png(
         "lesson3_depth.png",
         t!("lesson3-figure-depth-title"),
-        t!("lesson3-figure-depth-caption", zmin = format_number(z_range.0), zmax = format_number(z_range.1), zerror = format_number(e.depth_max_rel as f32), naive = format_number(100.0 * e.naive_depth_max_rel as f32), ndc = format_number(e.z_ndc_max as f32)),
+        t!(
+            "lesson3-figure-depth-caption",
+            zmin = format_number(z_range.0),
+            zmax = format_number(z_range.1),
+            zerror = format_number(e.depth_max_rel as f32),
+            naive = format_number(100.0 * e.naive_depth_max_rel as f32),
+            ndc = format_number(e.z_ndc_max as f32)
+        ),
         &["3.3", "3.4"],
         vec![
             Number::new(
@@ -252,8 +298,14 @@ fn shading_panels(render: &ModelRender, edges: &[[Vec2; 3]]) -> (RgbaImage, [f32
 fn shading_numbers(v: [f32; 5]) -> Vec<Number> {
     vec![
         Number::new(t!("lesson3-number-max-delta-colour"), t!("lesson3-of-255", value = format_number(v[0]))),
-        Number::new(t!("lesson3-number-mean-delta-colour"), t!("lesson3-of-255", value = format_number(v[1]))),
-        Number::new(t!("lesson3-number-max-delta-p-view"), t!("lesson3-view-units", value = format_number(v[2]))),
+        Number::new(
+            t!("lesson3-number-mean-delta-colour"),
+            t!("lesson3-of-255", value = format_number(v[1])),
+        ),
+        Number::new(
+            t!("lesson3-number-max-delta-p-view"),
+            t!("lesson3-view-units", value = format_number(v[2])),
+        ),
         Number::new(t!("lesson3-number-naive-off"), t!("lesson3-px", value = format_number(v[3]))),
         Number::new(t!("lesson3-number-corrected-off"), t!("lesson3-px", value = format_number(v[4]))),
     ]
@@ -265,7 +317,15 @@ pub fn model(render: &ModelRender, model_name: &str) -> Figure {
     Figure::png(
         "lesson3_model.png",
         t!("lesson3-figure-model-title"),
-        t!("lesson3-figure-model-caption", model = model_name, max = format_number(v[0]), mean = format_number(v[1]), triangles = render.stats.triangles, naive = format_number(v[3]), corrected = format_number(v[4])),
+        t!(
+            "lesson3-figure-model-caption",
+            model = model_name,
+            max = format_number(v[0]),
+            mean = format_number(v[1]),
+            triangles = render.stats.triangles,
+            naive = format_number(v[3]),
+            corrected = format_number(v[4])
+        ),
         &["3.1", "3.2"],
         shading_numbers(v),
         picture,

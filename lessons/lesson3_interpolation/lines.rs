@@ -1,8 +1,8 @@
 //! The figures that follow one line of pixels: u along a row and a column (naive, corrected,
 //! exact), and why dividing by w works (1/Z is straight along a column, Z is not).
 
-use glam::{DVec2, DVec3, Vec2};
 use crate::t;
+use glam::{DVec2, DVec3, Vec2};
 use image::RgbaImage;
 
 use super::chart::{Chart, Mark, Series};
@@ -150,12 +150,28 @@ pub fn scanlines(run: &PlaneRun) -> Figure {
     Figure::png(
         "lesson3_scanlines.png",
         t!("lesson3-figure-scanlines-title"),
-        t!("lesson3-figure-scanlines-caption", row = format_number(row_naive as f32), rowtexels = texels(row_naive), column = format_number(col_naive as f32), columntexels = texels(col_naive), corrected = format_number(correct as f32)),
+        t!(
+            "lesson3-figure-scanlines-caption",
+            row = format_number(row_naive as f32),
+            rowtexels = texels(row_naive),
+            column = format_number(col_naive as f32),
+            columntexels = texels(col_naive),
+            corrected = format_number(correct as f32)
+        ),
         &["3.1", "3.2"],
         vec![
-            Number::new(t!("lesson3-number-naive-row"), t!("lesson3-uv", uv = format_number(row_naive as f32))),
-            Number::new(t!("lesson3-number-naive-column"), t!("lesson3-uv", uv = format_number(col_naive as f32))),
-            Number::new(t!("lesson3-number-corrected-both"), t!("lesson3-uv", uv = format_number(correct as f32))),
+            Number::new(
+                t!("lesson3-number-naive-row"),
+                t!("lesson3-uv", uv = format_number(row_naive as f32)),
+            ),
+            Number::new(
+                t!("lesson3-number-naive-column"),
+                t!("lesson3-uv", uv = format_number(col_naive as f32)),
+            ),
+            Number::new(
+                t!("lesson3-number-corrected-both"),
+                t!("lesson3-uv", uv = format_number(correct as f32)),
+            ),
         ],
         picture,
     )
@@ -315,7 +331,13 @@ pub fn why(run: &PlaneRun) -> Figure {
     Figure::png(
         "lesson3_why.png",
         t!("lesson3-figure-why-title"),
-        t!("lesson3-figure-why-caption", z = format_number(z_bend as f32), inv = format_number(inv_bend as f32), u = format_number(u_bend as f32), uoverz = format_number(u_over_z_bend as f32)),
+        t!(
+            "lesson3-figure-why-caption",
+            z = format_number(z_bend as f32),
+            inv = format_number(inv_bend as f32),
+            u = format_number(u_bend as f32),
+            uoverz = format_number(u_over_z_bend as f32)
+        ),
         &["3.5", "3.6", "3.3", "3.2"],
         vec![
             Number::new(t!("lesson3-number-bend-z"), format_number(z_bend as f32)),

@@ -17,8 +17,8 @@ pub mod practice;
 pub mod scene;
 
 use crate::figure::format_number;
+use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext};
 use crate::t;
-use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, Explanation, Formula};
 use crate::varyings::Interpolation;
 use figures::PlaneRun;
 use measure::measure;
@@ -31,26 +31,14 @@ pub struct InterpolationLesson;
 fn formulas() -> Vec<Formula> {
     let f = |tag, text, tex| Formula::in_catalogue("lesson3", tag, text, tex);
     vec![
-        f(
-            "3.1",
-            "f = α·f0 + β·f1 + γ·f2",
-            r"f = \alpha f_0 + \beta f_1 + \gamma f_2",
-        ),
+        f("3.1", "f = α·f0 + β·f1 + γ·f2", r"f = \alpha f_0 + \beta f_1 + \gamma f_2"),
         f(
             "3.2",
             "f = (α·f0/w0 + β·f1/w1 + γ·f2/w2) / (α/w0 + β/w1 + γ/w2)",
             r"f = \frac{\alpha f_0 / w_0 + \beta f_1 / w_1 + \gamma f_2 / w_2}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}",
         ),
-        f(
-            "3.3",
-            "Z = 1 / (α/w0 + β/w1 + γ/w2)",
-            r"Z = \frac{1}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}",
-        ),
-        f(
-            "3.4",
-            "z_ndc = α·z0 + β·z1 + γ·z2",
-            r"z_{\text{ndc}} = \alpha z_0 + \beta z_1 + \gamma z_2",
-        ),
+        f("3.3", "Z = 1 / (α/w0 + β/w1 + γ/w2)", r"Z = \frac{1}{\alpha / w_0 + \beta / w_1 + \gamma / w_2}"),
+        f("3.4", "z_ndc = α·z0 + β·z1 + γ·z2", r"z_{\text{ndc}} = \alpha z_0 + \beta z_1 + \gamma z_2"),
         f(
             "3.5",
             "1/w = α/w0 + β/w1 + γ/w2,   f/w = α·f0/w0 + β·f1/w1 + γ·f2/w2",
@@ -139,25 +127,16 @@ impl Lesson for InterpolationLesson {
                 t!("lesson3-run-run-7"),
                 t!("lesson3-run-run-8", v1 = f(errors.naive_mean), v2 = f(errors.naive_mean_texels)),
             ),
-            Number::new(
-                t!("lesson3-run-run-9"),
-                t!("lesson3-run-run-10", v1 = f(errors.correct_max)),
-            ),
+            Number::new(t!("lesson3-run-run-9"), t!("lesson3-run-run-10", v1 = f(errors.correct_max))),
             Number::new(t!("lesson3-run-run-11"), f(errors.depth_max_rel)),
             Number::new(t!("lesson3-run-run-12"), f(errors.naive_depth_max_rel)),
             Number::new(t!("lesson3-run-run-13"), f(errors.z_ndc_max)),
             Number::new(t!("lesson3-run-run-14"), f(errors.weight_sum_max)),
-            Number::new(
-                t!("lesson3-run-run-15"),
-                t!("lesson3-run-run-16", v1 = f(tess_errors.naive_max)),
-            ),
+            Number::new(t!("lesson3-run-run-15"), t!("lesson3-run-run-16", v1 = f(tess_errors.naive_max))),
             Number::new("model", t!("lesson3-run-run-17", name = model_name, v2 = model.triangles.len())),
         ];
         if ctx.scene.is_some() {
-            run.numbers.push(Number::new(
-                "note",
-                t!("lesson3-run-run-18"),
-            ));
+            run.numbers.push(Number::new("note", t!("lesson3-run-run-18")));
         }
         Ok(run)
     }

@@ -2,19 +2,17 @@
 //! checks with the mistakes they recognise, and the stage's picture.
 
 use super::scene::{ground_quad, render_with, with_sky, PlaneScene};
-use crate::t;
 use crate::framebuffer::Framebuffer;
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, Cull, RasterSettings};
 use crate::stages::{Reference, Stages};
+use crate::t;
 use crate::varyings::{Interpolation, Varyings};
 use glam::Vec3;
 
-const TASKS: &[Task] = &[Task {
-    function: "perspective_weights",
-    what: "lesson3-practice-task-perspective_weights",
-}];
+const TASKS: &[Task] =
+    &[Task { function: "perspective_weights", what: "lesson3-practice-task-perspective_weights" }];
 
 /// The lesson's exercise.
 pub fn exercise() -> Exercise {
@@ -24,8 +22,7 @@ pub fn exercise() -> Exercise {
         start: "lesson3-practice-start",
         checks,
         picture,
-        picture_caption:
-            "lesson3-practice-picture-caption",
+        picture_caption: "lesson3-practice-picture-caption",
     }
 }
 
@@ -59,31 +56,13 @@ pub fn checks() -> Vec<PracticeCheck> {
 fn suspects(b: Vec3, w: Vec3) -> Vec<(Vec3, &'static str)> {
     let normalized = |q: Vec3| q / (q.x + q.y + q.z);
     vec![
-        (
-            b,
-            "lesson3-practice-suspects-1",
-        ),
-        (
-            b / w,
-            "lesson3-practice-suspects-2",
-        ),
-        (
-            normalized(b * w),
-            "lesson3-practice-suspects-3",
-        ),
+        (b, "lesson3-practice-suspects-1"),
+        (b / w, "lesson3-practice-suspects-2"),
+        (normalized(b * w), "lesson3-practice-suspects-3"),
         (b * w, "lesson3-practice-suspects-4"),
-        (
-            normalized(b / (w * w)),
-            "lesson3-practice-suspects-5",
-        ),
-        (
-            b / w / (w.x + w.y + w.z),
-            "lesson3-practice-suspects-6",
-        ),
-        (
-            b / w * b.dot(w),
-            "lesson3-practice-suspects-7",
-        ),
+        (normalized(b / (w * w)), "lesson3-practice-suspects-5"),
+        (b / w / (w.x + w.y + w.z), "lesson3-practice-suspects-6"),
+        (b / w * b.dot(w), "lesson3-practice-suspects-7"),
     ]
 }
 
@@ -94,7 +73,12 @@ fn hint(b: Vec3, w: Vec3, actual: Vec3) -> String {
         .map(crate::i18n::localized)
         .unwrap_or_else(|| {
             let q = b / w;
-            t!("lesson3-practice-hint-1", q = v3(q), sum = format!("{:.6}", q.x + q.y + q.z), normalized = v3(expected))
+            t!(
+                "lesson3-practice-hint-1",
+                q = v3(q),
+                sum = format!("{:.6}", q.x + q.y + q.z),
+                normalized = v3(expected)
+            )
         })
 }
 
@@ -171,15 +155,34 @@ fn grazing_quad_uv_matches_the_ray_plane_value(stages: &dyn Stages) -> Outcome {
     });
     let (err, (x, y), b, w, uv, exact) = worst;
     let passed = covered > 0 && err <= 1e-4;
-    let actual = t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-1", err = format!("{:.6}", err), x = x, y = y, x2 = format!("{:.5}", uv.x), y2 = format!("{:.5}", uv.y), x3 = format!("{:.5}", exact.x), y3 = format!("{:.5}", exact.y));
+    let actual = t!(
+        "lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-1",
+        err = format!("{:.6}", err),
+        x = x,
+        y = y,
+        x2 = format!("{:.5}", uv.x),
+        y2 = format!("{:.5}", uv.y),
+        x3 = format!("{:.5}", exact.x),
+        y3 = format!("{:.5}", exact.y)
+    );
     let hint = if passed {
         String::new()
     } else {
-        t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-2", v1 = v3(b), v2 = v3(w), v3 = hint(b, w, stages.perspective_weights(b, w)))
+        t!(
+            "lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-2",
+            v1 = v3(b),
+            v2 = v3(w),
+            v3 = hint(b, w, stages.perspective_weights(b, w))
+        )
     };
     Outcome::check(
         passed,
-        t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-3", width = width, height = height, covered = covered),
+        t!(
+            "lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-3",
+            width = width,
+            height = height,
+            covered = covered
+        ),
         t!("lesson3-practice-grazing-quad-uv-matches-the-ray-plane-value-4"),
         actual,
         hint,

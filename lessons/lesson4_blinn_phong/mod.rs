@@ -24,7 +24,10 @@ use glam::Vec3;
 pub use scene::{GBuffer, Probe, Scene, Surface};
 
 use crate::figure::format_number;
-use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, TextBlock, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula, TextBlock,
+};
 use crate::mesh::Mesh;
 use crate::shading::shading_vectors;
 use figures::vec_text;

@@ -15,7 +15,10 @@ pub mod minify;
 pub mod practice;
 pub mod scene;
 
-use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula,
+};
 
 pub use scene::render_textured;
 

@@ -18,7 +18,10 @@ use anyhow::Context;
 
 use crate::figure::format_number;
 use crate::games101::COURSE;
-use crate::lesson::{Checkpoint, Lesson, LessonRun, Number, RunContext, TextBlock, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula, TextBlock,
+};
 use crate::tangent::height;
 use crate::texture::Texture;
 

@@ -13,7 +13,9 @@ mod figures;
 pub mod practice;
 pub mod shade;
 
-use crate::lesson::{Checkpoint, Lesson, LessonRun, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, RunContext, StaticExplanation as Explanation, StaticFormula as Formula,
+};
 
 /// The lesson.
 pub struct Displacement;

@@ -13,7 +13,10 @@ mod figures;
 pub mod naive;
 pub mod scene;
 
-use crate::lesson::{Checkpoint, Input, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation, StaticFormula as Formula};
+use crate::lesson::{
+    Checkpoint, Input, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula,
+};
 
 /// The render size when `--size` is not given: Assignment 2's 700×700, a fifth of it.
 pub const DEFAULT_SIZE: (u32, u32) = (140, 140);

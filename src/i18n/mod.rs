@@ -138,7 +138,11 @@ pub fn localized(text: &str) -> String {
 
 /// The messages `prefix-1`, `prefix-2`, … in the current language, as many as English has.
 pub fn numbered(prefix: &str) -> Vec<String> {
-    (1..).map(|k| format!("{prefix}-{k}")).take_while(|key| has(key)).map(|key| self::text(&key, &[])).collect()
+    (1..)
+        .map(|k| format!("{prefix}-{k}"))
+        .take_while(|key| has(key))
+        .map(|key| self::text(&key, &[]))
+        .collect()
 }
 
 /// `t!("key")` or `t!("key", name = value, …)`: the message in the current language, each value

@@ -101,7 +101,7 @@ fn split_look_for(items: &[String], figures: &[Figure]) -> (Vec<Vec<String>>, Ve
     let mut general = Vec::new();
     'items: for item in items {
         for (k, fig) in figures.iter().enumerate() {
-            for prefix in [format!("Figure {}:", k + 1), format!("{}:", fig.file)] {
+            for prefix in [t!("page-look-figure", number = k + 1), format!("{}:", fig.file)] {
                 if let Some(rest) = item.strip_prefix(&prefix) {
                     per_figure[k].push(rest.trim().to_string());
                     continue 'items;
@@ -185,7 +185,12 @@ pub fn lesson_page_with(lesson: &dyn Lesson, run: &LessonRun, info: &PageInfo) -
         t!("page-yourself-where", file = escape(exercise.file), id = lesson.id())
     );
     for t in exercise.tasks {
-        let _ = writeln!(h, "<li><code>{}</code>: {}</li>", escape(t.function), linked(&crate::i18n::localized(t.what), &tags));
+        let _ = writeln!(
+            h,
+            "<li><code>{}</code>: {}</li>",
+            escape(t.function),
+            linked(&crate::i18n::localized(t.what), &tags)
+        );
     }
     h.push_str("</ul>\n");
     if sections.numbers {
