@@ -46,7 +46,7 @@ pub struct Pattern {
 impl Pattern {
     /// One sample at the pixel centre: no antialiasing.
     pub fn centre() -> Pattern {
-        Pattern { name: "1 sample, the centre".into(), samples: vec![Vec2::splat(0.5)] }
+        Pattern { name: crate::t!("pattern-centre"), samples: vec![Vec2::splat(0.5)] }
     }
 
     /// An ordered n×n grid: offsets ((a + ½)/n, (b + ½)/n), the course's Assignment 2 with n = 2.
@@ -56,7 +56,7 @@ impl Pattern {
         let samples = (0..n)
             .flat_map(|b| (0..n).map(move |a| Vec2::new((a as f32 + 0.5) / k, (b as f32 + 0.5) / k)))
             .collect();
-        Pattern { name: format!("{n}×{n} grid"), samples }
+        Pattern { name: crate::t!("pattern-grid", n = n), samples }
     }
 
     /// Direct3D's standard 4× pattern, a rotated grid: offsets (−2, −6), (6, −2), (−6, 2), (2, 6)
@@ -66,7 +66,7 @@ impl Pattern {
         let d3d = [(-2.0, -6.0), (6.0, -2.0), (-6.0, 2.0), (2.0, 6.0)];
         // y down in Direct3D, y up on tutor's screen.
         let samples = d3d.iter().map(|&(x, y)| Vec2::new(0.5 + x / 16.0, 0.5 - y / 16.0)).collect();
-        Pattern { name: "4× rotated grid".into(), samples }
+        Pattern { name: crate::t!("pattern-rotated"), samples }
     }
 
     /// The number of samples N.

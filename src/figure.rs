@@ -109,13 +109,29 @@ impl Panel {
     }
 }
 
+/// The space between two lines of a panel's caption, in pixels.
+const CAPTION_LEADING: u32 = 4;
+
 /// Lays panels out left to right in rows of `columns`, each with its caption above it.
 pub fn panels(panels: &[Panel], columns: usize) -> image::RgbaImage {
     let size = 16.0;
     let gap = 10u32;
-    let caption_h = (text::measure("Ag", size).1.ceil() as u32) + 10;
+    let line_h = text::measure("Ag", size).1.ceil() as u32;
     let columns = columns.max(1);
     let cell_w = panels.iter().map(|p| p.image.width()).max().unwrap_or(1);
+    // A caption wider than its panel wraps (Chinese between any two characters); a word wider
+    // than the panel is shortened with an ellipsis.
+    let captions: Vec<Vec<String>> = panels
+        .iter()
+        .map(|p| {
+            text::wrap(&p.caption, size, cell_w as f32)
+                .iter()
+                .map(|l| fit_text(l, size, cell_w as f32))
+                .collect()
+        })
+        .collect();
+    let lines = captions.iter().map(Vec::len).max().unwrap_or(1).max(1) as u32;
+    let caption_h = line_h * lines + CAPTION_LEADING * (lines - 1) + 10;
     let cell_h = panels.iter().map(|p| p.image.height()).max().unwrap_or(1) + caption_h;
     let rows = panels.len().div_ceil(columns).max(1);
     let cols = columns.min(panels.len()).max(1);
@@ -127,8 +143,10 @@ pub fn panels(panels: &[Panel], columns: usize) -> image::RgbaImage {
         let (c, r) = ((k % columns) as u32, (k / columns) as u32);
         let x = gap + c * (cell_w + gap);
         let y = gap + r * (cell_h + gap);
-        let caption = fit_text(&panel.caption, size, cell_w as f32);
-        text::draw_text(&mut canvas, x as f32, y as f32 + 2.0, &caption, size, [240, 240, 240, 255]);
+        for (n, line) in captions[k].iter().enumerate() {
+            let top = y as f32 + 2.0 + (n as u32 * (line_h + CAPTION_LEADING)) as f32;
+            text::draw_text(&mut canvas, x as f32, top, line, size, [240, 240, 240, 255]);
+        }
         let pix = image_to_pixmap(&panel.image);
         canvas.draw_pixmap(
             x as i32,

@@ -107,3 +107,97 @@ pub fn draw_text(pixmap: &mut Pixmap, x: f32, y: f32, text: &str, size: f32, rgb
         });
     }
 }
+
+/// Closing punctuation a line does not start with, and opening punctuation it does not end with
+/// (the simplest of the Chinese line-breaking rules).
+const NO_BREAK_BEFORE: &str = "，。、；：？！）》」』】·…—%";
+const NO_BREAK_AFTER: &str = "（《「『【";
+
+/// Splits `text` into lines no wider than `max` by `width`: at spaces, and between two
+/// characters where either is wide (a CJK character may break anywhere, except before closing
+/// and after opening punctuation). A word wider than `max` stays whole on its own line.
+pub fn break_lines(text: &str, max: f32, width: impl Fn(&str) -> f32) -> Vec<String> {
+    // Pieces between break opportunities, each with the spaces before it (kept inside a line,
+    // dropped where the line breaks).
+    let mut pieces: Vec<(String, String)> = Vec::new();
+    let mut space = String::new();
+    let mut prev: Option<char> = None;
+    for c in text.chars() {
+        if c.is_whitespace() {
+            space.push(c);
+            prev = None;
+            continue;
+        }
+        let breaks = match prev {
+            None => true,
+            Some(p) => {
+                (crate::i18n::is_wide(p) || crate::i18n::is_wide(c))
+                    && !NO_BREAK_BEFORE.contains(c)
+                    && !NO_BREAK_AFTER.contains(p)
+            }
+        };
+        if breaks || pieces.is_empty() {
+            pieces.push((std::mem::take(&mut space), String::new()));
+        }
+        pieces.last_mut().expect("pushed above").1.push(c);
+        prev = Some(c);
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for (spaces, piece) in pieces {
+        let joined = format!("{line}{spaces}{piece}");
+        if !line.is_empty() && width(&joined) > max {
+            lines.push(std::mem::replace(&mut line, piece));
+        } else if line.is_empty() {
+            line = piece;
+        } else {
+            line = joined;
+        }
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// [`break_lines`] by the label fonts' widths at `size` px: the lines of a label or caption
+/// that fit in `max_width` pixels.
+pub fn wrap(text: &str, size: f32, max_width: f32) -> Vec<String> {
+    break_lines(text, max_width, |t| measure(t, size).0)
+}
+
+#[cfg(test)]
+mod wrap_tests {
+    use super::*;
+
+    #[test]
+    fn english_breaks_only_at_spaces() {
+        let cols = |t: &str| t.chars().count() as f32;
+        assert_eq!(break_lines("the quick brown fox", 10.0, cols), ["the quick", "brown fox"]);
+        assert_eq!(break_lines("unbreakable", 4.0, cols), ["unbreakable"]);
+        assert_eq!(break_lines("", 4.0, cols), [""]);
+        // Spaces inside a line stay as written.
+        assert_eq!(break_lines("Z = 1/w  (3.3)", 20.0, cols), ["Z = 1/w  (3.3)"]);
+    }
+
+    #[test]
+    fn chinese_breaks_between_characters_but_not_before_a_comma() {
+        let cols = |t: &str| crate::i18n::columns_of(t) as f32;
+        // 8 columns: four characters a line; the comma stays with the character before it.
+        assert_eq!(break_lines("朴素插值的误差很大", 8.0, cols), ["朴素插值", "的误差很", "大"]);
+        assert_eq!(break_lines("误差，很大", 4.0, cols), ["误", "差，", "很大"]);
+        // A Latin word inside Chinese text stays whole; the space before it is kept.
+        assert_eq!(break_lines("沿第 x = 147 列", 6.0, cols), ["沿第 x", "= 147", "列"]);
+    }
+
+    #[test]
+    fn wrapped_chinese_lines_fit_the_width_in_pixels() {
+        let text = "每个被覆盖像素上的 |uv_naive − uv_correct|，以 uv 为单位（见色条）";
+        let lines = wrap(text, 14.0, 150.0);
+        assert!(lines.len() >= 3, "{lines:?}");
+        for l in &lines {
+            assert!(measure(l, 14.0).0 <= 150.0 || !l.contains(' '), "{l} is too wide");
+        }
+        assert_eq!(lines.concat().replace(' ', ""), text.replace(' ', ""));
+    }
+}

@@ -30,3 +30,10 @@ contents-lesson = Lesson { $number }. { $title }
 contents-your-version = (your version)
 contents-mine = Your version, drawn with your functions from <code>learner/</code>: <a href="{ $page }">{ $page }</a>
 contents-not-written = Not written here yet: <code>tutor run { $id } --out { $dir }</code>
+# The terminal's frame of `tutor explain` and `tutor run` (src/report/mod.rs).
+explain-formulas = Formulas
+explain-steps = Steps
+explain-yourself = Write it yourself: { $file } (`tutor check { $id } --mine` checks it)
+run-key-numbers = Key numbers
+run-pictures = Pictures
+run-wrote = Wrote

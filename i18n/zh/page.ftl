@@ -28,3 +28,10 @@ contents-lesson = 第 { $number } 课　{ $title }
 contents-your-version = （你的版本）
 contents-mine = 你的版本，用你在 <code>learner/</code> 中写的函数画出：<a href="{ $page }">{ $page }</a>
 contents-not-written = 这里还没有写出：<code>tutor run { $id } --out { $dir }</code>
+# `tutor explain` 和 `tutor run` 在终端里的框架（src/report/mod.rs）。
+explain-formulas = 公式
+explain-steps = 步骤
+explain-yourself = 自己写：{ $file }（`tutor check { $id } --mine` 检查它）
+run-key-numbers = 关键数值
+run-pictures = 图
+run-wrote = 已写入

@@ -1,6 +1,7 @@
 //! The checkpoints of lesson 8. Each draws a scene whose coverage is known by hand through
 //! `tutor::antialias` and compares with the numbers (8.1)–(8.4) give.
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::{figures, naive, scene};
@@ -14,37 +15,37 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "an_edge_pixel_is_covered_by_k_of_its_n_samples",
-            about: "(8.1) an edge at x = 0.3 of a pixel covers 0 of 1, 2 of 4 (2×2), 4 of 16 (4×4) and 1 of 4 (rotated) samples",
+            about: "lesson8-checks-an_edge_pixel_is_covered_by_k_of_its_n_samples-about",
             check: an_edge_pixel_is_covered_by_k_of_its_n_samples,
         },
         Checkpoint {
             name: "a_sample_sees_what_lies_at_its_own_position",
-            about: "(8.1) a single sample at (0.2, 0.7) sees a small triangle around (3.2, 2.7) in pixel (3, 2); the centre does not",
+            about: "lesson8-checks-a_sample_sees_what_lies_at_its_own_position-about",
             check: a_sample_sees_what_lies_at_its_own_position,
         },
         Checkpoint {
             name: "the_pixel_is_the_mean_of_its_samples",
-            about: "(8.2) red left of x = 0.3 and blue right of it, 4×4 samples: the pixel is (0.25, 0, 0.75)",
+            about: "lesson8-checks-the_pixel_is_the_mean_of_its_samples-about",
             check: the_pixel_is_the_mean_of_its_samples,
         },
         Checkpoint {
             name: "supersampled_coverage_approaches_the_triangle_area",
-            about: "(8.2) the summed coverage of a triangle of area 287.3 px² is within 0.5% of it with 4×4 samples",
+            about: "lesson8-checks-supersampled_coverage_approaches_the_triangle_area-about",
             check: supersampled_coverage_approaches_the_triangle_area,
         },
         Checkpoint {
             name: "msaa_shades_once_per_pixel_and_triangle",
-            about: "(8.3) a 16×16 quad of two triangles with 4×4 samples: SSAA shades 4096 times, MSAA 256 + 16 = 272",
+            about: "lesson8-checks-msaa_shades_once_per_pixel_and_triangle-about",
             check: msaa_shades_once_per_pixel_and_triangle,
         },
         Checkpoint {
             name: "msaa_equals_ssaa_for_flat_colours_but_not_for_stripes",
-            about: "(8.3) on Assignment 2 MSAA and SSAA agree to 1e-6 with flat colours and differ by > 0.1 with stripes",
+            about: "lesson8-checks-msaa_equals_ssaa_for_flat_colours_but_not_for_stripes-about",
             check: msaa_equals_ssaa_for_flat_colours_but_not_for_stripes,
         },
         Checkpoint {
             name: "a_depth_per_sample_leaves_no_black_edge",
-            about: "(8.4) where green covers k of 4 samples over blue: per sample (k·G + (4 − k)·B)/4, per pixel only k·G/4",
+            about: "lesson8-checks-a_depth_per_sample_leaves_no_black_edge-about",
             check: a_depth_per_sample_leaves_no_black_edge,
         },
     ]
@@ -77,11 +78,10 @@ fn an_edge_pixel_is_covered_by_k_of_its_n_samples() -> Outcome {
     let want = vec![0, 2, 4, 1];
     Outcome::check(
         got == want,
-        "a 1×1 image whose left 0.3 is covered (edge at screen x = 0.3); patterns: centre, 2×2, 4×4, rotated grid",
-        "0 of 1 (x = 0.5), 2 of 4 (x = 0.25), 4 of 16 (x = 0.125), 1 of 4 (x = 0.125 of 0.125, 0.375, 0.625, 0.875)",
+        t!("lesson8-checks-an-edge-pixel-is-covered-by-k-of-its-n-samples-1"),
+        t!("lesson8-checks-an-edge-pixel-is-covered-by-k-of-its-n-samples-2"),
         format!("{got:?}"),
-        "sample s of pixel (i, j) is at (i + s_x, j + s_y) (8.1): the scene moves by (0.5 − s) pixels so that the pixel \
-         centre lands on the sample; a shift of s − 0.5 covers the mirrored samples",
+        t!("lesson8-checks-an-edge-pixel-is-covered-by-k-of-its-n-samples-3"),
     )
 }
 
@@ -103,10 +103,14 @@ fn a_sample_sees_what_lies_at_its_own_position() -> Outcome {
         (0..8).flat_map(|y| (0..8).map(move |x| (x, y))).filter(|&(x, y)| centre.covered(x, y) > 0).count();
     Outcome::check(
         hits == vec![(3, 2)] && centre_hits == 0,
-        "8×8 image, a triangle (3.05, 2.6), (3.35, 2.6), (3.2, 2.85) in screen pixels",
-        "the sample at (0.2, 0.7) covers pixel (3, 2) only; the centre sample covers nothing",
-        format!("sample (0.2, 0.7) covers {hits:?}; the centre {centre_hits} pixels"),
-        "the shift must be (0.5 − s_x, 0.5 − s_y) pixels, in NDC 2·(0.5 − s)/W and 2·(0.5 − s)/H, times w in clip space",
+        t!("lesson8-checks-a-sample-sees-what-lies-at-its-own-position-1"),
+        t!("lesson8-checks-a-sample-sees-what-lies-at-its-own-position-2"),
+        t!(
+            "lesson8-checks-a-sample-sees-what-lies-at-its-own-position-3",
+            hits = format!("{:?}", hits),
+            centre_hits = centre_hits
+        ),
+        t!("lesson8-checks-a-sample-sees-what-lies-at-its-own-position-4"),
     )
 }
 
@@ -118,10 +122,16 @@ fn the_pixel_is_the_mean_of_its_samples() -> Outcome {
     let want = Vec3::new(0.25, 0.0, 0.75);
     Outcome::check(
         (c - want).abs().max_element() <= 1e-6 && samples.covered(0, 0) == 16,
-        "1×1 image: red left of x = 0.3, blue right of it; 4×4 samples",
-        "all 16 samples covered; (4·red + 12·blue)/16 = (0.250, 0.000, 0.750)",
-        format!("{} covered; ({:.3}, {:.3}, {:.3})", samples.covered(0, 0), c.x, c.y, c.z),
-        "(8.2) the pixel is the mean of its samples: sum the N sample colours and divide by N",
+        t!("lesson8-checks-the-pixel-is-the-mean-of-its-samples-1"),
+        t!("lesson8-checks-the-pixel-is-the-mean-of-its-samples-2"),
+        t!(
+            "lesson8-checks-the-pixel-is-the-mean-of-its-samples-3",
+            v1 = samples.covered(0, 0),
+            x = format!("{:.3}", c.x),
+            y = format!("{:.3}", c.y),
+            z = format!("{:.3}", c.z)
+        ),
+        t!("lesson8-checks-the-pixel-is-the-mean-of-its-samples-4"),
     )
 }
 
@@ -140,11 +150,21 @@ fn supersampled_coverage_approaches_the_triangle_area() -> Outcome {
     let err = (sixteen - area as f64).abs() / area as f64;
     Outcome::check(
         err <= 0.005,
-        format!("a triangle (3.3, 4.1), (29.7, 9.9), (11.2, 27.6) on a 32×32 image, area {area:.2} px²"),
-        format!("Σ coverage with 4×4 samples = {area:.2} ± 0.5%"),
-        format!("1 sample: {one:.0} pixels; 4×4: {sixteen:.2} ({:.2}% off)", 100.0 * err),
-        "the summed mean coverage (8.2) is a Riemann sum of the triangle's area; a large error means samples \
-         outside the pixel or counted twice",
+        t!(
+            "lesson8-checks-supersampled-coverage-approaches-the-triangle-area-1",
+            area = format!("{:.2}", area)
+        ),
+        t!(
+            "lesson8-checks-supersampled-coverage-approaches-the-triangle-area-2",
+            area = format!("{:.2}", area)
+        ),
+        t!(
+            "lesson8-checks-supersampled-coverage-approaches-the-triangle-area-3",
+            one = format!("{:.0}", one),
+            sixteen = format!("{:.2}", sixteen),
+            v3 = format!("{:.2}", 100.0 * err)
+        ),
+        t!("lesson8-checks-supersampled-coverage-approaches-the-triangle-area-4"),
     )
 }
 
@@ -159,10 +179,10 @@ fn msaa_shades_once_per_pixel_and_triangle() -> Outcome {
     let msaa = s.resolve(Resolve::Msaa, Vec3::ZERO, |_| c).total_shades();
     Outcome::check(
         ssaa == 4096 && msaa == 272,
-        "a quad of two triangles filling a 16×16 image, split along the diagonal y = x; 4×4 samples",
-        "SSAA 256·16 = 4096 shader runs; MSAA 256 + 16 = 272 (one per pixel, two on the 16 diagonal pixels)",
-        format!("SSAA {ssaa}, MSAA {msaa}"),
-        "(8.3) MSAA runs the shader once per pixel for each triangle that won one of its samples, and copies the colour",
+        t!("lesson8-checks-msaa-shades-once-per-pixel-and-triangle-1"),
+        t!("lesson8-checks-msaa-shades-once-per-pixel-and-triangle-2"),
+        t!("lesson8-checks-msaa-shades-once-per-pixel-and-triangle-3", ssaa = ssaa, msaa = msaa),
+        t!("lesson8-checks-msaa-shades-once-per-pixel-and-triangle-4"),
     )
 }
 
@@ -177,11 +197,14 @@ fn msaa_equals_ssaa_for_flat_colours_but_not_for_stripes() -> Outcome {
     let (flat, striped) = (diff(scene::flat), diff(scene::striped));
     Outcome::check(
         flat <= 1e-6 && striped > 0.1,
-        "Assignment 2's triangles at 140×140, Direct3D's 4 rotated-grid samples",
-        "max |SSAA − MSAA| ≤ 1e-6 with flat colours, > 0.1 with diagonal stripes about 2 pixels wide",
-        format!("flat {flat:.2e}, stripes {striped:.3}"),
-        "with one colour per triangle, shading once per pixel loses nothing (8.3); stripes finer than a pixel need \
-         a shade per sample",
+        t!("lesson8-checks-msaa-equals-ssaa-for-flat-colours-but-not-for-stripes-1"),
+        t!("lesson8-checks-msaa-equals-ssaa-for-flat-colours-but-not-for-stripes-2"),
+        t!(
+            "lesson8-checks-msaa-equals-ssaa-for-flat-colours-but-not-for-stripes-3",
+            flat = format!("{:.2e}", flat),
+            striped = format!("{:.3}", striped)
+        ),
+        t!("lesson8-checks-msaa-equals-ssaa-for-flat-colours-but-not-for-stripes-4"),
     )
 }
 
@@ -204,10 +227,19 @@ fn a_depth_per_sample_leaves_no_black_edge() -> Outcome {
     let rgb = |c: Vec3| format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z);
     Outcome::check(
         ok,
-        format!("Assignment 2 at 140×140, 2×2 samples; pixel ({x}, {y}), where green covers {k} of 4 samples and blue the rest"),
-        format!("per sample {} = ({k}·G + {}·B)/4; per pixel {} = {k}·G/4", rgb(want_right), 4 - k, rgb(want_wrong)),
-        format!("per sample {}, per pixel {}", rgb(got_right), rgb(got_wrong)),
-        "(8.4) keep a depth and a colour for each sample; the blue samples green does not cover must pass their own \
-         depth test",
+        t!("lesson8-checks-a-depth-per-sample-leaves-no-black-edge-1", x = x, y = y, k = k),
+        t!(
+            "lesson8-checks-a-depth-per-sample-leaves-no-black-edge-2",
+            v1 = rgb(want_right),
+            k = k,
+            v3 = 4 - k,
+            v4 = rgb(want_wrong)
+        ),
+        t!(
+            "lesson8-checks-a-depth-per-sample-leaves-no-black-edge-3",
+            v1 = rgb(got_right),
+            v2 = rgb(got_wrong)
+        ),
+        t!("lesson8-checks-a-depth-per-sample-leaves-no-black-edge-4"),
     )
 }

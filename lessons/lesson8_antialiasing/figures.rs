@@ -2,6 +2,7 @@
 //! SSAA against MSAA, and the black edge of a per-pixel depth buffer. Every image is drawn by
 //! `tutor::antialias` on the shared rasterizer.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::naive;
@@ -65,32 +66,47 @@ pub fn jaggies(size: (u32, u32)) -> Figure {
         None,
     );
     whole.text_size = 13.0;
-    whole.legend(&["red square: the close-ups"]);
+    whole.legend(&[&t!("lesson8-figures-jaggies-1")]);
     let picture = panels(
         &[
-            Panel::new(whole.into_image(), format!("1 sample, {}×{}", size.0, size.1)),
-            Panel::new(zoomed(&images[0], rect), format!("1 sample: {} colours, jaggies", counts[0])),
-            Panel::new(zoomed(&images[1], rect), format!("2×2 SSAA: {} colours", counts[1])),
-            Panel::new(zoomed(&images[2], rect), format!("4×4 SSAA: {} colours", counts[2])),
+            Panel::new(whole.into_image(), t!("lesson8-figures-jaggies-2", v1 = size.0, v2 = size.1)),
+            Panel::new(zoomed(&images[0], rect), t!("lesson8-figures-jaggies-3", v1 = counts[0])),
+            Panel::new(zoomed(&images[1], rect), t!("lesson8-figures-jaggies-4", v1 = counts[1])),
+            Panel::new(zoomed(&images[2], rect), t!("lesson8-figures-jaggies-5", v1 = counts[2])),
         ],
         2,
     );
     Figure {
         file: "lesson8_jaggies.png".into(),
-        title: "Jaggies, and supersampling that smooths them".into(),
-        caption: format!(
-            "The course's Assignment 2: a green triangle in front of a blue one, {}×{} pixels. With one sample \
-             at each pixel centre a pixel is all green, all blue or black, so an edge becomes a staircase \
-             (jaggies). Supersampling takes N samples per pixel (8.1), each with its own depth test (8.4), and \
-             the pixel shows their mean (8.2): a pixel the edge crosses gets a mix, k/N of one colour. The \
-             close-ups are columns {}–{} and rows {}–{} (y up), ×{ZOOM} with the pixel grid; they show {}, {} and \
-             {} distinct colours with 1, 4 and 16 samples.",
-            size.0, size.1, rect.x0, rect.x1, rect.y0, rect.y1, counts[0], counts[1], counts[2]
+        title: t!("lesson8-figures-jaggies-6"),
+        caption: t!(
+            "lesson8-figures-jaggies-7",
+            v1 = size.0,
+            v2 = size.1,
+            x0 = rect.x0,
+            x1 = rect.x1,
+            y0 = rect.y0,
+            y1 = rect.y1,
+            ZOOM = ZOOM,
+            v8 = counts[0],
+            v9 = counts[1],
+            v10 = counts[2]
         ),
         tags: vec!["8.2", "8.1", "8.4"],
         numbers: vec![
-            Number::new("distinct colours in the close-up, 1 / 4 / 16 samples", format!("{} / {} / {}", counts[0], counts[1], counts[2])),
-            Number::new("shader runs, 1 / 4 / 16 samples (SSAA)", format!("{} / {} / {}", images[0].total_shades(), images[1].total_shades(), images[2].total_shades())),
+            Number::new(
+                t!("lesson8-figures-jaggies-8"),
+                format!("{} / {} / {}", counts[0], counts[1], counts[2]),
+            ),
+            Number::new(
+                t!("lesson8-figures-jaggies-9"),
+                format!(
+                    "{} / {} / {}",
+                    images[0].total_shades(),
+                    images[1].total_shades(),
+                    images[2].total_shades()
+                ),
+            ),
         ],
         picture: Picture::Png(picture),
     }
@@ -145,10 +161,10 @@ pub fn patterns(size: (u32, u32)) -> Figure {
                 (k > 0 && k < p.len()) || (green > 0 && green < k)
             })
             .count();
-        numbers.push(Number::new(format!("{}: close-up pixels of mixed samples", p.name), edge_pixels));
+        numbers.push(Number::new(t!("lesson8-figures-patterns-1", name = p.name), edge_pixels));
         cells.push(Panel::new(
             pattern_panel(&buffers, rect, zoom),
-            format!("{}: {edge_pixels} mixed pixels", p.name),
+            t!("lesson8-figures-patterns-2", name = p.name, edge_pixels = edge_pixels),
         ));
     }
     let mut picture = panels(&cells, 2);
@@ -157,18 +173,8 @@ pub fn patterns(size: (u32, u32)) -> Figure {
         let (w, h) = (picture.width(), picture.height());
         let mut o = Overlay::blank(w, 60, crate::figure::BACKGROUND, 1.0);
         o.text_size = 14.0;
-        o.text_box(
-            10.0,
-            8.0,
-            "dot: a sample, filled by the triangle that won its depth test:",
-            [255, 255, 255, 255],
-        );
-        o.text_box(
-            10.0,
-            32.0,
-            "green = the front triangle, blue = the back one; white ring: no triangle",
-            [255, 255, 255, 255],
-        );
+        o.text_box(10.0, 8.0, &t!("lesson8-figures-patterns-3"), [255, 255, 255, 255]);
+        o.text_box(10.0, 32.0, &t!("lesson8-figures-patterns-4"), [255, 255, 255, 255]);
         let legend = o.into_image();
         let mut out = image::RgbaImage::from_pixel(w, h + legend.height(), image::Rgba([24, 24, 28, 255]));
         image::imageops::overlay(&mut out, &picture, 0, 0);
@@ -177,16 +183,14 @@ pub fn patterns(size: (u32, u32)) -> Figure {
     }
     Figure {
         file: "lesson8_patterns.png".into(),
-        title: "Sample patterns on the pixel grid".into(),
-        caption: format!(
-            "Pixels {}–{} × {}–{} of figure 1 (y up), ×{zoom}, around the green triangle's right corner over the blue one; each \
-             pixel is the mean of its samples (8.2), and a mixed pixel is one whose samples saw different things. \
-             One sample at the centre decides a whole pixel. The 2×2 grid (the course's Assignment 2) sits at \
-             ((a + ½)/2, (b + ½)/2) (8.1); a near-horizontal edge crosses its samples two at a time, so it has \
-             only 3 levels. Direct3D's rotated grid gives each of its 4 samples a row and a column of its own: 5 \
-             levels for any edge near horizontal or vertical, at the same cost. The 4×4 grid has 17 levels and \
-             costs 16 depth tests a pixel.",
-            rect.x0, rect.x1, rect.y0, rect.y1
+        title: t!("lesson8-figures-patterns-5"),
+        caption: t!(
+            "lesson8-figures-patterns-6",
+            x0 = rect.x0,
+            x1 = rect.x1,
+            y0 = rect.y0,
+            y1 = rect.y1,
+            zoom = zoom
         ),
         tags: vec!["8.1", "8.2"],
         numbers,
@@ -228,15 +232,15 @@ pub fn msaa(size: (u32, u32)) -> Figure {
     };
     let picture = panels(
         &[
-            Panel::new(zoomed(&ssaa, rect), "SSAA 4×: shaded at each sample"),
-            Panel::new(zoomed(&msaa, rect), "MSAA 4×: shaded once per pixel and triangle"),
+            Panel::new(zoomed(&ssaa, rect), t!("lesson8-figures-msaa-1")),
+            Panel::new(zoomed(&msaa, rect), t!("lesson8-figures-msaa-2")),
             Panel::new(
-                with_colorbar(&big(&shades), (0.0, n), "shader runs"),
-                "MSAA: shader runs per pixel (8.3)",
+                with_colorbar(&big(&shades), (0.0, n), &t!("lesson8-figures-msaa-3")),
+                t!("lesson8-figures-msaa-4"),
             ),
             Panel::new(
-                with_colorbar(&big(&diff), (0.0, max_diff.max(1.0 / 255.0)), "|SSAA − MSAA|"),
-                "difference, max over RGB",
+                with_colorbar(&big(&diff), (0.0, max_diff.max(1.0 / 255.0)), &t!("lesson8-figures-msaa-5")),
+                t!("lesson8-figures-msaa-6"),
             ),
         ],
         2,
@@ -244,26 +248,21 @@ pub fn msaa(size: (u32, u32)) -> Figure {
     let (s_total, m_total) = (ssaa.total_shades(), msaa.total_shades());
     Figure {
         file: "lesson8_msaa.png".into(),
-        title: "SSAA against MSAA: coverage per sample, one shade per pixel".into(),
-        caption: format!(
-            "Both with Direct3D's 4 rotated-grid samples and a depth test at each (8.4); the shader draws diagonal \
-             stripes about 2 pixels wide inside each triangle. SSAA runs the shader at every covered sample: {s_total} \
-             runs for the whole image. MSAA tests coverage and depth per sample but runs the shader once per pixel \
-             and triangle, at the first sample the triangle covers, and gives that colour to all the samples it \
-             won (8.3): {m_total} runs, {:.1}× fewer. The triangles' edges come out the same (the heat map: 1 \
-             run inside a triangle, 2 where an edge splits a pixel); the stripes' edges inside stay jagged, since \
-             one shade per pixel is one sample of the shading. With the course's flat colours SSAA and MSAA differ by at most \
-             {} over the image; with the stripes by up to {}.",
-            s_total as f64 / m_total.max(1) as f64,
-            format_number(flat_diff),
-            format_number(max_diff)
+        title: t!("lesson8-figures-msaa-7"),
+        caption: t!(
+            "lesson8-figures-msaa-8",
+            s_total = s_total,
+            m_total = m_total,
+            v3 = format!("{:.1}", s_total as f64 / m_total.max(1) as f64),
+            v4 = format_number(flat_diff),
+            v5 = format_number(max_diff)
         ),
         tags: vec!["8.3", "8.2", "8.4"],
         numbers: vec![
-            Number::new("shader runs, SSAA 4×", s_total),
-            Number::new("shader runs, MSAA 4×", m_total),
-            Number::new("max |SSAA − MSAA|, flat colours", format!("{flat_diff:.2e}")),
-            Number::new("max |SSAA − MSAA|, stripes", format_number(max_diff)),
+            Number::new(t!("lesson8-figures-msaa-9"), s_total),
+            Number::new(t!("lesson8-figures-msaa-10"), m_total),
+            Number::new(t!("lesson8-figures-msaa-11"), format!("{flat_diff:.2e}")),
+            Number::new(t!("lesson8-figures-msaa-12"), format_number(max_diff)),
         ],
         picture: Picture::Png(picture),
     }
@@ -284,35 +283,34 @@ pub fn black_edges(size: (u32, u32)) -> Figure {
         let centre = Vec2::new(px.0 as f32 + 0.5, px.1 as f32 + 0.5);
         o.ring(centre, ZOOM as f32 * 0.9, Style::solid([255, 60, 60, 255], 2.0));
         o.text_size = 13.0;
-        o.legend(&[&format!("red ring: pixel {px:?}, green on {k} of 4 samples")]);
+        o.legend(&[&t!("lesson8-figures-black-edges-1", px = format!("{:?}", px), k = k)]);
         o.into_image()
     };
     let picture = panels(
         &[
-            Panel::new(marked(&naive), "one depth per pixel: black edge ✗"),
-            Panel::new(marked(&right), "a depth per sample (8.4) ✓"),
+            Panel::new(marked(&naive), t!("lesson8-figures-black-edges-2")),
+            Panel::new(marked(&right), t!("lesson8-figures-black-edges-3")),
         ],
         2,
     );
     Figure {
         file: "lesson8_black_edges.png".into(),
-        title: "The black edge of a per-pixel depth buffer".into(),
-        caption: format!(
-            "A common first attempt at Assignment 2 keeps one depth per pixel: each triangle, drawn alone with \
-             2×2 samples, paints k/4 of its colour into the pixels it partly covers and writes its depth there. \
-             Where the green triangle's edge crosses the blue one, the blue triangle behind then fails the \
-             pixel's depth test, so the part of the pixel green does not cover stays black: a dark seam along \
-             the edge (left). Keeping a colour and a depth per sample (8.4) and averaging at the end (8.2) mixes \
-             green with the blue behind it (right). At pixel {px:?}, green covers {k} of 4 samples and blue the \
-             rest: per pixel {}, per sample {} (mean RGB).",
-            format_number(bad),
-            format_number(good)
+        title: t!("lesson8-figures-black-edges-4"),
+        caption: t!(
+            "lesson8-figures-black-edges-5",
+            px = format!("{:?}", px),
+            k = k,
+            v3 = format_number(bad),
+            v4 = format_number(good)
         ),
         tags: vec!["8.4", "8.2"],
         numbers: vec![
-            Number::new("seam pixel", format!("{px:?}, green covers {k} of 4")),
-            Number::new("its mean RGB, one depth per pixel", format!("{bad:.3}")),
-            Number::new("its mean RGB, a depth per sample", format!("{good:.3}")),
+            Number::new(
+                t!("lesson8-figures-black-edges-6"),
+                t!("lesson8-figures-black-edges-7", px = format!("{:?}", px), k = k),
+            ),
+            Number::new(t!("lesson8-figures-black-edges-8"), format!("{bad:.3}")),
+            Number::new(t!("lesson8-figures-black-edges-9"), format!("{good:.3}")),
         ],
         picture: Picture::Png(picture),
     }

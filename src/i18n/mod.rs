@@ -262,6 +262,12 @@ pub fn pad(text: &str, width: usize) -> String {
     format!("{text}{}", " ".repeat(width.saturating_sub(columns_of(text))))
 }
 
+/// Whether `c` is a wide (CJK) character: two terminal columns, and a line may break before or
+/// after it.
+pub fn is_wide(c: char) -> bool {
+    columns(c) == 2
+}
+
 /// The terminal columns `text` takes (see [`pad`]).
 pub fn columns_of(text: &str) -> usize {
     text.chars().map(columns).sum()

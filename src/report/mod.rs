@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Result, TutorError};
 use crate::lesson::{Lesson, LessonRun, Picture};
+use crate::t;
 
 /// Writes `bytes` to `path` through a temporary file in the same folder.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -124,26 +125,25 @@ pub fn explanation_text(lesson: &dyn Lesson) -> String {
 /// [`explanation_text`] with the run's own list of what to look at (when not empty).
 pub fn explanation_text_with(lesson: &dyn Lesson, own_look_for: &[String]) -> String {
     let ex = lesson.explanation();
-    let mut s =
-        format!("Lesson {}: {}\n\n{}\n\nFormulas\n", lesson.number(), lesson.title(), wrap(&ex.summary, 92));
+    let mut s = format!(
+        "{}\n\n{}\n\n{}\n",
+        t!("page-lesson-title", number = lesson.number(), title = lesson.title()),
+        wrap(&ex.summary, 92),
+        t!("explain-formulas")
+    );
     for f in &ex.formulas {
         let _ = writeln!(s, "  ({}) {}\n        {}", f.tag, f.text, f.meaning);
     }
-    s.push_str("\nSteps\n");
+    let _ = writeln!(s, "\n{}", t!("explain-steps"));
     for (k, step) in ex.steps.iter().enumerate() {
         let _ = writeln!(s, "  {}. {}", k + 1, step);
     }
-    s.push_str("\nWhat to look at\n");
+    let _ = writeln!(s, "\n{}", t!("page-look"));
     for l in look_for(lesson, own_look_for) {
         let _ = writeln!(s, "  - {l}");
     }
     let exercise = lesson.exercise();
-    let _ = writeln!(
-        s,
-        "\nWrite it yourself: {} (`tutor check {} --mine` checks it)",
-        exercise.file,
-        lesson.id()
-    );
+    let _ = writeln!(s, "\n{}", t!("explain-yourself", file = exercise.file, id = lesson.id()));
     for t in exercise.tasks {
         let _ = writeln!(s, "  - {}: {}", t.function, crate::i18n::localized(t.what));
     }
@@ -154,21 +154,21 @@ pub fn explanation_text_with(lesson: &dyn Lesson, own_look_for: &[String]) -> St
 pub fn run_text(run: &LessonRun, written: &[PathBuf]) -> String {
     let mut s = String::new();
     if !run.numbers.is_empty() {
-        s.push_str("Key numbers\n");
-        let width = run.numbers.iter().map(|n| n.name.chars().count()).max().unwrap_or(0);
+        let _ = writeln!(s, "{}", t!("run-key-numbers"));
+        let width = run.numbers.iter().map(|n| crate::i18n::columns_of(&n.name)).max().unwrap_or(0);
         for n in &run.numbers {
-            let _ = writeln!(s, "  {:<width$}  {}", n.name, n.value);
+            let _ = writeln!(s, "  {}  {}", crate::i18n::pad(&n.name, width), n.value);
         }
     }
     for b in &run.blocks {
         let _ = writeln!(s, "\n{}\n{}", b.title, indent(&b.body));
     }
-    s.push_str("\nPictures\n");
+    let _ = writeln!(s, "\n{}", t!("run-pictures"));
     for (k, fig) in run.figures.iter().enumerate() {
         let tags: Vec<String> = fig.tags.iter().map(|t| format!("({t})")).collect();
         let _ = writeln!(s, "  {}. {} {}\n     {}", k + 1, fig.title, tags.join(" "), fig.file);
     }
-    s.push_str("\nWrote\n");
+    let _ = writeln!(s, "\n{}", t!("run-wrote"));
     for p in written {
         let _ = writeln!(s, "  {}", p.display());
     }
@@ -179,20 +179,8 @@ fn indent(body: &str) -> String {
     body.lines().map(|l| format!("  {l}")).collect::<Vec<_>>().join("\n")
 }
 
-/// Wraps a paragraph at `width` columns.
+/// Wraps a paragraph at `width` terminal columns: at spaces, and between Chinese characters
+/// (a Chinese character takes two columns).
 pub fn wrap(text: &str, width: usize) -> String {
-    let mut out = String::new();
-    let mut line = 0;
-    for word in text.split_whitespace() {
-        if line > 0 && line + 1 + word.chars().count() > width {
-            out.push('\n');
-            line = 0;
-        } else if line > 0 {
-            out.push(' ');
-            line += 1;
-        }
-        out.push_str(word);
-        line += word.chars().count();
-    }
-    out
+    crate::text::break_lines(text, width as f32, |t| crate::i18n::columns_of(t) as f32).join("\n")
 }
