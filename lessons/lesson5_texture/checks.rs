@@ -2,6 +2,7 @@
 //! shared lookup (`tutor::texture`) or the lesson's render, and compares with the numbers that
 //! (5.1)–(5.4) give.
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::scene::{self, Look, Lookup};
@@ -15,47 +16,47 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "a_known_texel_has_its_colour",
-            about: "the centre of texel (2, 1) of a 4×3 texture reads that texel, nearest and bilinear",
+            about: "lesson5-checks-a_known_texel_has_its_colour-about",
             check: a_known_texel_has_its_colour,
         },
         Checkpoint {
             name: "v_is_flipped_row_is_one_minus_v_times_h",
-            about: "(5.2) the row is ⌊(1 − v)·H⌋: v = 0.9 is near the top row, v = 0.1 near the bottom",
+            about: "lesson5-checks-v_is_flipped_row_is_one_minus_v_times_h-about",
             check: v_is_flipped_row_is_one_minus_v_times_h,
         },
         Checkpoint {
             name: "uv_is_clamped_at_the_edges",
-            about: "(5.1) u, v ∈ {−0.05, 0, 1, 1.0007} read the edge texels, never index −1 or W",
+            about: "lesson5-checks-uv_is_clamped_at_the_edges-about",
             check: uv_is_clamped_at_the_edges,
         },
         Checkpoint {
             name: "bilinear_weights_at_texel_centres_and_corners",
-            about: "(5.3) s = t = 0 at a texel centre (the texel itself), ½ at a texel corner (the mean of four)",
+            about: "lesson5-checks-bilinear_weights_at_texel_centres_and_corners-about",
             check: bilinear_weights_at_texel_centres_and_corners,
         },
         Checkpoint {
             name: "bilinear_is_the_weighted_mean_of_four_texels",
-            about: "(5.3) at s = 0.25, t = 0.75 the colour is (1−s)(1−t)·c00 + s(1−t)·c10 + (1−s)t·c01 + st·c11",
+            about: "lesson5-checks-bilinear_is_the_weighted_mean_of_four_texels-about",
             check: bilinear_is_the_weighted_mean_of_four_texels,
         },
         Checkpoint {
             name: "nearest_and_bilinear_agree_at_texel_centres",
-            about: "(5.1), (5.3) at all 35 texel centres of a 5×7 texture both filters return the texel",
+            about: "lesson5-checks-nearest_and_bilinear_agree_at_texel_centres-about",
             check: nearest_and_bilinear_agree_at_texel_centres,
         },
         Checkpoint {
             name: "the_blue_texel_of_uv_0_0_lands_bottom_left_in_the_image",
-            about: "(5.2) through the whole pipeline: the bottom-left texel shows at the written image's bottom-left",
+            about: "lesson5-checks-the_blue_texel_of_uv_0_0_lands_bottom_left_in_the_image-about",
             check: the_blue_texel_of_uv_0_0_lands_bottom_left_in_the_image,
         },
         Checkpoint {
             name: "the_render_reads_the_texture_at_perspective_correct_uv",
-            about: "each pixel of a tilted quad shows the texture at the uv where its view ray meets the quad",
+            about: "lesson5-checks-the_render_reads_the_texture_at_perspective_correct_uv-about",
             check: the_render_reads_the_texture_at_perspective_correct_uv,
         },
         Checkpoint {
             name: "kd_from_the_texture_changes_only_the_diffuse_term",
-            about: "(5.4) changing the texel changes the colour by Δkd·Σ (I/r²)·max(0, n·l), nothing else",
+            about: "lesson5-checks-kd_from_the_texture_changes_only_the_diffuse_term-about",
             check: kd_from_the_texture_changes_only_the_diffuse_term,
         },
     ]
@@ -83,11 +84,10 @@ fn a_known_texel_has_its_colour() -> Outcome {
     let err = max_diff(near, red.extend(1.0)).max(max_diff(bi, red.extend(1.0)));
     Outcome::check(
         err <= 1e-5,
-        "4×3 texture, grey except texel (column 2, row 1 from the top) = red; uv = (0.625, 0.5), its centre",
-        "nearest = bilinear = (1.000, 0.000, 0.000)",
-        format!("nearest = {}, bilinear = {}", rgb(near), rgb(bi)),
-        "texels are stored row by row from the top, texel (i, j) at index j·W + i; a swapped W and H, a \
-         column-major index or a missing v flip reads another texel",
+        t!("lesson5-checks-a-known-texel-has-its-colour-1"),
+        t!("lesson5-checks-a-known-texel-has-its-colour-2"),
+        t!("lesson5-checks-a-known-texel-has-its-colour-3", v1 = rgb(near), v2 = rgb(bi)),
+        t!("lesson5-checks-a-known-texel-has-its-colour-4"),
     )
 }
 
@@ -102,10 +102,14 @@ fn v_is_flipped_row_is_one_minus_v_times_h() -> Outcome {
         .all(|(&v, j)| max_diff(texture.nearest(Vec2::new(0.3, v)), texture.texel(1, j)) <= 1e-6);
     Outcome::check(
         rows == expected && colours_ok,
-        "4×5 texture (H = 5), u = 0.3, v = 0.9, 0.7, 0.5, 0.1",
-        format!("rows ⌊(1 − v)·5⌋ = {expected:?}, colours of texels (1, row)"),
-        format!("rows {rows:?}{}", if colours_ok { "" } else { ", colours differ" }),
-        "v not flipped: row = v·H instead of (1 − v)·H. v runs up the texture, image rows run down (5.2)",
+        t!("lesson5-checks-v-is-flipped-row-is-one-minus-v-times-h-1"),
+        t!("lesson5-checks-v-is-flipped-row-is-one-minus-v-times-h-2", expected = format!("{:?}", expected)),
+        t!(
+            "lesson5-checks-v-is-flipped-row-is-one-minus-v-times-h-3",
+            rows = format!("{:?}", rows),
+            v2 = if colours_ok { "" } else { ", colours differ" }
+        ),
+        t!("lesson5-checks-v-is-flipped-row-is-one-minus-v-times-h-4"),
     )
 }
 
@@ -122,7 +126,13 @@ fn uv_is_clamped_at_the_edges() -> Outcome {
             let want = (columns[a], rows[b]);
             let colour = texture.nearest(uv);
             if got != want || max_diff(colour, texture.texel(want.0, want.1)) > 1e-6 || !colour.is_finite() {
-                wrong.push(format!("uv ({u}, {v}) → {got:?}, want {want:?}"));
+                wrong.push(t!(
+                    "lesson5-checks-uv-is-clamped-at-the-edges-1",
+                    u = u,
+                    v = v,
+                    got = format!("{:?}", got),
+                    want = format!("{:?}", want)
+                ));
             }
         }
         // Along the diagonal the four corners: bilinear clamps to the edge texel as well.
@@ -130,16 +140,20 @@ fn uv_is_clamped_at_the_edges() -> Outcome {
         let bi = texture.bilinear(uv);
         let corner = texture.texel(columns[a], rows[a]);
         if max_diff(bi, corner) > 1e-5 {
-            wrong.push(format!("bilinear at uv ({u}, {u}) = {}, want corner {}", rgb(bi), rgb(corner)));
+            wrong.push(t!(
+                "lesson5-checks-uv-is-clamped-at-the-edges-2",
+                u = u,
+                v3 = rgb(bi),
+                v4 = rgb(corner)
+            ));
         }
     }
     Outcome::check(
         wrong.is_empty(),
-        "4×3 texture, u and v each in {−0.05, 0, 1, 1.0007}: 16 nearest lookups and 4 bilinear ones",
-        "columns 0, 0, 3, 3 and rows 2, 2, 0, 0, with those texels' colours",
-        if wrong.is_empty() { "all 20 as expected".to_string() } else { wrong.join("; ") },
-        "uv not clamped: index −1 or W. Clamp u and v to [0, 1] first, then the index to W − 1 and H − 1, \
-         because u = 1 gives ⌊1·W⌋ = W, one past the last column (5.1)",
+        t!("lesson5-checks-uv-is-clamped-at-the-edges-3"),
+        t!("lesson5-checks-uv-is-clamped-at-the-edges-4"),
+        if wrong.is_empty() { t!("lesson5-checks-uv-is-clamped-at-the-edges-5") } else { wrong.join("; ") },
+        t!("lesson5-checks-uv-is-clamped-at-the-edges-6"),
     )
 }
 
@@ -163,15 +177,26 @@ fn bilinear_weights_at_texel_centres_and_corners() -> Outcome {
         && (ct - 0.5).abs() <= 1e-5;
     Outcome::check(
         centre_ok && corner_ok,
-        "4×4 texture; the centre of texel (1, 2), uv (0.375, 0.375); the corner of texels (1..2, 1..2), uv (0.5, 0.5)",
-        format!("centre: s = t = 0, colour {}; corner: block (1, 1), s = t = 0.5, colour {} (the mean)", rgb(want_centre), rgb(mean)),
-        format!(
-            "centre: block ({i}, {j}), s = {s:.3}, t = {t:.3}, colour {}; corner: block ({ci}, {cj}), s = {cs:.3}, t = {ct:.3}, colour {}",
-            rgb(at_centre),
-            rgb(at_corner)
+        t!("lesson5-checks-bilinear-weights-at-texel-centres-and-corners-1"),
+        t!(
+            "lesson5-checks-bilinear-weights-at-texel-centres-and-corners-2",
+            v1 = rgb(want_centre),
+            v2 = rgb(mean)
         ),
-        "bilinear without the −0.5: texel centres are at +0.5, so x = u·W − 0.5 and y = (1 − v)·H − 0.5 before \
-         taking ⌊x⌋, ⌊y⌋ and the weights (5.3)",
+        t!(
+            "lesson5-checks-bilinear-weights-at-texel-centres-and-corners-3",
+            i = i,
+            j = j,
+            s = format!("{:.3}", s),
+            t = format!("{:.3}", t),
+            v5 = rgb(at_centre),
+            ci = ci,
+            cj = cj,
+            cs = format!("{:.3}", cs),
+            ct = format!("{:.3}", ct),
+            v10 = rgb(at_corner)
+        ),
+        t!("lesson5-checks-bilinear-weights-at-texel-centres-and-corners-4"),
     )
 }
 
@@ -187,11 +212,10 @@ fn bilinear_is_the_weighted_mean_of_four_texels() -> Outcome {
     let got = texture.bilinear(uv);
     Outcome::check(
         max_diff(got, want) <= 1e-5,
-        "4×4 texture, uv (0.4375, 0.4375): x = 1.25, y = 1.75",
+        t!("lesson5-checks-bilinear-is-the-weighted-mean-of-four-texels-1"),
         format!("0.5625·c(1,1) + 0.1875·c(2,1) + … = {}", rgb(want)),
         rgb(got),
-        "the weights are swapped or t is measured upward: s grows toward column i + 1 (right), t toward row \
-         j + 1 (down the image), c = (1−s)(1−t)·c(i,j) + s(1−t)·c(i+1,j) + (1−s)t·c(i,j+1) + st·c(i+1,j+1) (5.3)",
+        t!("lesson5-checks-bilinear-is-the-weighted-mean-of-four-texels-2"),
     )
 }
 
@@ -213,14 +237,17 @@ fn nearest_and_bilinear_agree_at_texel_centres() -> Outcome {
         }
     }
     let mut o = Outcome::close(
-        "5×7 texture, uv at each of the 35 texel centres ((i + 0.5)/W, 1 − (j + 0.5)/H)",
+        t!("lesson5-checks-nearest-and-bilinear-agree-at-texel-centres-1"),
         worst.0 as f64,
         0.0,
         1e-5,
-        "bilinear without the −0.5 (texel centres are at +0.5), or nearest rounding instead of flooring: both \
-         filters must return the texel itself at its centre",
+        t!("lesson5-checks-nearest-and-bilinear-agree-at-texel-centres-2"),
     );
-    o.actual = format!("largest difference {:.2e}, at texel {:?}", worst.0, worst.1);
+    o.actual = t!(
+        "lesson5-checks-nearest-and-bilinear-agree-at-texel-centres-3",
+        v1 = format!("{:.2e}", worst.0),
+        v2 = format!("{:?}", worst.1)
+    );
     o
 }
 
@@ -238,11 +265,14 @@ fn the_blue_texel_of_uv_0_0_lands_bottom_left_in_the_image() -> Outcome {
     let (bottom, top) = (is_blue(3, 60), is_blue(3, 3));
     Outcome::check(
         bottom && !top,
-        "8×8 texture, blue only in texel (0, 7), the image's bottom-left; a quad with uv (0, 0) at its bottom-left, 64×64 px",
-        "the written image is blue at column 3, row 60 (bottom-left), grey at row 3 (top-left)",
-        format!("bottom-left {}, top-left {}", if bottom { "blue" } else { "not blue" }, if top { "blue" } else { "not blue" }),
-        "v not flipped (row = v·H instead of (1 − v)·H), or the framebuffer (y up) written to the image without \
-         its row flip: the texel of uv (0, 0) is stored in the image's bottom row (5.2)",
+        t!("lesson5-checks-the-blue-texel-of-uv-0-0-lands-bottom-left-in-the-image-1"),
+        t!("lesson5-checks-the-blue-texel-of-uv-0-0-lands-bottom-left-in-the-image-2"),
+        t!(
+            "lesson5-checks-the-blue-texel-of-uv-0-0-lands-bottom-left-in-the-image-3",
+            v1 = if bottom { "blue" } else { "not blue" },
+            v2 = if top { "blue" } else { "not blue" }
+        ),
+        t!("lesson5-checks-the-blue-texel-of-uv-0-0-lands-bottom-left-in-the-image-4"),
     )
 }
 
@@ -285,12 +315,15 @@ fn the_render_reads_the_texture_at_perspective_correct_uv() -> Outcome {
     let passed = pixels > 600 && worst <= 2e-3;
     Outcome::check(
         passed,
-        "a quad tilted 62° away, 64×64 px, 16×16 texture with red = u, green = v; each covered pixel against \
-         the texture at the uv where the pixel's view ray meets the quad",
-        "over 600 covered pixels, every colour within 0.002",
-        format!("{pixels} pixels, largest difference {worst:.4} at pixel {at:?}"),
-        "uv interpolated with screen-space weights (naive): under perspective divide by w first, i.e. use the \
-         perspective-correct weights of lesson 3 (3.2); or the lookup flips v or offsets texels wrongly",
+        t!("lesson5-checks-the-render-reads-the-texture-at-perspective-correct-uv-1"),
+        t!("lesson5-checks-the-render-reads-the-texture-at-perspective-correct-uv-2"),
+        t!(
+            "lesson5-checks-the-render-reads-the-texture-at-perspective-correct-uv-3",
+            pixels = pixels,
+            worst = format!("{:.4}", worst),
+            at = format!("{:?}", at)
+        ),
+        t!("lesson5-checks-the-render-reads-the-texture-at-perspective-correct-uv-4"),
     )
 }
 
@@ -312,10 +345,20 @@ fn kd_from_the_texture_changes_only_the_diffuse_term() -> Outcome {
     let passed = (delta - want).abs().max_element() <= 1e-5 && rest.min_element() > 0.0;
     Outcome::check(
         passed,
-        "the lesson's shading at one point, kd = texel red (1, 0, 0) against kd = texel black (0, 0, 0)",
-        format!("difference ({irradiance:.4}, 0, 0), and the black texel still lit by ambient and specular"),
-        format!("difference ({:.4}, {:.4}, {:.4}), black texel gives ({:.4}, {:.4}, {:.4})", delta.x, delta.y, delta.z, rest.x, rest.y, rest.z),
-        "the texture must replace kd only (5.4): multiplying the whole Blinn-Phong sum by the texel, or using it \
-         as ka or ks, darkens the highlight and the ambient term as well",
+        t!("lesson5-checks-kd-from-the-texture-changes-only-the-diffuse-term-1"),
+        t!(
+            "lesson5-checks-kd-from-the-texture-changes-only-the-diffuse-term-2",
+            irradiance = format!("{:.4}", irradiance)
+        ),
+        t!(
+            "lesson5-checks-kd-from-the-texture-changes-only-the-diffuse-term-3",
+            x = format!("{:.4}", delta.x),
+            y = format!("{:.4}", delta.y),
+            z = format!("{:.4}", delta.z),
+            x2 = format!("{:.4}", rest.x),
+            y2 = format!("{:.4}", rest.y),
+            z2 = format!("{:.4}", rest.z)
+        ),
+        t!("lesson5-checks-kd-from-the-texture-changes-only-the-diffuse-term-4"),
     )
 }

@@ -1,6 +1,7 @@
 //! The checkpoints of lesson 5 on minification (5.5)–(5.8), `tutor::mipmap`, and on the
 //! course's unclamped `getColor`; the other checkpoints are in `checks.rs`.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::minify;
@@ -14,32 +15,32 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "the_course_get_color_reads_the_next_row_or_outside_the_image",
-            about: "GAMES101's getColor does not clamp: on a 4×3 texture u = 1 reads the next row, v < 0 past the buffer",
+            about: "lesson5-checks-mipmap-the_course_get_color_reads_the_next_row_or_outside_the_image-about",
             check: the_course_get_color_reads_the_next_row_or_outside_the_image,
         },
         Checkpoint {
             name: "each_mip_level_is_the_mean_of_two_by_two_texels",
-            about: "(5.5) level 1 of a 4×4 texture averages 2×2 texels, level 2 all 16; 1024² has 11 levels, 5×3 has 3",
+            about: "lesson5-checks-mipmap-each_mip_level_is_the_mean_of_two_by_two_texels-about",
             check: each_mip_level_is_the_mean_of_two_by_two_texels,
         },
         Checkpoint {
             name: "a_quad_shrunk_four_times_reads_level_two",
-            about: "(5.6), (5.7) a 256² texture on a quad that fills 64×64 pixels: 4 texels a pixel, D = 2 everywhere",
+            about: "lesson5-checks-mipmap-a_quad_shrunk_four_times_reads_level_two-about",
             check: a_quad_shrunk_four_times_reads_level_two,
         },
         Checkpoint {
             name: "trilinear_blends_the_two_levels_around_d",
-            about: "(5.8) at D = 1.25 the colour is 0.75·level 1 + 0.25·level 2: 0.75·0.1 + 0.25·0.5 = 0.2",
+            about: "lesson5-checks-mipmap-trilinear_blends_the_two_levels_around_d-about",
             check: trilinear_blends_the_two_levels_around_d,
         },
         Checkpoint {
             name: "the_level_on_the_ground_plane_matches_the_ray_cast_footprint",
-            about: "(5.6), (5.7) D of the rendered ground plane equals log2 of the footprint found by ray casting",
+            about: "lesson5-checks-mipmap-the_level_on_the_ground_plane_matches_the_ray_cast_footprint-about",
             check: the_level_on_the_ground_plane_matches_the_ray_cast_footprint,
         },
         Checkpoint {
             name: "trilinear_turns_the_far_checker_grey",
-            about: "(5.8) where a pixel spans two checks (D ≥ 3) trilinear reads 0.5; nearest still reads 0.15 or 0.85",
+            about: "lesson5-checks-mipmap-trilinear_turns_the_far_checker_grey-about",
             check: trilinear_turns_the_far_checker_grey,
         },
     ]
@@ -64,21 +65,33 @@ fn the_course_get_color_reads_the_next_row_or_outside_the_image() -> Outcome {
         let read = scene::course_get_color_index(uv, w, h);
         let ours = texture.texel_index(uv);
         if read.lands_on != course || ours != clamped {
-            wrong.push(format!("uv ({}, {}): course {:?}, clamped {ours:?}", uv.x, uv.y, read.lands_on));
+            wrong.push(t!(
+                "lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-1",
+                x = uv.x,
+                y = uv.y,
+                lands_on = format!("{:?}", read.lands_on),
+                ours = format!("{:?}", ours)
+            ));
         }
     }
     // The figure's lookup reads magenta past the buffer.
     let past = scene::sample(&texture, Vec2::new(0.5, -0.2), Lookup::CourseGetColor);
     if (past - crate::texture::OUT_OF_RANGE.truncate()).abs().max_element() > 1e-6 {
-        wrong.push(format!("past the buffer the figure shows {past}, not magenta"));
+        wrong.push(t!(
+            "lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-2",
+            past = past
+        ));
     }
     Outcome::check(
         wrong.is_empty(),
-        "4×3 texture; uv (1, 0.5), (−0.3, 0.5), (−0.05, 0.5), (0.5, −0.2) read as the course's getColor does",
-        "course: texels (0, 2), (3, 0), (0, 1), outside; clamped (5.1): (3, 1), (0, 1), (0, 1), (2, 2)",
-        if wrong.is_empty() { "all four as expected".to_string() } else { wrong.join("; ") },
-        "the course's read is at<>(row, col) with col = u·W, row = (1 − v)·H truncated toward 0 and the flat \
-         index row·W + col; tutor clamps uv first (5.1)",
+        t!("lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-3"),
+        t!("lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-4"),
+        if wrong.is_empty() {
+            t!("lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-5")
+        } else {
+            wrong.join("; ")
+        },
+        t!("lesson5-checks-mipmap-the-course-get-color-reads-the-next-row-or-outside-the-image-6"),
     )
 }
 
@@ -96,20 +109,19 @@ fn each_mip_level_is_the_mean_of_two_by_two_texels() -> Outcome {
         (t.x - 0.625).abs().max((t.y - 0.0625).abs()).max((all.x - 0.375).abs()).max((all.y - 0.1875).abs());
     Outcome::check(
         err <= 1e-6 && counts == [11, 3] && mip.levels.len() == 3,
-        "4×4 texture, texel (i, j) = (0.25·i, 0.125·j, 0.5); and the level counts of 1024×1024 and 5×3",
-        "level 1 texel (1, 0) = (0.625, 0.0625), level 2 = (0.375, 0.1875); 3, 11 and 3 levels",
-        format!(
-            "level 1 texel (1, 0) = ({:.4}, {:.4}), level 2 = ({:.4}, {:.4}); {}, {} and {} levels",
-            t.x,
-            t.y,
-            all.x,
-            all.y,
-            mip.levels.len(),
-            counts[0],
-            counts[1]
+        t!("lesson5-checks-mipmap-each-mip-level-is-the-mean-of-two-by-two-texels-1"),
+        t!("lesson5-checks-mipmap-each-mip-level-is-the-mean-of-two-by-two-texels-2"),
+        t!(
+            "lesson5-checks-mipmap-each-mip-level-is-the-mean-of-two-by-two-texels-3",
+            x = format!("{:.4}", t.x),
+            y = format!("{:.4}", t.y),
+            x2 = format!("{:.4}", all.x),
+            y2 = format!("{:.4}", all.y),
+            v5 = mip.levels.len(),
+            v6 = counts[0],
+            v7 = counts[1]
         ),
-        "(5.5) a texel of level k + 1 is the mean of texels (2i, 2j), (2i + 1, 2j), (2i, 2j + 1), (2i + 1, 2j + 1) \
-         of level k; the levels halve each side (rounded down) down to 1×1",
+        t!("lesson5-checks-mipmap-each-mip-level-is-the-mean-of-two-by-two-texels-4"),
     )
 }
 
@@ -125,10 +137,16 @@ fn a_quad_shrunk_four_times_reads_level_two() -> Outcome {
     let grey = pass.values().map(|s| (s.colour.x - 0.5).abs()).fold(0.0, f32::max);
     Outcome::check(
         pass.len() == 64 * 64 && (lo - 2.0).abs() <= 0.01 && (hi - 2.0).abs() <= 0.01 && grey <= 1e-3,
-        "a 256×256 one-texel checker on a quad facing the camera that fills a 64×64 image",
-        "D = log2(256/64) = 2 ± 0.01 at all 4096 pixels; colour 0.5 ± 0.001",
-        format!("{} pixels, D from {lo:.4} to {hi:.4}, max |c − 0.5| = {grey:.4}", pass.len()),
-        "(5.6) L is the footprint in level-0 texels: uv per pixel times (W, H); (5.7) D = log2 L",
+        t!("lesson5-checks-mipmap-a-quad-shrunk-four-times-reads-level-two-1"),
+        t!("lesson5-checks-mipmap-a-quad-shrunk-four-times-reads-level-two-2"),
+        t!(
+            "lesson5-checks-mipmap-a-quad-shrunk-four-times-reads-level-two-3",
+            v1 = pass.len(),
+            lo = format!("{:.4}", lo),
+            hi = format!("{:.4}", hi),
+            grey = format!("{:.4}", grey)
+        ),
+        t!("lesson5-checks-mipmap-a-quad-shrunk-four-times-reads-level-two-4"),
     )
 }
 
@@ -144,10 +162,10 @@ fn trilinear_blends_the_two_levels_around_d() -> Outcome {
     let err = got.iter().zip(want).map(|(g, w)| (g - w).abs()).fold(0.0, f32::max);
     Outcome::check(
         err <= 1e-5,
-        "4×4 texture, columns 0–1 black, 2–3 white; uv (0.3, 0.5) at D = 1, 1.25, 2",
+        t!("lesson5-checks-mipmap-trilinear-blends-the-two-levels-around-d-1"),
         "0.100, 0.200 = 0.75·0.1 + 0.25·0.5, 0.500",
         format!("{:.3}, {:.3}, {:.3}", got[0], got[1], got[2]),
-        "(5.8) blend bilinear on level ⌊D⌋ and ⌊D⌋ + 1 by t = D − ⌊D⌋: (1 − t)·lower + t·upper",
+        t!("lesson5-checks-mipmap-trilinear-blends-the-two-levels-around-d-2"),
     )
 }
 
@@ -182,10 +200,19 @@ fn the_level_on_the_ground_plane_matches_the_ray_cast_footprint() -> Outcome {
     }
     Outcome::check(
         compared > 50 && worst <= 0.02,
-        format!("the ground plane of figure 6, {}×{}, columns 13, 200, 371, every 7th row ({compared} pixels)", size.0, size.1),
-        "|D − log2 L_exact| ≤ 0.02, L_exact from the uv where the rays through the pixel centre and its right and upper neighbours meet the plane",
-        format!("max {worst:.4} at pixel {worst_at:?}"),
-        "D comes from the uv difference to the next pixel right and up (5.6); the uv must be perspective-correct (lesson 3)",
+        t!(
+            "lesson5-checks-mipmap-the-level-on-the-ground-plane-matches-the-ray-cast-footprint-1",
+            v1 = size.0,
+            v2 = size.1,
+            compared = compared
+        ),
+        t!("lesson5-checks-mipmap-the-level-on-the-ground-plane-matches-the-ray-cast-footprint-2"),
+        t!(
+            "lesson5-checks-mipmap-the-level-on-the-ground-plane-matches-the-ray-cast-footprint-3",
+            worst = format!("{:.4}", worst),
+            worst_at = format!("{:?}", worst_at)
+        ),
+        t!("lesson5-checks-mipmap-the-level-on-the-ground-plane-matches-the-ray-cast-footprint-4"),
     )
 }
 
@@ -197,9 +224,23 @@ fn trilinear_turns_the_far_checker_grey() -> Outcome {
     let half = (minify::LIGHT - minify::DARK) / 2.0;
     Outcome::check(
         n > 1000 && (nearest - half).abs() <= 1e-3 && trilinear <= 1e-3,
-        format!("figure 6's plane, the {n} pixels where D ≥ {from} (a pixel spans {} texels, two checks)", 2 * minify::CHECK_TEXELS),
-        format!("mean |c − 0.5|: nearest {half:.3} (every texel is {} or {}), trilinear ≤ 0.001", minify::DARK, minify::LIGHT),
-        format!("nearest {nearest:.4}, trilinear {trilinear:.4}"),
-        "(5.5) level 3 of a 4-texel checker is uniform 0.5; trilinear at D ≥ 3 must read levels ≥ 3 only (5.8)",
+        t!(
+            "lesson5-checks-mipmap-trilinear-turns-the-far-checker-grey-1",
+            n = n,
+            from = from,
+            v3 = 2 * minify::CHECK_TEXELS
+        ),
+        t!(
+            "lesson5-checks-mipmap-trilinear-turns-the-far-checker-grey-2",
+            half = format!("{:.3}", half),
+            v2 = minify::DARK,
+            v3 = minify::LIGHT
+        ),
+        t!(
+            "lesson5-checks-mipmap-trilinear-turns-the-far-checker-grey-3",
+            nearest = format!("{:.4}", nearest),
+            trilinear = format!("{:.4}", trilinear)
+        ),
+        t!("lesson5-checks-mipmap-trilinear-turns-the-far-checker-grey-4"),
     )
 }

@@ -1,6 +1,7 @@
 //! Figures 3 to 5, on a flat quad that fills the image: nearest against bilinear where texels
 //! are larger than pixels, uv outside [0, 1] clamped to the edge, and the v flip.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::figures::place_label;
@@ -95,34 +96,39 @@ pub fn filters(texture: &Texture) -> Figure {
     let heat = image::DynamicImage::ImageRgba8(o.into_image()).to_rgb8();
     let picture = panels(
         &[
-            Panel::new(show(&nearest), "nearest: one texel per 7×7 block"),
-            Panel::new(show(&bilinear), "bilinear (5.3): ramps between centres"),
-            Panel::new(with_colorbar(&heat, range, "|nearest − bilinear|"), "difference, max over RGB"),
+            Panel::new(show(&nearest), t!("lesson5-closeups-filters-1")),
+            Panel::new(show(&bilinear), t!("lesson5-closeups-filters-2")),
+            Panel::new(
+                with_colorbar(&heat, range, &t!("lesson5-closeups-filters-3")),
+                t!("lesson5-closeups-filters-4"),
+            ),
         ],
         3,
     );
     Figure {
         file: "lesson5_nearest_vs_bilinear.png".into(),
-        title: "Nearest against bilinear, texels larger than pixels".into(),
-        caption: format!(
-            "A quad that fills a {side}×{side} image shows texels {i0}–{} × {}–{} (columns × rows from the top) \
-             of the texture, the {n}×{n} block with the most contrast, so each texel covers 7×7 pixels \
-             (magnification). Shown enlarged ×{SHOW_ZOOM} with the pixel grid. Nearest (5.1) repeats one texel \
-             per block, with hard steps at texel borders. Bilinear (5.3) blends the four texel centres around \
-             each pixel's uv: steps become ramps. Rings are texel centres, where s = t = 0 and bilinear returns \
-             the texel itself: the difference is {} there and up to {} on texel borders.",
-            i0 + n - 1,
-            j0,
-            j0 + n - 1,
-            format_number(max_at_centres),
-            format_number(max_all)
+        title: t!("lesson5-closeups-filters-5"),
+        caption: t!(
+            "lesson5-closeups-filters-6",
+            side = side,
+            i0 = i0,
+            v4 = i0 + n - 1,
+            j0 = j0,
+            v6 = j0 + n - 1,
+            n = n,
+            SHOW_ZOOM = SHOW_ZOOM,
+            v10 = format_number(max_at_centres),
+            v11 = format_number(max_all)
         ),
         tags: vec!["5.1", "5.3"],
         numbers: vec![
-            Number::new("close-up texels", format!("columns {i0}–{}, rows {j0}–{}", i0 + n - 1, j0 + n - 1)),
-            Number::new("pixels per texel", PIXELS_PER_TEXEL),
-            Number::new("max |nearest − bilinear| at texel centres", format!("{max_at_centres:.2e}")),
-            Number::new("max |nearest − bilinear| anywhere", format_number(max_all)),
+            Number::new(
+                t!("lesson5-closeups-filters-7"),
+                t!("lesson5-closeups-filters-8", i0 = i0, v2 = i0 + n - 1, j0 = j0, v4 = j0 + n - 1),
+            ),
+            Number::new(t!("lesson5-closeups-filters-9"), PIXELS_PER_TEXEL),
+            Number::new(t!("lesson5-closeups-filters-10"), format!("{max_at_centres:.2e}")),
+            Number::new(t!("lesson5-closeups-filters-11"), format_number(max_all)),
         ],
         picture: Picture::Png(picture),
     }
@@ -159,40 +165,46 @@ fn clamp_panel(texture: &Texture, side: u32, lookup: Lookup) -> (image::RgbaImag
     o.polygon(&square, Style::solid([0, 0, 0, 200], 5.0), None);
     o.polygon(&square, Style { rgba: [255, 255, 255, 255], width: 2.5, dashed: true }, None);
     let (lw, lh) = (texture.width - 1, texture.height - 1);
-    o.label(at(0.0, 1.0), "uv [0, 1]²", Anchor::AboveRight);
+    o.label(at(0.0, 1.0), &t!("lesson5-closeups-clamp-panel-1"), Anchor::AboveRight);
     if lookup == Lookup::NearestRepeat {
         for (u, v) in [(-0.25, 0.5), (1.25, 0.5), (0.5, 1.25), (0.5, -0.25)] {
-            o.label(at(u, v), "a copy", Anchor::Centre);
+            o.label(at(u, v), &t!("lesson5-closeups-clamp-panel-2"), Anchor::Centre);
         }
         return (o.into_image(), render);
     }
     if lookup == Lookup::CourseGetColor {
-        let regions: [(Vec2, &[&str]); 4] = [
-            (at(-0.25, 0.5), &["u < 0: the row", "above, its end"]),
-            (at(1.25, 0.5), &["u ≥ 1: the next", "row, its start"]),
-            (at(0.5, 1.25), &["v > 1: outside", "the image"]),
-            (at(0.5, -0.09), &["v < 0: outside the image"]),
+        let regions: [(Vec2, Vec<String>); 4] = [
+            (
+                at(-0.25, 0.5),
+                vec![t!("lesson5-closeups-clamp-panel-3"), t!("lesson5-closeups-clamp-panel-4")],
+            ),
+            (at(1.25, 0.5), vec![t!("lesson5-closeups-clamp-panel-5"), t!("lesson5-closeups-clamp-panel-6")]),
+            (at(0.5, 1.25), vec![t!("lesson5-closeups-clamp-panel-7"), t!("lesson5-closeups-clamp-panel-8")]),
+            (at(0.5, -0.09), vec![t!("lesson5-closeups-clamp-panel-9")]),
         ];
         for (p, lines) in &regions {
             let lines: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
             centred_lines(&mut o, *p, &lines);
         }
-        let legend = ["magenta: an index outside the image", "(in C++: other memory, or a crash)"];
-        let (_, th) = crate::text::measure(legend[0], o.text_size);
+        let legend = [t!("lesson5-closeups-clamp-panel-10"), t!("lesson5-closeups-clamp-panel-11")];
+        let (_, th) = crate::text::measure(&legend[0], o.text_size);
         for (k, line) in legend.iter().enumerate() {
             o.text_box(8.0, s - (2 - k) as f32 * (th + 8.0) - 4.0, line, [255, 150, 255, 255]);
         }
         return (o.into_image(), render);
     }
     let regions: [(Vec2, [String; 2]); 8] = [
-        (at(-0.25, 0.5), ["u < 0:".into(), "column 0".into()]),
-        (at(1.25, 0.5), ["u > 1:".into(), format!("column {lw}")]),
-        (at(0.5, 1.25), ["v > 1:".into(), "row 0, the top row".into()]),
-        (at(0.5, -0.25), ["v < 0:".into(), format!("row {lh}, the bottom row")]),
-        (at(-0.25, 1.25), ["corner:".into(), "texel (0, 0)".into()]),
-        (at(1.25, 1.25), ["corner:".into(), format!("texel ({lw}, 0)")]),
-        (at(-0.25, -0.25), ["corner:".into(), format!("texel (0, {lh})")]),
-        (at(1.25, -0.25), ["corner:".into(), format!("texel ({lw}, {lh})")]),
+        (at(-0.25, 0.5), ["u < 0:".into(), t!("lesson5-closeups-clamp-panel-12")]),
+        (at(1.25, 0.5), ["u > 1:".into(), t!("lesson5-closeups-clamp-panel-13", lw = lw)]),
+        (at(0.5, 1.25), ["v > 1:".into(), t!("lesson5-closeups-clamp-panel-14")]),
+        (at(0.5, -0.25), ["v < 0:".into(), t!("lesson5-closeups-clamp-panel-15", lh = lh)]),
+        (at(-0.25, 1.25), [t!("lesson5-label-corner"), t!("lesson5-closeups-clamp-panel-16")]),
+        (at(1.25, 1.25), [t!("lesson5-label-corner"), t!("lesson5-closeups-clamp-panel-17", lw = lw)]),
+        (at(-0.25, -0.25), [t!("lesson5-label-corner"), t!("lesson5-closeups-clamp-panel-18", lh = lh)]),
+        (
+            at(1.25, -0.25),
+            [t!("lesson5-label-corner"), t!("lesson5-closeups-clamp-panel-19", lw = lw, lh = lh)],
+        ),
     ];
     for (p, lines) in &regions {
         centred_lines(&mut o, *p, lines);
@@ -233,44 +245,52 @@ pub fn clamp(texture: &Texture) -> Figure {
     let finite = render.framebuffer.color.iter().all(|c| c.is_finite());
     let picture = panels(
         &[
-            Panel::new(clamped, "clamp to edge (5.1), tutor's lookup"),
-            Panel::new(repeated, "repeat, for comparison only"),
-            Panel::new(course, "the course's getColor: no clamp"),
+            Panel::new(clamped, t!("lesson5-closeups-clamp-1")),
+            Panel::new(repeated, t!("lesson5-closeups-clamp-2")),
+            Panel::new(course, t!("lesson5-closeups-clamp-3")),
         ],
         3,
     );
     Figure {
         file: "lesson5_clamp.png".into(),
-        title: "uv outside [0, 1]: clamped by tutor, not by the course's getColor".into(),
-        caption: format!(
-            "A quad whose uv runs from −0.5 to 1.5 in both directions, nearest filtering; the dashed square is \
-             uv [0, 1]², the texture itself. Outside it, (5.1) clamps u and v to [0, 1] first, so every pixel \
-             left of the square reads column 0, every pixel above it row 0 and so on: the edge texels are \
-             smeared outward as stripes, and each corner shows a single texel. Without the clamp, u = −0.5 would \
-             ask for column {} and u = 1.5 for column {} of a {}-texel-wide texture: a read outside the image. \
-             The texture has 64 distinct texels and no border, so every stripe shows which texel it repeats. \
-             Middle, for comparison only: \"repeat\" (GL_REPEAT) would wrap uv instead and tile the texture. \
-             Right: the course framework's Texture::getColor, which does not clamp: it reads \
-             image_data.at(row, col) with col = u·W and row = (1 − v)·H truncated toward zero, and OpenCV's \
-             rows follow one another in memory, so a column past the right edge reads the start of the next \
-             row, a negative column the end of the row above, and a row outside the image memory that is not \
-             the texture's ({outside} pixels here, magenta). The read a student hits: Spot's uvs reach \
-             u = −0.052, which on its 1024-texel-wide texture is column {}, the end of the row above; its \
-             v = 1.00065 gives row −0.67, which truncation toward zero turns into row 0 and hides.",
-            raw(-0.5, small.width),
-            raw(1.5, small.width),
-            small.width,
-            spot.col_row.0,
+        title: t!("lesson5-closeups-clamp-4"),
+        caption: t!(
+            "lesson5-closeups-clamp-5",
+            v1 = raw(-0.5, small.width),
+            v2 = raw(1.5, small.width),
+            width = small.width,
+            outside = outside,
+            v5 = spot.col_row.0
         ),
         tags: vec!["5.1"],
         numbers: vec![
-            Number::new("u = −0.5 → column", format!("⌊u·W⌋ = {} → clamped {}", raw(-0.5, texture.width), texture.texel_index(Vec2::new(-0.5, 0.5)).0)),
-            Number::new("u = 1.5 → column", format!("⌊u·W⌋ = {} → clamped {}", raw(1.5, texture.width), texture.texel_index(Vec2::new(1.5, 0.5)).0)),
-            Number::new("all pixels finite (no panic, no garbage)", finite),
-            Number::new("course's getColor, pixels reading outside the image", outside),
             Number::new(
-                "course's getColor at Spot's u = −0.052, v = 0.5 (1024²)",
-                format!("column {}, row {}: flat index {} = texel {:?}", spot.col_row.0, spot.col_row.1, spot.flat, spot.lands_on.unwrap_or((-1, -1))),
+                t!("lesson5-closeups-clamp-6"),
+                t!(
+                    "lesson5-closeups-clamp-7",
+                    v1 = raw(-0.5, texture.width),
+                    v2 = texture.texel_index(Vec2::new(-0.5, 0.5)).0
+                ),
+            ),
+            Number::new(
+                t!("lesson5-closeups-clamp-8"),
+                t!(
+                    "lesson5-closeups-clamp-9",
+                    v1 = raw(1.5, texture.width),
+                    v2 = texture.texel_index(Vec2::new(1.5, 0.5)).0
+                ),
+            ),
+            Number::new(t!("lesson5-closeups-clamp-10"), finite),
+            Number::new(t!("lesson5-closeups-clamp-11"), outside),
+            Number::new(
+                t!("lesson5-closeups-clamp-12"),
+                t!(
+                    "lesson5-closeups-clamp-13",
+                    v1 = spot.col_row.0,
+                    v2 = spot.col_row.1,
+                    flat = spot.flat,
+                    v4 = format!("{:?}", spot.lands_on.unwrap_or((-1, -1)))
+                ),
             ),
         ],
         picture: Picture::Png(picture),
@@ -308,15 +328,15 @@ fn checker_panel(checker: &Texture, side: u32, lookup: Lookup) -> (image::RgbaIm
             None,
         );
         let text = if lookup == Lookup::NearestWithoutVFlip {
-            "blue at the TOP: v not flipped ✗"
+            t!("lesson5-closeups-checker-panel-1")
         } else {
-            "blue = uv (0, 0) at the bottom ✓"
+            t!("lesson5-closeups-checker-panel-2")
         };
         place_label(
             &mut o,
             Vec2::new(hi.x, (lo.y + hi.y) / 2.0),
             Vec2::new(lo.x, (lo.y + hi.y) / 2.0),
-            &[text],
+            &[&text],
         );
     }
     let corner = |u: f32, v: f32, text: &str, o: &mut Overlay| {
@@ -325,11 +345,11 @@ fn checker_panel(checker: &Texture, side: u32, lookup: Lookup) -> (image::RgbaIm
         let inside = p + (centre - p).normalize() * 40.0;
         place_label(o, inside, p, &[text]);
     };
-    corner(0.0, 1.0, "uv (0, 1)", &mut o);
-    corner(1.0, 1.0, "uv (1, 1)", &mut o);
-    corner(1.0, 0.0, "uv (1, 0)", &mut o);
+    corner(0.0, 1.0, &t!("lesson5-closeups-checker-panel-3"), &mut o);
+    corner(1.0, 1.0, &t!("lesson5-closeups-checker-panel-4"), &mut o);
+    corner(1.0, 0.0, &t!("lesson5-closeups-checker-panel-5"), &mut o);
     if lookup == Lookup::NearestWithoutVFlip {
-        corner(0.0, 0.0, "uv (0, 0)", &mut o);
+        corner(0.0, 0.0, &t!("lesson5-closeups-checker-panel-6"), &mut o);
     }
     (o.into_image(), blue.map(|(lo, hi)| (lo + hi) / 2.0))
 }
@@ -345,32 +365,26 @@ pub fn v_flip(mesh: &Mesh, texture: &Texture, checker: &Texture, size: (u32, u32
     let wrong = scene::render(mesh, &m, size, texture, Look::TextureOnly, Lookup::NearestWithoutVFlip);
     let picture = panels(
         &[
-            Panel::new(right_quad, "row = ⌊(1 − v)·H⌋ (5.2) ✓"),
-            Panel::new(wrong_quad, "row = ⌊v·H⌋, the flip forgotten ✗"),
-            Panel::rgb(&right.framebuffer.to_image(), "the model, with the flip ✓"),
-            Panel::rgb(&wrong.framebuffer.to_image(), "the model, without it ✗"),
+            Panel::new(right_quad, t!("lesson5-closeups-v-flip-1")),
+            Panel::new(wrong_quad, t!("lesson5-closeups-v-flip-2")),
+            Panel::rgb(&right.framebuffer.to_image(), t!("lesson5-closeups-v-flip-3")),
+            Panel::rgb(&wrong.framebuffer.to_image(), t!("lesson5-closeups-v-flip-4")),
         ],
         2,
     );
     let centre = |c: Option<Vec2>| {
-        c.map_or("not found".to_string(), |c| format!("({:.0}, {:.0}) of {side}×{side}, y up", c.x, c.y))
+        c.map_or(t!("lesson5-closeups-v-flip-5"), |c| {
+            t!("lesson5-closeups-v-flip-6", x = format!("{:.0}", c.x), y = format!("{:.0}", c.y), side = side)
+        })
     };
     Figure {
         file: "lesson5_v_flip.png".into(),
-        title: "The v flip: v runs up, image rows run down".into(),
-        caption: "Top: the checker (assets/checker.png) on a quad with uv (0, 0) at its bottom-left corner. The \
-                  checker's blue square is stored in the image's bottom rows, where v is near 0. With (5.2), row \
-                  = ⌊(1 − v)·H⌋, it lands at the bottom-left, where uv (0, 0) is. Without the flip (row = ⌊v·H⌋, \
-                  written in this lesson for the illustration) uv (0, 0) reads the image's top row and the blue \
-                  square moves to the top-left: the texture is upside down. Bottom: the same two lookups on the \
-                  model with the lesson's texture (nearest, unlit); with the default uv_grid.png, green = v \
-                  should brighten toward the top of the sphere, and without the flip it brightens toward the \
-                  bottom."
-            .into(),
+        title: t!("lesson5-closeups-v-flip-7"),
+        caption: t!("lesson5-closeups-v-flip-8").into(),
         tags: vec!["5.2", "5.1"],
         numbers: vec![
-            Number::new("blue square centre with the flip", centre(blue_right)),
-            Number::new("blue square centre without the flip", centre(blue_wrong)),
+            Number::new(t!("lesson5-closeups-v-flip-9"), centre(blue_right)),
+            Number::new(t!("lesson5-closeups-v-flip-10"), centre(blue_wrong)),
         ],
         picture: Picture::Png(picture),
     }

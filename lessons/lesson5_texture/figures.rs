@@ -1,6 +1,7 @@
 //! Figures 1 and 2: the textured model, and one triangle seen in uv space (its footprint on the
 //! texture) and on screen, with one pixel followed from screen to uv to texel.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::scene::{self, Look, Lookup, Render};
@@ -30,32 +31,35 @@ pub fn textured_model(mesh: &Mesh, texture: &Texture, size: (u32, u32)) -> Figur
     let lit = scene::render(mesh, &m, size, texture, Look::TexturedBlinnPhong, lookup);
     let picture = panels(
         &[
-            Panel::rgb(&plain.framebuffer.to_image(), "Blinn-Phong, kd = grey (lesson 4)"),
-            Panel::rgb(&unlit.framebuffer.to_image(), "texture(u, v) alone, unlit"),
-            Panel::rgb(&lit.framebuffer.to_image(), "Blinn-Phong, kd = texture(u, v) (5.4)"),
+            Panel::rgb(&plain.framebuffer.to_image(), t!("lesson5-figures-textured-model-1")),
+            Panel::rgb(&unlit.framebuffer.to_image(), t!("lesson5-figures-textured-model-2")),
+            Panel::rgb(&lit.framebuffer.to_image(), t!("lesson5-figures-textured-model-3")),
         ],
         3,
     );
     let stats = lit.stats;
     Figure {
         file: "lesson5_textured_model.png".into(),
-        title: "The textured model".into(),
-        caption: format!(
-            "Left: Blinn-Phong with one grey kd, as in lesson 4. Middle: the colour the texture lookup returns at \
-             each pixel's perspective-correct (u, v), bilinear, unlit. Right: that colour used as kd (5.4): \
-             shading from the left panel, colour from the middle one. The highlight stays white because ks is \
-             not textured. Model turned {}° about y, camera {} units away and {}° above, {}×{} px.",
-            scene::ANGLE,
-            scene::DISTANCE,
-            scene::ELEVATION,
-            size.0,
-            size.1
+        title: t!("lesson5-figures-textured-model-4"),
+        caption: t!(
+            "lesson5-figures-textured-model-5",
+            v1 = scene::ANGLE,
+            v2 = scene::DISTANCE,
+            v3 = scene::ELEVATION,
+            v4 = size.0,
+            v5 = size.1
         ),
         tags: vec!["5.4", "5.3"],
         numbers: vec![
-            Number::new("covered pixels", stats.shaded.min(lit.framebuffer.covered_count())),
-            Number::new("triangles drawn / skipped", format!("{} / {}", stats.triangles - stats.skipped(), stats.skipped())),
-            Number::new("filter of figure 1", "bilinear (5.3)"),
+            Number::new(
+                t!("lesson5-figures-textured-model-6"),
+                stats.shaded.min(lit.framebuffer.covered_count()),
+            ),
+            Number::new(
+                t!("lesson5-figures-textured-model-7"),
+                format!("{} / {}", stats.triangles - stats.skipped(), stats.skipped()),
+            ),
+            Number::new(t!("lesson5-figures-textured-model-8"), t!("lesson5-figures-textured-model-9")),
         ],
         picture: Picture::Png(picture),
     }
@@ -108,47 +112,50 @@ pub fn footprint(mesh: &Mesh, texture: &Texture, size: (u32, u32)) -> Option<(Fi
     let zoomed_model = model_zoom(&render, &tri_screen, zoom_rect, side, (px, py));
     let picture = panels(
         &[
-            Panel::new(whole_texture, "uv space: the texture, v up (5.2)"),
-            Panel::new(
-                zoomed_texture,
-                format!("uv space, zoomed: P → texel ({}, {}) (5.1)", p_texel.0, p_texel.1),
-            ),
-            Panel::new(whole_model, format!("screen: triangle {tri} on the model")),
-            Panel::new(zoomed_model, format!("screen, zoomed: P = pixel ({px}, {py}), y up")),
+            Panel::new(whole_texture, t!("lesson5-figures-footprint-1")),
+            Panel::new(zoomed_texture, t!("lesson5-figures-footprint-2", v1 = p_texel.0, v2 = p_texel.1)),
+            Panel::new(whole_model, t!("lesson5-figures-footprint-3", tri = tri)),
+            Panel::new(zoomed_model, t!("lesson5-figures-footprint-4", px = px, py = py)),
         ],
         2,
     );
     let uv_text = |uv: Vec2| format!("({:.4}, {:.4})", uv.x, uv.y);
     let mut numbers = vec![Number::new(
-        "chosen triangle",
-        format!("{tri} ({visible} visible pixels, the most of any triangle)"),
+        t!("lesson5-figures-footprint-5"),
+        t!("lesson5-figures-footprint-6", tri = tri, visible = visible),
     )];
     for k in 0..3 {
         numbers.push(Number::new(
-            format!("v{k} uv → texel (5.1)"),
-            format!("{} → column {}, row {}", uv_text(tri_uv[k]), texels[k].0, texels[k].1),
+            t!("lesson5-figures-footprint-7", k = k),
+            t!("lesson5-figures-footprint-8", v1 = uv_text(tri_uv[k]), v2 = texels[k].0, v3 = texels[k].1),
         ));
     }
-    numbers.push(Number::new("P: pixel (x, y up)", format!("({px}, {py})")));
     numbers.push(Number::new(
-        "P: perspective-correct uv → texel",
-        format!("{} → column {}, row {}", uv_text(p_uv), p_texel.0, p_texel.1),
+        t!("lesson5-figures-footprint-9"),
+        t!("lesson5-figures-footprint-10", px = px, py = py),
     ));
-    numbers.push(Number::new("P: pixel colour = texel colour", format!("{colour:?} = {texel_colour:?}")));
+    numbers.push(Number::new(
+        t!("lesson5-figures-footprint-11"),
+        t!("lesson5-figures-footprint-12", v1 = uv_text(p_uv), v2 = p_texel.0, v3 = p_texel.1),
+    ));
+    numbers.push(Number::new(
+        t!("lesson5-figures-footprint-13"),
+        t!(
+            "lesson5-figures-footprint-14",
+            colour = format!("{:?}", colour),
+            texel_colour = format!("{:?}", texel_colour)
+        ),
+    ));
     let figure = Figure {
         file: "lesson5_footprint.png".into(),
-        title: "One triangle in uv space and on screen".into(),
-        caption: format!(
-            "Top: the texture drawn in uv space, u to the right and v up, so uv (0, 0) is its bottom-left \
-             corner (5.2). The outlined triangle joins triangle {tri}'s three vertex uvs: this patch of the texture \
-             is stretched over the triangle on the model (bottom). The zoomed panels label each vertex with \
-             its uv and texel (5.1). P is the triangle's pixel nearest its centroid: its perspective-correct \
-             uv {} falls in texel ({}, {}) (pink), and the pixel shows that texel's colour {:?}. Rendered \
-             unlit with nearest filtering so that pixel and texel match exactly.",
-            uv_text(p_uv),
-            p_texel.0,
-            p_texel.1,
-            texel_colour
+        title: t!("lesson5-figures-footprint-15"),
+        caption: t!(
+            "lesson5-figures-footprint-16",
+            tri = tri,
+            v2 = uv_text(p_uv),
+            v3 = p_texel.0,
+            v4 = p_texel.1,
+            colour = format!("{:?}", texel_colour)
         ),
         tags: vec!["5.1", "5.2"],
         numbers: numbers.clone(),
@@ -187,15 +194,18 @@ fn texture_panel(
     let on_bright = bright(texture.texels.iter().map(|t| t.truncate()));
     outline(&mut o, &pts, on_bright);
     o.point(at(p_uv), 3.0, PICK);
-    let corners = [(Vec2::new(0.0, 0.0), "uv (0, 0)"), (Vec2::new(1.0, 1.0), "uv (1, 1)")];
+    let corners = [
+        (Vec2::new(0.0, 0.0), t!("lesson5-figures-texture-panel-1")),
+        (Vec2::new(1.0, 1.0), t!("lesson5-figures-texture-panel-2")),
+    ];
     for (uv, label) in corners {
         let inward = Vec2::splat(0.5);
-        place_label(&mut o, at(uv + (inward - uv) * 0.02), at(uv), &[label]);
+        place_label(&mut o, at(uv + (inward - uv) * 0.02), at(uv), &[&label]);
     }
     let c = (pts[0] + pts[1] + pts[2]) / 3.0;
-    place_label(&mut o, box_hi, (box_lo + box_hi) / 2.0, &["zoomed"]);
+    place_label(&mut o, box_hi, (box_lo + box_hi) / 2.0, &[&t!("lesson5-label-zoomed")]);
     let lowest = pts.iter().copied().fold(pts[0], |a, b| if b.y < a.y { b } else { a });
-    place_label(&mut o, lowest, c, &["triangle's uvs"]);
+    place_label(&mut o, lowest, c, &[&t!("lesson5-figures-texture-panel-3")]);
     o.into_image()
 }
 
@@ -262,8 +272,13 @@ fn texture_zoom(
     for k in 0..3 {
         o.point(pts[k], 4.0, if on_bright { LINE_ON_BRIGHT } else { LINE });
         let lines = [
-            format!("v{k}  uv ({}, {})", format_uv(tri_uv[k].x), format_uv(tri_uv[k].y)),
-            format!("texel ({}, {})", texels[k].0, texels[k].1),
+            t!(
+                "lesson5-figures-texture-zoom-1",
+                k = k,
+                v2 = format_uv(tri_uv[k].x),
+                v3 = format_uv(tri_uv[k].y)
+            ),
+            t!("lesson5-figures-texture-zoom-2", v1 = texels[k].0, v2 = texels[k].1),
         ];
         place_label(&mut o, pts[k], c, &[&lines[0], &lines[1]]);
     }
@@ -294,7 +309,7 @@ fn model_panel(render: &Render, tri: &[Vec2; 3], region: PixelRect) -> image::Rg
     o.pixel_rect(region, Style::BBOX);
     outline(&mut o, tri, covered_is_bright(render, region));
     let corner = Vec2::new(region.x1 as f32 + 1.0, region.y1 as f32 + 1.0);
-    o.label(corner, "zoomed", crate::overlay::Anchor::AboveRight);
+    o.label(corner, &t!("lesson5-label-zoomed"), crate::overlay::Anchor::AboveRight);
     o.into_image()
 }
 

@@ -5,6 +5,7 @@
 //! of the lesson); the texture pass after it takes the uv derivatives from neighbouring
 //! pixels, which one pixel's shader cannot see.
 
+use crate::t;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 use super::scene::{self, Look, Lookup};
@@ -50,7 +51,7 @@ pub fn ground() -> Mesh {
         Vec3::new(-HALF_SIDE, 0.0, far),
     ];
     Mesh {
-        path: "ground plane (built in the lesson)".into(),
+        path: t!("lesson5-minify-ground-1").into(),
         positions,
         normals: vec![Vec3::Y; 4],
         uvs: Some(vec![Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0)]),
@@ -170,7 +171,7 @@ pub fn figure() -> Figure {
     let background = Vec3::from(crate::figure::BACKGROUND.map(|c| c as f32 / 255.0));
     let images = m.passes.clone().map(|p| p.to_image(background, |s| s.colour.truncate()));
     let dashed = Style { rgba: [80, 200, 255, 255], width: 1.5, dashed: true };
-    let legend = format!("dashed blue: D = {from} in the centre column");
+    let legend = t!("lesson5-minify-figure-1", from = from);
     let show = |img: &image::RgbImage| {
         let mut o = Overlay::from_image(img, 1);
         o.text_size = 13.0;
@@ -197,52 +198,63 @@ pub fn figure() -> Figure {
     let y0 = edge.unwrap_or(size.1 / 2).saturating_sub(8);
     let x0 = size.0 / 2 - cw / 2;
     let mut cells = vec![
-        Panel::new(show(&images[0]), "nearest, level 0 (5.1): moiré far away"),
-        Panel::new(show(&images[1]), "bilinear, level 0 (5.3): still moiré"),
-        Panel::new(show(&images[2]), "trilinear mipmap (5.8): grey far away"),
-        Panel::new(with_colorbar(&heat, (0.0, max_d), "level D (5.7)"), "the level D each pixel reads"),
+        Panel::new(show(&images[0]), t!("lesson5-minify-figure-2")),
+        Panel::new(show(&images[1]), t!("lesson5-minify-figure-3")),
+        Panel::new(show(&images[2]), t!("lesson5-minify-figure-4")),
+        Panel::new(
+            with_colorbar(&heat, (0.0, max_d), &t!("lesson5-minify-figure-5")),
+            t!("lesson5-minify-figure-6"),
+        ),
     ];
-    for (img, name) in images.iter().zip(["nearest", "bilinear", "trilinear"]) {
-        cells.push(Panel::new(closeup(img, x0, y0, cw, ch), format!("{name}, far band ×{CLOSEUP_ZOOM}")));
+    for (img, name) in images.iter().zip([
+        t!("lesson5-label-nearest"),
+        t!("lesson5-label-bilinear"),
+        t!("lesson5-label-trilinear"),
+    ]) {
+        cells.push(Panel::new(
+            closeup(img, x0, y0, cw, ch),
+            t!("lesson5-minify-figure-7", name = name, CLOSEUP_ZOOM = CLOSEUP_ZOOM),
+        ));
     }
     let top = panels(&cells[..4], 2);
     let bottom_row = panels(&cells[4..], 3);
     let picture = stack(&top, &bottom_row);
-    let c = |k: usize| format!("{:.3} over {} pixels", contrast[k].0, contrast[k].1);
+    let c =
+        |k: usize| t!("lesson5-minify-figure-8", v1 = format!("{:.3}", contrast[k].0), v2 = contrast[k].1);
     Figure {
         file: "lesson5_mipmap.png".into(),
-        title: "Minification: nearest, bilinear and trilinear mipmapping".into(),
-        caption: format!(
-            "A {CHECKER_TEXELS}×{CHECKER_TEXELS} checker with {CHECK_TEXELS}-texel checks on a ground plane \
-             receding to the horizon, {}×{} pixels. Near the camera a pixel covers less than a texel; far away \
-             it covers dozens, and one texel (nearest) or four (bilinear) stand for all of them: the checks \
-             alias into moiré. A mipmap keeps the texture at {} levels, each texel the mean of 2×2 texels of the \
-             level below (5.5); each pixel reads level D = log2 L, L the longer side of its footprint in texels \
-             (5.6), (5.7), taken from how uv changes to the next pixel, blending the two levels around D (5.8). \
-             Above the dashed line D ≥ {from}: a pixel spans {} texels, two checks, and level {from} is a uniform \
-             0.5. There the mean |c − 0.5| is {} (nearest), {} (bilinear) and {} (trilinear). D is {} at the \
-             bottom centre and {} just below the dashed line. Bottom row: columns {x0}–{} and rows {y0}–{} (y up) \
-             enlarged ×{CLOSEUP_ZOOM}.",
-            size.0,
-            size.1,
-            m.levels,
-            2 * CHECK_TEXELS,
-            c(0),
-            c(1),
-            c(2),
-            format_number(bottom),
-            format_number(far),
-            x0 + cw - 1,
-            y0 + ch - 1,
+        title: t!("lesson5-minify-figure-9"),
+        caption: t!(
+            "lesson5-minify-figure-10",
+            CHECKER_TEXELS = CHECKER_TEXELS,
+            CHECK_TEXELS = CHECK_TEXELS,
+            v4 = size.0,
+            v5 = size.1,
+            levels = m.levels,
+            from = from,
+            v8 = 2 * CHECK_TEXELS,
+            v10 = c(0),
+            v11 = c(1),
+            v12 = c(2),
+            v13 = format_number(bottom),
+            v14 = format_number(far),
+            x0 = x0,
+            v16 = x0 + cw - 1,
+            y0 = y0,
+            v18 = y0 + ch - 1,
+            CLOSEUP_ZOOM = CLOSEUP_ZOOM
         ),
         tags: vec!["5.7", "5.5", "5.6", "5.8"],
         numbers: vec![
-            Number::new("mip levels", m.levels),
-            Number::new("level D at the bottom centre pixel", format!("{bottom:.3}")),
-            Number::new(format!("level D at pixel ({}, {probe_y})", size.0 / 2), format!("{far:.3}")),
-            Number::new(format!("mean |c − 0.5| where D ≥ {from}, nearest"), c(0)),
-            Number::new(format!("mean |c − 0.5| where D ≥ {from}, bilinear"), c(1)),
-            Number::new(format!("mean |c − 0.5| where D ≥ {from}, trilinear"), c(2)),
+            Number::new(t!("lesson5-minify-figure-11"), m.levels),
+            Number::new(t!("lesson5-minify-figure-12"), format!("{bottom:.3}")),
+            Number::new(
+                t!("lesson5-minify-figure-13", v1 = size.0 / 2, probe_y = probe_y),
+                format!("{far:.3}"),
+            ),
+            Number::new(t!("lesson5-minify-figure-14", from = from), c(0)),
+            Number::new(t!("lesson5-minify-figure-15", from = from), c(1)),
+            Number::new(t!("lesson5-minify-figure-16", from = from), c(2)),
         ],
         picture: Picture::Png(picture),
     }

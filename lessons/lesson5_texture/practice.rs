@@ -7,24 +7,20 @@ use crate::lesson::{assets_dir, Outcome, RunContext};
 use crate::practice::{attempt, v2, Exercise, PracticeCheck, Task};
 use crate::stages::Reference;
 use crate::stages::Stages;
+use crate::t;
 use glam::Vec2;
 
-const TASKS: &[Task] = &[Task {
-    function: "texel_index",
-    what: "(5.1), (5.2) the texel (column, row) that holds (u, v) on a W×H texture, row 0 at the top: u and v clamped to [0, 1], column floor(u·W), row floor((1 − v)·H), each at most W − 1, H − 1",
-}];
+const TASKS: &[Task] = &[Task { function: "texel_index", what: "lesson5-practice-task-texel_index" }];
 
 /// The lesson's exercise.
 pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson5.rs",
         tasks: TASKS,
-        start: "Clamp first: let u = uv.x.clamp(0.0, 1.0), and the same for v. Then column = floor(u·W) and row = \
-                floor((1 − v)·H) — v grows upward, image rows grow downward (5.2). u = 1 gives column W, one past \
-                the last, so take the min with W − 1 (and with H − 1 for the row).",
+        start: "lesson5-practice-start",
         checks,
         picture,
-        picture_caption: "The lesson's model and texture in the course's scene, kd from the texel your texel_index picks.",
+        picture_caption: "lesson5-practice-picture-caption",
     }
 }
 
@@ -33,22 +29,22 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "v_is_flipped",
-            about: "(5.2) on an 8×4 texture, (0.3, 0.8) is texel (2, 0), (0.3, 0.1) is (2, 3) and (0.3, 0.5), on a texel boundary, is (2, 2): row = floor((1 − v)·H)",
+            about: "lesson5-practice-v_is_flipped-about",
             check: v_is_flipped,
         },
         PracticeCheck {
             name: "texel_centres_give_their_own_texel",
-            about: "(5.1) the centre ((i + ½)/W, 1 − (j + ½)/H) of every texel of an 8×4 and of a 3×5 texture gives (i, j)",
+            about: "lesson5-practice-texel_centres_give_their_own_texel-about",
             check: texel_centres_give_their_own_texel,
         },
         PracticeCheck {
             name: "uv_is_clamped_to_the_texture",
-            about: "(5.1) u, v ∈ {−0.05, 0, 1, 1.0007} give texels inside the 8×4 texture, those of the clamped uv",
+            about: "lesson5-practice-uv_is_clamped_to_the_texture-about",
             check: uv_is_clamped_to_the_texture,
         },
         PracticeCheck {
             name: "known_texels_of_the_uv_grid_have_their_colours",
-            about: "(5.1) uv (0.05, 0.05), (0.5, 0.5), (0.95, 0.95) on assets/uv_grid.png give the reference's texel colours",
+            about: "lesson5-practice-known_texels_of_the_uv_grid_have_their_colours-about",
             check: known_texels_of_the_uv_grid_have_their_colours,
         },
     ]
@@ -66,7 +62,7 @@ fn clamped(uv: Vec2) -> (f32, f32) {
     (uv.x.clamp(0.0, 1.0), uv.y.clamp(0.0, 1.0))
 }
 
-/// The usual wrong lookups, each with its hint.
+/// The usual wrong lookups, each with the message id of its hint.
 fn suspects() -> [(Lookup, &'static str); 9] {
     [
         (
@@ -74,65 +70,57 @@ fn suspects() -> [(Lookup, &'static str); 9] {
                 let (u, v) = clamped(uv);
                 (index(u * w as f32).min(w - 1), index(v * h as f32).min(h - 1))
             },
-            "v is not flipped: v runs bottom to top and image rows top to bottom, so row = floor((1 − v)·H) (5.2); \
-             with row = floor(v·H) the texture comes out upside down",
+            "lesson5-practice-suspects-1",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index(u * w as f32).min(w - 1), (h - 1).saturating_sub(index(v * h as f32)))
             },
-            "the row is H − 1 − floor(v·H): where v·H is a whole number (a texel boundary) that is the texel above the \
-             one that holds v; row = floor((1 − v)·H) (5.2)",
+            "lesson5-practice-suspects-2",
         ),
-        (
-            |uv, w, h| (index(uv.x * w as f32), index((1.0 - uv.y) * h as f32)),
-            "uv is not clamped: u = 1 (or v = 0) gives column W (row H), one past the last texel, and uv outside \
-             [0, 1] — which interpolation produces at silhouettes — goes further; clamp u and v to [0, 1] and the \
-             index to W − 1, H − 1 (5.1)",
-        ),
+        (|uv, w, h| (index(uv.x * w as f32), index((1.0 - uv.y) * h as f32)), "lesson5-practice-suspects-3"),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index(u * w as f32), index((1.0 - v) * h as f32))
             },
-            "the index is not capped: u and v are clamped, but u = 1 gives column W and v = 0 row H, one past the last \
-             texel — take the min with W − 1 and H − 1 (5.1)",
+            "lesson5-practice-suspects-4",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index((u * w as f32).round()).min(w - 1), index(((1.0 - v) * h as f32).round()).min(h - 1))
             },
-            "rounded instead of floor: texel i covers u·W ∈ [i, i + 1), so its index is floor(u·W), not round(u·W)",
+            "lesson5-practice-suspects-5",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index(u * (w - 1) as f32), index((1.0 - v) * (h - 1) as f32))
             },
-            "scaled by W − 1: texel i covers u·W ∈ [i, i + 1), so multiply by W (and H) and clamp the index to W − 1",
+            "lesson5-practice-suspects-6",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index(u * w as f32 - 0.5).min(w - 1), index((1.0 - v) * h as f32 - 0.5).min(h - 1))
             },
-            "shifted by half a texel: −½ belongs to bilinear lookup (texel centres at i + ½); nearest is floor(u·W)",
+            "lesson5-practice-suspects-7",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index((1.0 - v) * h as f32).min(h - 1), index(u * w as f32).min(w - 1))
             },
-            "column and row are swapped: return (column, row) — u picks the column, v the row",
+            "lesson5-practice-suspects-8",
         ),
         (
             |uv, w, h| {
                 let (u, v) = clamped(uv);
                 (index(u * h as f32).min(w - 1), index((1.0 - v) * w as f32).min(h - 1))
             },
-            "W and H are swapped: u spans the width W (the columns), v the height H (the rows)",
+            "lesson5-practice-suspects-9",
         ),
     ]
 }
@@ -160,22 +148,24 @@ fn hint(uv: Vec2, w: u32, h: u32, actual: (u32, u32), stages: &dyn Stages) -> St
             && PROBES.iter().zip(&theirs).all(|(&(q, pw, ph), t)| t.is_none_or(|t| t == f(q, pw, ph)))
     });
     if let Some((_, hint)) = found {
-        return hint.to_string();
+        return crate::i18n::localized(hint);
     }
     let (u, v) = clamped(uv);
     if actual.0 >= w || actual.1 >= h {
-        return format!(
-            "{actual:?} is outside the {w}×{h} texture: columns run 0 … {} and rows 0 … {}; clamp u and v to [0, 1] \
-             and the index to W − 1, H − 1 (5.1)",
-            w - 1,
-            h - 1
+        return t!(
+            "lesson5-practice-hint-1",
+            actual = format!("{:?}", actual),
+            w = w,
+            h = h,
+            v4 = w - 1,
+            v5 = h - 1
         );
     }
-    format!(
-        "column = floor(u·W), row = floor((1 − v)·H) after clamping u, v to [0, 1] (5.1), (5.2): here u·W = {:.4} and \
-         (1 − v)·H = {:.4}, so {expected:?}",
-        u * w as f32,
-        (1.0 - v) * h as f32
+    t!(
+        "lesson5-practice-hint-2",
+        v1 = format!("{:.4}", u * w as f32),
+        v2 = format!("{:.4}", (1.0 - v) * h as f32),
+        expected = format!("{:?}", expected)
     )
 }
 
@@ -185,7 +175,7 @@ fn compare(cases: &[(Vec2, u32, u32)], stages: &dyn Stages) -> Outcome {
         let actual = stages.texel_index(uv, w, h);
         Outcome::check(
             actual == expected,
-            format!("texel_index(uv = {}, {w}, {h})", v2(uv)),
+            t!("lesson5-practice-compare-1", v1 = v2(uv), w = w, h = h),
             format!("{expected:?}"),
             format!("{actual:?}"),
             if actual == expected { String::new() } else { hint(uv, w, h, actual, stages) },
@@ -224,9 +214,9 @@ fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcom
             return Outcome::check(
                 false,
                 path.display().to_string(),
-                "the tutor's asset",
+                t!("lesson5-practice-known-texels-of-the-uv-grid-have-their-colours-1"),
                 e.to_string(),
-                "reinstall the assets folder",
+                t!("lesson5-practice-known-texels-of-the-uv-grid-have-their-colours-2"),
             )
         }
     };
@@ -239,9 +229,27 @@ fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcom
         let passed = ce == ca;
         Outcome::check(
             passed,
-            format!("{DEFAULT_TEXTURE} ({w}×{h}) at uv {}", v2(uv)),
-            format!("texel {expected:?}, RGB ({:.0}, {:.0}, {:.0})", ce.x, ce.y, ce.z),
-            format!("texel {actual:?}, RGB ({:.0}, {:.0}, {:.0})", ca.x, ca.y, ca.z),
+            t!(
+                "lesson5-practice-known-texels-of-the-uv-grid-have-their-colours-3",
+                DEFAULT_TEXTURE = DEFAULT_TEXTURE,
+                w = w,
+                h = h,
+                v4 = v2(uv)
+            ),
+            t!(
+                "lesson5-practice-known-texels-of-the-uv-grid-have-their-colours-4",
+                expected = format!("{:?}", expected),
+                x = format!("{:.0}", ce.x),
+                y = format!("{:.0}", ce.y),
+                z = format!("{:.0}", ce.z)
+            ),
+            t!(
+                "lesson5-practice-known-texels-of-the-uv-grid-have-their-colours-5",
+                actual = format!("{:?}", actual),
+                x = format!("{:.0}", ca.x),
+                y = format!("{:.0}", ca.y),
+                z = format!("{:.0}", ca.z)
+            ),
             if passed { String::new() } else { hint(uv, w, h, actual, stages) },
         )
     }))
@@ -251,7 +259,7 @@ fn known_texels_of_the_uv_grid_have_their_colours(stages: &dyn Stages) -> Outcom
 /// texture` with `stages`: kd from the texel their `texel_index` (5.1) picks.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model(DEFAULT_MODEL)?;
-    mesh.require_uvs("lesson 5's texture lookup")?;
+    mesh.require_uvs(&t!("lesson5-practice-picture-1"))?;
     let texture = ctx.load_texture(DEFAULT_TEXTURE)?;
     let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
     let inputs = Inputs { mesh: &mesh, texture: Some(&texture), height_map: None };
