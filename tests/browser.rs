@@ -8,8 +8,9 @@
 //! (`npm ci` in `tests/browser`). `.ci/run` installs both and runs it; without them it says
 //! what is missing and passes, except under CI (`CI=true`), where it fails.
 //!
+//! It checks the English pages and the Chinese ones (`--lang zh`, `<html lang="zh-CN">`).
 //! Run it by hand: `cargo test --test browser -- --ignored`; the screenshots are in
-//! `target/tmp/browser/screenshots` (or `$TUTOR_SCREENSHOTS`).
+//! `target/tmp/browser/screenshots/<lang>` (or `$TUTOR_SCREENSHOTS/<lang>`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -49,30 +50,48 @@ fn every_page_loads_its_images_and_fits_1200_and_800_px_in_chromium() {
     let _ = std::fs::remove_dir_all(&pages);
     let _ = std::fs::remove_dir_all(&shots);
 
+    // The English pages, then the Chinese ones (`--lang zh`, `<html lang="zh-CN">`), each
+    // checked the same way at both widths.
+    for (lang, tag) in [("en", "en"), ("zh", "zh-CN")] {
+        check_pages(lang, tag, &pages.join(lang), &shots.join(lang), &browser_dir, &chromium);
+    }
+}
+
+/// `tutor run all --lang <lang>` into `pages`, every page tagged `<html lang="<tag>">`, then
+/// check.mjs on them with its screenshots in `shots`.
+fn check_pages(lang: &str, tag: &str, pages: &Path, shots: &Path, browser_dir: &Path, chromium: &Path) {
     let run = Command::new(env!("CARGO_BIN_EXE_tutor"))
-        .args(["run", "all", "--out"])
-        .arg(&pages)
+        .args(["run", "all", "--lang", lang, "--out"])
+        .arg(pages)
         .output()
         .expect("tutor runs");
-    assert!(run.status.success(), "tutor run all failed: {}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "tutor run all --lang {lang} failed: {}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let lessons = tutor::lessons::all();
-    for l in &lessons {
-        assert!(pages.join(l.id()).join("index.html").is_file(), "{} has no page", l.id());
+    let html_lang = format!("<html lang=\"{tag}\"");
+    for page in std::iter::once(pages.join("index.html"))
+        .chain(lessons.iter().map(|l| pages.join(l.id()).join("index.html")))
+    {
+        let html = std::fs::read_to_string(&page).unwrap_or_else(|e| panic!("{}: {e}", page.display()));
+        assert!(html.contains(&html_lang), "{} is not {html_lang}>", page.display());
     }
 
     let check = Command::new("node")
         .arg(browser_dir.join("check.mjs"))
-        .arg(&pages)
-        .arg(&shots)
-        .env("CHROMIUM", &chromium)
+        .arg(pages)
+        .arg(shots)
+        .env("CHROMIUM", chromium)
         .output()
         .expect("node runs");
     let report = String::from_utf8_lossy(&check.stdout);
-    println!("{report}");
-    assert!(check.status.success(), "{report}\n{}", String::from_utf8_lossy(&check.stderr));
+    println!("{lang}:\n{report}");
+    assert!(check.status.success(), "{lang}: {report}\n{}", String::from_utf8_lossy(&check.stderr));
     // The contents and every lesson, each at both widths.
     let pages_checked = 2 * (lessons.len() + 1);
-    assert!(report.contains(&format!("\n{pages_checked} passed, 0 failed")), "{report}");
+    assert!(report.contains(&format!("\n{pages_checked} passed, 0 failed")), "{lang}: {report}");
     for width in [1200, 800] {
         for name in std::iter::once("contents").chain(lessons.iter().map(|l| l.id())) {
             let shot = shots.join(format!("{name}-{width}.png"));
