@@ -310,12 +310,12 @@ impl RunContext {
     }
 }
 
-/// "a, b and c".
+/// "a, b and c" (the words from the catalogue: `list-and`).
 fn and_list(items: &[String]) -> String {
     match items {
         [] => String::new(),
         [one] => one.clone(),
-        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+        [rest @ .., last] => crate::t!("list-and", rest = rest.join(", "), last = last),
     }
 }
 
@@ -329,18 +329,18 @@ pub fn unread_message(lesson: &dyn Lesson, input: Input) -> String {
         .filter(|l| l.inputs().contains(&input))
         .map(|l| l.number().to_string())
         .collect();
-    format!(
-        "{} does not use {flag} (it reads only {}); leave {flag} out, or give it to a lesson that uses it: {}",
-        lesson.id(),
-        and_list(&reads),
-        and_list(&users),
-        flag = input.flag()
+    crate::t!(
+        "error-unread-input",
+        lesson = lesson.id(),
+        flag = input.flag(),
+        reads = and_list(&reads),
+        users = and_list(&users)
     )
 }
 
 /// The note `tutor run all` prints for a lesson that runs without `input`.
 pub fn unread_note(lesson: &dyn Lesson, input: Input) -> String {
-    format!("note: {} does not use {}; it runs with its own input", lesson.id(), input.flag())
+    crate::t!("note-unread-input", lesson = lesson.id(), flag = input.flag())
 }
 
 /// The first sentence of `text`, cut at its first colon: "Bump mapping makes a smooth surface

@@ -26,3 +26,7 @@ error-claim-page = { $other }'s page
 error-claim-contents-advice = `tutor run all` writes the course's contents there; choose another folder with --out
 error-claim-page-advice = { $id }'s page would overwrite it; give { $id } a folder of its own, e.g. --out { $suggestion }
 error-claim = { $page } is { $theirs }: { $what }
+# An input given to a lesson that does not read it (src/lesson.rs).
+error-unread-input = { $lesson } does not use { $flag } (it reads only { $reads }); leave { $flag } out, or give it to a lesson that uses it: { $users }
+note-unread-input = note: { $lesson } does not use { $flag }; it runs with its own input
+list-and = { $rest } and { $last }

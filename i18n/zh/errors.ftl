@@ -25,3 +25,7 @@ error-claim-page = { $other } 的页面
 error-claim-contents-advice = `tutor run all` 会在那里写课程目录；请用 --out 另选一个文件夹
 error-claim-page-advice = { $id } 的页面会覆盖它；请给 { $id } 单独一个文件夹，如 --out { $suggestion }
 error-claim = { $page } 是{ $theirs }：{ $what }
+# 给了某课不读取的输入（src/lesson.rs）。
+error-unread-input = { $lesson } 不使用 { $flag }（它只读取 { $reads }）；去掉 { $flag }，或把它交给使用它的课：{ $users }
+note-unread-input = 注意：{ $lesson } 不使用 { $flag }；它用自己的输入运行
+list-and = { $rest } 和 { $last }
