@@ -6,7 +6,10 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use tutor::lesson::{Explanation, Figure, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
+use tutor::lesson::{
+    Explanation, Figure, Lesson, LessonRun, Number, RunContext, StaticExplanation, StaticFormula as Formula,
+    TextBlock,
+};
 use tutor::report::{self, PageInfo};
 use tutor::{lessons, Checkpoint};
 
@@ -37,11 +40,11 @@ impl Lesson for Sample {
     fn name(&self) -> &'static str {
         "sample"
     }
-    fn title(&self) -> &'static str {
-        "A sample"
+    fn title(&self) -> String {
+        "A sample".into()
     }
     fn explanation(&self) -> Explanation {
-        Explanation {
+        StaticExplanation {
             summary: "A sample lesson: three formulas.",
             steps: &["Apply (9.1), then (9.3)."],
             formulas: FORMULAS,
@@ -51,6 +54,7 @@ impl Lesson for Sample {
                 "Something about the whole run.",
             ],
         }
+        .into()
     }
     fn run(&self, _: &RunContext) -> anyhow::Result<LessonRun> {
         let picture = |w: u32| image::RgbaImage::from_pixel(w, 40, image::Rgba([200, 60, 60, 255]));
@@ -212,7 +216,7 @@ fn every_lessons_formulas_convert_and_say_what_the_terminal_says() {
                 f.tag
             );
             assert!(
-                without_tags(&page).contains(&report::escape(f.meaning)),
+                without_tags(&page).contains(&report::escape(&f.meaning)),
                 "{} ({}): meaning",
                 l.id(),
                 f.tag
@@ -275,7 +279,7 @@ fn run_all_writes_the_contents_linking_every_lesson_and_notes_unused_flags() {
         assert!(page.contains(&format!("<meta name=\"tutor-page\" content=\"{}\">", l.id())));
         assert!(page.contains("<a href=\"../index.html\">"), "{} links the contents", l.id());
         assert!(contents.contains(&format!("<a href=\"{}/index.html\">", l.id())), "{}", l.id());
-        assert!(contents.contains(&report::escape(l.title())), "{}", l.id());
+        assert!(contents.contains(&report::escape(&l.title())), "{}", l.id());
         let line = l.in_one_line();
         assert!(
             line.len() > 20 && line.ends_with('.') && contents.contains(&report::escape(&line)),
