@@ -23,7 +23,10 @@ use glam::Vec3;
 
 pub use scene::{GBuffer, Probe, Scene, Surface};
 
-use crate::lesson::{Checkpoint, Explanation, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
+use crate::lesson::{
+    Checkpoint, Lesson, LessonRun, Number, RunContext, StaticExplanation as Explanation,
+    StaticFormula as Formula, TextBlock,
+};
 use crate::mesh::Mesh;
 use crate::shading::shading_vectors;
 pub use figures::probe_lines;
@@ -145,14 +148,14 @@ impl Lesson for BlinnPhong {
     fn name(&self) -> &'static str {
         "blinn-phong"
     }
-    fn title(&self) -> &'static str {
-        "The Blinn-Phong terms"
+    fn title(&self) -> String {
+        "The Blinn-Phong terms".into()
     }
     fn inputs(&self) -> &'static [crate::lesson::Input] {
         &[crate::lesson::Input::Model]
     }
-    fn explanation(&self) -> Explanation {
-        EXPLANATION
+    fn explanation(&self) -> crate::lesson::Explanation {
+        EXPLANATION.into()
     }
     fn run(&self, ctx: &RunContext) -> anyhow::Result<LessonRun> {
         let size = ctx.size_or(DEFAULT_SIZE);
