@@ -401,7 +401,7 @@ pub fn shade<S: Stages + ?Sized, R: Recorder>(
     frag: &Fragment,
     rec: &mut R,
 ) -> Option<Vec3> {
-    shade_in(stages, &shading.scene, shading, frag, rec)
+    shade_in(stages, &shading.scene, shading, shading.shader, frag, rec)
 }
 
 /// [`shade`] in `scene`, which the render passes as the constant [`COURSE`] when it is the
@@ -411,6 +411,7 @@ fn shade_in<S: Stages + ?Sized, R: Recorder>(
     stages: &S,
     scene: &Scene,
     shading: &Shading,
+    shader: Shader,
     frag: &Fragment,
     rec: &mut R,
 ) -> Option<Vec3> {
@@ -421,7 +422,7 @@ fn shade_in<S: Stages + ?Sized, R: Recorder>(
     }
     let p = frag.varyings.p_view;
     let uv = frag.varyings.uv;
-    Some(match shading.shader {
+    Some(match shader {
         Shader::Normal => (n + Vec3::ONE) / 2.0,
         Shader::Phong => scene.lit(stages, p, n, frag.varyings.color, rec),
         Shader::Texture => {
@@ -479,30 +480,61 @@ pub fn render_into_with<S: Stages + ?Sized>(
     let setup = setup(stages, shader, inputs, frame)?;
     clear_target(frame, target);
     let mut bad_normals = 0;
-    let fb = &mut target.framebuffer;
-    let shading = &setup.shading;
-    // The shader written out in this one closure: with it, the compiler inlines the stages into
-    // the draw loop and, for the course's scene, folds COURSE's constants into them (a third of
-    // a phong frame's time). Moved sliders take the same arithmetic on the frame's numbers.
-    let mut shade_one = |scene: &Scene, frag: &Fragment| {
-        shade_in(stages, scene, shading, frag, &mut NoRecord).unwrap_or_else(|| {
-            bad_normals += 1;
-            BAD_NORMAL
-        })
-    };
-    let tris = setup.triangles();
-    let stats = if shading.scene == COURSE {
-        draw_with(stages, fb, &mut target.scratch, tris, &setup.settings, |frag: &Fragment| {
-            shade_one(&COURSE, frag)
-        })
-    } else {
-        draw_with(stages, fb, &mut target.scratch, tris, &setup.settings, |frag: &Fragment| {
-            shade_one(&shading.scene, frag)
-        })
+    let (fb, scratch) = (&mut target.framebuffer, &mut target.scratch);
+    // One draw per shader, each with its shader a constant in the code: the loop then
+    // interpolates only the attributes that shader reads and picks no shader per pixel.
+    let stats = match shader {
+        Shader::Normal => draw_shader::<0, S>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Phong => draw_shader::<1, S>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Texture => draw_shader::<2, S>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Bump => draw_shader::<3, S>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Displacement => draw_shader::<4, S>(stages, &setup, fb, scratch, &mut bad_normals),
     };
     target.stats = stats;
     target.bad_normals = bad_normals;
     Ok(())
+}
+
+/// The draw of [`render_into_with`] with the shader `Shader::ALL[SHADER]`, counting the bad
+/// normals in `bad_normals`.
+fn draw_shader<const SHADER: usize, S: Stages + ?Sized>(
+    stages: &S,
+    setup: &Setup,
+    fb: &mut Framebuffer,
+    scratch: &mut DrawScratch,
+    bad_normals: &mut usize,
+) -> DrawStats {
+    let shading = &setup.shading;
+    let tris = setup.triangles();
+    // The shader written out in each closure (with the shader a constant, not a captured
+    // value), which the draw calls at one place: so the compiler inlines the stages into the draw loop and, for the course's scene, folds COURSE's
+    // constants into them (a third of a phong frame's time). Moved sliders take the same
+    // arithmetic on the frame's numbers.
+    if shading.scene == COURSE {
+        draw_with(stages, fb, scratch, tris, &setup.settings, |frag: &Fragment| {
+            shade_counting(stages, &COURSE, shading, Shader::ALL[SHADER], frag, bad_normals)
+        })
+    } else {
+        draw_with(stages, fb, scratch, tris, &setup.settings, |frag: &Fragment| {
+            shade_counting(stages, &shading.scene, shading, Shader::ALL[SHADER], frag, bad_normals)
+        })
+    }
+}
+
+/// [`shade_in`] without a recorder, counting a bad normal in `bad_normals` (drawn black).
+#[inline(always)]
+fn shade_counting<S: Stages + ?Sized>(
+    stages: &S,
+    scene: &Scene,
+    shading: &Shading,
+    shader: Shader,
+    frag: &Fragment,
+    bad_normals: &mut usize,
+) -> Vec3 {
+    shade_in(stages, scene, shading, shader, frag, &mut NoRecord).unwrap_or_else(|| {
+        *bad_normals += 1;
+        BAD_NORMAL
+    })
 }
 
 /// [`render_into`] on `threads` threads (tiles of the frame drawn in parallel): the same bits

@@ -381,14 +381,7 @@ pub(crate) fn prepare_each(
     if tri.iter().all(|v| inside_all(v.p_clip, guard)) {
         let p_clip = [tri[0].p_clip, tri[1].p_clip, tri[2].p_clip];
         let varyings = [tri[0].varyings, tri[1].varyings, tri[2].varyings];
-        let mut skip = Skip::Degenerate;
-        return match piece(p_clip, varyings, None, map, cull, &mut skip) {
-            Some(prepared) => {
-                emit(&prepared);
-                Ok(false)
-            }
-            None => Err(skip),
-        };
+        return piece(p_clip, varyings, None, (map, cull), 0.0, &mut emit).map(|_| false);
     }
     let codes = tri.map(|v| outcode(v.p_clip.as_dvec4(), guard));
     let all_out = codes[0] & codes[1] & codes[2];
@@ -417,13 +410,11 @@ pub(crate) fn prepare_each(
         let p_clip = corners.map(|c| c.p.as_vec4());
         let varyings = corners.map(|c| c.varyings);
         let noperspective = Some(corners.map(|c| c.noperspective));
-        if let Some(prepared) = piece(p_clip, varyings, noperspective, map, cull, &mut skip) {
-            // A piece wound against its polygon is rounding, and would overlap its neighbours.
-            if prepared.screen.area2 * winding < 0.0 {
-                continue;
-            }
-            emit(&prepared);
-            emitted = true;
+        match piece(p_clip, varyings, noperspective, (map, cull), winding, &mut emit) {
+            Ok(kept) => emitted |= kept,
+            // A culled piece names the skip; a degenerate one leaves it as it was.
+            Err(Skip::Culled) => skip = Skip::Culled,
+            Err(_) => {}
         }
     }
     if !emitted {
@@ -433,25 +424,31 @@ pub(crate) fn prepare_each(
 }
 
 /// The divide, the viewport and the edge setup of one piece whose corners are inside every
-/// plane; `None` (with `skip` saying why) when it has no area on screen or is culled.
-#[inline]
+/// plane, handed to `emit` where it is built (a piece is some 450 bytes, not copied out):
+/// whether it was emitted — not when it is wound against `winding`, the sign of its polygon's
+/// area on screen (0 for a whole triangle) — or why it has no area on screen or is culled.
+#[inline(always)]
 fn piece(
     p_clip: [Vec4; 3],
     varyings: [Varyings; 3],
     noperspective: Option<[Varyings; 3]>,
-    map: &ScreenMapping,
-    cull: Cull,
-    skip: &mut Skip,
-) -> Option<Prepared> {
+    (map, cull): (&ScreenMapping, Cull),
+    winding: f32,
+    emit: &mut impl FnMut(&Prepared),
+) -> Result<bool, Skip> {
     let w = Vec3::new(p_clip[0].w, p_clip[1].w, p_clip[2].w);
     // (1.7) The perspective divide, then (1.6) the viewport.
     let inv_w = Vec3::new(1.0 / w.x, 1.0 / w.y, 1.0 / w.z);
     let p_screen = [0, 1, 2].map(|i| map.screen(p_clip[i].truncate() * inv_w[i]));
-    let screen = ScreenTriangle::new(p_screen)?;
+    let screen = ScreenTriangle::new(p_screen).ok_or(Skip::Degenerate)?;
     // (2.10) a clockwise piece on screen (E_ab(c) < 0) faces away: culled.
     if cull == Cull::Back && screen.area2 < 0.0 {
-        *skip = Skip::Culled;
-        return None;
+        return Err(Skip::Culled);
     }
-    Some(Prepared { screen, w, inv_w, varyings, noperspective })
+    // A piece wound against its polygon is rounding, and would overlap its neighbours.
+    if screen.area2 * winding < 0.0 {
+        return Ok(false);
+    }
+    emit(&Prepared { screen, w, inv_w, varyings, noperspective });
+    Ok(true)
 }

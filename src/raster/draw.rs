@@ -1,7 +1,7 @@
 //! The draw: every triangle through `prepare`, coverage and the depth test, then the shader
 //! once per covered pixel — with the stages of any [`Stages`].
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec3A};
 
 use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
 use super::coverage::{pixel_centre, PixelRect, ScreenTriangle};
@@ -177,10 +177,12 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
 ) -> (Vec3, f32) {
     // On a sliver a few pixels wide and thousands long, f32 edge functions may give a weight
     // over 1; times a 1/w near 1/W_MIN that would overflow to ∞ and the weights to NaN.
-    let (mut corrected, mut view_depth) = perspective_weights(bary_screen.min(Vec3::ONE), inv_w);
+    // (Vec3A's min is one SSE instruction; Vec3's, lane by lane with NaN checks, gives the
+    // same numbers here: the weights of a covered centre are never NaN.)
+    let b = Vec3::from(Vec3A::from(bary_screen).min(Vec3A::ONE));
+    let (mut corrected, mut view_depth) = perspective_weights(b, inv_w);
     // There, too, α/w0 + β/w1 + γ/w2 may underflow to 0: fall back to the screen weights.
     if !view_depth.is_finite() {
-        let b = bary_screen.min(Vec3::ONE);
         let sum = b.x + b.y + b.z;
         corrected = if sum > 0.0 { b / sum } else { Vec3::splat(1.0 / 3.0) };
         view_depth = 1.0 / inv_w.max_element();
@@ -191,6 +193,59 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
         Interpolation::PerspectiveCorrect => stages.perspective_weights(bary_screen, w),
     };
     (bary, view_depth)
+}
+
+/// What pass 2 of [`draw_with`] reads: the stages, their paths and the kept pieces.
+struct ShadePass<'p, S: ?Sized> {
+    stages: &'p S,
+    paths: Paths,
+    pieces: &'p [Piece],
+    piece_stages: &'p [PieceStages],
+    noperspective: &'p [[Varyings; 3]],
+}
+
+/// The colour and depth buffers of pass 2, as local slices: a store to a pixel then makes the
+/// loop reload no buffer's address.
+struct Pixels<'f> {
+    color: &'f mut [Vec3],
+    depth: &'f [f32],
+    width: u32,
+}
+
+impl<S: Stages + ?Sized> ShadePass<'_, S> {
+    /// Shades each pixel of `rect` that a piece won, once, in the order of a scan of the whole
+    /// image, resetting its `winner`: the number shaded.
+    #[inline(always)]
+    fn run(
+        &self,
+        mode: Interpolation,
+        rect: PixelRect,
+        pixels: Pixels,
+        winner: &mut [u32],
+        shade: &mut impl FnMut(&Fragment) -> Vec3,
+    ) -> usize {
+        let Pixels { color, depth, width } = pixels;
+        let mut shaded = 0;
+        // Half-open ranges: an inclusive one carries an end flag through every step.
+        for y in rect.y0..rect.y1 + 1 {
+            let row = y as usize * width as usize;
+            // The centre's x stepped by 1, exact as in the scan: no conversion per pixel.
+            let mut centre = pixel_centre(rect.x0, y);
+            for x in rect.x0..rect.x1 + 1 {
+                let at = At { x, y, centre };
+                centre.x += 1.0;
+                let i = row + x as usize;
+                let k = std::mem::replace(&mut winner[i], NO_WINNER);
+                let Some(piece) = self.pieces.get(k as usize) else { continue };
+                let own = if self.paths.keep_stages { Some(&self.piece_stages[k as usize]) } else { None };
+                let fragment =
+                    self.paths.fragment(self.stages, mode, piece, self.noperspective, own, at, depth[i]);
+                color[i] = shade(&fragment);
+                shaded += 1;
+            }
+        }
+        shaded
+    }
 }
 
 /// What the depth test made of one fragment.
@@ -257,20 +312,21 @@ impl Paths {
         piece: &'p Piece,
         noperspective: &'p [[Varyings; 3]],
         own: Option<&PieceStages>,
-        (x, y): (u32, u32),
+        at: At,
         z_ndc: f32,
     ) -> Fragment<'p> {
+        let At { x, y, centre } = at;
         let (bary_screen, w) = match own {
             Some(own) => {
                 let bary_screen = if self.fast_scan {
-                    piece.scan.barycentric_at(x, y)
+                    piece.scan.barycentric_at_centre(centre)
                 } else {
-                    stages.barycentric(own.points, pixel_centre(x, y))
+                    stages.barycentric(own.points, centre)
                 };
                 (bary_screen, own.w)
             }
             // The same bits as pass 1 computed for this pixel.
-            None => (piece.scan.barycentric_at(x, y), Vec3::ZERO),
+            None => (piece.scan.barycentric_at_centre(centre), Vec3::ZERO),
         };
         let (bary, view_depth) = stage_weights(stages, self.fast_weights, mode, bary_screen, w, piece.inv_w);
         let vertices_noperspective =
@@ -292,6 +348,21 @@ impl Paths {
             vertices_noperspective,
             inv_w: piece.inv_w,
         }
+    }
+}
+
+/// A pixel and its centre, as floats.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct At {
+    pub(crate) x: u32,
+    pub(crate) y: u32,
+    pub(crate) centre: Vec2,
+}
+
+impl At {
+    #[inline]
+    pub(crate) fn new(x: u32, y: u32) -> At {
+        At { x, y, centre: pixel_centre(x, y) }
     }
 }
 
@@ -439,18 +510,23 @@ where
             let k = pieces.len() as u32;
             let z = Vec3::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
             let coverage = Coverage::new(stages, fast_scan, &piece.screen);
-            let before = stats.fragments;
+            // The buffers as local slices and the count as a local: held in registers through
+            // the loop, where fields behind the closure's captures are reloaded after every store.
+            let (depth, ids, winner) = (&mut fb.depth[..], &mut fb.id[..], &mut winner[..]);
+            let (width, id32) = (width as usize, id as i32);
+            let mut fragments = 0;
             coverage.for_each_covered(rect, |x, y, bary_screen| {
-                stats.fragments += 1;
-                let i = fb.index(x, y);
-                if depth_step(stages, bary_screen, z, &mut fb.depth[i]).passed {
-                    fb.id[i] = id as i32;
+                fragments += 1;
+                let i = y as usize * width + x as usize;
+                if depth_step(stages, bary_screen, z, &mut depth[i]).passed {
+                    ids[i] = id32;
                     winner[i] = k;
                 }
             });
+            stats.fragments += fragments;
             // A piece that covers no pixel centre is never shaded: pass 2 need not keep it
             // (most of the triangles of a dense mesh are smaller than a pixel).
-            if stats.fragments == before {
+            if fragments == 0 {
                 return;
             }
             let scan = match coverage {
@@ -466,24 +542,16 @@ where
     }
     // Pass 2: shading, once per covered pixel, in the same order as a scan of the whole image.
     let Some(rect) = touched else { return stats };
-    for y in rect.y0..=rect.y1 {
-        for x in rect.x0..=rect.x1 {
-            let i = fb.index(x, y);
-            let k = std::mem::replace(&mut winner[i], NO_WINNER);
-            let Some(piece) = pieces.get(k as usize) else { continue };
-            let own = if paths.keep_stages { Some(&piece_stages[k as usize]) } else { None };
-            let fragment = paths.fragment(
-                stages,
-                settings.interpolation,
-                piece,
-                noperspective,
-                own,
-                (x, y),
-                fb.depth[i],
-            );
-            fb.color[i] = shade(&fragment);
-            stats.shaded += 1;
-        }
-    }
+    let pass = ShadePass {
+        stages,
+        paths,
+        pieces: &pieces[..],
+        piece_stages: &piece_stages[..],
+        noperspective: &noperspective[..],
+    };
+    let (winner, pixels) =
+        (&mut winner[..], Pixels { color: &mut fb.color[..], depth: &fb.depth[..], width });
+    let shaded = pass.run(settings.interpolation, rect, pixels, winner, &mut shade);
+    stats.shaded = shaded;
     stats
 }

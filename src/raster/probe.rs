@@ -8,7 +8,8 @@ use glam::Vec3;
 use super::clip::{prepare_each, ClipVertex, Prepared, ScreenMapping};
 use super::coverage::PixelRect;
 use super::draw::{
-    depth_step, keep_noperspective, Coverage, DepthStep, Fragment, Paths, Piece, PieceStages, RasterSettings,
+    depth_step, keep_noperspective, At, Coverage, DepthStep, Fragment, Paths, Piece, PieceStages,
+    RasterSettings,
 };
 use super::scan::Scan;
 use crate::stages::Stages;
@@ -144,7 +145,7 @@ impl PixelProbe {
             &self.pieces[k],
             &self.noperspective,
             own,
-            (self.x, self.y),
+            At::new(self.x, self.y),
             self.stored_depth,
         );
         Some(f(&fragment))

@@ -4,7 +4,7 @@
 //! barycentrics, bit for bit up to the sign of a zero, as [`ScreenTriangle::covers`] and
 //! [`ScreenTriangle::barycentric`]; the tests below check it.
 
-use glam::{BVec3A, Vec3, Vec3A};
+use glam::{BVec3A, Vec2, Vec3, Vec3A};
 
 use super::coverage::{Edge, PixelRect, ScreenTriangle};
 
@@ -60,9 +60,17 @@ impl Scan {
     }
 
     /// (2.2) The barycentrics at pixel (x, y), the same bits as the scan hands out there.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn barycentric_at(&self, x: u32, y: u32) -> Vec3 {
-        Vec3::from(self.at(self.row(y), x) * self.inv_area)
+        self.barycentric_at_centre(Vec2::new(x as f32 + 0.5, y as f32 + 0.5))
+    }
+
+    /// (2.2) The barycentrics at the pixel whose centre is `p` (a float already), the same bits
+    /// as the scan hands out there.
+    #[inline]
+    pub(crate) fn barycentric_at_centre(&self, p: Vec2) -> Vec3 {
+        let row = self.slope_y * (Vec3A::splat(p.y) - self.origin_y);
+        Vec3::from((row - self.slope_x * (Vec3A::splat(p.x) - self.origin_x)) * self.inv_area)
     }
 
     /// A column at or left of the row's first covered pixel, to start the scan there instead
@@ -101,12 +109,17 @@ impl Scan {
     #[inline]
     pub(crate) fn for_each_covered(&self, rect: PixelRect, mut f: impl FnMut(u32, u32, Vec3)) {
         let skip_ahead = rect.x1 - rect.x0 >= SKIP_AHEAD_WIDTH;
-        for y in rect.y0..=rect.y1 {
+        // Half-open ranges: an inclusive one carries an end flag through every step.
+        for y in rect.y0..rect.y1 + 1 {
             let row = self.row(y);
             let start = if skip_ahead { self.first_column(row, rect.x0, rect.x1) } else { rect.x0 };
             let mut entered = false;
-            for x in start..=rect.x1 {
-                let e = self.at(row, x);
+            // The centre's x, stepped by 1: x + 0.5 is exact in f32 for any column below 2^23,
+            // so the sum has the bits of `x as f32 + 0.5` without a conversion per pixel.
+            let mut px = Vec3A::splat(start as f32 + 0.5);
+            for x in start..rect.x1 + 1 {
+                let e = row - self.slope_x * (px - self.origin_x);
+                px += Vec3A::ONE;
                 if self.inside(e) {
                     entered = true;
                     f(x, y, Vec3::from(e * self.inv_area));
@@ -121,8 +134,6 @@ impl Scan {
 
 #[cfg(test)]
 mod tests {
-    use glam::Vec2;
-
     use super::*;
     use crate::raster::coverage::pixel_centre;
 
@@ -186,6 +197,16 @@ mod tests {
             assert_eq!(scanned, readable, "triangle {:?}", t.points());
         }
         assert!(compared > 10_000, "only {compared} covered pixels compared");
+    }
+
+    #[test]
+    fn centres_stepped_by_one_have_the_bits_of_converted_ones() {
+        // The scan and pass 2 step a row's centre x by 1 instead of converting every column.
+        let mut px = 0.5f32;
+        for x in 0..(1u32 << 16) {
+            assert_eq!(px.to_bits(), (x as f32 + 0.5).to_bits(), "column {x}");
+            px += 1.0;
+        }
     }
 
     #[test]

@@ -16,8 +16,8 @@ use glam::{Vec3, Vec3A};
 use super::clip::{prepare_each, ClipVertex, ScreenMapping};
 use super::coverage::PixelRect;
 use super::draw::{
-    depth_step, draw_with, keep_piece, Coverage, DrawScratch, DrawStats, Fragment, Paths, Piece, PieceStages,
-    RasterSettings, NO_WINNER,
+    depth_step, draw_with, keep_piece, At, Coverage, DrawScratch, DrawStats, Fragment, Paths, Piece,
+    PieceStages, RasterSettings, NO_WINNER,
 };
 use super::scan::Scan;
 use crate::framebuffer::Framebuffer;
@@ -287,7 +287,7 @@ where
                     piece,
                     self.noperspective,
                     own,
-                    (x, y),
+                    At::new(x, y),
                     tile.depth[i],
                 );
                 let (colour, value) = (self.shade)(&fragment);
