@@ -85,7 +85,7 @@ fn nav(all: &[&'static dyn Lesson], current: Option<&str>) -> String {
             h,
             "<a href=\"{}\"{here} title=\"{}\">{}</a>",
             page_name(*l),
-            escape(l.title()),
+            escape(&l.title()),
             l.number()
         );
     }
@@ -98,7 +98,7 @@ fn formulas_json(all: &[&'static dyn Lesson]) -> String {
     let entries: Vec<String> = all
         .iter()
         .flat_map(|l| {
-            l.explanation().formulas.iter().map(move |f| {
+            l.explanation().formulas.into_iter().map(move |f| {
                 format!("\"{}\":{{\"page\":\"{}\",\"text\":{}}}", f.tag, page_name(*l), json_string(f.text))
             })
         })
@@ -136,8 +136,8 @@ fn index(all: &[&'static dyn Lesson]) -> String {
             "<li><a href=\"{}\">Lesson {}: {}</a><p>{}</p></li>",
             page_name(*l),
             l.number(),
-            escape(l.title()),
-            escape(&tutor::lesson::first_clause(l.explanation().summary))
+            escape(&l.title()),
+            escape(&tutor::lesson::first_clause(&l.explanation().summary))
         );
     }
     h.push_str("</ol></main>\n");
@@ -171,18 +171,18 @@ fn lesson_page(lesson: &dyn Lesson, all: &[&'static dyn Lesson]) -> String {
         h,
         "<main><h1>Lesson {}: {}</h1>\n<p class=\"summary\">{}</p>",
         lesson.number(),
-        escape(lesson.title()),
-        linked(ex.summary, &tags)
+        escape(&lesson.title()),
+        linked(&ex.summary, &tags)
     );
     let l = live(lesson.id());
     h.push_str(&live_html(lesson.id(), &l, l.figure, ""));
     // The steps and the formulas as `tutor run`'s page has them (`report::page`).
     h.push_str("<h2 id=\"steps\">The stage, step by step</h2>\n<ol class=\"steps\">\n");
-    for s in ex.steps {
+    for s in &ex.steps {
         let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
     }
     h.push_str("</ol>\n<h2 id=\"formulas\">Formulas</h2>\n");
-    for f in ex.formulas {
+    for f in &ex.formulas {
         h.push_str(&formula_section(f, &tags));
     }
     // The lesson's list is about the still figures of `tutor run`, which this page does not have.
@@ -191,7 +191,7 @@ fn lesson_page(lesson: &dyn Lesson, all: &[&'static dyn Lesson]) -> String {
         "<h2>What to look at in the figures of <code>tutor run {}</code></h2>\n<ul>",
         lesson.id()
     );
-    for s in ex.look_for {
+    for s in &ex.look_for {
         let _ = writeln!(h, "<li>{}</li>", linked(s, &tags));
     }
     let exercise = lesson.exercise();
