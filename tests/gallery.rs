@@ -1,5 +1,6 @@
 //! The README's gallery is what the code makes now: every `docs/gallery/lessonN_*.png` the
-//! README shows is compared with the figure of the same name from a fresh run of its lesson.
+//! README (or its Chinese translation, `README.zh-CN.md`) shows is compared with the figure of the
+//! same name from a fresh run of its lesson, and both READMEs show the same images.
 //! `TUTOR_BLESS=1 cargo test --test gallery` rewrites the gallery from the current code.
 
 use std::collections::HashMap;
@@ -28,17 +29,73 @@ fn practice_figure(file: &str) -> Figure {
     fig
 }
 
-fn gallery_files() -> Vec<String> {
-    let readme =
-        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    let mut files: Vec<String> = readme
+/// The READMEs, English first: each is checked, so a translation's images cannot go stale.
+const READMES: [&str; 2] = ["README.md", "README.zh-CN.md"];
+
+fn readme(name: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The `docs/gallery/` files one README shows, in order, each once.
+fn gallery_files_of(text: &str) -> Vec<String> {
+    let mut files: Vec<String> = Vec::new();
+    for file in text
         .split("docs/gallery/")
         .skip(1)
         .filter_map(|rest| rest.split(|c: char| c == ')' || c == '"' || c.is_whitespace()).next())
-        .map(str::to_string)
-        .collect();
-    files.dedup();
+    {
+        if !files.iter().any(|f| f == file) {
+            files.push(file.to_string());
+        }
+    }
     files
+}
+
+/// The images a README embeds with `![alt](path)`, in order.
+fn embedded_images(text: &str) -> Vec<String> {
+    text.split("](")
+        .skip(1)
+        .filter_map(|rest| rest.split(')').next())
+        .filter(|link| link.ends_with(".png"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Every gallery file either README shows.
+fn gallery_files() -> Vec<String> {
+    let mut files: Vec<String> = Vec::new();
+    for name in READMES {
+        for file in gallery_files_of(&readme(name)) {
+            if !files.contains(&file) {
+                files.push(file);
+            }
+        }
+    }
+    files
+}
+
+#[test]
+fn the_chinese_readme_shows_the_english_readmes_images_and_each_links_the_other() {
+    let (en, zh) = (readme(READMES[0]), readme(READMES[1]));
+    assert_eq!(
+        gallery_files_of(&zh),
+        gallery_files_of(&en),
+        "README.zh-CN.md's gallery differs from README.md's"
+    );
+    let (en_images, zh_images) = (embedded_images(&en), embedded_images(&zh));
+    assert!(en_images.len() >= 10, "README.md embeds its gallery: {en_images:?}");
+    assert_eq!(
+        zh_images, en_images,
+        "README.zh-CN.md embeds other images than README.md, or in another order"
+    );
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let missing: Vec<&String> = en_images.iter().filter(|p| !root.join(p).is_file()).collect();
+    assert!(missing.is_empty(), "the READMEs embed images that do not exist: {missing:?}");
+    // One line at the top of each points at the other.
+    let top = |text: &str| text.lines().take(5).collect::<Vec<_>>().join("\n");
+    assert!(top(&en).contains("(README.zh-CN.md)"), "README.md links README.zh-CN.md at the top");
+    assert!(top(&zh).contains("(README.md)"), "README.zh-CN.md links README.md at the top");
 }
 
 #[test]
