@@ -1,6 +1,7 @@
 //! The checkpoints of lesson 6: each builds a small case whose answer is known by hand and
 //! compares the shared code (`src/tangent.rs`) or the lesson's per-pixel step with it.
 
+use crate::t;
 use glam::{Mat3, Vec2, Vec3, Vec4};
 
 use crate::lesson::{Checkpoint, Outcome};
@@ -20,52 +21,52 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "height_is_the_length_of_rgb_on_the_0_255_scale",
-            about: "(6.1) h = |RGB| with channels 0–255: white is 255·√3 ≈ 441.7",
+            about: "lesson6-checks-height_is_the_length_of_rgb_on_the_0_255_scale-about",
             check: height_is_the_length_of_rgb_on_the_0_255_scale,
         },
         Checkpoint {
             name: "flat_height_map_leaves_the_normal_unchanged",
-            about: "(6.2), (6.3) dU = dV = 0 on a constant map, so n' = n in either frame",
+            about: "lesson6-checks-flat_height_map_leaves_the_normal_unchanged-about",
             check: flat_height_map_leaves_the_normal_unchanged,
         },
         Checkpoint {
             name: "known_slope_gives_a_known_normal",
-            about: "(6.2), (6.3) a linear ramp of 2 grey levels per texel gives dU = 0.02·2√3 and n' by hand",
+            about: "lesson6-checks-known_slope_gives_a_known_normal-about",
             check: known_slope_gives_a_known_normal,
         },
         Checkpoint {
             name: "tbn_maps_ln_with_columns_not_rows",
-            about: "(6.3) TBN·ln = −dU·t − dV·b + n, which the transposed matrix gets wrong",
+            about: "lesson6-checks-tbn_maps_ln_with_columns_not_rows-about",
             check: tbn_maps_ln_with_columns_not_rows,
         },
         Checkpoint {
             name: "tbn_columns_are_orthogonal_and_n_has_unit_length",
-            about: "(6.6), (6.7) the uv frame is orthonormal; (6.4) the course's b = n × t",
+            about: "lesson6-checks-tbn_columns_are_orthogonal_and_n_has_unit_length-about",
             check: tbn_columns_are_orthogonal_and_n_has_unit_length,
         },
         Checkpoint {
             name: "course_t_is_not_perpendicular_to_n_off_the_equator",
-            about: "(6.5) the course's t has t·n = 2y·√(x²+z²): it is a tangent only where y = 0",
+            about: "lesson6-checks-course_t_is_not_perpendicular_to_n_off_the_equator-about",
             check: course_t_is_not_perpendicular_to_n_off_the_equator,
         },
         Checkpoint {
             name: "no_nan_where_x_and_z_are_zero",
-            about: "(6.4) the course's frame and the bumped normal stay finite at n = ±y",
+            about: "lesson6-checks-no_nan_where_x_and_z_are_zero-about",
             check: no_nan_where_x_and_z_are_zero,
         },
         Checkpoint {
             name: "uv_tangent_points_where_u_grows",
-            about: "(6.6) on plane.obj (u along +x, v along −z) every vertex has t = +x and b = −z",
+            about: "lesson6-checks-uv_tangent_points_where_u_grows-about",
             check: uv_tangent_points_where_u_grows,
         },
         Checkpoint {
             name: "tangent_goes_to_view_space_with_the_model_view_matrix",
-            about: "under a non-uniform scale, M·t stays perpendicular to the normal's M⁻ᵀ·n",
+            about: "lesson6-checks-tangent_goes_to_view_space_with_the_model_view_matrix-about",
             check: tangent_goes_to_view_space_with_the_model_view_matrix,
         },
         Checkpoint {
             name: "bumped_normals_are_finite_unit_vectors_on_the_sphere",
-            about: "(6.3) every bumped normal of the rendered sphere, in both frames, has length 1",
+            about: "lesson6-checks-bumped_normals_are_finite_unit_vectors_on_the_sphere-about",
             check: bumped_normals_are_finite_unit_vectors_on_the_sphere,
         },
     ]
@@ -88,11 +89,17 @@ fn height_is_the_length_of_rgb_on_the_0_255_scale() -> Outcome {
     let map = texture(2, 1, |x, _| if x == 0 { [255, 255, 255] } else { [200, 100, 50] });
     let white = height(&map, Vec2::new(0.25, 0.5));
     let brown = height(&map, Vec2::new(0.75, 0.5));
-    let hint = "h is the length of the texel's (R, G, B) on the 0–255 scale: √(R²+G²+B²). 0.577·441.7 = 255 means the mean was taken; a value near 1.7 means the 0–1 scale (×255 missing)";
+    let hint = t!("lesson6-checks-height-is-the-length-of-rgb-on-the-0-255-scale-1");
     Outcome::all([
-        Outcome::close("texel (255, 255, 255)", white as f64, 255.0 * 3f64.sqrt(), 0.01, hint),
         Outcome::close(
-            "texel (200, 100, 50)",
+            t!("lesson6-checks-height-is-the-length-of-rgb-on-the-0-255-scale-2"),
+            white as f64,
+            255.0 * 3f64.sqrt(),
+            0.01,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-height-is-the-length-of-rgb-on-the-0-255-scale-3"),
             brown as f64,
             (200f64 * 200.0 + 100.0 * 100.0 + 50.0 * 50.0).sqrt(),
             0.01,
@@ -113,17 +120,30 @@ fn flat_height_map_leaves_the_normal_unchanged() -> Outcome {
             let err =
                 if n2.is_finite() { (n2 - n).length().max(d_u.abs()).max(d_v.abs()) } else { f32::INFINITY };
             if err > worst.0 || worst.1.is_empty() {
-                worst =
-                    (err, format!("uv {uv:?}, {}: dU = {d_u}, dV = {d_v}, n' = {}", frame.name(), v3(n2)));
+                worst = (
+                    err,
+                    t!(
+                        "lesson6-checks-flat-height-map-leaves-the-normal-unchanged-1",
+                        uv = format!("{:?}", uv),
+                        v2 = frame.name(),
+                        d_u = d_u,
+                        d_v = d_v,
+                        v5 = v3(n2)
+                    ),
+                );
             }
         }
     }
     Outcome::check(
         worst.0 <= 1e-6,
-        format!("a 16×16 map of grey 128, n = {}, four uvs including the edges, both frames", v3(n)),
-        "dU = dV = 0 and n' = n",
-        format!("largest |n' − n| or |dU|, |dV| = {:.2e} ({})", worst.0, worst.1),
-        "dU and dV must subtract h(u, v) and so vanish on a flat map; then TBN·(0, 0, 1) is TBN's third column, which must be n itself (not t or b)",
+        t!("lesson6-checks-flat-height-map-leaves-the-normal-unchanged-2", v1 = v3(n)),
+        t!("lesson6-checks-flat-height-map-leaves-the-normal-unchanged-3"),
+        t!(
+            "lesson6-checks-flat-height-map-leaves-the-normal-unchanged-4",
+            v1 = format!("{:.2e}", worst.0),
+            v2 = worst.1
+        ),
+        t!("lesson6-checks-flat-height-map-leaves-the-normal-unchanged-5"),
     )
 }
 
@@ -143,17 +163,62 @@ fn known_slope_gives_a_known_normal() -> Outcome {
     let want_u = Vec3::new(-step, 0.0, 1.0).normalize();
     let want_v = Vec3::new(0.0, -step, 1.0).normalize();
     let wrong_step = COURSE.kh * COURSE.kn * (height(&ramp_u, s_u.uv + Vec2::X) - height(&ramp_u, s_u.uv));
-    let hint = format!(
-        "dU = kh·kn·(h(u + 1/W, v) − h(u, v)) = 0.02·2√3 = {step:.5}; stepping by 1 instead of 1/W, h(u + 1, v) clamps to the last column and gives dU = {wrong_step:.3}. ln = (−dU, −dV, 1): the normal leans away from the uphill side, so with t = +x, b = +y it is (−{step:.4}, 0, 1) normalized (without normalizing, n'.z stays 1)"
+    let hint = t!(
+        "lesson6-checks-known-slope-gives-a-known-normal-1",
+        step = format!("{:.5}", step),
+        wrong_step = format!("{:.3}", wrong_step),
+        step2 = format!("{:.4}", step)
     );
     Outcome::all([
-        Outcome::close("u ramp: dU at texel 10", d_u as f64, step as f64, 1e-4, hint.clone()),
-        Outcome::close("u ramp: dV (rows are equal)", d_v_flat as f64, 0.0, 1e-6, hint.clone()),
-        Outcome::close("v ramp: dV at row 43 (v grows upward)", d_v as f64, step as f64, 1e-4, "v runs bottom to top, so h(u, v + 1/H) is the texel one row UP (row − 1); a negative dV means the rows were read top-down"),
-        Outcome::close("v ramp: dU (columns are equal)", d_u_flat as f64, 0.0, 1e-6, hint.clone()),
-        Outcome::close(format!("u ramp: n'.x, n' = {}", v3(n_u)), n_u.x as f64, want_u.x as f64, 1e-5, hint.clone()),
-        Outcome::close(format!("u ramp: n'.z, n' = {}", v3(n_u)), n_u.z as f64, want_u.z as f64, 1e-5, hint.clone()),
-        Outcome::close(format!("v ramp: n'.y, n' = {}", v3(n_v)), n_v.y as f64, want_v.y as f64, 1e-5, hint),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-2"),
+            d_u as f64,
+            step as f64,
+            1e-4,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-3"),
+            d_v_flat as f64,
+            0.0,
+            1e-6,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-4"),
+            d_v as f64,
+            step as f64,
+            1e-4,
+            t!("lesson6-checks-known-slope-gives-a-known-normal-5"),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-6"),
+            d_u_flat as f64,
+            0.0,
+            1e-6,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-7", v1 = v3(n_u)),
+            n_u.x as f64,
+            want_u.x as f64,
+            1e-5,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-8", v1 = v3(n_u)),
+            n_u.z as f64,
+            want_u.z as f64,
+            1e-5,
+            hint.clone(),
+        ),
+        Outcome::close(
+            t!("lesson6-checks-known-slope-gives-a-known-normal-9", v1 = v3(n_v)),
+            n_v.y as f64,
+            want_v.y as f64,
+            1e-5,
+            hint,
+        ),
     ])
 }
 
@@ -165,24 +230,22 @@ fn tbn_maps_ln_with_columns_not_rows() -> Outcome {
     let by_hand = (-d_u * tbn.x_axis - d_v * tbn.y_axis + tbn.z_axis).normalize();
     let rows = (tbn.transpose() * ln).normalize();
     let got = perturbed_normal(tbn, d_u, d_v);
-    let input = format!(
-        "t = {}, b = {}, n = {}, dU = {d_u}, dV = {d_v}",
-        v3(tbn.x_axis),
-        v3(tbn.y_axis),
-        v3(tbn.z_axis)
+    let input = t!(
+        "lesson6-checks-tbn-maps-ln-with-columns-not-rows-1",
+        v1 = v3(tbn.x_axis),
+        v2 = v3(tbn.y_axis),
+        v3 = v3(tbn.z_axis),
+        d_u = d_u,
+        d_v = d_v
     );
-    let hint = format!(
-        "TBN filled as rows instead of columns (transposed): TBN = Mat3::from_cols(t, b, n), so TBN·ln = −dU·t − dV·b + n = {}; the rows version gives {}",
-        v3(by_hand),
-        v3(rows)
-    );
+    let hint = t!("lesson6-checks-tbn-maps-ln-with-columns-not-rows-2", v1 = v3(by_hand), v2 = v3(rows));
     Outcome::all([
         Outcome::check(
             (by_hand - rows).length() > 0.1,
             input.clone(),
-            "a case where rows and columns differ",
-            format!("columns {} vs rows {}", v3(by_hand), v3(rows)),
-            "this case must tell the two apart",
+            t!("lesson6-checks-tbn-maps-ln-with-columns-not-rows-3"),
+            t!("lesson6-checks-tbn-maps-ln-with-columns-not-rows-4", v1 = v3(by_hand), v2 = v3(rows)),
+            t!("lesson6-checks-tbn-maps-ln-with-columns-not-rows-5"),
         ),
         Outcome::close(input, (got - by_hand).length() as f64, 0.0, 1e-6, hint),
     ])
@@ -197,10 +260,10 @@ fn tbn_columns_are_orthogonal_and_n_has_unit_length() -> Outcome {
     let Some((t, b)) = triangle_tangents(p, uv) else {
         return Outcome::check(
             false,
-            "a triangle with uv area 0.98",
-            "a tangent and bitangent",
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-1"),
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-2"),
             "None",
-            "triangle_tangents rejected a valid uv layout: the determinant is Δu1·Δv2 − Δu2·Δv1",
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-3"),
         );
     };
     let f: Mat3 = orthonormal_frame(n, t, b);
@@ -210,14 +273,49 @@ fn tbn_columns_are_orthogonal_and_n_has_unit_length() -> Outcome {
     let course = course_tbn(Vec3::new(0.3, 0.5, 0.8).normalize());
     let (ct, cb, cn) = (course.x_axis, course.y_axis, course.z_axis);
     let cross_err = (cb - cn.cross(ct)).length();
-    let uv_input = format!("triangle {p:?}, uvs {uv:?}, vertex normal {}", v3(n));
-    let course_input = format!("the course's frame at n = {}", v3(cn));
+    let uv_input = t!(
+        "lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-4",
+        p = format!("{:?}", p),
+        uv = format!("{:?}", uv),
+        v3 = v3(n)
+    );
+    let course_input = t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-5", v1 = v3(cn));
     Outcome::all([
-        Outcome::close(uv_input.clone(), worst_dot as f64, 0.0, 1e-5, "Gram-Schmidt: t' = normalize(t − (n·t)·n), then b' = ±n × t'; using the raw t and b of (6.6) leaves them skewed wherever the uvs are sheared"),
-        Outcome::close(uv_input.clone(), worst_len as f64, 0.0, 1e-5, "forgot to normalize: t' and n must be unit vectors, and b' = n × t' then is one too"),
-        Outcome::check(t2.dot(t) > 0.0 && n2.dot(n) > 0.999, uv_input, "t' along the raw t, n' = n", format!("t'·t = {:.3}, n'·n = {:.4}", t2.dot(t), n2.dot(n)), "orthonormalize t against n, not n against t: the normal must not move"),
-        Outcome::close(course_input.clone(), cross_err as f64, 0.0, 1e-6, "the course's b = n × t (in that order); t × n points the other way"),
-        Outcome::close(course_input, cb.dot(ct).abs().max(cb.dot(cn).abs()) as f64, 0.0, 1e-6, "b = n × t is perpendicular to both n and t"),
+        Outcome::close(
+            uv_input.clone(),
+            worst_dot as f64,
+            0.0,
+            1e-5,
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-6"),
+        ),
+        Outcome::close(
+            uv_input.clone(),
+            worst_len as f64,
+            0.0,
+            1e-5,
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-7"),
+        ),
+        Outcome::check(
+            t2.dot(t) > 0.0 && n2.dot(n) > 0.999,
+            uv_input,
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-8"),
+            format!("t'·t = {:.3}, n'·n = {:.4}", t2.dot(t), n2.dot(n)),
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-9"),
+        ),
+        Outcome::close(
+            course_input.clone(),
+            cross_err as f64,
+            0.0,
+            1e-6,
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-10"),
+        ),
+        Outcome::close(
+            course_input,
+            cb.dot(ct).abs().max(cb.dot(cn).abs()) as f64,
+            0.0,
+            1e-6,
+            t!("lesson6-checks-tbn-columns-are-orthogonal-and-n-has-unit-length-11"),
+        ),
     ])
 }
 
@@ -233,14 +331,14 @@ fn course_t_is_not_perpendicular_to_n_off_the_equator() -> Outcome {
             t.dot(n) as f64,
             (2.0 * n.y * s) as f64,
             1e-5,
-            "the course's t = (x·y/s, s, z·y/s), s = √(x²+z²), as the assignment writes it: a unit vector with t·n = 2y·s, so it is a tangent only at y = 0 and equals n at y = 1/√2 (a minus sign on its middle component would make t·n = 0)",
+            t!("lesson6-checks-course-t-is-not-perpendicular-to-n-off-the-equator-1"),
         ));
         out.push(Outcome::close(
             format!("n = {}: |t|", v3(n)),
             t.length() as f64,
             1.0,
             1e-5,
-            "for a unit n the course's t has length 1; normalize n first",
+            t!("lesson6-checks-course-t-is-not-perpendicular-to-n-off-the-equator-2"),
         ));
     }
     Outcome::all(out)
@@ -253,14 +351,14 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
         let n2 = perturbed_normal(tbn, 0.3, -0.2);
         let finite = tbn.is_finite() && n2.is_finite();
         let hint = if finite {
-            "the frame is finite but n' is not a unit vector: forgot to normalize TBN·ln"
+            t!("lesson6-checks-no-nan-where-x-and-z-are-zero-1")
         } else {
-            "NaN at the poles: √(x²+z²) = 0 there and x·y/0 is NaN; guard the division (tutor's course_tbn uses t = +x where x = z = 0)"
+            t!("lesson6-checks-no-nan-where-x-and-z-are-zero-2")
         };
         out.push(Outcome::check(
             finite && (n2.length() - 1.0).abs() < 1e-5,
-            format!("n = {n:?}, dU = 0.3, dV = −0.2"),
-            "a finite frame and a unit n'",
+            t!("lesson6-checks-no-nan-where-x-and-z-are-zero-3", n = format!("{:?}", n)),
+            t!("lesson6-checks-no-nan-where-x-and-z-are-zero-4"),
             format!("t = {}, b = {}, n' = {}", v3(tbn.x_axis), v3(tbn.y_axis), v3(n2)),
             hint,
         ));
@@ -271,9 +369,9 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
             return Outcome::check(
                 false,
                 "assets/sphere.obj",
-                "the sphere loads",
+                t!("lesson6-checks-no-nan-where-x-and-z-are-zero-5"),
                 e.to_string(),
-                "the tutor's assets must be in place",
+                t!("lesson6-checks-no-nan-where-x-and-z-are-zero-6"),
             )
         }
     };
@@ -284,10 +382,10 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
     let pole = tangents[0];
     out.push(Outcome::check(
         bad == 0,
-        "assets/sphere.obj: the uv frame at all 1223 vertices, the poles included",
-        "finite unit tangents",
-        format!("{bad} bad; at the north pole's first vertex t = {}, w = {}", v3(pole.truncate()), pole.w),
-        "a vertex whose summed tangent is zero or parallel to n needs a fallback (any unit vector ⟂ n) instead of normalize(0) = NaN",
+        t!("lesson6-checks-no-nan-where-x-and-z-are-zero-7"),
+        t!("lesson6-checks-no-nan-where-x-and-z-are-zero-8"),
+        t!("lesson6-checks-no-nan-where-x-and-z-are-zero-9", bad = bad, v2 = v3(pole.truncate()), w = pole.w),
+        t!("lesson6-checks-no-nan-where-x-and-z-are-zero-10"),
     ));
     Outcome::all(out)
 }
@@ -299,9 +397,9 @@ fn uv_tangent_points_where_u_grows() -> Outcome {
             return Outcome::check(
                 false,
                 "assets/plane.obj",
-                "the plane loads",
+                t!("lesson6-checks-uv-tangent-points-where-u-grows-1"),
                 e.to_string(),
-                "the tutor's assets must be in place",
+                t!("lesson6-checks-uv-tangent-points-where-u-grows-2"),
             )
         }
     };
@@ -313,10 +411,22 @@ fn uv_tangent_points_where_u_grows() -> Outcome {
         worst_t = worst_t.min(t.truncate().dot(Vec3::X));
         worst_b = worst_b.min(b.dot(-Vec3::Z));
     }
-    let hint = "t must be ∂p/∂u: t = (Δv2·e1 − Δv1·e2)/det and b = (Δu1·e2 − Δu2·e1)/det with det = Δu1·Δv2 − Δu2·Δv1; swapping the two edges' uv differences, or dropping det's sign, turns or flips the frame";
+    let hint = t!("lesson6-checks-uv-tangent-points-where-u-grows-3");
     Outcome::all([
-        Outcome::close("plane.obj, 289 vertices: min over vertices of t·(+x)", worst_t as f64, 1.0, 1e-4, hint),
-        Outcome::close("plane.obj: min over vertices of b·(−z), b = w·(n × t)", worst_b as f64, 1.0, 1e-4, "the handedness w must make w·(n × t) point where v grows: on the plane n × t = y × x = −z, so w = +1"),
+        Outcome::close(
+            t!("lesson6-checks-uv-tangent-points-where-u-grows-4"),
+            worst_t as f64,
+            1.0,
+            1e-4,
+            hint,
+        ),
+        Outcome::close(
+            t!("lesson6-checks-uv-tangent-points-where-u-grows-5"),
+            worst_b as f64,
+            1.0,
+            1e-4,
+            t!("lesson6-checks-uv-tangent-points-where-u-grows-6"),
+        ),
     ])
 }
 
@@ -328,14 +438,14 @@ fn tangent_goes_to_view_space_with_the_model_view_matrix() -> Outcome {
     let t_view = tangent_to_view(m, t);
     let t_wrong = (normal_matrix(m) * t).normalize();
     Outcome::close(
-        format!("model-view = scale(3, 1, 1), t = {}, n = {}", v3(t), v3(n)),
+        t!("lesson6-checks-tangent-goes-to-view-space-with-the-model-view-matrix-1", v1 = v3(t), v2 = v3(n)),
         t_view.dot(n_view) as f64,
         0.0,
         1e-5,
-        format!(
-            "a tangent is a difference of points, so it goes with M itself; with the normals' inverse transpose it would be {} and t·n = {:.3}",
-            v3(t_wrong),
-            t_wrong.dot(n_view)
+        t!(
+            "lesson6-checks-tangent-goes-to-view-space-with-the-model-view-matrix-2",
+            v1 = v3(t_wrong),
+            v2 = format!("{:.3}", t_wrong.dot(n_view))
         ),
     )
 }
@@ -348,9 +458,9 @@ fn bumped_normals_are_finite_unit_vectors_on_the_sphere() -> Outcome {
                 return Outcome::check(
                     false,
                     "assets",
-                    "sphere.obj and bricks_height.png load",
+                    t!("lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-1"),
                     e.to_string(),
-                    "the tutor's assets must be in place",
+                    t!("lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-2"),
                 )
             }
         };
@@ -370,9 +480,13 @@ fn bumped_normals_are_finite_unit_vectors_on_the_sphere() -> Outcome {
     }
     Outcome::check(
         worst.0 <= 1e-5 && count > 1000,
-        format!("the lesson's sphere with bricks_height.png at 96×96: {count} bumped normals"),
-        "all finite with |n'| = 1 ± 1e-5",
-        format!("largest ||n'| − 1| = {:.2e} (n' = {})", worst.0, v3(worst.1.truncate())),
-        "forgot to normalize: TBN·ln has length √(dU² + dV² + 1) in an orthonormal frame and anything in the course's",
+        t!("lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-3", count = count),
+        t!("lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-4"),
+        t!(
+            "lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-5",
+            v1 = format!("{:.2e}", worst.0),
+            v2 = v3(worst.1.truncate())
+        ),
+        t!("lesson6-checks-bumped-normals-are-finite-unit-vectors-on-the-sphere-6"),
     )
 }

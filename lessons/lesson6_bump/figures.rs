@@ -2,6 +2,7 @@
 //! each built from the samples of one render (see `scene.rs`); the pictures that compare the
 //! two tangent frames are in `frames.rs`.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel, BACKGROUND};
@@ -86,30 +87,41 @@ pub fn height_map_figure(map: &Texture, probe_uv: Option<Vec2>) -> Figure {
     let dv_img = mark(heatmap(dw, dh, (-m, m), |x, y| Some(slopes[(y * dw + x) as usize].1)));
     let img = panels(
         &[
-            Panel::new(with_colorbar(&h_img, (lo, hi), "h = |RGB|"), "(6.1) h(u, v), 0–255 scale"),
-            Panel::new(with_colorbar(&du_img, (-m, m), "dU"), "(6.2) dU: h one texel right − h"),
-            Panel::new(with_colorbar(&dv_img, (-m, m), "dV"), "(6.2) dV: h one texel up − h"),
+            Panel::new(
+                with_colorbar(&h_img, (lo, hi), &t!("lesson6-figures-height-map-figure-1")),
+                t!("lesson6-figures-height-map-figure-2"),
+            ),
+            Panel::new(with_colorbar(&du_img, (-m, m), "dU"), t!("lesson6-figures-height-map-figure-3")),
+            Panel::new(with_colorbar(&dv_img, (-m, m), "dV"), t!("lesson6-figures-height-map-figure-4")),
         ],
         3,
     );
-    let caption = format!(
-        "The height map ({}×{} texels, shown at {dw}×{dh}, nearest texel; u to the right, v up). Left: h(u, v) = |RGB| on the 0–255 scale, as the course reads it. Middle and right: the differences dU and dV of (6.2), kh·kn = {} times the height one texel further minus the height here; they are zero where the map is flat and large on slopes. The red ring is the probe pixel's uv.",
-        map.width,
-        map.height,
-        format_number(COURSE.kh * COURSE.kn)
+    let caption = t!(
+        "lesson6-figures-height-map-figure-5",
+        width = map.width,
+        height = map.height,
+        dw = dw,
+        dh = dh,
+        v5 = format_number(COURSE.kh * COURSE.kn)
     );
     let numbers = vec![
-        Number::new("size", format!("{}×{} texels", map.width, map.height)),
-        Number::new("h range", format!("{} … {}", format_number(lo), format_number(hi))),
         Number::new(
-            "kh, kn, kh·kn",
+            t!("lesson6-label-size"),
+            t!("lesson6-figures-height-map-figure-6", width = map.width, height = map.height),
+        ),
+        Number::new(
+            t!("lesson6-figures-height-map-figure-7"),
+            format!("{} … {}", format_number(lo), format_number(hi)),
+        ),
+        Number::new(
+            t!("lesson6-figures-height-map-figure-8"),
             format!("{}, {}, {}", COURSE.kh, COURSE.kn, format_number(COURSE.kh * COURSE.kn)),
         ),
-        Number::new("|dU|, |dV| max", format_number(m)),
+        Number::new(t!("lesson6-figures-height-map-figure-9"), format_number(m)),
     ];
     Figure::png(
         "lesson6_height_map.png",
-        "The height map and its differences",
+        t!("lesson6-figures-height-map-figure-10"),
         caption,
         &["6.1", "6.2"],
         numbers,
@@ -167,33 +179,43 @@ pub fn differences_figure(map: &Texture, probe: &Sample) -> Figure {
     let (cw, ch) = o.size();
     let lines = [
         // U+2212 for the minus sign, as in the formulas.
-        format!(
-            "dU = {}·({h_u:.3} − {h0:.3}) = {}",
-            format_number(COURSE.kh * COURSE.kn),
-            format!("{d_u:.4}").replace('-', "−")
+        t!(
+            "lesson6-figures-differences-figure-1",
+            v1 = format_number(COURSE.kh * COURSE.kn),
+            h_u = format!("{:.3}", h_u),
+            h0 = format!("{:.3}", h0),
+            v4 = format!("{d_u:.4}").replace('-', "−")
         ),
-        format!(
-            "dV = {}·({h_v:.3} − {h0:.3}) = {}",
-            format_number(COURSE.kh * COURSE.kn),
-            format!("{d_v:.4}").replace('-', "−")
+        t!(
+            "lesson6-figures-differences-figure-2",
+            v1 = format_number(COURSE.kh * COURSE.kn),
+            h_v = format!("{:.3}", h_v),
+            h0 = format!("{:.3}", h0),
+            v4 = format!("{d_v:.4}").replace('-', "−")
         ),
     ];
     let _ = cw;
-    o.text_box(6.0, 6.0, "one square = one texel; u →, v ↑", [255, 255, 255, 255]);
+    o.text_box(6.0, 6.0, &t!("lesson6-figures-differences-figure-3"), [255, 255, 255, 255]);
     o.text_box(6.0, ch as f32 - 52.0, &lines[0], [255, 255, 255, 255]);
     o.text_box(6.0, ch as f32 - 26.0, &lines[1], [255, 255, 255, 255]);
-    let caption = format!(
-        "The texels around the probe's uv ({:.4}, {:.4}), each a square (map {}×{}). (6.2) steps one texel: u + 1/W is the next texel to the right (red), v + 1/H the next one up (green; v grows upward, image rows downward), W × H the map's size. The heights are written to three decimals, so 0.02 times their difference is the dU and dV written below it. Stepping by 1 instead of 1/W would clamp u to the map's edge and read a texel far away.",
-        probe.uv.x, probe.uv.y, map.width, map.height
+    let caption = t!(
+        "lesson6-figures-differences-figure-4",
+        x = format!("{:.4}", probe.uv.x),
+        y = format!("{:.4}", probe.uv.y),
+        width = map.width,
+        height = map.height
     );
     let numbers = vec![
-        Number::new("texel of (u, v)", format!("column {i}, row {j}")),
+        Number::new(
+            t!("lesson6-figures-differences-figure-5"),
+            t!("lesson6-figures-differences-figure-6", i = i, j = j),
+        ),
         Number::new("h(u, v), h(u + 1/W, v), h(u, v + 1/H)", format!("{h0:.3}, {h_u:.3}, {h_v:.3}")),
-        Number::new("dU, dV", format!("{d_u:.4}, {d_v:.4}")),
+        Number::new(t!("lesson6-figures-differences-figure-7"), format!("{d_u:.4}, {d_v:.4}")),
     ];
     Figure::png(
         "lesson6_differences.png",
-        "Where dU and dV come from",
+        t!("lesson6-figures-differences-figure-8"),
         caption,
         &["6.1", "6.2"],
         numbers,
@@ -212,20 +234,20 @@ pub fn normals_figure(samples: &Samples, map: &Texture, probe: Option<(u32, u32)
         o.into_image()
     };
     let shown = [
-        (NormalShown::Unperturbed, "n, unperturbed"),
-        (NormalShown::Bumped(TangentFrame::Course), "n' in the course's frame"),
-        (NormalShown::Bumped(TangentFrame::UvDerivatives), "n' in the uv frame"),
+        (NormalShown::Unperturbed, t!("lesson6-figures-normals-figure-1")),
+        (NormalShown::Bumped(TangentFrame::Course), t!("lesson6-figures-normals-figure-2")),
+        (NormalShown::Bumped(TangentFrame::UvDerivatives), t!("lesson6-figures-normals-figure-3")),
     ];
     let mut list: Vec<Panel> =
-        shown.iter().map(|&(s, c)| Panel::new(ring(normal_image(samples, map, s, bg)), c)).collect();
+        shown.iter().map(|(s, c)| Panel::new(ring(normal_image(samples, map, *s, bg)), c.clone())).collect();
     // The colouring's legend, in the first panel's top-left corner (the sphere leaves it empty).
     {
         let mut o = Overlay::from_image(&image::DynamicImage::ImageRgba8(list[0].image.clone()).to_rgb8(), 1);
         o.text_size = 13.0;
         o.legend(&[
-            "colour = (n + 1)/2, view space:",
-            "red x →, green y ↑, blue z to the eye",
-            "white ring: the probe",
+            &t!("lesson6-figures-normals-figure-4"),
+            &t!("lesson6-figures-normals-figure-5"),
+            &t!("lesson6-figures-normals-figure-6"),
         ]);
         list[0].image = o.into_image();
     }
@@ -233,14 +255,14 @@ pub fn normals_figure(samples: &Samples, map: &Texture, probe: Option<(u32, u32)
         .iter()
         .filter(|(_, _, s)| angle_degrees(s.bumped_normal(map, TangentFrame::UvDerivatives), s.n) > 5.0)
         .count();
-    let caption = "View-space normals as colours (n + 1)/2: red = x (right), green = y (up), blue = z (toward the eye). Left: the interpolated normal, smooth. Middle and right: (6.3) n' = normalize(TBN·(−dU, −dV, 1)), the same dU, dV in two frames. Where the map is flat n' = n (the brick faces carry a little noise); on its slopes n' leans. In the course's frame the lean is turned against the texture (see the frames figure) and vanishes along the bands where its t = ±n. White ring: the probe.".to_string();
+    let caption = t!("lesson6-figures-normals-figure-7");
     let numbers = vec![
-        Number::new("visible pixels", samples.covered()),
-        Number::new("pixels where n' leans more than 5° from n (uv frame)", changed),
+        Number::new(t!("lesson6-figures-normals-figure-8"), samples.covered()),
+        Number::new(t!("lesson6-figures-normals-figure-9"), changed),
     ];
     Figure::png(
         "lesson6_normals.png",
-        "Unperturbed and bumped normals",
+        t!("lesson6-figures-normals-figure-10"),
         caption,
         &["6.3", "6.4", "6.7"],
         numbers,
@@ -256,32 +278,37 @@ pub fn shading_figure(samples: &Samples, map: &Texture, texture: Option<&Texture
         image::DynamicImage::ImageRgb8(image).to_rgba8()
     };
     let list = [
-        Panel::new(img(NormalShown::Unperturbed), "Blinn-Phong with n"),
-        Panel::new(img(NormalShown::Bumped(TangentFrame::Course)), "with n', course's frame"),
-        Panel::new(img(NormalShown::Bumped(TangentFrame::UvDerivatives)), "with n', uv frame"),
+        Panel::new(img(NormalShown::Unperturbed), t!("lesson6-figures-shading-figure-1")),
+        Panel::new(img(NormalShown::Bumped(TangentFrame::Course)), t!("lesson6-figures-shading-figure-2")),
+        Panel::new(
+            img(NormalShown::Bumped(TangentFrame::UvDerivatives)),
+            t!("lesson6-figures-shading-figure-3"),
+        ),
     ];
-    let kd = if texture.is_some() { "kd from --texture" } else { "kd = the course's (148, 121, 92)/255" };
-    let caption = format!(
-        "Blinn-Phong (lesson 4) with the course's material and two lights at its positions, and its eye (0, 0, 10), all used as view-space numbers as the course's framework does, exactly as lessons 4 and 7 shade; {kd}. Only the normal changes between the panels — the surface does not move (that is lesson 7) — so the outline stays smooth. Compare how the brick edges catch the light: in the uv frame an edge facing up-left is lit from the upper lights; the course's frame turns each tilt by about 90° and loses it on its collapse bands."
-    );
+    let kd = if texture.is_some() {
+        t!("lesson6-figures-shading-figure-4")
+    } else {
+        t!("lesson6-figures-shading-figure-5")
+    };
+    let caption = t!("lesson6-figures-shading-figure-6", kd = kd);
     let numbers = vec![
         Number::new(
-            "lights (view space)",
-            format!(
-                "{} and {}, I = {}",
-                v3(COURSE.lights[0].position),
-                v3(COURSE.lights[1].position),
-                COURSE.lights[0].intensity.x
+            t!("lesson6-figures-shading-figure-7"),
+            t!(
+                "lesson6-figures-shading-figure-8",
+                v1 = v3(COURSE.lights[0].position),
+                v2 = v3(COURSE.lights[1].position),
+                v3 = COURSE.lights[0].intensity.x
             ),
         ),
         Number::new(
-            "ka, ks, p",
+            t!("lesson6-figures-shading-figure-9"),
             format!("{}, {}, {}", COURSE.material.ka.x, COURSE.material.ks.x, COURSE.material.p),
         ),
     ];
     Figure::png(
         "lesson6_shading.png",
-        "Plain and bumped shading",
+        t!("lesson6-figures-shading-figure-10"),
         caption,
         &["6.3", "6.4", "6.7"],
         numbers,

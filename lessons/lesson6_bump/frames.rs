@@ -2,6 +2,7 @@
 //! angle between them with the places where the course's frame breaks down, and a zoom on
 //! the band where it collapses.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use crate::figure::{format_number, heatmap, panels, with_colorbar, Panel};
@@ -64,23 +65,27 @@ pub fn frames_figure(samples: &Samples, texture: Option<&Texture>, probe: Option
             triad(&mut o, samples, s, frame, len * 1.6, 2.6);
         }
         o.text_size = 13.0;
-        o.legend(&["t red, b green, n blue", "view-space vectors, projected"]);
+        o.legend(&[&t!("lesson6-frames-frames-figure-1"), &t!("lesson6-frames-frames-figure-2")]);
         o.into_image()
     };
     let list = [
-        Panel::new(panel(TangentFrame::Course), "(6.4) the course's frame, from n alone"),
-        Panel::new(panel(TangentFrame::UvDerivatives), "(6.6, 6.7) the frame from the uvs"),
+        Panel::new(panel(TangentFrame::Course), t!("lesson6-frames-frames-figure-3")),
+        Panel::new(panel(TangentFrame::UvDerivatives), t!("lesson6-frames-frames-figure-4")),
     ];
-    let caption = format!(
-        "Tangent frames at every {spacing}th pixel (and, larger with a ring, at the probe). Each arrow is a view-space vector of length ≈ {len:.0} px at its depth, drawn from the point to the projection of point + vector, so vectors toward the eye look short. Left: the course's t (red) points along the view-space meridian and leans out of the surface toward n, by twice the latitude (6.5); at 45° it lies on n and b (green) shrinks to nothing. Right: t follows the direction in which u grows, b where v grows, both in the surface, n normal to it — so dU tilts the normal along the texture's u."
-    );
+    let caption = t!("lesson6-frames-frames-figure-5", spacing = spacing, len = format!("{:.0}", len));
     let numbers = vec![
-        Number::new("triad spacing", format!("{spacing} px")),
-        Number::new("arrow length", format!("≈ {len:.0} px")),
+        Number::new(
+            t!("lesson6-frames-frames-figure-6"),
+            t!("lesson6-frames-frames-figure-7", spacing = spacing),
+        ),
+        Number::new(
+            t!("lesson6-frames-frames-figure-8"),
+            t!("lesson6-frames-frames-figure-9", len = format!("{:.0}", len)),
+        ),
     ];
     Figure::png(
         "lesson6_frames.png",
-        "The two tangent frames",
+        t!("lesson6-frames-frames-figure-10"),
         caption,
         &["6.4", "6.5", "6.6", "6.7"],
         numbers,
@@ -162,9 +167,9 @@ pub fn angle_figure(samples: &Samples, map: &Texture, st: &FrameStats) -> Figure
             if with_label {
                 let anchor = if y as f32 > h as f32 / 2.0 { Anchor::AboveRight } else { Anchor::BelowRight };
                 let text = if sxz < 0.1 {
-                    format!("x = z = 0 here: √(x²+z²) = {}", format_number(sxz))
+                    t!("lesson6-frames-angle-figure-1", v1 = format_number(sxz))
                 } else {
-                    format!("nearest to x = z = 0: √(x²+z²) = {}", format_number(sxz))
+                    t!("lesson6-frames-angle-figure-2", v1 = format_number(sxz))
                 };
                 o.label(p, &text, anchor);
             }
@@ -207,34 +212,48 @@ pub fn angle_figure(samples: &Samples, map: &Texture, st: &FrameStats) -> Figure
     });
     let o3 = Overlay::from_image(&n_angle, 1);
     let list = [
-        Panel::new(finish(o1, (0.0, 180.0), "degrees"), "angle(t course, t uv)"),
-        Panel::new(finish(o2, (0.0, 90.0), "degrees"), "(6.5) |course t out of the surface|"),
-        Panel::new(finish(o3, (0.0, n_max), "degrees"), "angle(n' course, n' uv)"),
+        Panel::new(
+            finish(o1, (0.0, 180.0), &t!("lesson6-label-degrees")),
+            t!("lesson6-frames-angle-figure-3"),
+        ),
+        Panel::new(
+            finish(o2, (0.0, 90.0), &t!("lesson6-label-degrees")),
+            t!("lesson6-frames-angle-figure-4"),
+        ),
+        Panel::new(
+            finish(o3, (0.0, n_max), &t!("lesson6-label-degrees")),
+            t!("lesson6-frames-angle-figure-5"),
+        ),
     ];
-    let caption = String::from(
-        "Left: the angle between the course's t and the uv frame's t at each pixel, 0–180°. On the default sphere it is about 90° nearly everywhere: the course's t lies in the plane of n and the view-space y axis, while the uv t runs along the rows of the texture, so the course applies dU where dV belongs. (A faint curve there is the uv seam, where u = 0 meets u = 1 and each side sums its own triangles' tangents; at the sphere's pole the uv t turns around the pole.) Middle: |asin(t·n)| of the course's t, how far it leaves the tangent plane (6.5): 0 only where the view-space normal is horizontal (y = 0), 90° where |y| = 1/√2 (the bright bands: there t = ±n, b = 0, and both dU and dV are lost). Right: the angle between the two bumped normals: zero where the map is flat, large on its slopes. Cyan: normals within ~6° of x = z = 0 (√(x²+z²) < 0.1), where the course divides by ≈ 0; on a sphere seen in perspective that direction is at the very top and bottom of the outline or just behind it.",
-    );
+    let caption = String::from(t!("lesson6-frames-angle-figure-6"));
     let numbers = vec![
         Number::new(
-            "angle(t course, t uv) mean / max",
+            t!("lesson6-frames-angle-figure-7"),
             format!("{:.1}° / {:.1}°", st.mean_t_angle, st.max_t_angle),
         ),
         Number::new(
-            "course t out of the surface, mean / max",
+            t!("lesson6-frames-angle-figure-8"),
             format!("{:.1}° / {:.1}°", st.mean_tilt, st.max_tilt),
         ),
-        Number::new("pixels where the course frame collapses (|tilt| > 80°)", st.collapsed),
+        Number::new(t!("lesson6-frames-angle-figure-9"), st.collapsed),
         Number::new(
-            "angle(n' course, n' uv) mean / max",
+            t!("lesson6-frames-angle-figure-10"),
             format!("{:.1}° / {:.1}°", st.mean_n_angle, st.max_n_angle),
         ),
-        Number::new("pixels with √(x²+z²) < 0.1", st.near_pole),
-        Number::new("smallest √(x²+z²)", format!("{} at pixel {:?}", format_number(st.min_s.0), st.min_s.1)),
+        Number::new(t!("lesson6-frames-angle-figure-11"), st.near_pole),
+        Number::new(
+            t!("lesson6-frames-angle-figure-12"),
+            t!(
+                "lesson6-frames-angle-figure-13",
+                v1 = format_number(st.min_s.0),
+                v2 = format!("{:?}", st.min_s.1)
+            ),
+        ),
     ];
     let img = panels(&list, 3);
     Figure::png(
         "lesson6_frame_angle.png",
-        "Where the two frames differ",
+        t!("lesson6-frames-angle-figure-14"),
         caption,
         &["6.4", "6.5", "6.7"],
         numbers,
@@ -285,17 +304,27 @@ pub fn collapse_zoom_figure(samples: &Samples, map: &Texture) -> Option<Figure> 
         o.into_image()
     };
     let list = [
-        Panel::new(panel(NormalShown::Bumped(TangentFrame::Course)), "n', course's frame: the band t ≈ +n"),
-        Panel::new(panel(NormalShown::Bumped(TangentFrame::UvDerivatives)), "n', uv frame: same pixels"),
+        Panel::new(
+            panel(NormalShown::Bumped(TangentFrame::Course)),
+            t!("lesson6-frames-collapse-zoom-figure-1"),
+        ),
+        Panel::new(
+            panel(NormalShown::Bumped(TangentFrame::UvDerivatives)),
+            t!("lesson6-frames-collapse-zoom-figure-2"),
+        ),
     ];
-    let caption = format!(
-        "Pixels {}–{} × {}–{} (screen, y up) of the normals figure, each shown as a {zoom}×{zoom} square. The white outline is the band where the course's t leans more than 80° out of the surface (6.5). Inside it TBN·ln ≈ (1 − dU)·n − dV·b with b ≈ 0: the tilt is lost, so mortar edges fade (or, where dU > 1, the normal flips); the uv frame (right) keeps them.",
-        region.x0, region.x1, region.y0, region.y1
+    let caption = t!(
+        "lesson6-frames-collapse-zoom-figure-3",
+        x0 = region.x0,
+        x1 = region.x1,
+        y0 = region.y0,
+        y1 = region.y1,
+        zoom = zoom
     );
-    let numbers = vec![Number::new("pixels in the band (tilt > +80°)", band.len())];
+    let numbers = vec![Number::new(t!("lesson6-frames-collapse-zoom-figure-4"), band.len())];
     Some(Figure::png(
         "lesson6_collapse_zoom.png",
-        "Where the course's frame collapses",
+        t!("lesson6-frames-collapse-zoom-figure-5"),
         caption,
         &["6.3", "6.5"],
         numbers,

@@ -7,14 +7,12 @@ use crate::games101::{KH, KN};
 use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, close_mat3, mat3_cols, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::stages::{Reference, Stages};
+use crate::t;
 use glam::{Mat3, Vec3};
 
 const TASKS: &[Task] = &[
-    Task {
-        function: "tbn",
-        what: "(6.4) the course's frame from the unit normal n = (x, y, z): t = (x·y/√(x²+z²), √(x²+z²), z·y/√(x²+z²)), b = n × t, TBN with columns t, b, n — and t = (1, 0, 0) where x = z = 0",
-    },
-    Task { function: "perturbed_normal", what: "(6.3) n' = normalize(TBN · ln) with ln = (−dU, −dV, 1)" },
+    Task { function: "tbn", what: "lesson6-practice-task-tbn" },
+    Task { function: "perturbed_normal", what: "lesson6-practice-task-perturbed_normal" },
 ];
 
 /// The lesson's exercise.
@@ -22,12 +20,10 @@ pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson6.rs",
         tasks: TASKS,
-        start: "tbn: let s = (x·x + z·z).sqrt(); if s is 0 (the poles) use t = Vec3::X, else t = (x·y/s, s, z·y/s); \
-                b = n.cross(t); Mat3::from_cols(t, b, n) — columns, so TBN·(1, 0, 0) = t. perturbed_normal: \
-                (tbn * Vec3::new(-d_u, -d_v, 1.0)).normalize().",
+        start: "lesson6-practice-start",
         checks,
         picture,
-        picture_caption: "The lesson's model with the lesson's height map: your bumped normal n' at each pixel as the colour (n' + 1)/2.",
+        picture_caption: "lesson6-practice-picture-caption",
     }
 }
 
@@ -36,22 +32,22 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "tbn_has_t_b_n_as_its_columns",
-            about: "(6.4) for n = normalize(0.3, 0.5, 0.8) and normalize(−0.6, −0.3, 0.2), TBN·x = t, TBN·y = n × t and TBN·z = n",
+            about: "lesson6-practice-tbn_has_t_b_n_as_its_columns-about",
             check: tbn_has_t_b_n_as_its_columns,
         },
         PracticeCheck {
             name: "tbn_has_no_nan_where_x_and_z_are_zero",
-            about: "(6.4) at n = (0, ±1, 0), where √(x² + z²) = 0, the frame is finite with n as its third column",
+            about: "lesson6-practice-tbn_has_no_nan_where_x_and_z_are_zero-about",
             check: tbn_has_no_nan_where_x_and_z_are_zero,
         },
         PracticeCheck {
             name: "flat_heights_leave_the_normal_unchanged",
-            about: "(6.3) dU = dV = 0 give n' = n",
+            about: "lesson6-practice-flat_heights_leave_the_normal_unchanged-about",
             check: flat_heights_leave_the_normal_unchanged,
         },
         PracticeCheck {
             name: "known_slope_gives_a_known_normal",
-            about: "(6.3) in the frame [x y z], dU = 0.5, dV = −0.25 give normalize(−0.5, 0.25, 1); and the same in a tilted course frame",
+            about: "lesson6-practice-known_slope_gives_a_known_normal-about",
             check: known_slope_gives_a_known_normal,
         },
     ]
@@ -70,21 +66,15 @@ fn tbn_hint(n: Vec3, actual: &Mat3) -> String {
     let good = Reference.tbn(n);
     let (t, b) = (good.x_axis, good.y_axis);
     let suspects = [
-        (good.transpose(), "TBN filled as rows instead of columns: Mat3::from_cols(t, b, n) puts t, b, n in the columns, so that TBN·ln = ln.x·t + ln.y·b + ln.z·n; from_cols_array_2d also takes columns"),
-        (Mat3::from_cols(t, -b, n), "b = t × n points the wrong way: the course uses b = n × t (6.4); the cross product is not commutative"),
-        (Mat3::from_cols(t, b.normalize(), n), "b was normalized: the course's frame uses b = n × t as it is (t is not perpendicular to n, so |b| < 1)"),
-        (Mat3::from_cols(n, t, b), "the columns are in the wrong order: TBN = [t b n], the normal last, so ln = (0, 0, 1) maps to n"),
-        (Mat3::from_cols(b, t, n), "t and b are swapped: t comes first — dU (the u slope) goes with t"),
+        (good.transpose(), "lesson6-practice-tbn-hint-1"),
+        (Mat3::from_cols(t, -b, n), "lesson6-practice-tbn-hint-2"),
+        (Mat3::from_cols(t, b.normalize(), n), "lesson6-practice-tbn-hint-3"),
+        (Mat3::from_cols(n, t, b), "lesson6-practice-tbn-hint-4"),
+        (Mat3::from_cols(b, t, n), "lesson6-practice-tbn-hint-5"),
     ];
-    suspect(actual, &good, &suspects, |a, b| close_mat3(a, b, 1e-5)).map(str::to_string).unwrap_or_else(
-        || {
-            format!(
-                "compute t from (6.4), b = n × t, and return Mat3::from_cols(t, b, n): here t = {}, b = {}",
-                v3(t),
-                v3(b)
-            )
-        },
-    )
+    suspect(actual, &good, &suspects, |a, b| close_mat3(a, b, 1e-5))
+        .map(|id| t!(id))
+        .unwrap_or_else(|| t!("lesson6-practice-tbn-hint-6", v1 = v3(t), v2 = v3(b)))
 }
 
 fn compare_tbn(n: Vec3, stages: &dyn Stages) -> Outcome {
@@ -93,7 +83,7 @@ fn compare_tbn(n: Vec3, stages: &dyn Stages) -> Outcome {
     let passed = close_mat3(&actual, &expected, 1e-5);
     Outcome::check(
         passed,
-        format!("tbn(n = {})", v3(n)),
+        t!("lesson6-practice-compare-tbn-1", v1 = v3(n)),
         format!("{} ± 1e-5", mat3_cols(&expected)),
         mat3_cols(&actual),
         if passed { String::new() } else { tbn_hint(n, &actual) },
@@ -111,13 +101,13 @@ fn tbn_has_no_nan_where_x_and_z_are_zero(stages: &dyn Stages) -> Outcome {
         let passed = finite && close3(actual.z_axis, n, 1e-6);
         Outcome::check(
             passed,
-            format!("tbn(n = {})", v3(n)),
-            "finite, third column n",
+            t!("lesson6-practice-tbn-has-no-nan-where-x-and-z-are-zero-1", v1 = v3(n)),
+            t!("lesson6-practice-tbn-has-no-nan-where-x-and-z-are-zero-2"),
             mat3_cols(&actual),
             if passed {
                 String::new()
             } else if !finite {
-                "NaN at the pole: √(x² + z²) = 0 there and t divides by it — use t = (1, 0, 0) when it is 0 (any unit vector works; the course's code has NaN here)".into()
+                t!("lesson6-practice-tbn-has-no-nan-where-x-and-z-are-zero-3")
             } else {
                 tbn_hint(n, &actual)
             },
@@ -129,24 +119,16 @@ fn normal_hint(frame: &Mat3, d_u: f32, d_v: f32, actual: Vec3) -> String {
     let expected = Reference.perturbed_normal(*frame, d_u, d_v);
     let twice = KH * KN;
     let suspects = [
-        ((*frame * Vec3::new(d_u, d_v, 1.0)).normalize(), "ln = (−dU, −dV, 1), with minus signs: the normal leans away from the uphill direction (6.3)"),
-        (*frame * Vec3::new(-d_u, -d_v, 1.0), "not normalized: TBN·ln is longer than 1 on a slope; shading needs normalize(TBN·ln)"),
-        ((*frame * Vec3::new(-d_v, -d_u, 1.0)).normalize(), "dU and dV are swapped: dU goes with t (the first column), dV with b"),
-        ((frame.transpose() * Vec3::new(-d_u, -d_v, 1.0)).normalize(), "multiplied by the transpose of TBN (ln·TBN, or the frame as rows): it is TBN·ln = −dU·t − dV·b + n"),
-        (Vec3::new(-d_u, -d_v, 1.0).normalize(), "ln was not taken to the frame: n' = normalize(TBN·ln), ln is in tangent space"),
-        (
-            (*frame * Vec3::new(-twice * d_u, -twice * d_v, 1.0)).normalize(),
-            "the slopes were scaled by kh·kn again: dU and dV arrive with kh·kn already in them (6.2); use them as they are",
-        ),
+        ((*frame * Vec3::new(d_u, d_v, 1.0)).normalize(), "lesson6-practice-normal-hint-1"),
+        (*frame * Vec3::new(-d_u, -d_v, 1.0), "lesson6-practice-normal-hint-2"),
+        ((*frame * Vec3::new(-d_v, -d_u, 1.0)).normalize(), "lesson6-practice-normal-hint-3"),
+        ((frame.transpose() * Vec3::new(-d_u, -d_v, 1.0)).normalize(), "lesson6-practice-normal-hint-4"),
+        (Vec3::new(-d_u, -d_v, 1.0).normalize(), "lesson6-practice-normal-hint-5"),
+        ((*frame * Vec3::new(-twice * d_u, -twice * d_v, 1.0)).normalize(), "lesson6-practice-normal-hint-6"),
     ];
-    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-5)).map(str::to_string).unwrap_or_else(
-        || {
-            format!(
-                "n' = normalize(TBN · (−dU, −dV, 1)) (6.3): here TBN·ln = {}",
-                v3(*frame * Vec3::new(-d_u, -d_v, 1.0))
-            )
-        },
-    )
+    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-5))
+        .map(|id| t!(id))
+        .unwrap_or_else(|| t!("lesson6-practice-normal-hint-7", v1 = v3(*frame * Vec3::new(-d_u, -d_v, 1.0))))
 }
 
 fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stages) -> Outcome {
@@ -155,7 +137,7 @@ fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stag
     let passed = close3(actual, expected, 1e-5);
     Outcome::check(
         passed,
-        format!("perturbed_normal({what}, dU = {d_u}, dV = {d_v})"),
+        t!("lesson6-practice-compare-normal-1", what = what, d_u = d_u, d_v = d_v),
         format!("{} ± 1e-5", v3(expected)),
         v3(actual),
         if passed { String::new() } else { normal_hint(&frame, d_u, d_v, actual) },
@@ -164,14 +146,32 @@ fn compare_normal(frame: Mat3, d_u: f32, d_v: f32, what: &str, stages: &dyn Stag
 
 fn flat_heights_leave_the_normal_unchanged(stages: &dyn Stages) -> Outcome {
     let n = tilted();
-    compare_normal(Reference.tbn(n), 0.0, 0.0, &format!("the course frame at n = {}", v3(n)), stages)
+    compare_normal(
+        Reference.tbn(n),
+        0.0,
+        0.0,
+        &t!("lesson6-practice-flat-heights-leave-the-normal-unchanged-1", v1 = v3(n)),
+        stages,
+    )
 }
 
 fn known_slope_gives_a_known_normal(stages: &dyn Stages) -> Outcome {
     let n = tilted();
     Outcome::all([
-        compare_normal(Mat3::IDENTITY, 0.5, -0.25, "the frame [x y z]", stages),
-        compare_normal(Reference.tbn(n), 0.3, 0.7, &format!("the course frame at n = {}", v3(n)), stages),
+        compare_normal(
+            Mat3::IDENTITY,
+            0.5,
+            -0.25,
+            &t!("lesson6-practice-known-slope-gives-a-known-normal-1"),
+            stages,
+        ),
+        compare_normal(
+            Reference.tbn(n),
+            0.3,
+            0.7,
+            &t!("lesson6-practice-known-slope-gives-a-known-normal-2", v1 = v3(n)),
+            stages,
+        ),
     ])
 }
 
@@ -180,7 +180,7 @@ fn known_slope_gives_a_known_normal(stages: &dyn Stages) -> Outcome {
 /// normal (6.3) at every pixel, shown as the colour (n' + 1)/2.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
-    mesh.require_uvs("lesson 6's bump mapping")?;
+    mesh.require_uvs(&t!("lesson6-practice-picture-1"))?;
     let map = ctx.load_height_map("bricks_height.png")?;
     let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
     let rendered = render_shaded_with(stages, &mesh, &frame, |frag, n| {

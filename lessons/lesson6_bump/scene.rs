@@ -4,6 +4,7 @@
 //! `src/tangent.rs`.
 
 use crate::stages::Reference;
+use crate::t;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
 use crate::framebuffer::Framebuffer;
@@ -39,10 +40,10 @@ pub enum TangentFrame {
 
 impl TangentFrame {
     /// A short name for captions.
-    pub fn name(self) -> &'static str {
+    pub fn name(self) -> String {
         match self {
-            TangentFrame::Course => "course's frame (6.4)",
-            TangentFrame::UvDerivatives => "uv-derivative frame (6.6, 6.7)",
+            TangentFrame::Course => t!("lesson6-scene-name-1"),
+            TangentFrame::UvDerivatives => t!("lesson6-scene-name-2"),
         }
     }
 }
