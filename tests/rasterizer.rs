@@ -162,3 +162,53 @@ fn a_vertex_at_1e30_is_clipped_to_the_guard_band_and_the_triangle_still_fills_th
     let reach = tutor::raster::GUARD_BAND + 16.0;
     assert!(pieces.iter().all(|p| p.screen.v.iter().all(|v| v.x.abs() <= reach * 1.0001)));
 }
+
+/// How many of a triangle's pieces cover each pixel centre of a `width`×`height` image.
+fn piece_counts(tri: &[ClipVertex; 3], width: u32, height: u32, cull: Cull) -> Vec<u32> {
+    let mut count = vec![0; (width * height) as usize];
+    if let Ok((pieces, _)) = prepare(tri, width, height, cull) {
+        for piece in &pieces {
+            piece.screen.for_each_covered(width, height, |x, y, _| count[(y * width + x) as usize] += 1);
+        }
+    }
+    count
+}
+
+#[test]
+fn the_pieces_of_a_clipped_triangle_meet_at_the_fan_apex_without_overlap() {
+    // Two triangles the fuzzer found (tests/fuzz_regressions/clip_draw/crash-0e6aa82a and
+    // crash-d95c0740): each is cut into a polygon of five corners, one of them within 4e-4 px of
+    // a pixel centre ((8.50036, 6.5) beside (8.5, 6.5); (4.500007, 17.5) beside (4.5, 17.5)).
+    // Fanned from that corner, the diagonals, anchored at their far ends 4096 px away, missed it
+    // by their rounding and two pieces both covered the centre. The fan now starts at the
+    // corner every edge through it is anchored at.
+    let cases = [
+        (
+            [
+                Vec4::new(1.4398443e34, 1e-30, 1e-30, 3.4028235e38),
+                Vec4::new(1e-30, -1.0, -1.0, -1.0),
+                Vec4::new(-1.0, 1.0, 1.0, 1.0),
+            ],
+            (17, 13, Cull::None),
+            (8, 6),
+        ),
+        (
+            [
+                Vec4::new(1.504692e-36, -0.0, 0.0, 1e-30),
+                Vec4::new(0.0, 1e-30, 1e-30, f32::MIN_POSITIVE),
+                Vec4::new(-1.0, -1.0, -1.0, -1.0),
+            ],
+            (9, 35, Cull::Back),
+            (4, 17),
+        ),
+    ];
+    for (p, (w, h, cull), (x, y)) in cases {
+        let tri = p.map(vertex);
+        let (pieces, clipped) = prepare(&tri, w, h, cull).expect("visible");
+        assert!(clipped && pieces.len() == 3, "{} pieces", pieces.len());
+        let count = piece_counts(&tri, w, h, cull);
+        assert_eq!(count[(y * w + x) as usize], 1, "the centre beside the corner");
+        assert!(count.iter().all(|&c| c <= 1), "a pixel covered twice: {count:?}");
+        assert!(count.iter().filter(|&&c| c == 1).count() > 10, "the polygon covers pixels");
+    }
+}

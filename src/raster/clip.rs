@@ -298,6 +298,17 @@ fn convex_on_screen(
     if corners.len() < 3 {
         return (ArrayVec::new(), 0.0);
     }
+    // The fan starts at the lexicographically smallest corner on screen. Every edge through
+    // that corner, the polygon's two sides and the fan's diagonals, then has it as its anchor
+    // (`Edge::new`), so every such edge function is exactly 0 there and the pieces meet at the
+    // apex without overlap. From any other corner, a diagonal anchored at its far end misses
+    // the apex by its rounding (some 1e-4 px over 4096 px), and two pieces that meet only at
+    // the apex could both cover a pixel centre beside it.
+    // (The corners are finite, as their area is; −0 and +0 compare equal, as in `Edge::new`.)
+    let smaller = |a: &(f64, f64), b: &(f64, f64)| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal);
+    let apex =
+        (1..corners.len()).fold(0, |m, i| if smaller(&corners[i].1, &corners[m].1).is_lt() { i } else { m });
+    corners.rotate_left(apex);
     (corners.into_iter().map(|(c, _)| c).collect(), area.signum() as f32)
 }
 
