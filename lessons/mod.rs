@@ -37,8 +37,5 @@ pub fn find(key: &str) -> Option<&'static dyn Lesson> {
 pub fn unknown_lesson_message(key: &str) -> String {
     let list: Vec<String> =
         all().iter().map(|l| format!("  {}  {:<14} {}", l.id(), l.name(), l.title())).collect();
-    format!(
-        "no lesson '{key}'; the lessons are:\n{}\nname one by id, number or name, e.g. `tutor run lesson3`, `tutor run 3` or `tutor run interpolation`",
-        list.join("\n")
-    )
+    crate::t!("unknown-lesson", key = key, lessons = list.join("\n"))
 }

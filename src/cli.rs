@@ -247,7 +247,7 @@ fn run_each(
     let mut finished = Vec::new();
     for (&l, (dir, id)) in chosen.iter().zip(pages) {
         if mine.is_some() {
-            say!("{}", report::explanation_text_with(l, &learn_cmd::MINE_LOOK_FOR.map(String::from)));
+            say!("{}", report::explanation_text_with(l, &learn_cmd::mine_look_for()));
         } else {
             say!("{}", report::explanation_text(l));
         }

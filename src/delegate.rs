@@ -75,7 +75,7 @@ impl LessonCommand {
 
 /// Says on stderr what is being built, so a first build's wait is explained.
 fn building(what: &str) {
-    eprintln!("building your code ({what}) …");
+    eprintln!("{}", crate::t!("building-your-code", what = what));
 }
 
 /// Runs `command` for each of `lessons` in that lesson's learner program; returns whether every
@@ -140,7 +140,10 @@ pub fn lessons(
 /// Runs the tutor's own command line (a render, a trace) in the program with every lesson of
 /// the learner's that compiles.
 pub fn whole(limit: Duration) -> anyhow::Result<bool> {
-    building(&format!("every lesson in {}", runner::learner_file(0).trim_end_matches("lesson0.rs")));
+    building(&crate::t!(
+        "building-every-lesson",
+        folder = runner::learner_file(0).trim_end_matches("lesson0.rs")
+    ));
     let (program, failed) = runner::build_whole()?;
     for (n, failure) in &failed {
         eprintln!(

@@ -121,12 +121,10 @@ pub fn hint_text(lesson: &dyn Lesson, functions: Functions, limit: Duration) -> 
     s
 }
 
-/// What to look at in the learner's run.
-pub const MINE_LOOK_FOR: [&str; 3] = [
-    "The picture: yours on the left, the reference in the middle, their difference on the right — black where they agree to the last bit, pale yellow where a channel is 32/255 or more off.",
-    "Where the difference lights up says which inputs your function gets wrong: everywhere (a formula), at the edges (a rule for ties or clamping), in one half (a sign, a flip).",
-    "The checks below give the input, the expected and your value for each failure, and a hint that names the likely mistake; `tutor hint` repeats the first one.",
-];
+/// What to look at in the learner's run (`mine-look-1`… in the catalogue).
+pub fn mine_look_for() -> Vec<String> {
+    (1..=3).map(|k| crate::t!(&format!("mine-look-{k}"))).collect()
+}
 
 /// `tutor run LESSON --mine`: the picture with the learner's functions beside the reference's
 /// and their difference, and the checks.
@@ -156,7 +154,7 @@ pub fn run_mine(
         figures: vec![figure],
         numbers,
         blocks: vec![TextBlock { title: "Checks of your functions".into(), body: report.text() }],
-        look_for: MINE_LOOK_FOR.map(String::from).to_vec(),
+        look_for: mine_look_for(),
     })
 }
 

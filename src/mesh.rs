@@ -91,7 +91,7 @@ impl Mesh {
             return Err(TutorError::Obj {
                 path: path.to_path_buf(),
                 line: None,
-                what: "no faces (f lines) found; a model needs at least one triangle".into(),
+                what: crate::t!("obj-no-faces"),
             });
         }
         if !has_uvs {
@@ -104,8 +104,8 @@ impl Mesh {
     pub fn require_uvs(&self, lesson: &str) -> Result<&[Vec2]> {
         self.uvs.as_deref().ok_or_else(|| TutorError::Missing {
             path: self.path.clone(),
-            what: "texture coordinates (vt lines)".into(),
-            hint: format!("{lesson} needs a model with uvs, e.g. assets/sphere.obj"),
+            what: crate::t!("obj-no-uvs"),
+            hint: crate::t!("obj-no-uvs-hint", lesson = lesson),
         })
     }
 
@@ -172,11 +172,8 @@ fn check_obj_text(path: &Path, text: &str) -> Result<u64> {
                     _ => 1,
                 };
                 if rest.len() < least {
-                    let what = if tag == "f" { "a face" } else { "an element" };
-                    return Err(err(
-                        line,
-                        format!("{what} needs at least {least} vertices, found {}", rest.len()),
-                    ));
+                    let key = if tag == "f" { "obj-face-too-short" } else { "obj-element-too-short" };
+                    return Err(err(line, crate::t!(key, least = least, found = rest.len())));
                 }
                 for corner in &rest {
                     for (k, (index, count)) in corner.split('/').zip([nv, nvt, nvn]).enumerate() {
@@ -184,12 +181,21 @@ fn check_obj_text(path: &Path, text: &str) -> Result<u64> {
                             continue;
                         }
                         let Ok(idx) = index.parse::<i64>() else {
-                            return Err(err(line, format!("face index '{corner}' is not a number")));
+                            return Err(err(line, crate::t!("obj-index-not-a-number", corner = corner)));
                         };
                         let resolved = if idx < 0 { count + idx + 1 } else { idx };
                         if idx == 0 || resolved < 1 || resolved > count {
                             let kind = ["v", "vt", "vn"][k];
-                            return Err(err(line, format!("face index {idx} refers to {kind} {resolved}, but only {count} {kind} lines come before it")));
+                            return Err(err(
+                                line,
+                                crate::t!(
+                                    "obj-index-out-of-range",
+                                    idx = idx,
+                                    kind = kind,
+                                    resolved = resolved,
+                                    count = count
+                                ),
+                            ));
                         }
                     }
                 }
@@ -201,18 +207,16 @@ fn check_obj_text(path: &Path, text: &str) -> Result<u64> {
             _ => continue,
         };
         if rest.len() < need {
-            return Err(err(line, format!("'{tag}' needs {need} numbers, found {}", rest.len())));
+            return Err(err(
+                line,
+                crate::t!("obj-too-few-numbers", tag = tag, need = need, found = rest.len()),
+            ));
         }
         for word in rest.iter().take(if tag == "vt" { 2.min(rest.len()) } else { 3 }) {
             match word.parse::<f32>() {
                 Ok(x) if x.is_finite() => {}
-                Ok(_) => {
-                    return Err(err(
-                        line,
-                        format!("'{tag}' has a non-finite number '{word}'; every coordinate must be finite"),
-                    ))
-                }
-                Err(_) => return Err(err(line, format!("'{tag}' has '{word}', which is not a number"))),
+                Ok(_) => return Err(err(line, crate::t!("obj-non-finite", tag = tag, word = word))),
+                Err(_) => return Err(err(line, crate::t!("obj-not-a-number", tag = tag, word = word))),
             }
         }
         *counter += 1;

@@ -101,17 +101,19 @@ impl Caught {
         match self {
             Caught::NotWritten { file, path, line } => {
                 let function = function_at(path, *line)
-                    .map(|f| format!("{f}, line {line}"))
-                    .unwrap_or_else(|| format!("line {line}"));
-                format!("not written yet: open {file} ({function})")
+                    .map(|f| crate::t!("caught-function-line", function = f, line = line))
+                    .unwrap_or_else(|| crate::t!("caught-line", line = line));
+                crate::t!("caught-not-written", file = file, function = function)
             }
-            Caught::Panicked { message, location } => format!("your code panicked at {location}: {message}"),
-            Caught::NotRun { because } => format!("not run: {because}"),
+            Caught::Panicked { message, location } => {
+                crate::t!("caught-panicked", location = location, message = message)
+            }
+            Caught::NotRun { because } => crate::t!("caught-not-run", because = because),
             Caught::TimedOut { function, limit } => {
                 let secs = format_seconds(*limit);
                 match function {
-                    Some(f) => format!("your `{f}` did not return within {secs} (an endless loop?); --time-limit SECS changes the limit"),
-                    None => format!("the check with your code did not finish within {secs}; --time-limit SECS changes the limit"),
+                    Some(f) => crate::t!("caught-timed-out", function = f, seconds = secs),
+                    None => crate::t!("caught-check-timed-out", seconds = secs),
                 }
             }
         }

@@ -45,10 +45,8 @@ impl SceneFile {
     /// Reads and checks a scene file; errors name the file, the triangle and what is wrong.
     pub fn load(path: &Path) -> Result<SceneFile> {
         let bytes = crate::budget::read_within(path, crate::budget::MAX_SCENE_BYTES, "scene file")?;
-        let text = String::from_utf8(bytes).map_err(|_| TutorError::Scene {
-            path: path.to_path_buf(),
-            what: "not UTF-8 text; a scene file is JSON".into(),
-        })?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| TutorError::Scene { path: path.to_path_buf(), what: crate::t!("scene-not-utf8") })?;
         SceneFile::parse(path, &text)
     }
 
@@ -56,44 +54,34 @@ impl SceneFile {
     pub fn parse(path: &Path, text: &str) -> Result<SceneFile> {
         let err = |what: String| TutorError::Scene { path: path.to_path_buf(), what };
         let raw: RawScene =
-            serde_json::from_str(text).map_err(|e| err(format!("not valid scene JSON: {e}")))?;
+            serde_json::from_str(text).map_err(|e| err(crate::t!("scene-not-json", cause = e)))?;
         let side = |v: Option<u64>, name: &str| -> Result<u32> {
-            let v = v.ok_or_else(|| err(format!("missing \"{name}\" (a whole number of pixels)")))?;
+            let v = v.ok_or_else(|| err(crate::t!("scene-missing-side", name = name)))?;
             if v == 0 || v > 8192 {
-                return Err(err(format!("\"{name}\" is {v}; it must be 1 to 8192 pixels")));
+                return Err(err(crate::t!("scene-side-range", name = name, value = v)));
             }
             Ok(v as u32)
         };
         let width = side(raw.width, "width")?;
         let height = side(raw.height, "height")?;
-        crate::budget::check_pixels(width, height, "give a smaller \"width\" and \"height\"")
+        crate::budget::check_pixels(width, height, &crate::t!("scene-smaller-size"))
             .map_err(|e| err(e.to_string()))?;
-        let raw_tris =
-            raw.triangles.ok_or_else(|| err("missing \"triangles\": a list of [v0, v1, v2]".into()))?;
+        let raw_tris = raw.triangles.ok_or_else(|| err(crate::t!("scene-missing-triangles")))?;
         crate::budget::check_triangles(path, raw_tris.len() as u64)?;
         let mut triangles = Vec::with_capacity(raw_tris.len());
         for (t, tri) in raw_tris.into_iter().enumerate() {
-            let tri: Vec<RawVertex> = serde_json::from_value(tri).map_err(|e| {
-                err(format!(
-                    "triangle {t}: {e} (write [{{\"clip\": [x, y, z, w], \"attr\": [..]}}, {{..}}, {{..}}])"
-                ))
-            })?;
+            let tri: Vec<RawVertex> = serde_json::from_value(tri)
+                .map_err(|e| err(crate::t!("scene-bad-triangle", t = t, cause = e)))?;
             if tri.len() != 3 {
-                return Err(err(format!("triangle {t} has {} vertices; it needs exactly 3", tri.len())));
+                return Err(err(crate::t!("scene-not-three", t = t, found = tri.len())));
             }
             let mut verts = [ClipVertex::default(); 3];
             for (k, v) in tri.iter().enumerate() {
                 if v.clip.len() != 4 {
-                    return Err(err(format!(
-                        "triangle {t}, vertex {k}: \"clip\" needs 4 numbers [x, y, z, w], found {}",
-                        v.clip.len()
-                    )));
+                    return Err(err(crate::t!("scene-clip-length", t = t, k = k, found = v.clip.len())));
                 }
                 if v.attr.len() > 4 {
-                    return Err(err(format!(
-                        "triangle {t}, vertex {k}: \"attr\" holds at most 4 numbers, found {}",
-                        v.attr.len()
-                    )));
+                    return Err(err(crate::t!("scene-attr-length", t = t, k = k, found = v.attr.len())));
                 }
                 // JSON numbers are f64; one beyond f32's range (say 1e39) would silently become ∞.
                 let to_f32 = |x: f64, what: &str, i: usize| -> Result<f32> {
@@ -101,8 +89,13 @@ impl SceneFile {
                     if y.is_finite() {
                         Ok(y)
                     } else {
-                        Err(err(format!(
-                            "triangle {t}, vertex {k}: \"{what}\"[{i}] = {x:e} is not a finite 32-bit float (|x| must be below 3.4e38)"
+                        Err(err(crate::t!(
+                            "scene-not-f32",
+                            t = t,
+                            k = k,
+                            what = what,
+                            i = i,
+                            x = format!("{x:e}")
                         )))
                     }
                 };

@@ -97,6 +97,11 @@ state-failing-count = failing { $passed }/{ $total }
 state-passing = passing
 state-not-compiling = does not compile
 
+unknown-lesson =
+    no lesson '{ $key }'; the lessons are:
+    { $lessons }
+    name one by id, number or name, e.g. `tutor run lesson3`, `tutor run 3` or `tutor run interpolation`
+
 ## tutor run, check, render, raster
 run-contents = The course's contents, linking every lesson: { $page }
 run-done = { $lesson } done in { $seconds } s; open { $page }

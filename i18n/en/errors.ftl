@@ -30,3 +30,26 @@ error-claim = { $page } is { $theirs }: { $what }
 error-unread-input = { $lesson } does not use { $flag } (it reads only { $reads }); leave { $flag } out, or give it to a lesson that uses it: { $users }
 note-unread-input = note: { $lesson } does not use { $flag }; it runs with its own input
 list-and = { $rest } and { $last }
+# What is wrong inside an OBJ file (src/mesh.rs), after "path:line: ".
+obj-no-faces = no faces (f lines) found; a model needs at least one triangle
+obj-no-uvs = texture coordinates (vt lines)
+obj-no-uvs-hint = { $lesson } needs a model with uvs, e.g. assets/sphere.obj
+obj-face-too-short = a face needs at least { $least } vertices, found { $found }
+obj-element-too-short = an element needs at least { $least } vertices, found { $found }
+obj-index-not-a-number = face index '{ $corner }' is not a number
+obj-index-out-of-range = face index { $idx } refers to { $kind } { $resolved }, but only { $count } { $kind } lines come before it
+obj-too-few-numbers = '{ $tag }' needs { $need } numbers, found { $found }
+obj-non-finite = '{ $tag }' has a non-finite number '{ $word }'; every coordinate must be finite
+obj-not-a-number = '{ $tag }' has '{ $word }', which is not a number
+# What is wrong inside a scene file (src/scene_file.rs), after "path: ".
+scene-not-utf8 = not UTF-8 text; a scene file is JSON
+scene-not-json = not valid scene JSON: { $cause }
+scene-missing-side = missing "{ $name }" (a whole number of pixels)
+scene-side-range = "{ $name }" is { $value }; it must be 1 to 8192 pixels
+scene-smaller-size = give a smaller "width" and "height"
+scene-missing-triangles = missing "triangles": a list of [v0, v1, v2]
+scene-bad-triangle = triangle { $t }: { $cause } (write [{"{"}"clip": [x, y, z, w], "attr": [..]{"}"}, {"{"}..{"}"}, {"{"}..{"}"}])
+scene-not-three = triangle { $t } has { $found } vertices; it needs exactly 3
+scene-clip-length = triangle { $t }, vertex { $k }: "clip" needs 4 numbers [x, y, z, w], found { $found }
+scene-attr-length = triangle { $t }, vertex { $k }: "attr" holds at most 4 numbers, found { $found }
+scene-not-f32 = triangle { $t }, vertex { $k }: "{ $what }"[{ $i }] = { $x } is not a finite 32-bit float (|x| must be below 3.4e38)

@@ -17,3 +17,17 @@ hint-panic = A panic is a bug in your function: an index out of range, an unwrap
 hint-fails = { $check } fails: { $about }
 hint-hint = Hint: { $text }
 hint-total = { $passed }/{ $total } checks pass.
+# What stopped the learner's code (src/practice.rs) and what is being built (src/delegate.rs).
+caught-function-line = { $function }, line { $line }
+caught-line = line { $line }
+caught-not-written = not written yet: open { $file } ({ $function })
+caught-panicked = your code panicked at { $location }: { $message }
+caught-not-run = not run: { $because }
+caught-timed-out = your `{ $function }` did not return within { $seconds } (an endless loop?); --time-limit SECS changes the limit
+caught-check-timed-out = the check with your code did not finish within { $seconds }; --time-limit SECS changes the limit
+building-your-code = building your code ({ $what }) …
+building-every-lesson = every lesson in { $folder }
+# What to look at in `tutor run LESSON --mine` (src/learn_cmd.rs).
+mine-look-1 = The picture: yours on the left, the reference in the middle, their difference on the right — black where they agree to the last bit, pale yellow where a channel is 32/255 or more off.
+mine-look-2 = Where the difference lights up says which inputs your function gets wrong: everywhere (a formula), at the edges (a rule for ties or clamping), in one half (a sign, a flip).
+mine-look-3 = The checks below give the input, the expected and your value for each failure, and a hint that names the likely mistake; `tutor hint` repeats the first one.

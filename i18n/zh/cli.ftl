@@ -96,6 +96,11 @@ state-failing-count = 未通过 { $passed }/{ $total }
 state-passing = 全部通过
 state-not-compiling = 无法编译
 
+unknown-lesson =
+    没有名为 '{ $key }' 的课；课程有：
+    { $lessons }
+    用编号、序号或名字指定一课，例如 `tutor run lesson3`、`tutor run 3` 或 `tutor run interpolation`
+
 ## tutor run、check、render、raster
 run-contents = 课程目录，链接到每一课：{ $page }
 run-done = { $lesson } 完成，用时 { $seconds } 秒；请打开 { $page }

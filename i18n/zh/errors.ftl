@@ -29,3 +29,26 @@ error-claim = { $page } 是{ $theirs }：{ $what }
 error-unread-input = { $lesson } 不使用 { $flag }（它只读取 { $reads }）；去掉 { $flag }，或把它交给使用它的课：{ $users }
 note-unread-input = 注意：{ $lesson } 不使用 { $flag }；它用自己的输入运行
 list-and = { $rest } 和 { $last }
+# What is wrong inside an OBJ file (src/mesh.rs), after "path:line: ".
+obj-no-faces = 没有找到面（f 行）；模型至少需要一个三角形
+obj-no-uvs = 纹理坐标（vt 行）
+obj-no-uvs-hint = { $lesson } 需要带 uv 的模型，例如 assets/sphere.obj
+obj-face-too-short = 一个面至少需要 { $least } 个顶点，这里只有 { $found } 个
+obj-element-too-short = 一个图元至少需要 { $least } 个顶点，这里只有 { $found } 个
+obj-index-not-a-number = 面索引 '{ $corner }' 不是数字
+obj-index-out-of-range = 面索引 { $idx } 指向第 { $resolved } 个 { $kind }，但它之前只有 { $count } 行 { $kind }
+obj-too-few-numbers = '{ $tag }' 需要 { $need } 个数，这里只有 { $found } 个
+obj-non-finite = '{ $tag }' 含有非有限数 '{ $word }'；每个坐标都必须是有限数
+obj-not-a-number = '{ $tag }' 含有 '{ $word }'，它不是数字
+# What is wrong inside a scene file (src/scene_file.rs), after "path: ".
+scene-not-utf8 = 不是 UTF-8 文本；场景文件是 JSON
+scene-not-json = 不是有效的场景 JSON：{ $cause }
+scene-missing-side = 缺少 "{ $name }"（以像素计的整数）
+scene-side-range = "{ $name }" 是 { $value }；它必须在 1 到 8192 像素之间
+scene-smaller-size = 请给出更小的 "width" 和 "height"
+scene-missing-triangles = 缺少 "triangles"：由三角形 [v0, v1, v2] 组成的列表
+scene-bad-triangle = 三角形 { $t }：{ $cause }（请写成 [{"{"}"clip": [x, y, z, w], "attr": [..]{"}"}, {"{"}..{"}"}, {"{"}..{"}"}]）
+scene-not-three = 三角形 { $t } 有 { $found } 个顶点；它必须恰好有 3 个
+scene-clip-length = 三角形 { $t } 的顶点 { $k }："clip" 需要 4 个数 [x, y, z, w]，这里有 { $found } 个
+scene-attr-length = 三角形 { $t } 的顶点 { $k }："attr" 最多 4 个数，这里有 { $found } 个
+scene-not-f32 = 三角形 { $t } 的顶点 { $k }："{ $what }"[{ $i }] = { $x } 不是有限的 32 位浮点数（|x| 必须小于 3.4e38）

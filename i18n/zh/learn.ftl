@@ -17,3 +17,17 @@ hint-panic = panic 是你函数里的 bug：索引越界、对 None 调用 unwra
 hint-fails = { $check } 未通过：{ $about }
 hint-hint = 提示：{ $text }
 hint-total = { $passed }/{ $total } 项检查通过。
+# What stopped the learner's code (src/practice.rs) and what is being built (src/delegate.rs).
+caught-function-line = { $function }，第 { $line } 行
+caught-line = 第 { $line } 行
+caught-not-written = 还没有写：打开 { $file }（{ $function }）
+caught-panicked = 你的代码在 { $location } 处 panic：{ $message }
+caught-not-run = 没有运行：{ $because }
+caught-timed-out = 你的 `{ $function }` 在 { $seconds } 内没有返回（死循环？）；用 --time-limit SECS 改变时限
+caught-check-timed-out = 用你的代码做的检查在 { $seconds } 内没有结束；用 --time-limit SECS 改变时限
+building-your-code = 正在编译你的代码（{ $what }）…
+building-every-lesson = { $folder } 中的每一课
+# What to look at in `tutor run LESSON --mine` (src/learn_cmd.rs).
+mine-look-1 = 图片：左边是你的，中间是参考实现的，右边是两者之差——逐位相同处为黑色，某个通道相差 32/255 或更多处为淡黄色。
+mine-look-2 = 差异亮起的位置说明你的函数在哪些输入上出错：处处都亮（公式错了），在边缘（平局或截断的规则），在一半区域（符号或翻转）。
+mine-look-3 = 下面的检查对每个失败给出输入、期望值和你的值，并给出一条指出可能错误的提示；`tutor hint` 会重复第一条。
