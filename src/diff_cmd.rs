@@ -11,6 +11,7 @@ use anyhow::{anyhow, bail};
 use crate::compare::{compare_best_shift, compare_shifted, diff_image, diff_stats, shift_rows, DiffStats};
 use crate::figure::{panels, with_colorbar, Panel};
 use crate::report::{png_bytes, write_atomic};
+use crate::t;
 
 /// The heat map's colour scale ends here: a channel difference of 32/255 or more is pale yellow.
 pub const HEAT_MAX: f32 = 32.0;
@@ -98,21 +99,29 @@ pub fn run(args: &DiffArgs) -> anyhow::Result<DiffReport> {
         ));
     }
     let tol = args.tolerance;
+    // A line of the report: its label padded to 14 columns (a Chinese character is two), then
+    // the value.
+    let line = |label: String, value: String| format!("{}{value}", crate::i18n::pad(&label, 14));
+    let within = || t!("diff-label-within", tol = tol);
     let mut lines = vec![
-        format!("A             {}  {}x{}", args.a.display(), a.width(), a.height()),
-        format!("B             {}  {}x{}", args.b.display(), b.width(), b.height()),
+        line("A".into(), format!("{}  {}x{}", args.a.display(), a.width(), a.height())),
+        line("B".into(), format!("{}  {}x{}", args.b.display(), b.width(), b.height())),
     ];
     let row_shift = if args.shift_rows {
         let shares = [-1, 0, 1].map(|s| compare_shifted(&a, &b, tol, s).share_within);
         let best = compare_best_shift(&a, &b, tol);
         // A tie with no shift keeps no shift.
         let shift = if best.share_within > shares[1] { best.row_shift } else { 0 };
-        lines.push(format!(
-            "row shift     {} (within {tol} on A's non-black pixels: {} at −1, {} at 0, {} at +1)",
-            moved(shift),
-            floor_share(shares[0]),
-            floor_share(shares[1]),
-            floor_share(shares[2])
+        lines.push(line(
+            t!("diff-label-row-shift"),
+            t!(
+                "diff-row-shift",
+                moved = moved(shift),
+                tol = tol,
+                minus = floor_share(shares[0]),
+                zero = floor_share(shares[1]),
+                plus = floor_share(shares[2])
+            ),
         ));
         shift
     } else {
@@ -121,72 +130,81 @@ pub fn run(args: &DiffArgs) -> anyhow::Result<DiffReport> {
     let b = shift_rows(&b, row_shift);
     let s = diff_stats(&a, &b, tol);
     let psnr = if s.psnr.is_infinite() {
-        "∞ dB: the images are identical".to_string()
+        t!("diff-psnr-identical")
     } else {
-        format!("{:.2} dB, over all pixels and channels", s.psnr)
+        t!("diff-psnr", db = format!("{:.2}", s.psnr))
     };
-    lines.push(format!("PSNR          {psnr}"));
+    lines.push(line("PSNR".into(), psnr));
     let outside = |share: f64, n: usize| n - (share * n as f64).round() as usize;
-    lines.push(format!(
-        "within {tol:<3}    {} of all {} pixels ({} differ by more than {tol} on some channel)",
-        floor_share(s.share_within_all),
-        s.pixels,
-        outside(s.share_within_all, s.pixels)
+    lines.push(line(
+        within(),
+        t!(
+            "diff-within-all",
+            share = floor_share(s.share_within_all),
+            pixels = s.pixels,
+            outside = outside(s.share_within_all, s.pixels),
+            tol = tol
+        ),
     ));
-    lines.push(if s.covered > 0 {
-        format!(
-            "within {tol:<3}    {} of the {} pixels non-black in A ({} do not)",
-            floor_share(s.share_within_covered),
-            s.covered,
-            outside(s.share_within_covered, s.covered)
-        )
-    } else {
-        format!("within {tol:<3}    — A has no non-black pixel")
-    });
-    lines.push(if s.max_diff == 0 {
-        "max diff      0".to_string()
-    } else {
-        format!("max diff      {} at (x, y) = ({}, {}), row 0 at the top", s.max_diff, s.max_at.0, s.max_at.1)
-    });
-    lines.push(format!("mean |A − B|  {:.3} per channel (0–255)", s.mean_abs));
+    lines.push(line(
+        within(),
+        if s.covered > 0 {
+            t!(
+                "diff-within-covered",
+                share = floor_share(s.share_within_covered),
+                pixels = s.covered,
+                outside = outside(s.share_within_covered, s.covered)
+            )
+        } else {
+            t!("diff-within-none")
+        },
+    ));
+    lines.push(line(
+        t!("diff-label-max"),
+        if s.max_diff == 0 {
+            "0".to_string()
+        } else {
+            t!("diff-max", diff = s.max_diff, x = s.max_at.0, y = s.max_at.1)
+        },
+    ));
+    lines.push(line(t!("diff-label-mean"), t!("diff-mean", mean = format!("{:.3}", s.mean_abs))));
 
     let shifted = match row_shift {
         0 => String::new(),
-        s => format!(" moved {} row {}", s.abs(), if s > 0 { "down" } else { "up" }),
+        s if s > 0 => format!(" {}", t!("diff-caption-moved-down", rows = s.abs())),
+        s => format!(" {}", t!("diff-caption-moved-up", rows = s.abs())),
     };
     let psnr_short = if s.psnr.is_infinite() { "∞".to_string() } else { format!("{:.1} dB", s.psnr) };
     let scale = enlargement(a.width(), a.height());
-    let mut caption = format!(
-        "{} vs {}{shifted}{}: PSNR {psnr_short}; within {tol}: {}% of all",
-        file_name(&args.a),
-        file_name(&args.b),
-        if scale > 1 { format!(" (shown ×{scale})") } else { String::new() },
-        floor_percent(s.share_within_all)
+    let shown =
+        if scale > 1 { format!(" {}", t!("diff-caption-shown", scale = scale)) } else { String::new() };
+    let mut caption = t!(
+        "diff-caption",
+        a = file_name(&args.a),
+        b = file_name(&args.b),
+        shifted = shifted,
+        shown = shown,
+        psnr = psnr_short,
+        tol = tol,
+        all = floor_percent(s.share_within_all)
     );
     if s.covered > 0 {
-        caption += &format!(", {}% of A's non-black", floor_percent(s.share_within_covered));
+        caption += &t!("diff-caption-covered", covered = floor_percent(s.share_within_covered));
     }
     let figure = heat_map_figure(&a, &b, scale, &caption);
     write_atomic(&out, &png_bytes(&figure))?;
-    lines.push(format!(
-        "wrote         {} (the largest channel difference per pixel; {HEAT_MAX} and above is pale yellow)",
-        out.display()
-    ));
+    lines.push(line(t!("diff-label-wrote"), t!("diff-wrote", path = out.display(), max = HEAT_MAX)));
     Ok(DiffReport { stats: s, row_shift, out, lines })
 }
 
 /// A row shift in words: +1 is B moved one row down (B's row r − 1 against A's row r).
 fn moved(shift: i32) -> String {
     match shift {
-        0 => "0: B as it is".to_string(),
-        s => format!(
-            "{s:+}: B moved {} row{} {} (B's row r {} {} against A's row r)",
-            s.abs(),
-            if s.abs() == 1 { "" } else { "s" },
-            if s > 0 { "down" } else { "up" },
-            if s > 0 { "−" } else { "+" },
-            s.abs()
-        ),
+        0 => t!("diff-moved-none"),
+        1 => t!("diff-moved-down-one"),
+        -1 => t!("diff-moved-up-one"),
+        s if s > 0 => t!("diff-moved-down", rows = s),
+        s => t!("diff-moved-up", rows = -s),
     }
 }
 
@@ -229,6 +247,6 @@ pub fn heat_map_figure(
     } else {
         heat
     };
-    let bar = with_colorbar(&heat, (0.0, HEAT_MAX), "max channel |A − B|");
+    let bar = with_colorbar(&heat, (0.0, HEAT_MAX), &t!("diff-colorbar"));
     panels(&[Panel::new(bar, caption)], 1)
 }
