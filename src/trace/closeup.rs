@@ -9,6 +9,7 @@ use super::Trace;
 use crate::figure::{panels, Panel, BACKGROUND};
 use crate::overlay::{Overlay, Style};
 use crate::raster::{pixel_centre, PixelRect};
+use crate::t;
 use crate::text;
 
 /// Pixels shown on each side of the traced one.
@@ -95,28 +96,35 @@ fn legend(trace: &Trace) -> image::RgbaImage {
     let g = &trace.geometry;
     let white = [235, 235, 235, 255];
     let mut lines: Vec<(String, [u8; 4])> = vec![
-        (format!("pixel ({}, {}) of {}x{}", trace.pixel.0, trace.pixel.1, trace.size.0, trace.size.1), white),
-        (format!("screen pixel ({}, {}), centre white dot", g.screen_pixel.0, g.screen_pixel.1), white),
+        (
+            t!("closeup-pixel", x = trace.pixel.0, y = trace.pixel.1, w = trace.size.0, h = trace.size.1),
+            white,
+        ),
+        (t!("closeup-screen-pixel", x = g.screen_pixel.0, y = g.screen_pixel.1), white),
     ];
     match g.winner {
-        Some(t) => lines.push((format!("triangle {t} (solid white) wins"), white)),
-        None => lines.push(("no triangle covers it".into(), white)),
+        Some(k) => lines.push((t!("closeup-winner", triangle = k), white)),
+        None => lines.push((t!("closeup-no-winner"), white)),
     }
-    for (t, _, covered) in &g.candidates {
-        if Some(*t) != g.winner {
-            let what =
-                if *covered { "solid grey: covers it, lost the depth test" } else { "dashed: misses it" };
-            lines.push((format!("triangle {t} ({what})"), [190, 190, 190, 255]));
+    for (k, _, covered) in &g.candidates {
+        if Some(*k) != g.winner {
+            let line =
+                if *covered { t!("closeup-loser", triangle = k) } else { t!("closeup-miss", triangle = k) };
+            lines.push((line, [190, 190, 190, 255]));
         }
     }
     let [r, gr, b] = trace.colour;
     let l = trace.linear;
     lines.push((
-        format!("colour ({}, {}, {}) → rgb ({r}, {gr}, {b})", number(l.x), number(l.y), number(l.z)),
+        t!(
+            "closeup-colour",
+            linear = format!("({}, {}, {})", number(l.x), number(l.y), number(l.z)),
+            rgb = format!("({r}, {gr}, {b})")
+        ),
         white,
     ));
     if !g.arrows.is_empty() {
-        lines.push((format!("arrows: the vectors' view-space x, y (z toward you); 1 = {ARROW} px"), white));
+        lines.push((t!("closeup-arrows", px = ARROW), white));
     }
     for a in &g.arrows {
         let d = a.dir;
@@ -193,13 +201,14 @@ pub fn closeup(trace: &Trace, frame: &image::RgbImage) -> image::RgbaImage {
         taken.push(b);
         o.text_box(b.0 + 5.0, b.1 + 5.0, a.label, arrow_style(a.label).rgba);
     }
-    let caption = format!(
-        "{} at pixel ({}, {}), {}x{} pixels at {ZOOM}x",
-        trace.shader.name(),
-        trace.pixel.0,
-        trace.pixel.1,
-        side_x,
-        side_y
+    let caption = t!(
+        "closeup-caption",
+        shader = trace.shader.name(),
+        x = trace.pixel.0,
+        y = trace.pixel.1,
+        w = side_x,
+        h = side_y,
+        zoom = ZOOM
     );
-    panels(&[Panel::new(o.into_image(), caption), Panel::new(legend(trace), "the numbers")], 2)
+    panels(&[Panel::new(o.into_image(), caption), Panel::new(legend(trace), t!("closeup-numbers"))], 2)
 }

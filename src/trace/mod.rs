@@ -238,7 +238,7 @@ pub fn trace<S: Stages + ?Sized>(
         steps.push(
             Step::new("bounding box", Some("2.5"), None)
                 .with("candidates", Value::Int(0))
-                .with("missed because", Value::Text("no triangle's bounding box holds this pixel".into())),
+                .with("missed because", Value::Text(crate::t!("trace-note-no-box"))),
         );
     }
     steps.extend(candidate_steps(stages, &scene, centre, &probe.candidates));
@@ -266,9 +266,9 @@ pub fn trace<S: Stages + ?Sized>(
         .with("linear", linear)
         .with("rgb", Value::Ints(colour.iter().map(|&c| c as i64).collect()));
     if triangle.is_none() {
-        last = last.with("note", Value::Text("no triangle covers the pixel: the background".into()));
+        last = last.with("note", Value::Text(crate::t!("trace-note-background")));
     } else if !normal_ok {
-        last = last.with("note", Value::Text("zero or non-finite normal: drawn black".into()));
+        last = last.with("note", Value::Text(crate::t!("trace-note-black")));
     }
     steps.push(last);
     let geometry = Geometry {
@@ -297,10 +297,14 @@ pub fn trace<S: Stages + ?Sized>(
 
 /// The one-line error for a pixel outside the image.
 pub fn outside(x: i64, y: i64, (width, height): (u32, u32)) -> TutorError {
-    TutorError::Invalid(format!(
-        "pixel ({x}, {y}) is outside the {width}x{height} image: X is a column 0 to {}, Y a row 0 to {} (row 0 at the top)",
-        width - 1,
-        height - 1
+    TutorError::Invalid(crate::t!(
+        "trace-outside-image",
+        x = x,
+        y = y,
+        width = width,
+        height = height,
+        last_column = width - 1,
+        last_row = height - 1
     ))
 }
 
@@ -398,16 +402,16 @@ fn why_missed(tri: &ScreenTriangle, p: Vec2) -> String {
     let reasons: Vec<String> = (0..3)
         .filter_map(|k| {
             if e[k] < 0.0 {
-                Some(format!("outside {}", EDGES[k]))
+                Some(crate::t!("trace-missed-outside", edge = EDGES[k]))
             } else if e[k] == 0.0 && !own[k] {
-                Some(format!("on {}, which is neither a top nor a left edge", EDGES[k]))
+                Some(crate::t!("trace-missed-on-edge", edge = EDGES[k]))
             } else {
                 None
             }
         })
         .collect();
     if reasons.is_empty() {
-        "inside every edge, but this inside() said no".into()
+        crate::t!("trace-missed-inside")
     } else {
         reasons.join("; ")
     }

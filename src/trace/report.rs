@@ -27,6 +27,30 @@ fn formula(_tag: &str) -> Option<&'static str> {
     None
 }
 
+/// A step's name or a value's name in the current language: the message
+/// `trace-<kind>-<name with spaces as dashes>` when the catalogue has one, else the English
+/// (the JSON form always keeps the English names; symbols such as `α β γ` stay as they are).
+fn label(kind: &str, english: &str) -> String {
+    let slug = english.replace(' ', "-");
+    let plain = slug.starts_with(|c: char| c.is_ascii_alphabetic())
+        && slug.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+    let key = format!("trace-{kind}-{slug}");
+    if plain && crate::i18n::has(&key) {
+        crate::t!(&key)
+    } else {
+        english.to_string()
+    }
+}
+
+/// [`Step::heading`] in the current language.
+fn heading(step: &Step) -> String {
+    let name = label("step", step.name);
+    match step.tag {
+        Some(tag) => format!("{name} ({tag})"),
+        None => name,
+    }
+}
+
 fn mode_name(mode: Interpolation) -> &'static str {
     match mode {
         Interpolation::Naive => "naive",
@@ -51,7 +75,7 @@ pub(super) fn number(v: f32) -> String {
 /// A value on one line: `0.200000, 0.150000, 0.125000`, `yes`, `2210 2211 2300`; a matrix's
 /// rows in brackets.
 pub(super) fn inline(value: &Value) -> String {
-    let yes = |b: bool| if b { "yes" } else { "no" };
+    let yes = |b: bool| if b { crate::t!("trace-yes") } else { crate::t!("trace-no") };
     let numbers = |v: &[f32]| v.iter().map(|&x| number(x)).collect::<Vec<_>>().join(", ");
     match value {
         Value::Bool(b) => yes(*b).into(),
@@ -73,11 +97,11 @@ fn aligned(v: &[f32]) -> String {
 
 /// A step as lines; its formula only the first time its tag comes (`shown` keeps track).
 fn step_text(out: &mut Vec<String>, step: &Step, shown: &mut Vec<&'static str>) {
-    let heading = step.heading();
+    let heading = heading(step);
     match step.tag.filter(|t| !shown.contains(t)).and_then(|t| formula(t).map(|f| (t, f))) {
         Some((tag, f)) => {
             shown.push(tag);
-            out.push(format!("{heading:<HEADING$}  {f}"));
+            out.push(format!("{}  {f}", crate::i18n::pad(&heading, HEADING)));
         }
         None => out.push(heading),
     }
@@ -88,8 +112,8 @@ fn step_text(out: &mut Vec<String>, step: &Step, shown: &mut Vec<&'static str>) 
             other => vec![inline(other)],
         };
         for (k, line) in lines.iter().enumerate() {
-            let key = if k == 0 { *key } else { "" };
-            out.push(format!("  {key:<KEY$} {line}"));
+            let key = if k == 0 { label("key", key) } else { String::new() };
+            out.push(format!("  {} {line}", crate::i18n::pad(&key, KEY)));
         }
     }
 }
@@ -101,17 +125,26 @@ pub fn text(trace: &Trace) -> String {
     let (w, h) = trace.size;
     let [r, g, b] = trace.colour;
     let who = match trace.triangle {
-        Some(t) => format!("covered by triangle {t}"),
-        None => "not covered".into(),
+        Some(t) => crate::t!("trace-covered-by", triangle = t),
+        None => crate::t!("trace-not-covered"),
     };
-    let mut out = vec![
-        format!(
-            "pixel ({x}, {y}) of the {w}x{h} frame, shader {}, {} interpolation: {who}, rgb ({r}, {g}, {b})",
-            trace.shader.name(),
-            mode_name(trace.interpolation)
-        ),
-        String::new(),
-    ];
+    let mode = match trace.interpolation {
+        Interpolation::Naive => crate::t!("trace-mode-naive"),
+        Interpolation::PerspectiveCorrect => crate::t!("trace-mode-perspective-correct"),
+    };
+    let rgb = format!("({r}, {g}, {b})");
+    let summary = crate::t!(
+        "trace-summary",
+        x = x,
+        y = y,
+        w = w,
+        h = h,
+        shader = trace.shader.name(),
+        mode = mode,
+        who = who,
+        rgb = rgb
+    );
+    let mut out = vec![summary, String::new()];
     let mut shown = Vec::new();
     for (k, step) in trace.steps.iter().enumerate() {
         // A blank line where one kind of step ends and the next begins.
