@@ -182,11 +182,7 @@ pub fn run_threads(scene: &Path, out: &Path, threads: usize) -> anyhow::Result<V
     let scene = SceneFile::load(scene)?;
     let texture = match &scene.texture {
         Some(path) => Some(Texture::load(path).with_context(|| {
-            format!(
-                "{}: its \"texture\" {} cannot be used (the path is relative to the scene file)",
-                scene.path.display(),
-                path.display()
-            )
+            crate::t!("raster-texture-unusable", scene = scene.path.display(), texture = path.display())
         })?),
         None => None,
     };
@@ -218,27 +214,36 @@ fn write_all(
 /// The terminal summary: triangles, what was cut or skipped, coverage.
 pub fn summary(scene: &SceneFile, r: &Rasterized, texture: Option<&Texture>) -> String {
     let s = &r.stats;
-    let mut text = format!(
-        "{}: {}×{}, triangles {}\n  clipped {}, skipped {} (non-finite {}, behind the near plane {}, beyond the far plane {}, outside the view volume {}, degenerate {})\n  \
-         covered {} of {} pixels; {} fragments before the depth test (the sum of count.npy), {} shaded",
-        scene.path.display(),
-        r.width,
-        r.height,
-        s.triangles,
-        s.clipped,
-        s.skipped(),
-        s.non_finite,
-        s.behind_near,
-        s.beyond_far,
-        s.outside,
-        s.degenerate,
-        r.covered(),
-        r.width as usize * r.height as usize,
-        s.fragments,
-        s.shaded
-    );
+    let mut text = [
+        crate::t!(
+            "raster-summary-scene",
+            path = scene.path.display(),
+            w = r.width,
+            h = r.height,
+            triangles = s.triangles
+        ),
+        crate::t!(
+            "raster-summary-skipped",
+            clipped = s.clipped,
+            skipped = s.skipped(),
+            non_finite = s.non_finite,
+            behind = s.behind_near,
+            beyond = s.beyond_far,
+            outside = s.outside,
+            degenerate = s.degenerate
+        ),
+        crate::t!(
+            "raster-summary-covered",
+            covered = r.covered(),
+            pixels = r.width as usize * r.height as usize,
+            fragments = s.fragments,
+            shaded = s.shaded
+        ),
+    ]
+    .join("\n  ");
     if let (Some(path), Some(tex)) = (&scene.texture, texture) {
-        text += &format!("\n  texture {} ({}×{})", path.display(), tex.width, tex.height);
+        text += "\n  ";
+        text += &crate::t!("raster-summary-texture", path = path.display(), w = tex.width, h = tex.height);
     }
     text
 }
@@ -405,36 +410,36 @@ fn debug_triangles(r: &Rasterized) -> image::RgbaImage {
     }
     let s = &r.stats;
     let mut notes = vec![
-        format!("{} triangles, {} of {} pixels covered", s.triangles, r.covered(), r.width * r.height),
-        "colour: the triangle that won the depth test (id.npy)".to_string(),
-        if labelled {
-            "number: the triangle's index, at its centroid"
-        } else {
-            "too many triangles to number"
-        }
-        .to_string(),
-        "yellow: edges on screen".to_string(),
-        format!("cyan: the pieces of a triangle cut by clipping ({} cut)", s.clipped),
+        crate::t!(
+            "raster-tri-counts",
+            triangles = s.triangles,
+            covered = r.covered(),
+            pixels = r.width * r.height
+        ),
+        crate::t!("raster-tri-colour"),
+        if labelled { crate::t!("raster-tri-number") } else { crate::t!("raster-tri-too-many") },
+        crate::t!("raster-tri-yellow"),
+        crate::t!("raster-tri-cyan", clipped = s.clipped),
     ];
     if !r.skipped.is_empty() {
         let list: Vec<String> =
             r.skipped.iter().take(8).map(|(t, why)| format!("{t} ({})", skip_reason(*why))).collect();
         let more = if r.skipped.len() > 8 { ", …" } else { "" };
-        notes.push(format!("skipped, not drawn: {}{more}", list.join(", ")));
+        notes.push(crate::t!("raster-tri-skipped", list = format!("{}{more}", list.join(", "))));
     }
-    annotated("Triangles: the id buffer, row 0 at the top", &framed(&overlay.into_image()), &notes)
+    annotated(&crate::t!("raster-tri-title"), &framed(&overlay.into_image()), &notes)
 }
 
 /// Why a triangle was skipped, in words.
-fn skip_reason(skip: Skip) -> &'static str {
-    match skip {
-        Skip::NonFinite => "non-finite",
-        Skip::BehindNear => "behind the near plane",
-        Skip::BeyondFar => "beyond the far plane",
-        Skip::Outside => "outside the view volume",
-        Skip::Degenerate => "zero area",
-        Skip::Culled => "culled",
-    }
+fn skip_reason(skip: Skip) -> String {
+    crate::t!(match skip {
+        Skip::NonFinite => "raster-skip-non-finite",
+        Skip::BehindNear => "raster-skip-behind-near",
+        Skip::BeyondFar => "raster-skip-beyond-far",
+        Skip::Outside => "raster-skip-outside",
+        Skip::Degenerate => "raster-skip-degenerate",
+        Skip::Culled => "raster-skip-culled",
+    })
 }
 
 /// `debug_depth.png`: window depth of the winner as a heat map with a colour bar.
@@ -457,18 +462,18 @@ fn debug_depth(r: &Rasterized) -> image::RgbaImage {
     draw_edges(&mut overlay, r, Style::WIRE);
     let heat = image::DynamicImage::ImageRgba8(framed(&overlay.into_image())).to_rgb8();
     let notes = [
-        format!(
-            "covered pixels span {} … {} (dark = near)",
-            figure::format_number(lo.min(hi)),
-            figure::format_number(hi.max(lo))
+        crate::t!(
+            "raster-depth-span",
+            lo = figure::format_number(lo.min(hi)),
+            hi = figure::format_number(hi.max(lo))
         ),
-        "uncovered pixels hold 1.0 (drawn as the background)".to_string(),
-        "(3.4) z_ndc is affine in screen space:".to_string(),
-        "the screen weights interpolate it exactly".to_string(),
+        crate::t!("raster-depth-uncovered"),
+        crate::t!("raster-depth-affine"),
+        crate::t!("raster-depth-exact"),
     ];
     annotated(
-        "Depth: window depth (z_ndc + 1)/2 of the winner",
-        &figure::with_colorbar(&heat, range, "depth"),
+        &crate::t!("raster-depth-title"),
+        &figure::with_colorbar(&heat, range, &crate::t!("raster-depth-bar")),
         &notes,
     )
 }
@@ -498,23 +503,20 @@ fn debug_attr(r: &Rasterized) -> image::RgbaImage {
         marked.ring(centre, 7.0, Style::MARK);
     }
     let heat = image::DynamicImage::ImageRgba8(framed(&marked.into_image())).to_rgb8();
-    let heat = figure::with_colorbar(&heat, (0.0, max.max(1e-6)), "|difference|");
+    let heat = figure::with_colorbar(&heat, (0.0, max.max(1e-6)), &crate::t!("raster-attr-bar"));
     let grid = figure::panels(
         &[
-            Panel::new(framed(&rgba(&persp)), "attr_persp: perspective-correct (3.2)"),
-            Panel::new(framed(&rgba(&naive)), "attr_noperspective: screen-space (3.1)"),
-            Panel::new(heat, "largest |persp − noperspective| over attr"),
+            Panel::new(framed(&rgba(&persp)), crate::t!("raster-attr-persp")),
+            Panel::new(framed(&rgba(&naive)), crate::t!("raster-attr-naive")),
+            Panel::new(heat, crate::t!("raster-attr-diff")),
         ],
         3,
     );
     let notes = [
-        "rgb = attr[0..3], clamped to 0..1 for display (the .npy files keep the raw values)".to_string(),
-        format!(
-            "largest difference {} (red ring) at column {col}, row {row}, i.e. array [{row}, {col}]; it is 0 where all w are equal",
-            figure::format_number(max)
-        ),
+        crate::t!("raster-attr-rgb"),
+        crate::t!("raster-attr-largest", max = figure::format_number(max), col = col, row = row),
     ];
-    annotated("Attributes: perspective-correct vs screen-space interpolation", &grid, &notes)
+    annotated(&crate::t!("raster-attr-title"), &grid, &notes)
 }
 
 /// `debug_texture.png`: the texture sampled nearest and bilinear at the perspective-correct uv.
@@ -523,17 +525,11 @@ fn debug_texture(r: &Rasterized, tex: &Texture) -> image::RgbaImage {
     let panel = |samples: &[Vec4]| enlarged(r, &buffer_image(r, |i| samples[i].truncate()));
     let grid = figure::panels(
         &[
-            Panel::new(framed(&rgba(&panel(nearest))), "tex_nearest (5.1)"),
-            Panel::new(framed(&rgba(&panel(linear))), "tex_linear: bilinear (5.3)"),
+            Panel::new(framed(&rgba(&panel(nearest))), crate::t!("raster-tex-nearest")),
+            Panel::new(framed(&rgba(&panel(linear))), crate::t!("raster-tex-linear")),
         ],
         2,
     );
-    let notes = [
-        format!(
-            "texture {}×{} sampled at the perspective-correct (u, v) = (attr[0], attr[1])",
-            tex.width, tex.height
-        ),
-        "u left to right, v bottom to top; out-of-range uv is clamped to the edge".to_string(),
-    ];
-    annotated("Texture: nearest vs bilinear", &grid, &notes)
+    let notes = [crate::t!("raster-tex-sampled", w = tex.width, h = tex.height), crate::t!("raster-tex-uv")];
+    annotated(&crate::t!("raster-tex-title"), &grid, &notes)
 }
