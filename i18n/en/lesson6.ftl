@@ -180,6 +180,7 @@ lesson6-checks-no-nan-where-x-and-z-are-zero-6 = the tutor's assets must be in p
 lesson6-checks-no-nan-where-x-and-z-are-zero-7 = assets/sphere.obj: the uv frame at all 1223 vertices, the poles included
 lesson6-checks-no-nan-where-x-and-z-are-zero-8 = finite unit tangents
 lesson6-checks-no-nan-where-x-and-z-are-zero-9 = { $bad } bad; at the north pole's first vertex t = { $v2 }, w = { $w }
+lesson6-checks-no-nan-where-x-and-z-are-zero-10 = a vertex whose summed tangent is zero or parallel to n needs a fallback (any unit vector ⊥ n) instead of normalize(0) = NaN
 lesson6-checks-uv-tangent-points-where-u-grows-1 = the plane loads
 lesson6-checks-uv-tangent-points-where-u-grows-2 = the tutor's assets must be in place
 lesson6-checks-uv-tangent-points-where-u-grows-3 = t must be ∂p/∂u: t = (Δv2·e1 − Δv1·e2)/det and b = (Δu1·e2 − Δu2·e1)/det with det = Δu1·Δv2 − Δu2·Δv1; swapping the two edges' uv differences, or dropping det's sign, turns or flips the frame

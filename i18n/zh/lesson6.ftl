@@ -180,6 +180,7 @@ lesson6-checks-no-nan-where-x-and-z-are-zero-6 = tutor 的资源文件必须就�
 lesson6-checks-no-nan-where-x-and-z-are-zero-7 = assets/sphere.obj：全部 1223 个顶点处的 uv 标架，包括极点
 lesson6-checks-no-nan-where-x-and-z-are-zero-8 = 有限的单位切向量
 lesson6-checks-no-nan-where-x-and-z-are-zero-9 = { $bad } 个有问题；在北极的第一个顶点 t = { $v2 }，w = { $w }
+lesson6-checks-no-nan-where-x-and-z-are-zero-10 = 切线之和为零或与 n 平行的顶点需要一个后备方向（任一单位向量 ⊥ n），而不是 normalize(0) = NaN
 lesson6-checks-uv-tangent-points-where-u-grows-1 = 平面模型能加载
 lesson6-checks-uv-tangent-points-where-u-grows-2 = tutor 的资源文件必须就位
 lesson6-checks-uv-tangent-points-where-u-grows-3 = t 必须是 ∂p/∂u：t = (Δv2·e1 − Δv1·e2)/det，b = (Δu1·e2 − Δu2·e1)/det，其中 det = Δu1·Δv2 − Δu2·Δv1；交换两条边的 uv 差，或丢掉 det 的符号，都会使标架旋转或翻转

@@ -385,8 +385,7 @@ fn no_nan_where_x_and_z_are_zero() -> Outcome {
         t!("lesson6-checks-no-nan-where-x-and-z-are-zero-7"),
         t!("lesson6-checks-no-nan-where-x-and-z-are-zero-8"),
         t!("lesson6-checks-no-nan-where-x-and-z-are-zero-9", bad = bad, v2 = v3(pole.truncate()), w = pole.w),
-        // Kept here, not in the catalogue: no label font has a glyph for ⟂.
-        "a vertex whose summed tangent is zero or parallel to n needs a fallback (any unit vector ⟂ n) instead of normalize(0) = NaN",
+        t!("lesson6-checks-no-nan-where-x-and-z-are-zero-10"),
     ));
     Outcome::all(out)
 }
