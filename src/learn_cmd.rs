@@ -137,23 +137,23 @@ pub fn run_mine(
     let report = check_mine(lesson, functions, limit);
     let theirs = match report.results.iter().find(|(_, v)| v.timed_out()) {
         // Drawing would wait as long again.
-        Some((c, _)) => Err(Caught::NotRun { because: format!("your code did not return in {}", c.name) }),
+        Some((c, _)) => Err(Caught::NotRun { because: t!("practice-did-not-return", check = c.name) }),
         None => practice::picture_within(lesson, Mine::lesson(functions, lesson.number()), ctx, limit)?,
     };
     let (figure, stopped) = practice::comparison_figure(lesson, theirs, functions.label, ctx)?;
     let mut numbers = vec![
-        Number::new("your file", crate::runner::learner_file(lesson.number())),
-        Number::new("checks passed", format!("{}/{}", report.passed(), report.results.len())),
-        Number::new("state", report.state().word()),
+        Number::new(t!("practice-number-file"), crate::runner::learner_file(lesson.number())),
+        Number::new(t!("practice-number-passed"), format!("{}/{}", report.passed(), report.results.len())),
+        Number::new(t!("practice-number-state"), report.state().word()),
     ];
     if let Err(caught) = &stopped {
-        numbers.push(Number::new("picture", caught.message()));
+        numbers.push(Number::new(t!("practice-number-picture"), caught.message()));
     }
     numbers.extend(figure.numbers.iter().cloned());
     Ok(LessonRun {
         figures: vec![figure],
         numbers,
-        blocks: vec![TextBlock { title: "Checks of your functions".into(), body: report.text() }],
+        blocks: vec![TextBlock { title: t!("practice-block-checks"), body: report.text() }],
         look_for: mine_look_for(),
     })
 }

@@ -284,14 +284,14 @@ pub enum State {
 }
 
 impl State {
-    /// As `tutor list` shows it.
-    pub fn word(self) -> &'static str {
-        match self {
-            State::NotStarted => "not started",
-            State::Failing => "failing",
-            State::Passing => "passing",
-            State::NotCompiling => "does not compile",
-        }
+    /// As `tutor list` shows it, in the current language.
+    pub fn word(self) -> String {
+        crate::t!(match self {
+            State::NotStarted => "state-not-started",
+            State::Failing => "state-failing",
+            State::Passing => "state-passing",
+            State::NotCompiling => "state-not-compiling",
+        })
     }
 }
 
@@ -357,31 +357,32 @@ impl Report {
     /// The report as `tutor check --mine` prints it.
     pub fn text(&self) -> String {
         let mut s = String::new();
+        // "input:", "expected:", … padded to 10 columns (a Chinese character is two).
+        let label = |key: &str| crate::i18n::pad(&crate::t!(key), 10);
+        let (pass, fail) = (crate::t!("check-pass"), crate::t!("check-fail"));
         for (c, v) in &self.results {
             match v {
                 Verdict::Ran(o) if o.passed => {
-                    let _ = writeln!(s, "  PASS  {}  ({}: {})", c.name, o.actual, c.about_text());
+                    let _ = writeln!(s, "  {pass}  {}  ({}: {})", c.name, o.actual, c.about_text());
                 }
                 Verdict::Ran(o) => {
-                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about_text());
-                    let _ = writeln!(s, "        input:    {}", o.input);
-                    let _ = writeln!(s, "        expected: {}", o.expected);
-                    let _ = writeln!(s, "        actual:   {}", o.actual);
-                    let _ = writeln!(s, "        hint:     {}", o.hint);
+                    let _ = writeln!(s, "  {fail}  {}  — {}", c.name, c.about_text());
+                    let _ = writeln!(s, "        {}{}", label("check-input"), o.input);
+                    let _ = writeln!(s, "        {}{}", label("check-expected"), o.expected);
+                    let _ = writeln!(s, "        {}{}", label("check-actual"), o.actual);
+                    let _ = writeln!(s, "        {}{}", label("check-hint"), o.hint);
                 }
                 Verdict::Stopped(caught @ Caught::NotWritten { .. }) => {
                     let _ = writeln!(s, "  TODO  {}  — {}", c.name, caught.message());
                 }
                 Verdict::Stopped(caught) => {
-                    let _ = writeln!(s, "  FAIL  {}  — {}", c.name, c.about_text());
+                    let _ = writeln!(s, "  {fail}  {}  — {}", c.name, c.about_text());
                     let _ = writeln!(s, "        {}", caught.message());
                     let hint = match caught {
-                        Caught::TimedOut { .. } | Caught::NotRun { .. } => {
-                            "a loop whose condition never changes, or one that counts the wrong way, is the usual cause"
-                        }
-                        _ => "a panic is a bug in your function; the line above says where",
+                        Caught::TimedOut { .. } | Caught::NotRun { .. } => crate::t!("practice-hint-endless"),
+                        _ => crate::t!("practice-hint-panic"),
                     };
-                    let _ = writeln!(s, "        hint:     {hint}");
+                    let _ = writeln!(s, "        {}{hint}", label("check-hint"));
                 }
             }
         }
@@ -417,17 +418,17 @@ pub fn comparison_figure(
     let reference = (exercise.picture)(&Reference, ctx)?;
     let mine = theirs;
     let file = format!("{}_yours_vs_reference.png", lesson.id());
-    let title = "Your functions against the reference";
+    let title = crate::t!("practice-figure-title");
     let (panel, diff, numbers, stopped) = match mine {
         Ok(img) => {
             let stats = diff_stats(&img, &reference, 8);
             let differing = img.pixels().zip(reference.pixels()).filter(|(p, q)| p != q).count();
             let numbers = vec![
-                Number::new("PSNR yours vs reference", format_psnr(stats.psnr)),
-                Number::new("pixels within 8/255", format!("{:.4}", stats.share_within_all)),
-                Number::new("pixels that differ at all", differing),
+                Number::new(crate::t!("practice-number-psnr"), format_psnr(stats.psnr)),
+                Number::new(crate::t!("practice-number-within"), format!("{:.4}", stats.share_within_all)),
+                Number::new(crate::t!("practice-number-differ"), differing),
             ];
-            let diff = with_colorbar(&diff_image(&img, &reference), (0.0, 32.0), "|Δ| /255");
+            let diff = with_colorbar(&diff_image(&img, &reference), (0.0, 32.0), &crate::t!("practice-bar"));
             (Panel::rgb(&img, caption_of(label, &exercise)), diff, numbers, Ok(()))
         }
         Err(caught) => {
@@ -437,14 +438,22 @@ pub fn comparison_figure(
                 image::Rgb(crate::figure::BACKGROUND),
             );
             let msg = caught.message();
-            let diff = with_colorbar(&blank, (0.0, 32.0), "|Δ| /255");
+            let diff = with_colorbar(&blank, (0.0, 32.0), &crate::t!("practice-bar"));
             (Panel::rgb(&blank, msg), diff, Vec::new(), Err(caught))
         }
     };
-    let picture = panels(&[panel, Panel::rgb(&reference, "reference"), Panel::new(diff, "difference")], 3);
-    let caption = format!(
-        "{} Left: drawn with your functions from {}; middle: the same with the reference functions; right: the largest channel difference per pixel (black = equal, pale yellow = 32/255 or more).",
-        crate::i18n::localized(exercise.picture_caption), exercise.file
+    let picture = panels(
+        &[
+            panel,
+            Panel::rgb(&reference, crate::t!("practice-panel-reference")),
+            Panel::new(diff, crate::t!("practice-panel-difference")),
+        ],
+        3,
+    );
+    let caption = crate::t!(
+        "practice-figure-caption",
+        what = crate::i18n::localized(exercise.picture_caption),
+        file = exercise.file
     );
     Ok((Figure::png(file, title, caption, &[], numbers, picture), stopped))
 }
@@ -452,7 +461,7 @@ pub fn comparison_figure(
 /// "yours (learner/lesson3.rs)", or a test's label.
 fn caption_of(label: &str, exercise: &Exercise) -> String {
     if label == "yours" {
-        format!("yours ({})", exercise.file)
+        crate::t!("practice-panel-yours", file = exercise.file)
     } else {
         label.to_string()
     }

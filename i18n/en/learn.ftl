@@ -31,3 +31,22 @@ building-every-lesson = every lesson in { $folder }
 mine-look-1 = The picture: yours on the left, the reference in the middle, their difference on the right — black where they agree to the last bit, pale yellow where a channel is 32/255 or more off.
 mine-look-2 = Where the difference lights up says which inputs your function gets wrong: everywhere (a formula), at the edges (a rule for ties or clamping), in one half (a sign, a flip).
 mine-look-3 = The checks below give the input, the expected and your value for each failure, and a hint that names the likely mistake; `tutor hint` repeats the first one.
+# The report of the learner's checks and the picture of their functions (src/practice.rs,
+# src/learn_cmd.rs).
+practice-hint-endless = a loop whose condition never changes, or one that counts the wrong way, is the usual cause
+practice-hint-panic = a panic is a bug in your function; the line above says where
+practice-did-not-return = your code did not return in { $check }
+practice-figure-title = Your functions against the reference
+practice-figure-caption = { $what } Left: drawn with your functions from { $file }; middle: the same with the reference functions; right: the largest channel difference per pixel (black = equal, pale yellow = 32/255 or more).
+practice-panel-yours = yours ({ $file })
+practice-panel-reference = reference
+practice-panel-difference = difference
+practice-bar = |Δ| /255
+practice-number-psnr = PSNR yours vs reference
+practice-number-within = pixels within 8/255
+practice-number-differ = pixels that differ at all
+practice-number-file = your file
+practice-number-passed = checks passed
+practice-number-state = state
+practice-number-picture = picture
+practice-block-checks = Checks of your functions

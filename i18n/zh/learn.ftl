@@ -31,3 +31,22 @@ building-every-lesson = { $folder } 中的每一课
 mine-look-1 = 图片：左边是你的，中间是参考实现的，右边是两者之差——逐位相同处为黑色，某个通道相差 32/255 或更多处为淡黄色。
 mine-look-2 = 差异亮起的位置说明你的函数在哪些输入上出错：处处都亮（公式错了），在边缘（平局或截断的规则），在一半区域（符号或翻转）。
 mine-look-3 = 下面的检查对每个失败给出输入、期望值和你的值，并给出一条指出可能错误的提示；`tutor hint` 会重复第一条。
+# The report of the learner's checks and the picture of their functions (src/practice.rs,
+# src/learn_cmd.rs).
+practice-hint-endless = 通常的原因是循环条件永远不变，或者循环计数的方向反了
+practice-hint-panic = panic 说明你的函数有 bug；上面一行指出了位置
+practice-did-not-return = 你的代码在 { $check } 中没有返回
+practice-figure-title = 你的函数与参考实现的对比
+practice-figure-caption = { $what } 左：用你在 { $file } 中的函数画出；中：同样的画面用参考实现的函数画出；右：每个像素最大的通道差（黑 = 相同，淡黄 = 32/255 或更多）。
+practice-panel-yours = 你的（{ $file }）
+practice-panel-reference = 参考实现
+practice-panel-difference = 差异
+practice-bar = |Δ| /255
+practice-number-psnr = PSNR：你的对比参考实现
+practice-number-within = 在 8/255 内的像素
+practice-number-differ = 有任何差异的像素
+practice-number-file = 你的文件
+practice-number-passed = 通过的检查
+practice-number-state = 状态
+practice-number-picture = 图片
+practice-block-checks = 你的函数的检查
