@@ -69,10 +69,7 @@ fn cargo_build(programs: &[String], features: &[u32]) -> anyhow::Result<Build> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| OsString::from("cargo"));
     let manifest = tutor_dir().join("Cargo.toml");
     if !manifest.is_file() || !tutor_dir().join("learner").join("Cargo.toml").is_file() {
-        bail!(
-            "your own code is built from the tutor's folder, and {} is not there any more; run `cargo run -- ...` from a clone of the tutor",
-            tutor_dir().display()
-        );
+        bail!(crate::t!("runner-no-tutor-folder", folder = tutor_dir().display()));
     }
     let mut cmd = Command::new(&cargo);
     cmd.arg("build").arg("--quiet").arg("--manifest-path").arg(&manifest).args(["-p", "tutor-learner"]);
@@ -141,7 +138,7 @@ fn cargo_build(programs: &[String], features: &[u32]) -> anyhow::Result<Build> {
             _ => {}
         }
     }
-    let status = child.wait().context("cargo did not finish")?;
+    let status = child.wait().with_context(|| crate::t!("runner-cargo-unfinished"))?;
     let other = relay.join().unwrap_or_default();
     // A program that was asked for, neither built nor failed with a message: say what cargo said.
     for p in programs {
@@ -151,8 +148,8 @@ fn cargo_build(programs: &[String], features: &[u32]) -> anyhow::Result<Build> {
                 let why = other
                     .lines()
                     .find(|l| l.starts_with("error"))
-                    .unwrap_or("cargo build failed")
-                    .to_string();
+                    .map(str::to_string)
+                    .unwrap_or_else(|| crate::t!("runner-build-failed"));
                 build
                     .failed
                     .insert(n, CompileFailure { errors: vec![other.trim_end().to_string()], summary: why });
@@ -200,7 +197,7 @@ pub fn build_whole() -> anyhow::Result<(PathBuf, BTreeMap<u32, CompileFailure>)>
     let all = cargo_build(&["learner-all".to_string()], &compiling)?;
     let exe = all.programs.get("learner-all").cloned().ok_or_else(|| {
         let why = all.failed.values().next().map(|f| f.summary.clone()).unwrap_or_default();
-        anyhow!("the program with your lessons ({compiling:?}) was not built: {why}")
+        anyhow!(crate::t!("runner-not-built", lessons = format!("{compiling:?}"), why = why))
     })?;
     Ok((exe, lessons.failed))
 }
@@ -261,13 +258,10 @@ fn signal(_: &std::process::ExitStatus) -> Option<i32> {
 /// What a crash most likely was, for the message.
 pub fn crash_message(signal: Option<i32>) -> String {
     match signal {
-        Some(6) => {
-            "it aborted (signal 6): most often a stack overflow — a function that calls itself without end"
-                .into()
-        }
-        Some(11) => "it crashed (signal 11, a segmentation fault)".into(),
-        Some(9) => "it was killed (signal 9): out of memory?".into(),
-        Some(s) => format!("it was stopped by signal {s}"),
-        None => "it stopped without an exit status".into(),
+        Some(6) => crate::t!("runner-signal-6"),
+        Some(11) => crate::t!("runner-signal-11"),
+        Some(9) => crate::t!("runner-signal-9"),
+        Some(s) => crate::t!("runner-signal", signal = s),
+        None => crate::t!("runner-no-status"),
     }
 }

@@ -50,3 +50,13 @@ practice-number-passed = checks passed
 practice-number-state = state
 practice-number-picture = picture
 practice-block-checks = Checks of your functions
+# Building and running the learner's programs (src/runner.rs).
+runner-no-tutor-folder = your own code is built from the tutor's folder, and { $folder } is not there any more; run `cargo run -- ...` from a clone of the tutor
+runner-cargo-unfinished = cargo did not finish
+runner-build-failed = cargo build failed
+runner-not-built = the program with your lessons ({ $lessons }) was not built: { $why }
+runner-signal-6 = it aborted (signal 6): most often a stack overflow — a function that calls itself without end
+runner-signal-11 = it crashed (signal 11, a segmentation fault)
+runner-signal-9 = it was killed (signal 9): out of memory?
+runner-signal = it was stopped by signal { $signal }
+runner-no-status = it stopped without an exit status

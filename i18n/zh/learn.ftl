@@ -50,3 +50,13 @@ practice-number-passed = 通过的检查
 practice-number-state = 状态
 practice-number-picture = 图片
 practice-block-checks = 你的函数的检查
+# Building and running the learner's programs (src/runner.rs).
+runner-no-tutor-folder = 你的代码要在 tutor 的文件夹中编译，而 { $folder } 已经不在了；请在 tutor 的克隆中运行 `cargo run -- ...`
+runner-cargo-unfinished = cargo 没有结束
+runner-build-failed = cargo build 失败
+runner-not-built = 包含你各课代码的程序（{ $lessons }）没有编译出来：{ $why }
+runner-signal-6 = 它中止了（信号 6）：最常见的是栈溢出——一个无休止地调用自己的函数
+runner-signal-11 = 它崩溃了（信号 11，段错误）
+runner-signal-9 = 它被杀掉了（信号 9）：内存不够？
+runner-signal = 它被信号 { $signal } 停止了
+runner-no-status = 它停止了，没有退出状态
