@@ -132,7 +132,7 @@ pub fn lessons(
                 learn_cmd::record_failing(l);
             }
         }
-        all_pass &= ended_well(ended, &format!("{}'s check", l.id()), limit);
+        all_pass &= ended_well(ended, &crate::t!("delegate-lesson-check", lesson = l.id()), limit);
     }
     Ok(all_pass)
 }
@@ -159,7 +159,7 @@ pub fn whole(limit: Duration) -> anyhow::Result<bool> {
         (crate::i18n::LANG_VAR, crate::i18n::current().code().to_string()),
     ];
     let ended = runner::run(&program, &args, limit, &env)?;
-    Ok(ended_well(ended, "the render with your code", limit))
+    Ok(ended_well(ended, &crate::t!("delegate-render"), limit))
 }
 
 /// Whether the learner program ended with success; says why when it crashed or was stopped.
@@ -168,14 +168,11 @@ fn ended_well(ended: Ended, what: &str, limit: Duration) -> bool {
         Ended::Exited(0) => true,
         Ended::Exited(_) => false,
         Ended::Crashed(signal) => {
-            println!(
-                "  {what} did not finish: {} — your code is the likely cause; the tutor goes on",
-                runner::crash_message(signal)
-            );
+            println!("  {}", crate::t!("delegate-crashed", what = what, why = runner::crash_message(signal)));
             false
         }
         Ended::Stopped => {
-            println!("  {what} was stopped: it ran far past the time limit of {}", format_seconds(limit));
+            println!("  {}", crate::t!("delegate-stopped", what = what, limit = format_seconds(limit)));
             false
         }
     }

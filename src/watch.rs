@@ -64,11 +64,11 @@ pub fn check_command(lesson_id: &str, override_: Option<&str>) -> anyhow::Result
     if let Some(line) = override_ {
         let argv: Vec<String> = line.split_whitespace().map(|w| w.replace("{lesson}", lesson_id)).collect();
         if argv.is_empty() {
-            bail!("{COMMAND_VAR} is set but empty; unset it, or give a command such as `cargo test`");
+            bail!(crate::t!("watch-command-empty", var = COMMAND_VAR));
         }
         return Ok(argv);
     }
-    let tutor = std::env::current_exe().map_err(|e| anyhow!("cannot find this tutor's own program: {e}"))?;
+    let tutor = std::env::current_exe().map_err(|e| anyhow!(crate::t!("watch-no-exe", cause = e)))?;
     Ok(vec![tutor.display().to_string(), "check".into(), lesson_id.into(), "--mine".into()])
 }
 
@@ -91,20 +91,20 @@ fn say(line: &str) {
 fn run_check(argv: &[String], lesson_id: &str) -> anyhow::Result<bool> {
     let status = Command::new(&argv[0]).args(&argv[1..]).current_dir(tutor_dir()).status().map_err(|e| {
         let fix = if std::env::var_os(COMMAND_VAR).is_some() {
-            format!("check {COMMAND_VAR}")
+            crate::t!("watch-fix-var", var = COMMAND_VAR)
         } else {
-            "check that cargo is on your PATH".to_string()
+            crate::t!("watch-fix-path")
         };
-        anyhow!("cannot start `{}`: {e}; {fix}", argv.join(" "))
+        anyhow!(crate::t!("watch-cannot-start", command = argv.join(" "), cause = e, fix = fix))
     })?;
     if status.success() {
-        say(&format!("── {lesson_id}: the check passed ──"));
+        say(&crate::t!("watch-passed", lesson = lesson_id));
     } else {
         let how = match status.code() {
-            Some(code) => format!("exit status {code}"),
-            None => "stopped by a signal".to_string(),
+            Some(code) => crate::t!("watch-exit-status", code = code),
+            None => crate::t!("watch-by-signal"),
         };
-        say(&format!("── {lesson_id}: the check failed ({how}); fix your code and save again ──"));
+        say(&crate::t!("watch-failed", lesson = lesson_id, how = how));
     }
     Ok(status.success())
 }
@@ -112,15 +112,12 @@ fn run_check(argv: &[String], lesson_id: &str) -> anyhow::Result<bool> {
 /// Starts watching `dir` (and its subfolders), sending its events to the returned channel.
 fn watch(dir: &Path) -> anyhow::Result<(RecommendedWatcher, Receiver<notify::Result<Event>>)> {
     if !dir.is_dir() {
-        let what = if dir.exists() { "is not a folder" } else { "does not exist" };
-        bail!(
-            "cannot watch {}: it {what}; put your versions of the lesson's functions in that folder, or point {LEARNER_DIR_VAR} at yours",
-            dir.display()
-        );
+        let key = if dir.exists() { "watch-not-a-folder" } else { "watch-no-folder" };
+        bail!(crate::t!(key, dir = dir.display(), var = LEARNER_DIR_VAR));
     }
     let (tx, rx) = channel();
     let mut watcher = notify::recommended_watcher(tx)
-        .map_err(|e| anyhow!("cannot start watching {}: {e}", dir.display()))?;
+        .map_err(|e| anyhow!(crate::t!("watch-cannot-watch", dir = dir.display(), cause = e)))?;
     watcher
         .watch(dir, RecursiveMode::Recursive)
         .map_err(|e| anyhow!("cannot watch {}: {e}", dir.display()))?;
@@ -150,7 +147,7 @@ fn saved(event: notify::Result<Event>, dir: &Path) -> Vec<String> {
             .collect(),
         Ok(_) => Vec::new(),
         Err(e) => {
-            say(&format!("── the watch reported an error: {e}; still watching ──"));
+            say(&crate::t!("watch-error", cause = e));
             Vec::new()
         }
     }
@@ -159,7 +156,7 @@ fn saved(event: notify::Result<Event>, dir: &Path) -> Vec<String> {
 /// Waits for a save that should run the check, then until the folder has been quiet for
 /// [`DEBOUNCE`] (an editor's burst of writes makes one check); returns what changed.
 fn next_change(rx: &Receiver<notify::Result<Event>>, dir: &Path) -> anyhow::Result<String> {
-    let stopped = || anyhow!("the watch of {} stopped", dir.display());
+    let stopped = || anyhow!(crate::t!("watch-stopped", dir = dir.display()));
     let mut changed = Vec::new();
     while changed.is_empty() {
         changed = saved(rx.recv().map_err(|_| stopped())?, dir);
@@ -196,7 +193,7 @@ pub fn run(args: &WatchArgs, limit: Duration) -> anyhow::Result<bool> {
     };
     // Watch before the first check, so that a save during it is not missed.
     let watching = if max_runs == Some(1) { None } else { Some(watch(&dir)?) };
-    say(&format!("── {id} ({}): {} ──", lesson.title(), argv.join(" ")));
+    say(&crate::t!("watch-start", lesson = id, title = lesson.title(), command = argv.join(" ")));
     let mut runs = 0;
     loop {
         let passed = run_check(&argv, id)?;
@@ -204,8 +201,8 @@ pub fn run(args: &WatchArgs, limit: Duration) -> anyhow::Result<bool> {
         let Some((_watcher, rx)) = watching.as_ref().filter(|_| max_runs.is_none_or(|m| runs < m)) else {
             return Ok(passed);
         };
-        say(&format!("── watching {shown} for changes (Ctrl-C to stop) ──"));
+        say(&crate::t!("watch-watching", dir = shown));
         let changed = next_change(rx, &dir)?;
-        say(&format!("\n── {changed} changed: checking {id} ──"));
+        say(&format!("\n{}", crate::t!("watch-changed", changed = changed, lesson = id)));
     }
 }
