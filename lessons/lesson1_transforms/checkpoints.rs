@@ -1,6 +1,7 @@
 //! The lesson's checkpoints: each a plain `fn() -> Outcome` with real numbers and a hint that
 //! names the likely mistake. `tutor check lesson1` and `tests/lesson1.rs` run these same ones.
 
+use crate::t;
 use glam::{Mat4, Vec3};
 
 use super::scene::{follow, frustum_corners, render_normals, v3, Projection, BACKGROUND};
@@ -20,62 +21,62 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "look_at_puts_the_eye_at_the_origin_looking_down_minus_z",
-            about: "(1.2) V·eye = 0, V·target on −z, up stays up",
+            about: "lesson1-check-look_at_puts_the_eye_at_the_origin_looking_down_minus_z-about",
             check: look_at_puts_the_eye_at_the_origin_looking_down_minus_z,
         },
         Checkpoint {
             name: "lecture_perspective_is_the_tutors_with_ndc_z_flipped",
-            about: "(1.9) fov 45°, aspect 1.5, near 0.1, far 50: P(lecture) = −diag(1, 1, −1, 1)·P to 1e-5; a near-plane point → z_ndc −1 here, +1 in the lecture; x, y the same; (1.8) t = 0.1·tan 22.5° = 0.0414214, r = 0.0621320",
+            about: "lesson1-check-lecture_perspective_is_the_tutors_with_ndc_z_flipped-about",
             check: lecture_perspective_is_the_tutors_with_ndc_z_flipped,
         },
         Checkpoint {
             name: "a_vertex_lands_on_the_near_plane_at_its_ndc_times_t",
-            about: "(1.8, 1.4, 1.7) fov 45°, aspect 1.5, near 1.5: t = 0.621320, r = 0.931981; (0.4, 0.3, −2.5) meets the near plane at (0.24, 0.18) = (x_ndc·r, y_ndc·t)",
+            about: "lesson1-check-a_vertex_lands_on_the_near_plane_at_its_ndc_times_t-about",
             check: a_vertex_lands_on_the_near_plane_at_its_ndc_times_t,
         },
         Checkpoint {
             name: "normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale",
-            about: "normals go through the inverse transpose",
+            about: "lesson1-check-normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale-about",
             check: normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale,
         },
         Checkpoint {
             name: "orthographic_maps_the_box_corners_onto_the_cube",
-            about: "(1.3) box corners → (±1, ±1, ±1), near → −1",
+            about: "lesson1-check-orthographic_maps_the_box_corners_onto_the_cube-about",
             check: orthographic_maps_the_box_corners_onto_the_cube,
         },
         Checkpoint {
             name: "squish_keeps_near_and_far_planes_and_pushes_the_middle_back",
-            about: "(1.4) near and far stay, the middle moves toward far",
+            about: "lesson1-check-squish_keeps_near_and_far_planes_and_pushes_the_middle_back-about",
             check: squish_keeps_near_and_far_planes_and_pushes_the_middle_back,
         },
         Checkpoint {
             name: "persp_to_ortho_then_ortho_equals_the_closed_form",
-            about: "(1.5) M_ortho · M_persp→ortho = glFrustum",
+            about: "lesson1-check-persp_to_ortho_then_ortho_equals_the_closed_form-about",
             check: persp_to_ortho_then_ortho_equals_the_closed_form,
         },
         Checkpoint {
             name: "perspective_maps_near_and_far_corners_onto_the_cube",
-            about: "(1.5) the 8 frustum corners → (±1, ±1, ±1)",
+            about: "lesson1-check-perspective_maps_near_and_far_corners_onto_the_cube-about",
             check: perspective_maps_near_and_far_corners_onto_the_cube,
         },
         Checkpoint {
             name: "points_inside_the_frustum_land_inside_the_cube",
-            about: "(1.5, 1.7) inside stays inside, outside stays outside",
+            about: "lesson1-check-points_inside_the_frustum_land_inside_the_cube-about",
             check: points_inside_the_frustum_land_inside_the_cube,
         },
         Checkpoint {
             name: "viewport_matrix_is_the_seeds",
-            about: "(1.6) the seed's matrix, (−1,−1) → (0,0), (1,1) → (W,H)",
+            about: "lesson1-check-viewport_matrix_is_the_seeds-about",
             check: viewport_matrix_is_the_seeds,
         },
         Checkpoint {
             name: "lessons_chain_agrees_with_the_rasterizers_vertex_stage",
-            about: "(1.1) the hand-followed chain = vertex_stage + prepare",
+            about: "lesson1-check-lessons_chain_agrees_with_the_rasterizers_vertex_stage-about",
             check: lessons_chain_agrees_with_the_rasterizers_vertex_stage,
         },
         Checkpoint {
             name: "model_up_is_up_in_the_image",
-            about: "+y in the model is up in the PNG (no upside-down cow)",
+            about: "lesson1-check-model_up_is_up_in_the_image-about",
             check: model_up_is_up_in_the_image,
         },
     ]
@@ -117,7 +118,7 @@ fn test_frusta() -> [Frustum; 2] {
 }
 
 fn describe(f: &Frustum) -> String {
-    format!("l={} r={} b={} t={} near={} far={}", f.l, f.r, f.b, f.t, f.near, f.far)
+    t!("lesson1-check-describe-1", l = f.l, r = f.r, b = f.b, t = f.t, near = f.near, far = f.far)
 }
 
 /// The NDC point of a view-space point under `clip_from_view`.
@@ -157,12 +158,23 @@ fn look_at_puts_the_eye_at_the_origin_looking_down_minus_z() -> Outcome {
     let err = e.length().max((t - Vec3::new(0.0, 0.0, -dist)).length()).max(u.x.abs()).max((det - 1.0).abs());
     Outcome::check(
         err < 1e-4 && u.y > 0.0,
-        format!("look_at(eye {}, target {}, up +y)", v3(eye, 1), v3(target, 1)),
-        format!("V·eye = (0, 0, 0); V·target = (0, 0, −{dist:.4}); V·up has x = 0, y > 0; det R = 1"),
-        format!("V·eye = {}; V·target = {}; V·up = {}; det R = {det:.5}", v3(e, 4), v3(t, 4), v3(u, 4)),
-        "(1.2) look_at must translate by −eye FIRST and then rotate (R · T(−eye), in that order); the rows of R \
-         are the camera's right, up and −gaze. With +gaze as the third row the camera looks down +z and the model \
-         lands behind it; a left-handed cross product (up × gaze) mirrors x.",
+        t!(
+            "lesson1-check-look-at-puts-the-eye-at-the-origin-looking-down-minus-z-1",
+            v1 = v3(eye, 1),
+            v2 = v3(target, 1)
+        ),
+        t!(
+            "lesson1-check-look-at-puts-the-eye-at-the-origin-looking-down-minus-z-2",
+            dist = format!("{:.4}", dist)
+        ),
+        t!(
+            "lesson1-check-look-at-puts-the-eye-at-the-origin-looking-down-minus-z-3",
+            v1 = v3(e, 4),
+            v2 = v3(t, 4),
+            v3 = v3(u, 4),
+            det = format!("{:.5}", det)
+        ),
+        t!("lesson1-check-look-at-puts-the-eye-at-the-origin-looking-down-minus-z-4"),
     )
 }
 
@@ -181,11 +193,14 @@ fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() -> Outcom
     let naive = cos(m.transform_vector3(n));
     Outcome::check(
         good < 1e-5,
-        "M = S(4, 1, 0.5)·R_z(30°); the plane x + y = 0 with normal (1, 1, 0)/√2",
-        "|cos(transformed normal, transformed tangent)| = 0 for both tangents",
-        format!("{good:.2e} with the inverse transpose (M·n would give {naive:.3})"),
-        "Normals are not points: under a non-uniform scale M·n tilts off the surface. Transform them with \
-         normal_matrix = (M⁻¹)ᵀ of the model-view matrix (its upper 3×3), then re-normalize.",
+        t!("lesson1-check-normal-matrix-keeps-normals-perpendicular-under-non-uniform-scale-1"),
+        t!("lesson1-check-normal-matrix-keeps-normals-perpendicular-under-non-uniform-scale-2"),
+        t!(
+            "lesson1-check-normal-matrix-keeps-normals-perpendicular-under-non-uniform-scale-3",
+            good = format!("{:.2e}", good),
+            naive = format!("{:.3}", naive)
+        ),
+        t!("lesson1-check-normal-matrix-keeps-normals-perpendicular-under-non-uniform-scale-4"),
     )
 }
 
@@ -196,12 +211,16 @@ fn orthographic_maps_the_box_corners_onto_the_cube() -> Outcome {
     let err = err.max(centre.length());
     Outcome::check(
         err < 1e-5,
-        format!("orthographic box {}", describe(&f)),
-        "corners → (±1, ±1, ±1) with the near face at z = −1; the box centre (−1, 1, −4.5) → (0, 0, 0)",
-        format!("worst corner #{k} → {}; centre → {}; error {err:.2e}", v3(got, 5), v3(centre, 5)),
-        "(1.3) Translate the box centre to the origin FIRST, then scale by 2/(r−l), 2/(t−b), −2/(far−near). \
-         A z scale of +2/(far−near) sends near to +1 (GAMES101's sign); scaling before translating moves the \
-         centre by the scaled amount.",
+        t!("lesson1-check-orthographic-maps-the-box-corners-onto-the-cube-1", v1 = describe(&f)),
+        t!("lesson1-check-orthographic-maps-the-box-corners-onto-the-cube-2"),
+        t!(
+            "lesson1-check-orthographic-maps-the-box-corners-onto-the-cube-3",
+            k = k,
+            v2 = v3(got, 5),
+            v3 = v3(centre, 5),
+            err = format!("{:.2e}", err)
+        ),
+        t!("lesson1-check-orthographic-maps-the-box-corners-onto-the-cube-4"),
     )
 }
 
@@ -220,12 +239,13 @@ fn squish_keeps_near_and_far_planes_and_pushes_the_middle_back() -> Outcome {
     let passed = err < 1e-4 && (mid.z - expected_mid).abs() < 1e-4 && mid.z < -(n + f) / 2.0;
     Outcome::check(
         passed,
-        "M_persp→ortho(near 1, far 10), then ÷w, on (0.3, −0.2, −1), (4, 2, −10) and (0, 0, −5.5)",
-        format!("(0.3, −0.2, −1) unchanged; (4, 2, −10) → (0.4, 0.2, −10); z = −5.5 → {expected_mid:.4} (toward far)"),
+        t!("lesson1-check-squish-keeps-near-and-far-planes-and-pushes-the-middle-back-1"),
+        t!(
+            "lesson1-check-squish-keeps-near-and-far-planes-and-pushes-the-middle-back-2",
+            expected_mid = format!("{:.4}", expected_mid)
+        ),
         format!("{}; {}; {}", v3(near_p, 4), v3(far_p, 4), v3(mid, 4)),
-        "(1.4) The squish is [[n,0,0,0],[0,n,0,0],[0,0,n+f,n·f],[0,0,−1,0]] (rows): x and y get n·x and n·y, \
-         w = −z, and the third row must keep z = −n and z = −f fixed after the divide. A sign slip in n·f or \
-         n+f moves the planes; forgetting w = −z skips the shrink of far things.",
+        t!("lesson1-check-squish-keeps-near-and-far-planes-and-pushes-the-middle-back-3"),
     )
 }
 
@@ -238,12 +258,19 @@ fn persp_to_ortho_then_ortho_equals_the_closed_form() -> Outcome {
         results.iter().copied().fold(results[0], |a, b| if b.1 > a.1 || b.1.is_nan() { b } else { a });
     Outcome::check(
         err < 1e-5,
-        format!("the frusta {} and {}", describe(&test_frusta()[0]), describe(&test_frusta()[1])),
-        "M_ortho · M_persp→ortho equal to the closed form entry by entry (|diff| < 1e-5)",
-        format!("largest |diff| {err:.2e} for {}; M_ortho · M_persp→ortho rows {}", describe(&f), inline_rows(&m)),
-        "(1.5) The product must be ortho · persp→ortho (squish first, it is on the right). The reverse order, a \
-         z scale sign flip in the orthographic step, or n·f / n+f swapped in the squish all show up here; the \
-         closed form's third row is (0, 0, −(f+n)/(f−n), −2fn/(f−n)) and its last row (0, 0, −1, 0).",
+        t!(
+            "lesson1-check-persp-to-ortho-then-ortho-equals-the-closed-form-1",
+            v1 = describe(&test_frusta()[0]),
+            v2 = describe(&test_frusta()[1])
+        ),
+        t!("lesson1-check-persp-to-ortho-then-ortho-equals-the-closed-form-2"),
+        t!(
+            "lesson1-check-persp-to-ortho-then-ortho-equals-the-closed-form-3",
+            err = format!("{:.2e}", err),
+            v2 = describe(&f),
+            v3 = inline_rows(&m)
+        ),
+        t!("lesson1-check-persp-to-ortho-then-ortho-equals-the-closed-form-4"),
     )
 }
 
@@ -254,13 +281,20 @@ fn perspective_maps_near_and_far_corners_onto_the_cube() -> Outcome {
     let want = cube_corners()[k];
     Outcome::check(
         err < 1e-4,
-        format!("the 8 corners of the frusta {} and {}", describe(&test_frusta()[0]), describe(&test_frusta()[1])),
-        format!("each corner → (±1, ±1, ±1), near → z = −1, far → +1; e.g. corner #{k} → {}", v3(want, 0)),
-        format!("worst: corner #{k} of {} → {} (error {err:.2e})", describe(&f), v3(got, 5)),
-        "Near must land on z = −1 and far on +1 (OpenGL's convention, used by the rasterizer's depth test). \
-         Near and far swapped means the orthographic z scale has the wrong sign; x or y off only for the off-centre \
-         frustum means the (r+l)/2 or (t+b)/2 translation is missing; all coordinates scaled means the divide by w \
-         (1.7) was skipped.",
+        t!(
+            "lesson1-check-perspective-maps-near-and-far-corners-onto-the-cube-1",
+            v1 = describe(&test_frusta()[0]),
+            v2 = describe(&test_frusta()[1])
+        ),
+        t!("lesson1-check-perspective-maps-near-and-far-corners-onto-the-cube-2", k = k, v2 = v3(want, 0)),
+        t!(
+            "lesson1-check-perspective-maps-near-and-far-corners-onto-the-cube-3",
+            k = k,
+            v2 = describe(&f),
+            v3 = v3(got, 5),
+            err = format!("{:.2e}", err)
+        ),
+        t!("lesson1-check-perspective-maps-near-and-far-corners-onto-the-cube-4"),
     )
 }
 
@@ -310,23 +344,35 @@ fn points_inside_the_frustum_land_inside_the_cube() -> Outcome {
     }
     let actual = match first_bad {
         None => {
-            format!("{inside}/{total_in} inside points in the cube, {outside}/{total_out} outside points out of it")
+            t!(
+                "lesson1-check-points-inside-the-frustum-land-inside-the-cube-1",
+                inside = inside,
+                total_in = total_in,
+                outside = outside,
+                total_out = total_out
+            )
         }
-        Some((q, ndc, want)) => format!(
-            "{inside}/{total_in} inside, {outside}/{total_out} outside; first wrong: view {} → NDC {} (should be {})",
-            v3(q, 3),
-            v3(ndc, 3),
-            if want { "inside" } else { "outside" }
+        Some((q, ndc, want)) => t!(
+            "lesson1-check-points-inside-the-frustum-land-inside-the-cube-2",
+            inside = inside,
+            total_in = total_in,
+            outside = outside,
+            total_out = total_out,
+            v5 = v3(q, 3),
+            v6 = v3(ndc, 3),
+            v7 = if want { t!("lesson1-check-inside") } else { t!("lesson1-check-outside") }
         ),
     };
     Outcome::check(
         first_bad.is_none(),
-        "1000 deterministic points inside and 1000 just outside the two test frusta",
-        format!("{total_in}/{total_in} inside points in [−1, 1]³, {total_out}/{total_out} outside points out of it"),
+        t!("lesson1-check-points-inside-the-frustum-land-inside-the-cube-3"),
+        t!(
+            "lesson1-check-points-inside-the-frustum-land-inside-the-cube-4",
+            total_in = total_in,
+            total_out = total_out
+        ),
         actual,
-        "After P and the divide (1.7) the frustum must be exactly the cube. Points too deep or too shallow in z: \
-         near/far swapped or w ≠ −z; too wide in x only: the aspect ratio went to y instead of x; everything \
-         inside: the divide by w was skipped or done twice.",
+        t!("lesson1-check-points-inside-the-frustum-land-inside-the-cube-5"),
     )
 }
 
@@ -350,13 +396,17 @@ fn viewport_matrix_is_the_seeds() -> Outcome {
         .max((via_fn - via_m).length());
     Outcome::check(
         err < 1e-4,
-        "viewport(640, 480); NDC (−1, −1, 0.3), (1, 1, −0.2), (0.5, −0.25, 0.7)",
-        format!("rows [[320,0,0,320],[0,240,0,240],[0,0,1,0],[0,0,0,1]]; (−1,−1) → (0, 0), (1,1) → ({w}, {h}), z kept; screen_from_ndc = the matrix"),
-        format!("rows {}; (−1,−1,0.3) → {}; (1,1,−0.2) → {}; screen_from_ndc {} vs matrix {}", inline_rows(&m), v3(bl, 2), v3(tr, 2), v3(via_fn, 2), v3(via_m, 2)),
-        "(1.6) The seed's matrix has W/2 and H/2 on the diagonal and W/2, H/2 in the LAST COLUMN (a translation; \
-         glam's from_cols takes columns, so it is the fourth array). (−1,−1) not at (0,0): the translation is \
-         missing or has the wrong sign; W and H swapped shows on this non-square image; −H/2 flips y here, which \
-         is the image's job, not the viewport's.",
+        t!("lesson1-check-viewport-matrix-is-the-seeds-1"),
+        t!("lesson1-check-viewport-matrix-is-the-seeds-2", w = w, h = h),
+        t!(
+            "lesson1-check-viewport-matrix-is-the-seeds-3",
+            v1 = inline_rows(&m),
+            v2 = v3(bl, 2),
+            v3 = v3(tr, 2),
+            v4 = v3(via_fn, 2),
+            v5 = v3(via_m, 2)
+        ),
+        t!("lesson1-check-viewport-matrix-is-the-seeds-4"),
     )
 }
 
@@ -393,16 +443,28 @@ fn lessons_chain_agrees_with_the_rasterizers_vertex_stage() -> Outcome {
             let v = pieces[0].screen.v;
             ((0..3).map(|i| (v[i] - mine[i].p_screen).abs().max_element()).fold(0.0, f32::max), v3(v[2], 3))
         }
-        Err(skip) => (f32::INFINITY, format!("skipped: {skip:?}")),
+        Err(skip) => (
+            f32::INFINITY,
+            t!(
+                "lesson1-check-lessons-chain-agrees-with-the-rasterizers-vertex-stage-1",
+                skip = format!("{:?}", skip)
+            ),
+        ),
     };
     Outcome::check(
         clip_err < 1e-4 && screen_err < 1e-3,
-        format!("a triangle with M = R_z(20°)·S(1.5, 1, 1), camera at (0, 0, 3), {w}×{h}"),
-        format!("p_clip and p_screen equal; apex at {}", v3(mine[2].p_screen, 3)),
-        format!("max |Δ p_clip| {clip_err:.2e}, max |Δ p_screen| {screen_err:.2e}; rasterizer's apex at {theirs}"),
-        "(1.1) The chain is P · V · M · p, right to left: clip_from_view * view_from_world * world_from_model. \
-         Multiplying left to right (M · V · P) or dividing by w before the projection gives other numbers; the \
-         divide (1.7) comes after P and before the viewport (1.6).",
+        t!("lesson1-check-lessons-chain-agrees-with-the-rasterizers-vertex-stage-2", w = w, h = h),
+        t!(
+            "lesson1-check-lessons-chain-agrees-with-the-rasterizers-vertex-stage-3",
+            v1 = v3(mine[2].p_screen, 3)
+        ),
+        t!(
+            "lesson1-check-lessons-chain-agrees-with-the-rasterizers-vertex-stage-4",
+            clip_err = format!("{:.2e}", clip_err),
+            screen_err = format!("{:.2e}", screen_err),
+            theirs = theirs
+        ),
+        t!("lesson1-check-lessons-chain-agrees-with-the-rasterizers-vertex-stage-5"),
     )
 }
 
@@ -428,23 +490,29 @@ fn model_up_is_up_in_the_image() -> Outcome {
                 && top_n < bottom_n
                 && (0..=3).contains(&(top as i64 - apex_row))
                 && (bottom as i64 - base_row).abs() <= 1,
-            format!("covered rows {top}..{bottom}; {top_n} px wide at row {top}, {bottom_n} px wide at row {bottom}"),
+            t!(
+                "lesson1-check-model-up-is-up-in-the-image-1",
+                top = top,
+                bottom = bottom,
+                top_n = top_n,
+                bottom_n = bottom_n
+            ),
         ),
-        _ => (false, "no covered pixel in the image".to_string()),
+        _ => (false, t!("lesson1-check-model-up-is-up-in-the-image-2")),
     };
     Outcome::check(
         passed,
-        format!("an upright triangle (apex at model +y) rendered {w}×{h}, camera at (0, 0, 3)"),
-        format!(
-            "the apex (screen y {:.2}) at the top, first covered row {apex_row}..{}; the base (y {:.2}) at row {base_row} ± 1; narrow at the top",
-            apex_y,
-            apex_row + 3,
-            base_y
+        t!("lesson1-check-model-up-is-up-in-the-image-3", w = w, h = h),
+        t!(
+            "lesson1-check-model-up-is-up-in-the-image-4",
+            y = format!("{:.2}", apex_y),
+            apex_row = apex_row,
+            v3 = apex_row + 3,
+            y2 = format!("{:.2}", base_y),
+            base_row = base_row
         ),
         actual,
-        "This is the \"upside-down cow\" mistake: screen y is up (the viewport puts NDC y = +1 at y = H) but PNG \
-         rows go down, so the flip row = H − 1 − y must happen exactly once, when the image is written. Here it \
-         was forgotten, or done twice (e.g. a −H/2 in the viewport AND the flip in to_image).",
+        t!("lesson1-check-model-up-is-up-in-the-image-5"),
     )
 }
 
@@ -466,16 +534,17 @@ fn lecture_perspective_is_the_tutors_with_ndc_z_flipped() -> Outcome {
         && (a.truncate() - b.truncate()).abs().max_element() < 1e-5;
     Outcome::check(
         ok,
-        "fov_y 45°, aspect 1.5, near 0.1, far 50; the near-plane point (0.02, −0.01, −0.1)",
-        "t = 0.1·tan 22.5° = 0.0414214, r = 1.5·t = 0.0621320 (1.8); P(lecture) = −diag(1, 1, −1, 1)·P (±1e-5); NDC z −1 (tutor) and +1 (lecture), the same x and y",
-        format!(
-            "t = {:.7}, r = {:.7}; largest entry difference {worst:.1e}; tutor NDC {}, lecture NDC {}",
-            f.t,
-            f.r,
-            v3(a, 4),
-            v3(b, 4)
+        t!("lesson1-check-lecture-perspective-is-the-tutors-with-ndc-z-flipped-1"),
+        t!("lesson1-check-lecture-perspective-is-the-tutors-with-ndc-z-flipped-2"),
+        t!(
+            "lesson1-check-lecture-perspective-is-the-tutors-with-ndc-z-flipped-3",
+            t = format!("{:.7}", f.t),
+            r = format!("{:.7}", f.r),
+            worst = format!("{:.1e}", worst),
+            v4 = v3(a, 4),
+            v5 = v3(b, 4)
         ),
-        "(1.9) the lecture's n, f are coordinates (n = −near); its squish is −1 times (1.4) and its orthographic step scales z by 2/(n − f) > 0",
+        t!("lesson1-check-lecture-perspective-is-the-tutors-with-ndc-z-flipped-4"),
     )
 }
 
@@ -498,9 +567,14 @@ fn a_vertex_lands_on_the_near_plane_at_its_ndc_times_t() -> Outcome {
         && (p_ndc.truncate() - want.truncate()).abs().max_element() < 1e-5;
     Outcome::check(
         ok,
-        "fov_y 45°, aspect 1.5, near 1.5, far 4.5; p_view = (0.4, 0.3, −2.5)",
-        "t = 0.621320, r = 0.931981; NDC x = 0.24/r = 0.257515, y = 0.18/t = 0.289706 (±1e-5)",
-        format!("t = {:.6}, r = {:.6}; NDC {}", f.t, f.r, v3(p_ndc, 6)),
-        "(1.8) t = n·tan(fov_y/2), r = t·aspect; the projection must scale x by n/(r·(−z)) and y by n/(t·(−z)) (1.5), and the divide is by w = −z (1.7)",
+        t!("lesson1-check-a-vertex-lands-on-the-near-plane-at-its-ndc-times-t-1"),
+        t!("lesson1-check-a-vertex-lands-on-the-near-plane-at-its-ndc-times-t-2"),
+        t!(
+            "lesson1-check-a-vertex-lands-on-the-near-plane-at-its-ndc-times-t-3",
+            t = format!("{:.6}", f.t),
+            r = format!("{:.6}", f.r),
+            v3 = v3(p_ndc, 6)
+        ),
+        t!("lesson1-check-a-vertex-lands-on-the-near-plane-at-its-ndc-times-t-4"),
     )
 }

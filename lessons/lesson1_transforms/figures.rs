@@ -1,6 +1,7 @@
 //! Figures 1 and 2: the model's wireframe in world, view, NDC and screen space, and the
 //! rasterized frame under the orthographic and the perspective projection.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::plot::{observe, observed_bounds, thin_line, wire_style, Plot, FRAME, FRUSTUM, OBLIQUE};
@@ -18,28 +19,17 @@ pub fn spaces_figure(scene: &Scene) -> Figure {
     let stages = scene.follow_all(&scene.matrices);
     let edges = unique_edges(&scene.mesh);
     let panels_ = [
-        Panel::new(world_panel(scene, &stages, &edges), "world: after M (the camera drawn)"),
-        Panel::new(view_panel(scene, &stages, &edges), "view: after V, camera at the origin"),
-        Panel::new(ndc_panel(&stages, &edges), "NDC: after P and ÷w, the cube [−1, 1]³"),
-        Panel::new(screen_panel(scene, &stages, &edges), "screen: after the viewport, pixels"),
+        Panel::new(world_panel(scene, &stages, &edges), t!("lesson1-figures-spaces-figure-1")),
+        Panel::new(view_panel(scene, &stages, &edges), t!("lesson1-figures-spaces-figure-2")),
+        Panel::new(ndc_panel(&stages, &edges), t!("lesson1-figures-spaces-figure-3")),
+        Panel::new(screen_panel(scene, &stages, &edges), t!("lesson1-figures-spaces-figure-4")),
     ];
     let (lo, hi) = super::scene::ranges(stages.iter().map(|s| s.p_ndc));
     Figure {
         file: "lesson1_spaces.png".into(),
-        title: "One model, four spaces".into(),
-        caption: format!(
-            "The same wireframe after each matrix of the chain (1.1). The 3-D panels are drawn by an outside \
-             observer, not by the camera: world space obliquely (x to the right, y up, z toward the lower left at \
-             half length); view space and NDC from the camera's right (the depth in front of the camera to the \
-             right, y up, x toward the reader, drawn to the lower left at half length), so that the camera looks to \
-             the right in both. World: the model placed by M, the camera at {eye} (red dot) with its own small axes \
-             and its frustum (orange, near {n}, far {f}). View: V (1.2) moved the camera to the origin and turned it \
-             to look down −z: the frustum opens to the right, its near rectangle at z = −{n} between the camera and \
-             the far one at z = −{f}. NDC: P (1.3–1.5) and the divide (1.7) squeezed the frustum into the cube: the \
-             near rectangle became the near face z = −1 (orange, on the camera's side), the far one the far face \
-             z = +1, and the side of the model nearer the camera (left) is drawn larger than the far side, which \
-             the frustum's far end shrank most. Screen: the viewport (1.6) stretched x and y to {w}×{h} pixels, \
-             y up; z is kept for the depth test. Axes: x red, y green, z blue.",
+        title: t!("lesson1-figures-spaces-figure-5"),
+        caption: t!(
+            "lesson1-figures-spaces-figure-6",
             eye = v3(scene.camera.eye, 1),
             n = scene.camera.near,
             f = scene.camera.far,
@@ -48,10 +38,10 @@ pub fn spaces_figure(scene: &Scene) -> Figure {
         ),
         tags: vec!["1.1", "1.2", "1.3", "1.5", "1.6", "1.7"],
         numbers: vec![
-            Number::new("NDC x range of the mesh", format!("[{:.3}, {:.3}]", lo.x, hi.x)),
-            Number::new("NDC y range of the mesh", format!("[{:.3}, {:.3}]", lo.y, hi.y)),
-            Number::new("NDC z range of the mesh", format!("[{:.3}, {:.3}]", lo.z, hi.z)),
-            Number::new("edges drawn", edges.len()),
+            Number::new(t!("lesson1-figures-spaces-figure-7"), format!("[{:.3}, {:.3}]", lo.x, hi.x)),
+            Number::new(t!("lesson1-figures-spaces-figure-8"), format!("[{:.3}, {:.3}]", lo.y, hi.y)),
+            Number::new(t!("lesson1-figures-spaces-figure-9"), format!("[{:.3}, {:.3}]", lo.z, hi.z)),
+            Number::new(t!("lesson1-figures-spaces-figure-10"), edges.len()),
         ],
         picture: Picture::Png(panels(&panels_, 2)),
     }
@@ -138,11 +128,13 @@ fn world_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::R
         plot.arrow(observe(eye), observe(eye + dir), style.with_width(1.5));
     }
     plot.point(observe(eye), 4.0, Style::MARK);
-    plot.colored(observe(eye), (-85.0, 44.0), &format!("eye {}", v3(eye, 1)), [255, 255, 255, 255]);
-    plot.overlay().legend(&[
-        "world space, seen obliquely (z to the lower left)",
-        "orange: the camera's frustum; red dot: the eye",
-    ]);
+    plot.colored(
+        observe(eye),
+        (-85.0, 44.0),
+        &t!("lesson1-figures-world-panel-1", v1 = v3(eye, 1)),
+        [255, 255, 255, 255],
+    );
+    plot.overlay().legend(&[&t!("lesson1-figures-world-panel-2"), &t!("lesson1-figures-world-panel-3")]);
     plot.into_image()
 }
 
@@ -166,13 +158,12 @@ fn view_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::Rg
     axes_seen(&mut plot, &view_side, Vec3::ZERO, axis, ["x", "y", "z"]);
     plot.point(Vec2::ZERO, 4.5, Style::MARK);
     // Up and to the left of the camera: the quadrant no axis and no frustum edge crosses.
-    plot.colored(Vec2::ZERO, (-136.0, -34.0), "camera (0, 0, 0)", Style::MARK.rgba);
+    plot.colored(Vec2::ZERO, (-136.0, -34.0), &t!("lesson1-figures-view-panel-1"), Style::MARK.rgba);
     plot.arrow(Vec2::ZERO, view_side(sight), FRUSTUM.with_width(1.0));
-    plot.colored(view_side(sight), (-104.0, -26.0), "line of sight −z", FRUSTUM.rgba);
-    plot.label(view_side(corners[1]), &format!("near z = −{}", f.near), Anchor::BelowRight);
-    plot.label(view_side(corners[6]), &format!("far z = −{}", f.far), Anchor::AboveLeft);
-    plot.overlay()
-        .legend(&["view space, seen from the camera's right:", "depth −z to the right, y up, x toward you"]);
+    plot.colored(view_side(sight), (-104.0, -26.0), &t!("lesson1-figures-view-panel-2"), FRUSTUM.rgba);
+    plot.label(view_side(corners[1]), &t!("lesson1-figures-view-panel-3", near = f.near), Anchor::BelowRight);
+    plot.label(view_side(corners[6]), &t!("lesson1-figures-view-panel-4", far = f.far), Anchor::AboveLeft);
+    plot.overlay().legend(&[&t!("lesson1-figures-view-panel-5"), &t!("lesson1-figures-view-panel-6")]);
     plot.into_image()
 }
 
@@ -201,11 +192,10 @@ fn ndc_panel(stages: &[Stages], edges: &[[u32; 2]]) -> image::RgbaImage {
     }
     axes_seen(&mut plot, &ndc_side, Vec3::ZERO, axis, ["x", "y", "z"]);
     // The cube's corners: 0–3 the near face z = −1, 4–7 the far face z = +1.
-    plot.label(ndc_side(cube[3]), "near face z = −1", Anchor::AboveLeft);
-    plot.label(ndc_side(cube[7]), "far face z = +1", Anchor::AboveLeft);
+    plot.label(ndc_side(cube[3]), &t!("lesson1-figures-ndc-panel-1"), Anchor::AboveLeft);
+    plot.label(ndc_side(cube[7]), &t!("lesson1-figures-ndc-panel-2"), Anchor::AboveLeft);
     plot.label(ndc_side(cube[1]), "(1, −1, −1)", Anchor::BelowRight);
-    plot.overlay()
-        .legend(&["NDC, seen like view space: z to the right", "(away from the camera), y up, x toward you"]);
+    plot.overlay().legend(&[&t!("lesson1-figures-ndc-panel-3"), &t!("lesson1-figures-ndc-panel-4")]);
     plot.into_image()
 }
 
@@ -224,12 +214,22 @@ fn screen_panel(scene: &Scene, stages: &[Stages], edges: &[[u32; 2]]) -> image::
     }
     plot.arrow(Vec2::ZERO, Vec2::new(w * 1.1, 0.0), Style::AXIS_X);
     plot.arrow(Vec2::ZERO, Vec2::new(0.0, h * 1.1), Style::AXIS_Y);
-    plot.colored(Vec2::new(w * 1.1, 0.0), (-50.0, -26.0), "x (px)", Style::AXIS_X.rgba);
-    plot.colored(Vec2::new(0.0, h * 1.1), (4.0, -4.0), "y (px), up", Style::AXIS_Y.rgba);
+    plot.colored(
+        Vec2::new(w * 1.1, 0.0),
+        (-50.0, -26.0),
+        &t!("lesson1-figures-screen-panel-1"),
+        Style::AXIS_X.rgba,
+    );
+    plot.colored(
+        Vec2::new(0.0, h * 1.1),
+        (4.0, -4.0),
+        &t!("lesson1-figures-screen-panel-2"),
+        Style::AXIS_Y.rgba,
+    );
     plot.colored(Vec2::ZERO, (-30.0, 4.0), "(0, 0)", [255, 255, 255, 255]);
     plot.colored(Vec2::new(w, 0.0), (-20.0, 4.0), &format!("W = {}", scene.width), [255, 255, 255, 255]);
     plot.colored(Vec2::new(0.0, h), (-38.0, -8.0), &format!("H = {}", scene.height), [255, 255, 255, 255]);
-    plot.overlay().legend(&["screen: z (NDC) kept for depth"]);
+    plot.overlay().legend(&[&t!("lesson1-figures-screen-panel-3")]);
     plot.into_image()
 }
 
@@ -285,22 +285,29 @@ fn annotated_render(scene: &Scene, projection: Projection, fb: &Framebuffer, nam
     let depth = |[a, b]: [usize; 2]| box_stages[a].p_view.z + box_stages[b].p_view.z;
     let near = vertical.iter().copied().fold(vertical[0], |x, e| if depth(e) > depth(x) { e } else { x });
     let far = vertical.iter().copied().fold(vertical[0], |x, e| if depth(e) < depth(x) { e } else { x });
-    for (e, what) in [(near, "near edge"), (far, "far edge")] {
+    for (e, what) in
+        [(near, t!("lesson1-figures-annotated-render-1")), (far, t!("lesson1-figures-annotated-render-2"))]
+    {
         let (a, b) = (corners[e[0]], corners[e[1]]);
         overlay.segment(a, b, Style::MARK.with_width(2.5));
         // The edge's depth in front of the camera at its midpoint, w = −z_view.
         let d = -(box_stages[e[0]].p_view.z + box_stages[e[1]].p_view.z) / 2.0;
         overlay.label(
             (a + b) / 2.0,
-            &format!("{what} {:.0} px, depth {d:.2}", (a - b).length()),
+            &t!(
+                "lesson1-figures-annotated-render-3",
+                what = what,
+                v2 = format!("{:.0}", (a - b).length()),
+                d = format!("{:.2}", d)
+            ),
             Anchor::AboveRight,
         );
     }
     overlay.legend(&[
         name,
-        "colour: view-space normal, (n + 1)/2 as RGB",
-        "yellow: the model's bounding box",
-        "red: its nearest and farthest vertical edges",
+        &t!("lesson1-figures-annotated-render-4"),
+        &t!("lesson1-figures-annotated-render-5"),
+        &t!("lesson1-figures-annotated-render-6"),
     ]);
     overlay.into_image()
 }
@@ -330,47 +337,55 @@ pub fn projections_figure(scene: &Scene, persp: &Framebuffer, ortho: &Framebuffe
     let picture = panels(
         &[
             Panel::new(
-                annotated_render(scene, Projection::Orthographic, ortho, "orthographic (1.3)"),
-                "orthographic: M_ortho only",
+                annotated_render(
+                    scene,
+                    Projection::Orthographic,
+                    ortho,
+                    &t!("lesson1-figures-projections-figure-1"),
+                ),
+                t!("lesson1-figures-projections-figure-2"),
             ),
             Panel::new(
-                annotated_render(scene, Projection::Perspective, persp, "perspective (1.5)"),
-                "perspective: M_ortho · M_persp→ortho",
+                annotated_render(
+                    scene,
+                    Projection::Perspective,
+                    persp,
+                    &t!("lesson1-figures-projections-figure-3"),
+                ),
+                t!("lesson1-figures-projections-figure-4"),
             ),
         ],
         2,
     );
     Figure {
         file: "lesson1_ortho_vs_persp.png".into(),
-        title: "Orthographic versus perspective".into(),
-        caption: format!(
-            "The rasterizer's frame of the same model from the same camera, shaded by the view-space normal \
-             ((n + 1)/2 as RGB), with the visible edges drawn over it. Left, the orthographic box \
-             [{:.2}, {:.2}]×[{:.2}, {:.2}] (the frustum's cross-section at the target, so the sizes match): \
-             the bounding box's parallel edges stay parallel and its nearest and farthest vertical edges (red) have \
-             the same length in pixels. Right, perspective: the squish (1.4) shrinks x and y by near/(−z), so the \
-             parallel edges converge and the nearer edge is drawn longer: x and y are divided by the depth. Beside each \
-             red edge are its length and its depth at the middle; their ratios differ, because the camera looks \
-             down on the box and sees each edge at another slant. The law is exact for a segment facing the camera: \
-             the numbers below give the pixels per unit of a small view-space y segment at the nearest and at the \
-             farthest vertex, and their ratio is the ratio of the two depths.",
-            ortho_box.l, ortho_box.r, ortho_box.b, ortho_box.t
+        title: t!("lesson1-figures-projections-figure-5"),
+        caption: t!(
+            "lesson1-figures-projections-figure-6",
+            l = format!("{:.2}", ortho_box.l),
+            r = format!("{:.2}", ortho_box.r),
+            b = format!("{:.2}", ortho_box.b),
+            t = format!("{:.2}", ortho_box.t)
         ),
         tags: vec!["1.3", "1.4", "1.5"],
         numbers: vec![
             Number::new(
-                format!("perspective: px per unit at the nearest vertex (depth {:.2})", -nearest.z),
+                t!("lesson1-figures-projections-figure-7", v1 = format!("{:.2}", -nearest.z)),
                 format!("{pn:.1}"),
             ),
             Number::new(
-                format!("perspective: px per unit at the farthest vertex (depth {:.2})", -farthest.z),
+                t!("lesson1-figures-projections-figure-8", v1 = format!("{:.2}", -farthest.z)),
                 format!("{pf:.1}"),
             ),
             Number::new(
-                "perspective: near/far size ratio (= far depth / near depth)",
-                format!("{:.3} (depths: {:.3})", pn / pf, farthest.z / nearest.z),
+                t!("lesson1-figures-projections-figure-9"),
+                t!(
+                    "lesson1-figures-projections-figure-10",
+                    v1 = format!("{:.3}", pn / pf),
+                    v2 = format!("{:.3}", farthest.z / nearest.z)
+                ),
             ),
-            Number::new("orthographic: px per unit, nearest / farthest", format!("{on:.1} / {of:.1}")),
+            Number::new(t!("lesson1-figures-projections-figure-11"), format!("{on:.1} / {of:.1}")),
         ],
         picture: Picture::Png(picture),
     }

@@ -1,6 +1,7 @@
 //! Figures 4 and 5: the squish persp→ortho seen from the side, and where depth goes — near
 //! → −1, far → +1, and how unevenly the distances in between are spread.
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::plot::{Plot, FRAME, FRUSTUM};
@@ -101,31 +102,27 @@ fn side_panel(scene: &Scene, which: Side, views: &[Vec3], edges: &[[u32; 2]]) ->
             plot.colored(b, (-14.0, -26.0), &text, c);
         }
     }
-    let (title, xlabel, ylabel) = match which {
-        Side::View => ("view space: the frustum", "distance −z →, y ↑", ""),
-        Side::Box => ("(1.4) squished and ÷w: a box", "−z′ →, y′ ↑ (y stretched ×", ")"),
-        Side::Ndc => ("(1.3) then the cube", "z_ndc →, y_ndc ↑", ""),
+    // The box's axes name how much y is stretched.
+    let stretch = format!("{:.1}", plot.y_scale() / plot.x_scale());
+    let (title, axes) = match which {
+        Side::View => (t!("lesson1-depth-side-panel-1"), t!("lesson1-depth-side-panel-2")),
+        Side::Box => (t!("lesson1-depth-side-panel-3"), t!("lesson1-depth-side-panel-4", stretch = stretch)),
+        Side::Ndc => (t!("lesson1-depth-side-panel-5"), t!("lesson1-depth-side-panel-6")),
     };
     if which == Side::View {
         plot.point(Vec2::ZERO, 4.0, Style::MARK);
-        plot.label(Vec2::ZERO, "eye", Anchor::AboveRight);
+        plot.label(Vec2::ZERO, &t!("lesson1-label-eye"), Anchor::AboveRight);
     }
     if which == Side::Ndc {
         let sq = [Vec2::new(-1.0, -1.0), Vec2::new(1.0, -1.0), Vec2::new(1.0, 1.0), Vec2::new(-1.0, 1.0)];
         plot.polygon(&sq, FRAME.with_width(1.0), None);
     }
-    let axes = if which == Side::Box {
-        let stretch = plot.y_scale() / plot.x_scale();
-        format!("{xlabel}{stretch:.1}{ylabel}")
-    } else {
-        xlabel.to_string()
-    };
     let key = match which {
-        Side::View => "orange: rays through the eye; faint: the model",
-        Side::Box => "orange: the same rays, now parallel",
-        Side::Ndc => "orange: the same rays",
+        Side::View => t!("lesson1-depth-side-panel-7"),
+        Side::Box => t!("lesson1-depth-side-panel-8"),
+        Side::Ndc => t!("lesson1-depth-side-panel-9"),
     };
-    plot.overlay().legend(&[title, &axes, key]);
+    plot.overlay().legend(&[&title, &axes, &key]);
     plot.into_image()
 }
 
@@ -138,30 +135,27 @@ pub fn squish_figure(scene: &Scene) -> Figure {
     let (b, n) = squish_steps(&f, Vec3::new(0.0, 0.0, -mid));
     let picture = panels(
         &[
-            Panel::new(side_panel(scene, Side::View, &views, &edges), "view space (side)"),
-            Panel::new(side_panel(scene, Side::Box, &views, &edges), "after M_persp→ortho and ÷w"),
-            Panel::new(side_panel(scene, Side::Ndc, &views, &edges), "after M_ortho: NDC"),
+            Panel::new(side_panel(scene, Side::View, &views, &edges), t!("lesson1-depth-squish-figure-1")),
+            Panel::new(side_panel(scene, Side::Box, &views, &edges), t!("lesson1-depth-squish-figure-2")),
+            Panel::new(side_panel(scene, Side::Ndc, &views, &edges), t!("lesson1-depth-squish-figure-3")),
         ],
         3,
     );
     Figure {
         file: "lesson1_squish.png".into(),
-        title: "Perspective the course's way: squish the frustum, then the box to the cube".into(),
-        caption: format!(
-            "Side views (the y–z plane; depth to the right, y up) of the frustum, the model (faint) and sample \
-             lines. Left: orange rays through the eye bound the frustum; coloured slices at equal distances from \
-             near {n} to far {fa}, labelled with their distance. Middle: M_persp→ortho (1.4) followed by the divide \
-             makes the rays parallel and the frustum a box; the near and far slices stay where they were, but the \
-             ones between are pushed toward the far plane (labels: their new −z′). Right: M_ortho (1.3) maps the \
-             box onto the square [−1, 1]²: near → −1, far → +1. The two steps together are M_persp (1.5).",
-            n = f.near,
-            fa = f.far
-        ),
+        title: t!("lesson1-depth-squish-figure-4"),
+        caption: t!("lesson1-depth-squish-figure-5", n = f.near, fa = f.far),
         tags: vec!["1.3", "1.4", "1.5", "1.7"],
         numbers: vec![
-            Number::new("middle slice: distance", format!("{mid:.3}")),
-            Number::new("middle slice after the squish: −z′", format!("{:.3} (pushed toward far {})", -b.z, f.far)),
-            Number::new("middle slice in NDC: z", format!("{:.3} (not 0)", n.z)),
+            Number::new(t!("lesson1-depth-squish-figure-6"), format!("{mid:.3}")),
+            Number::new(
+                t!("lesson1-depth-squish-figure-7"),
+                t!("lesson1-depth-squish-figure-8", v1 = format!("{:.3}", -b.z), far = f.far),
+            ),
+            Number::new(
+                t!("lesson1-depth-squish-figure-9"),
+                t!("lesson1-depth-squish-figure-10", z = format!("{:.3}", n.z)),
+            ),
         ],
         picture: Picture::Png(picture),
     }
@@ -185,7 +179,7 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
         plot.colored(Vec2::new(0.0, y), (-36.0, -9.0), t, [220, 220, 220, 255]);
     }
     plot.arrow(Vec2::new(0.0, -1.0), Vec2::new(far, -1.0), Style::AXIS_Z.with_width(1.5));
-    plot.colored(Vec2::new(far, -1.0), (-150.0, 8.0), "distance d = −z_view →", Style::AXIS_Z.rgba);
+    plot.colored(Vec2::new(far, -1.0), (-150.0, 8.0), &t!("lesson1-depth-depth-panel-1"), Style::AXIS_Z.rgba);
     plot.colored(Vec2::new(0.0, -1.0), (-4.0, 8.0), "0", [220, 220, 220, 255]);
     // The model's depth range, as a band.
     let band = [
@@ -199,9 +193,9 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
     // The band's labels: its distances, then its NDC z and the share of [−1, 1] it takes,
     // from the printed z (exact in two decimals of a percent).
     let lines = [
-        format!("model: d ∈ [{:.2}, {:.2}]", model.0, model.1),
+        t!("lesson1-depth-depth-panel-2", v1 = format!("{:.2}", model.0), v2 = format!("{:.2}", model.1)),
         format!("→ z ∈ [{}, {}]", signed(z0, 3), signed(z1, 3)),
-        format!("= {}% of [−1, 1]", share_text(z0, z1)),
+        t!("lesson1-depth-depth-panel-3", v1 = share_text(z0, z1)),
     ];
     for (k, line) in lines.iter().enumerate() {
         plot.colored(Vec2::new(model.1, -0.35), (6.0, -9.0 + 20.0 * k as f32), line, Style::EDGE.rgba);
@@ -221,13 +215,9 @@ fn depth_panel(near: f32, far: f32, model: (f32, f32), title: &str) -> image::Rg
     plot.polyline(&curve, Style::solid([90, 200, 255, 255], 2.5));
     plot.point(Vec2::new(near, -1.0), 4.0, Style::MARK);
     plot.point(Vec2::new(far, 1.0), 4.0, Style::MARK);
-    plot.label(Vec2::new(near, -1.0), &format!("near {near} → −1"), Anchor::AboveRight);
-    plot.label(Vec2::new(far, 1.0), &format!("far {far} → +1"), Anchor::BelowRight);
-    plot.overlay().legend(&[
-        title,
-        "NDC z against distance; blue: perspective, dashed: orthographic",
-        "yellow band: the model's distances",
-    ]);
+    plot.label(Vec2::new(near, -1.0), &t!("lesson1-depth-depth-panel-4", near = near), Anchor::AboveRight);
+    plot.label(Vec2::new(far, 1.0), &t!("lesson1-depth-depth-panel-5", far = far), Anchor::BelowRight);
+    plot.overlay().legend(&[title, &t!("lesson1-depth-depth-panel-6"), &t!("lesson1-depth-depth-panel-7")]);
     plot.into_image()
 }
 
@@ -241,12 +231,12 @@ pub fn depth_figure(scene: &Scene) -> Figure {
     let picture = panels(
         &[
             Panel::new(
-                depth_panel(n, f, (d_min, d_max), &format!("this lesson: near {n}, far {f}")),
-                "the lesson's camera",
+                depth_panel(n, f, (d_min, d_max), &t!("lesson1-depth-depth-figure-1", n = n, f = f)),
+                t!("lesson1-depth-depth-figure-2"),
             ),
             Panel::new(
-                depth_panel(cn, cf, (d_min, d_max), "the course's: near 0.1, far 50"),
-                "GAMES101's camera",
+                depth_panel(cn, cf, (d_min, d_max), &t!("lesson1-depth-depth-figure-3")),
+                t!("lesson1-depth-depth-figure-4"),
             ),
         ],
         2,
@@ -254,26 +244,23 @@ pub fn depth_figure(scene: &Scene) -> Figure {
     let share = |near: f32, far: f32| share_text(ndc_depth(near, far, d_min), ndc_depth(near, far, d_max));
     Figure {
         file: "lesson1_depth.png".into(),
-        title: "Near → −1, far → +1, and the uneven spread in between".into(),
-        caption: format!(
-            "NDC z against the distance in front of the camera. Both projections send the near plane to −1 and the \
-             far plane to +1 (red dots). The orthographic z (dashed) is linear in the distance; the perspective z \
-             (blue) is (f+n)/(f−n) − 2fn/((f−n)·d), a hyperbola in d: most of [−1, 1] is spent just behind the near \
-             plane. The yellow band is the model's distance range [{d_min:.2}, {d_max:.2}]: with this lesson's near and \
-             far it spans {}% of the depth range [−1, 1] (half the length of its z interval, as labelled); with the course's near 0.1 and far 50 it is squeezed into {}% \
-             near +1, which is why a tight near plane matters for depth precision.",
-            share(n, f),
-            share(cn, cf)
+        title: t!("lesson1-depth-depth-figure-5"),
+        caption: t!(
+            "lesson1-depth-depth-figure-6",
+            d_min = format!("{:.2}", d_min),
+            d_max = format!("{:.2}", d_max),
+            v3 = share(n, f),
+            v4 = share(cn, cf)
         ),
         tags: vec!["1.3", "1.5", "1.7"],
         numbers: vec![
-            Number::new("model distance range", format!("[{d_min:.3}, {d_max:.3}]")),
+            Number::new(t!("lesson1-depth-depth-figure-7"), format!("[{d_min:.3}, {d_max:.3}]")),
             Number::new(
-                format!("NDC z of the model, near {n} far {f}"),
+                t!("lesson1-depth-depth-figure-9", n = n, f = f),
                 format!("[{:.4}, {:.4}]", ndc_depth(n, f, d_min), ndc_depth(n, f, d_max)),
             ),
             Number::new(
-                "NDC z of the model, near 0.1 far 50",
+                t!("lesson1-depth-depth-figure-10"),
                 format!("[{:.4}, {:.4}]", ndc_depth(cn, cf, d_min), ndc_depth(cn, cf, d_max)),
             ),
         ],

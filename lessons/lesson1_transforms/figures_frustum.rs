@@ -2,6 +2,7 @@
 //! far planes at distances n and f, the field of view, t = n·tan(fov_y/2) and r = t·aspect on
 //! the near plane, and one vertex of the model with its projection onto the near plane.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::plot::{Plot, FRUSTUM};
@@ -205,12 +206,7 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
     }
     plot.segment(Vec2::new(0.0, below - extent * 0.03), Vec2::new(0.0, below + extent * 0.03), DIMENSION);
     // The depth axis is named under the n and f dimension lines, which measure along it.
-    plot.colored(
-        Vec2::new(0.0, below),
-        (0.0, 10.0),
-        "−z_view: the depth in front of the camera →",
-        axis_right.rgba,
-    );
+    plot.colored(Vec2::new(0.0, below), (0.0, 10.0), &t!("lesson1-frustum-panel-4"), axis_right.rgba);
 
     // t (or r) on the near plane: the half-height from the axis to the top edge, named above
     // the ray, between the eye and the near plane.
@@ -220,8 +216,13 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
     };
     plot.point(Vec2::new(s.n, half), 4.0, NEAR);
     plot.label(Vec2::new(s.n, half), &format!("{name} = {half_shown}"), Anchor::AboveLeft);
-    plot.colored(Vec2::new(s.n, -half), (6.0, 4.0), &format!("near plane z = −{}", s.n), NEAR.rgba);
-    plot.colored(Vec2::new(s.f, far_half), (-150.0, -22.0), &format!("far plane z = −{}", s.f), FAR.rgba);
+    plot.colored(Vec2::new(s.n, -half), (6.0, 4.0), &t!("lesson1-frustum-panel-6", n = s.n), NEAR.rgba);
+    plot.colored(
+        Vec2::new(s.f, far_half),
+        (-150.0, -22.0),
+        &t!("lesson1-frustum-panel-7", f = s.f),
+        FAR.rgba,
+    );
 
     // The vertex, the ray from the eye through it, and where that ray meets the near plane.
     let p = at(s.vertex.p_view);
@@ -229,19 +230,19 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
     plot.segment(eye, p, VERTEX.with_width(1.0));
     plot.point(p, 4.5, VERTEX);
     plot.point(q, 4.5, VERTEX);
-    plot.label(p, "vertex", Anchor::AboveRight);
+    plot.label(p, &t!("lesson1-label-vertex"), Anchor::AboveRight);
     plot.label(q, &format!("{c}′"), Anchor::AboveLeft);
     // The worked numbers, under the picture: each result from the printed factors.
     let lines = match cut {
         Cut::Side => [
             (format!("t = n·tan(fov_y/2) = {}·tan {}° = {}", pr.n, s.fov_y / 2.0, pr.t), NEAR.rgba),
-            (format!("vertex: y = {v}, depth −z = {}", pr.d), VERTEX.rgba),
+            (t!("lesson1-frustum-panel-9", v = v, d = pr.d), VERTEX.rgba),
             (format!("y′ = n·y/(−z) = {}·{v}/{} = {on}", pr.n, pr.d), VERTEX.rgba),
             (format!("y′/t = {on}/{} = {ndc} = y_ndc (1.7)", pr.t), VERTEX.rgba),
         ],
         Cut::Below => [
             (format!("r = t·aspect = {}·{} = {}", pr.t, pr.aspect, pr.r), NEAR.rgba),
-            (format!("vertex: x = {v}, depth −z = {}", pr.d), VERTEX.rgba),
+            (t!("lesson1-frustum-panel-13", v = v, d = pr.d), VERTEX.rgba),
             (format!("x′ = n·x/(−z) = {}·{v}/{} = {on}", pr.n, pr.d), VERTEX.rgba),
             (format!("x′/r = {on}/{} = {ndc} = x_ndc (1.7)", pr.r), VERTEX.rgba),
         ],
@@ -251,12 +252,12 @@ fn panel(scene: &Scene, s: &FrustumSide, cut: Cut) -> image::RgbaImage {
         plot.overlay().text_box(12.0, height - 132.0 + 28.0 * k as f32, line, *rgba);
     }
     plot.point(eye, 4.5, Style::MARK);
-    plot.label(eye, "eye (0, 0, 0)", Anchor::AboveLeft);
+    plot.label(eye, &t!("lesson1-frustum-panel-16"), Anchor::AboveLeft);
     let title = match cut {
-        Cut::Side => "side view (y–z), seen from +x",
-        Cut::Below => "x–z plane, seen from below (−y)",
+        Cut::Side => t!("lesson1-frustum-panel-17"),
+        Cut::Below => t!("lesson1-frustum-panel-18"),
     };
-    plot.overlay().legend(&[title]);
+    plot.overlay().legend(&[&title]);
     plot.into_image()
 }
 
@@ -265,24 +266,14 @@ pub fn frustum_figure(scene: &Scene) -> Option<Figure> {
     let s = FrustumSide::of(scene)?;
     let picture = panels(
         &[
-            Panel::new(panel(scene, &s, Cut::Side), "the frustum from the side: t = n·tan(fov_y/2)"),
-            Panel::new(panel(scene, &s, Cut::Below), "from below: r = t·aspect"),
+            Panel::new(panel(scene, &s, Cut::Side), t!("lesson1-frustum-frustum-figure-1")),
+            Panel::new(panel(scene, &s, Cut::Below), t!("lesson1-frustum-frustum-figure-2")),
         ],
         2,
     );
     let pr = s.printed();
-    let caption = format!(
-        "View space, the camera at the origin looking down −z, cut along two planes through the line of sight \
-         (depth −z to the right). Left, the y–z plane: the frustum is the wedge of the field of view fov_y = {fov}° \
-         between the near plane at distance n = {n} (blue) and the far plane at f = {f} (orange); the near \
-         plane's top edge is at t = n·tan(fov_y/2) = {n}·tan {half}° = {t} (1.8). Right, the x–z plane: the \
-         near plane's right edge is r = t·aspect = {t}·{aspect} = {r} (aspect = W/H = {w}/{h}). The pink \
-         vertex is the model's vertex nearest the picture's upper-right corner (the one the chain block below \
-         follows), at view-space x = {x}, y = {y}, depth −z = {d}; the ray \
-         from the eye through it meets the near plane at y′ = n·y/(−z) = {n}·{y}/{d} = {yn} and x′ = \
-         {n}·{x}/{d} = {xn} (similar triangles: what the squish (1.4) and the divide (1.7) do to x and y). \
-         Divided by the near plane's half sizes, y′/t = {yn}/{t} = {ny} and x′/r = {xn}/{r} = {nx} are the \
-         vertex's NDC y and x: the near plane is the picture, [−r, r]×[−t, t] stretched onto [−1, 1]².",
+    let caption = t!(
+        "lesson1-frustum-frustum-figure-3",
         fov = s.fov_y,
         n = pr.n,
         f = pr.f,
@@ -298,25 +289,25 @@ pub fn frustum_figure(scene: &Scene) -> Option<Figure> {
         yn = pr.y_near,
         xn = pr.x_near,
         ny = pr.y_ndc,
-        nx = pr.x_ndc,
+        nx = pr.x_ndc
     );
     let p = s.vertex.p_view;
     Some(Figure {
         file: "lesson1_frustum.png".into(),
-        title: "The view frustum from the side: n, f, fov, t and r".into(),
+        title: t!("lesson1-frustum-frustum-figure-4"),
         caption,
         tags: vec!["1.4", "1.7", "1.8"],
         numbers: vec![
             Number::new("t = n·tan(fov_y/2)", pr.t.text.clone()),
             Number::new("r = t·aspect", pr.r.text.clone()),
             Number::new(
-                "vertex (view space)",
+                t!("lesson1-frustum-frustum-figure-7"),
                 format!("({:.4}, {:.4}, {:.4})", p.x, p.y, p.z).replace('-', "−"),
             ),
-            Number::new("on the near plane: x′, y′ = n·(x, y)/(−z)", format!("{}, {}", pr.x_near, pr.y_near)),
+            Number::new(t!("lesson1-frustum-frustum-figure-8"), format!("{}, {}", pr.x_near, pr.y_near)),
             Number::new("x′/r, y′/t", format!("{}, {}", pr.x_ndc, pr.y_ndc)),
             Number::new(
-                "the chain's p_ndc x, y (1.7)",
+                t!("lesson1-frustum-frustum-figure-9"),
                 format!("{:.4}, {:.4}", s.vertex.p_ndc.x, s.vertex.p_ndc.y).replace('-', "−"),
             ),
         ],

@@ -1,6 +1,7 @@
 //! Figure 3: the viewport mapping (1.6) on the rendered frame, with the NDC corners labelled
 //! at their pixel positions, and the screen's y-up axes against the image's row-down axes.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::plot::IMAGE_AXIS;
@@ -51,17 +52,29 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
         let (x, y) = o.to_canvas(p);
         o.text_box(x + dx, y + dy, s, rgba);
     };
-    put(&mut o, at(Vec2::new(wf * 0.5, -gap)), (-60.0, 8.0), "screen x → (columns)", Style::AXIS_X.rgba);
-    put(&mut o, at(Vec2::new(-gap, hf * 0.2)), (-118.0, -24.0), "screen y ↑", Style::AXIS_Y.rgba);
-    put(&mut o, at(Vec2::new(-gap, hf * 0.2)), (-118.0, -4.0), "(y = 0 at the", Style::AXIS_Y.rgba);
-    put(&mut o, at(Vec2::new(-gap, hf * 0.2)), (-118.0, 14.0), "bottom)", Style::AXIS_Y.rgba);
+    put(&mut o, at(Vec2::new(wf * 0.5, -gap)), (-60.0, 8.0), &t!("lesson1-viewport-1"), Style::AXIS_X.rgba);
+    put(
+        &mut o,
+        at(Vec2::new(-gap, hf * 0.2)),
+        (-118.0, -24.0),
+        &t!("lesson1-viewport-2"),
+        Style::AXIS_Y.rgba,
+    );
+    put(&mut o, at(Vec2::new(-gap, hf * 0.2)), (-118.0, -4.0), &t!("lesson1-viewport-3"), Style::AXIS_Y.rgba);
+    put(
+        &mut o,
+        at(Vec2::new(-gap, hf * 0.2)),
+        (-118.0, 14.0),
+        &t!("lesson1-viewport-3b"),
+        Style::AXIS_Y.rgba,
+    );
     // The image's axes from the top-left corner: column right, row down.
     let gap2 = 30.0 / z;
     o.arrow(at(Vec2::new(0.0, hf + gap)), at(Vec2::new(wf * 0.6, hf + gap)), IMAGE_AXIS);
     o.arrow(at(Vec2::new(-gap2, hf)), at(Vec2::new(-gap2, hf * 0.45)), IMAGE_AXIS);
-    put(&mut o, at(Vec2::new(wf * 0.6, hf + gap)), (8.0, -12.0), "image column →", IMAGE_AXIS.rgba);
-    put(&mut o, at(Vec2::new(-gap2, hf * 0.45)), (-140.0, 4.0), "image row ↓", IMAGE_AXIS.rgba);
-    put(&mut o, at(Vec2::new(-gap2, hf * 0.45)), (-140.0, 22.0), "(row 0 at the top)", IMAGE_AXIS.rgba);
+    put(&mut o, at(Vec2::new(wf * 0.6, hf + gap)), (8.0, -12.0), &t!("lesson1-viewport-4"), IMAGE_AXIS.rgba);
+    put(&mut o, at(Vec2::new(-gap2, hf * 0.45)), (-140.0, 4.0), &t!("lesson1-viewport-5"), IMAGE_AXIS.rgba);
+    put(&mut o, at(Vec2::new(-gap2, hf * 0.45)), (-140.0, 22.0), &t!("lesson1-viewport-6"), IMAGE_AXIS.rgba);
 
     // The NDC corners and origin at their pixel positions (1.6).
     let vp = scene.screen_from_ndc();
@@ -89,7 +102,7 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
         .fold(Vec3::splat(f32::NEG_INFINITY), |a, p| if p.y > a.y { p } else { a });
     let (col, row) = (s.x.floor() as i64, image_row(s.y, h));
     o.ring(at(s.truncate()), 6.0, Style::EDGE);
-    put(&mut o, at(s.truncate()), (10.0, -30.0), "highest vertex", Style::EDGE.rgba);
+    put(&mut o, at(s.truncate()), (10.0, -30.0), &t!("lesson1-viewport-7"), Style::EDGE.rgba);
     // Its height counted both ways: y from the bottom on the green axis, the row from the top
     // on the pink one.
     let guide = Style { rgba: [255, 220, 60, 200], width: 1.0, dashed: true };
@@ -98,45 +111,32 @@ pub fn viewport_figure(scene: &Scene, fb: &Framebuffer) -> Figure {
         &mut o,
         at(Vec2::new(0.0, s.y)),
         (6.0, -22.0),
-        &format!("y = {} from the bottom", px(s.y)),
+        &t!("lesson1-viewport-8", v1 = px(s.y)),
         Style::AXIS_Y.rgba,
     );
-    let row_text = format!("row {row} from the top");
+    let row_text = t!("lesson1-viewport-9", row = row);
     let tw = text::measure(&row_text, o.text_size).0;
     put(&mut o, at(Vec2::new(-gap2, s.y)), (-tw - 8.0, 4.0), &row_text, IMAGE_AXIS.rgba);
     let bottom = at(Vec2::new(0.0, 0.0));
     let lines = [
-        "(1.6)  x = W/2 · (x_ndc + 1),   y = H/2 · (y_ndc + 1),   y up".to_string(),
-        format!("image row = H − 1 − floor(y)  (the one flip, when the PNG is written)"),
-        format!(
-            "highest vertex: screen ({}, {}) → column {col}, row = {h} − 1 − {} = {row}",
-            px(s.x),
-            px(s.y),
-            s.y.floor()
-        ),
-        "colour: the view-space normal n as RGB, (n + 1)/2".to_string(),
+        t!("lesson1-viewport-10"),
+        t!("lesson1-viewport-11"),
+        t!("lesson1-viewport-12", v1 = px(s.x), v2 = px(s.y), col = col, h = h, v5 = s.y.floor(), row = row),
+        t!("lesson1-viewport-13"),
     ];
     for (k, line) in lines.iter().enumerate() {
         put(&mut o, bottom, (0.0, 36.0 + 22.0 * k as f32), line, white);
     }
     Figure {
         file: "lesson1_viewport.png".into(),
-        title: "The viewport: NDC to pixels, y up, and the one row flip".into(),
-        caption: format!(
-            "The rendered {w}×{h} frame. The seed's viewport matrix (1.6) stretches NDC [−1, 1]² over \
-             [0, W]×[0, H]: red dots mark where the NDC corners and origin land, written as NDC → screen. \
-             Screen y grows upward from the bottom edge (green), as in the math; a PNG stores rows top-down \
-             (dashed pink). The two meet in one place only, row = H − 1 − floor(y), applied when the image is \
-             written; forgetting it, or applying it twice, draws the model upside down. The yellow ring is \
-             the vertex highest on screen: the largest y, so the smallest row. The frame is shaded by the \
-             view-space normal, (n + 1)/2 as RGB, as the last line under it says."
-        ),
+        title: t!("lesson1-viewport-14"),
+        caption: t!("lesson1-viewport-15", w = w, h = h),
         tags: vec!["1.6"],
         numbers: vec![
-            Number::new("NDC (−1, −1) → screen", "(0, 0)"),
-            Number::new("NDC (1, 1) → screen", format!("({w}, {h})")),
-            Number::new("highest vertex → screen", format!("({}, {})", px(s.x), px(s.y))),
-            Number::new("highest vertex → image (column, row)", format!("({col}, {row})")),
+            Number::new(t!("lesson1-viewport-16"), "(0, 0)"),
+            Number::new(t!("lesson1-viewport-17"), format!("({w}, {h})")),
+            Number::new(t!("lesson1-viewport-18"), format!("({}, {})", px(s.x), px(s.y))),
+            Number::new(t!("lesson1-viewport-19"), format!("({col}, {row})")),
         ],
         picture: Picture::Png(o.into_image()),
     }

@@ -3,16 +3,15 @@
 //! transposed one, else the one row it changes (the bottom row is w, the first two x and y, the
 //! third z), so a hint names a mistake only when the learner's matrix has exactly that row.
 
+use crate::t;
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::practice::suspect;
 use crate::stages::{Reference, Stages};
 use crate::transform::{orthographic, persp_to_ortho, scale, translate, Frustum};
 
-/// Said when the image comes out upside down.
-pub const UPSIDE_DOWN: &str = "upside-down image: NDC y = +1 must go to screen y = H (screen y is up here); the one \
-     flip to image rows, row = H − 1 − y, happens when the PNG is written (viewport.rs image_row), so the viewport \
-     itself has +H/2, not −H/2";
+/// Said when the image comes out upside down: a message id of the catalogue.
+pub const UPSIDE_DOWN: &str = "lesson1-mistake-upside-down";
 
 /// Whether two rows agree to a relative 1e-4 (and are finite).
 fn same_row(a: &Vec4, b: &Vec4) -> bool {
@@ -45,16 +44,10 @@ pub fn viewport_hint(m: &Mat4, w: u32, h: u32) -> String {
         return String::new();
     }
     if same_matrix(m, &good.transpose()) {
-        return "the viewport matrix came out transposed: the translation (W/2, H/2, 0) belongs in the last column \
-                and the bottom row is (0, 0, 0, 1) — glam's from_cols_array_2d takes columns, so a matrix typed row \
-                by row into it comes out transposed"
-            .into();
+        return t!("lesson1-mistake-viewport-hint-1");
     }
     if !same_row(&m.row(3), &Vec4::W) {
-        return format!(
-            "the bottom row of the viewport matrix must be (0, 0, 0, 1), so that w stays 1; yours is {}",
-            row(m.row(3))
-        );
+        return t!("lesson1-mistake-viewport-hint-2", v1 = row(m.row(3)));
     }
     let (wf, hf) = (w as f32, h as f32);
     let rows = (m.row(0), m.row(1));
@@ -62,46 +55,34 @@ pub fn viewport_hint(m: &Mat4, w: u32, h: u32) -> String {
     if !same_rows(&rows, &expected) {
         let suspects = [
             (xy(wf / 2.0, wf / 2.0, -hf / 2.0, hf / 2.0), UPSIDE_DOWN),
-            (
-                xy(wf / 2.0, 0.0, hf / 2.0, 0.0),
-                "the translation (W/2, H/2) is missing: NDC (0, 0) must land on the image centre, not the corner, \
-                 or three quarters of the picture falls off the image",
-            ),
-            (xy(hf / 2.0, hf / 2.0, wf / 2.0, wf / 2.0), "W and H are swapped: x spans the width W, y the height H"),
+            (xy(wf / 2.0, 0.0, hf / 2.0, 0.0), "lesson1-mistake-viewport-hint-3"),
+            (xy(hf / 2.0, hf / 2.0, wf / 2.0, wf / 2.0), "lesson1-mistake-viewport-hint-4"),
             (
                 xy((wf - 1.0) / 2.0, (wf - 1.0) / 2.0, (hf - 1.0) / 2.0, (hf - 1.0) / 2.0),
-                "scaled by (W − 1)/2: NDC ±1 are the outer edges of the image, x = 0 and x = W, not the centres of \
-                 the end pixels (the centres are at i + ½)",
+                "lesson1-mistake-viewport-hint-5",
             ),
-            (
-                xy(wf, wf, hf, hf),
-                "the factor ½ is missing: NDC x runs over [−1, 1], a width of 2, so x_s = (x + 1)·W/2 spans [0, W]",
-            ),
+            (xy(wf, wf, hf, hf), "lesson1-mistake-viewport-hint-6"),
         ];
-        return suspect(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
-            format!(
-                "x_s = (x + 1)·W/2 and y_s = (y + 1)·H/2 (1.6): the first two rows should be {} and {}; yours are {} \
-                 and {}",
-                row(expected.0),
-                row(expected.1),
-                row(rows.0),
-                row(rows.1)
+        return suspect(&rows, &expected, &suspects, same_rows).map(|id| t!(id)).unwrap_or_else(|| {
+            t!(
+                "lesson1-mistake-viewport-hint-7",
+                v1 = row(expected.0),
+                v2 = row(expected.1),
+                v3 = row(rows.0),
+                v4 = row(rows.1)
             )
         });
     }
     let z = m.row(2);
     let course = Vec4::new(0.0, 0.0, (50.0 - 0.1) / 2.0, (50.0 + 0.1) / 2.0);
     let why = if same_row(&z, &course) {
-        "yours maps it to [0.1, 50] as the course's framework does, which this tutor's depth test does not need"
+        t!("lesson1-mistake-viewport-hint-8")
     } else if same_row(&z, &Vec4::new(0.0, 0.0, 0.5, 0.5)) {
-        "yours maps it to [0, 1] (OpenGL's window depth), which this tutor's depth test does not need"
+        t!("lesson1-mistake-viewport-hint-9")
     } else {
-        "the third row is (0, 0, 1, 0)"
+        t!("lesson1-mistake-viewport-hint-10")
     };
-    format!(
-        "z must pass through unchanged: the depth test compares NDC z (−1 near, +1 far); {why}; your third row is {}",
-        row(z)
-    )
+    t!("lesson1-mistake-viewport-hint-11", why = why, v2 = row(z))
 }
 
 /// The reference's projection and its two factors, `ortho` and the squish `persp→ortho`.
@@ -139,42 +120,24 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
     if same_matrix(m, &r.p) {
         return String::new();
     }
-    const TRANSPOSED: &str = "the projection came out transposed: glam's from_cols_array_2d takes columns, so a \
-         matrix typed row by row into it is the transpose of the one on paper — write the columns, or transpose it";
+    const TRANSPOSED: &str = "lesson1-mistake-perspective-hint-1";
     let whole = [
         (r.p.transpose(), TRANSPOSED),
         (r.ortho.transpose() * r.squish.transpose(), TRANSPOSED),
-        (
-            r.squish * r.ortho,
-            "the product is the wrong way round: M_persp = M_ortho · M_persp→ortho, the squish first (a product \
-             applies right to left)",
-        ),
+        (r.squish * r.ortho, "lesson1-mistake-perspective-hint-2"),
     ];
     if let Some(hint) = suspect(m, &r.p, &whole, same_matrix) {
-        return hint.into();
+        return t!(hint);
     }
     let w_row = m.row(3);
     if !same_row(&w_row, &r.p.row(3)) {
         let suspects = [
-            (
-                Vec4::W,
-                "w is 1 for every point, so the divide by w does nothing and there is no perspective: the bottom row \
-                 of the squish persp→ortho must be (0, 0, −1, 0), giving w = −z (forcing w to 1 is the course \
-                 framework's toVector4() trap)",
-            ),
-            (
-                Vec4::Z,
-                "w = z_view, which is negative in front of the camera: the bottom row must be (0, 0, −1, 0) so that \
-                 w = −z_view, the (positive) depth; with negative w the divide turns the image by 180° (the course's \
-                 upside-down cow) and clipping (−w ≤ z ≤ w) throws everything away",
-            ),
+            (Vec4::W, "lesson1-mistake-perspective-hint-3"),
+            (Vec4::Z, "lesson1-mistake-perspective-hint-4"),
         ];
-        return suspect(&w_row, &r.p.row(3), &suspects, same_row).map(str::to_string).unwrap_or_else(|| {
-            format!(
-                "the bottom row, which makes w, must be (0, 0, −1, 0) so that w = −z_view; yours is {}",
-                row(w_row)
-            )
-        });
+        return suspect(&w_row, &r.p.row(3), &suspects, same_row)
+            .map(|id| t!(id))
+            .unwrap_or_else(|| t!("lesson1-mistake-perspective-hint-5", v1 = row(w_row)));
     }
     let rows = (m.row(0), m.row(1));
     let expected = (r.p.row(0), r.p.row(1));
@@ -184,96 +147,46 @@ pub fn perspective_hint(m: &Mat4, fov: f32, aspect: f32, near: f32, far: f32) ->
         let c = cot(fov.to_radians() / 2.0);
         let d = |sx: f32, sy: f32| xy(sx, 0.0, sy, 0.0);
         let suspects = [
-            (
-                d(cot(fov / 2.0) / aspect, cot(fov / 2.0)),
-                "the field of view went into tan in degrees: convert it with to_radians() first",
-            ),
-            (
-                d(cot(fov.to_radians()) / aspect, cot(fov.to_radians())),
-                "tan(fov) instead of tan(fov/2): t = near·tan(fov/2) is half the height of the near plane",
-            ),
-            (
-                d(c * aspect, c),
-                "the aspect is inverted: the frustum is wider than high by W/H, r = t·aspect with aspect = W/H",
-            ),
-            (
-                d(c, c),
-                "the aspect is not used: x is scaled like y, so a wide image is stretched sideways — r = t·aspect",
-            ),
-            (
-                d(c, c * aspect),
-                "the field of view was taken as horizontal: it is vertical, t = near·tan(fov/2), then r = t·aspect",
-            ),
-            (
-                d(c / aspect / 2.0, c / 2.0),
-                "the box is scaled by 1/(r − l) and 1/(t − b): the orthographic scale is 2/(r − l), 2/(t − b), since \
-                 the cube [−1, 1] is 2 wide (1.3)",
-            ),
-            (
-                d(c / aspect, -c),
-                "upside-down image: the projection, like the viewport, keeps y up — NDC y = +1 is the top of the \
-                 near plane (y scale +cot(fov/2)); the one flip to image rows happens when the PNG is written",
-            ),
-            (
-                d(-c / aspect, -c),
-                "x and y come out negated, the image turned by 180°: the squish's diagonal is (near, near, …) with \
-                 near the positive distance — the course's n on that diagonal is the (negative) z of the near plane",
-            ),
-            (d(-c / aspect, c), "x comes out negated, the image mirrored left to right: x is scaled by +near/r"),
+            (d(cot(fov / 2.0) / aspect, cot(fov / 2.0)), "lesson1-mistake-perspective-hint-6"),
+            (d(cot(fov.to_radians()) / aspect, cot(fov.to_radians())), "lesson1-mistake-perspective-hint-7"),
+            (d(c * aspect, c), "lesson1-mistake-perspective-hint-8"),
+            (d(c, c), "lesson1-mistake-perspective-hint-9"),
+            (d(c, c * aspect), "lesson1-mistake-perspective-hint-10"),
+            (d(c / aspect / 2.0, c / 2.0), "lesson1-mistake-perspective-hint-11"),
+            (d(c / aspect, -c), "lesson1-mistake-perspective-hint-12"),
+            (d(-c / aspect, -c), "lesson1-mistake-perspective-hint-13"),
+            (d(-c / aspect, c), "lesson1-mistake-perspective-hint-14"),
         ];
-        return suspect(&rows, &expected, &suspects, same_rows).map(str::to_string).unwrap_or_else(|| {
-            format!(
-                "x or y is scaled wrong: the first two rows should be {} and {} (cot(fov/2)/aspect and cot(fov/2)); \
-                 yours are {} and {}",
-                row(expected.0),
-                row(expected.1),
-                row(rows.0),
-                row(rows.1)
+        return suspect(&rows, &expected, &suspects, same_rows).map(|id| t!(id)).unwrap_or_else(|| {
+            t!(
+                "lesson1-mistake-perspective-hint-15",
+                v1 = row(expected.0),
+                v2 = row(expected.1),
+                v3 = row(rows.0),
+                v4 = row(rows.1)
             )
         });
     }
     let z_row = m.row(2);
     let (s, centre) = ortho_parts(&r.f);
     let suspects = [
-        (
-            -r.p.row(2),
-            "depth is reversed: near lands on NDC z = +1 and far on −1, so the depth test (smaller z wins) keeps the \
-             far side of the model. The box's z runs from −near to −far: z = −near must map to −1 — the course's \
-             framework maps near to +1, and swapping near and far does the same",
-        ),
-        (
-            (r.ortho * r.squish_z(-1.0, -1.0)).row(2),
-            "the squish's z row has the wrong signs: with near and far the positive distances it is \
-             (0, 0, near + far, near·far), so that z = −near and z = −far stay where they are",
-        ),
-        (
-            (r.ortho * r.squish_z(1.0, -1.0)).row(2),
-            "the squish's near·far has the wrong sign: the course's −n·f is for n, f the (negative) z of the planes; \
-             with the positive distances the z row is (0, 0, near + far, +near·far)",
-        ),
-        (
-            (scale(s) * r.squish).row(2),
-            "the orthographic part has no translation: M_ortho = scale · translate(−centre) moves the box's centre \
-             (0, 0, −(near + far)/2) to the origin before scaling it (1.3)",
-        ),
-        (
-            (translate(-centre) * scale(s) * r.squish).row(2),
-            "the orthographic part scales before it translates: M_ortho = scale · translate(−centre), so the \
-             translation is applied first (a product applies right to left) (1.3)",
-        ),
+        (-r.p.row(2), "lesson1-mistake-perspective-hint-16"),
+        ((r.ortho * r.squish_z(-1.0, -1.0)).row(2), "lesson1-mistake-perspective-hint-17"),
+        ((r.ortho * r.squish_z(1.0, -1.0)).row(2), "lesson1-mistake-perspective-hint-18"),
+        ((scale(s) * r.squish).row(2), "lesson1-mistake-perspective-hint-19"),
+        ((translate(-centre) * scale(s) * r.squish).row(2), "lesson1-mistake-perspective-hint-20"),
     ];
     let ndc_z = |d: f32| {
         let c = *m * Vec4::new(0.0, 0.0, -d, 1.0);
         c.z / c.w
     };
-    suspect(&z_row, &r.p.row(2), &suspects, same_row).map(str::to_string).unwrap_or_else(|| {
-        format!(
-            "x, y and w are right but z is not: near should land on NDC z = −1 and far on +1, yours give {:.4} and \
-             {:.4}; the third row should be {}, yours is {}",
-            ndc_z(near),
-            ndc_z(far),
-            row(r.p.row(2)),
-            row(z_row)
+    suspect(&z_row, &r.p.row(2), &suspects, same_row).map(|id| t!(id)).unwrap_or_else(|| {
+        t!(
+            "lesson1-mistake-perspective-hint-21",
+            v1 = format!("{:.4}", ndc_z(near)),
+            v2 = format!("{:.4}", ndc_z(far)),
+            v3 = row(r.p.row(2)),
+            v4 = row(z_row)
         )
     })
 }

@@ -8,19 +8,14 @@ use crate::lesson::{Outcome, RunContext};
 use crate::pipeline::Matrices;
 use crate::practice::{mat4_rows, v3, Exercise, PracticeCheck, Task};
 use crate::stages::Stages;
+use crate::t;
 use crate::transform::Frustum;
 use crate::viewport::image_row;
 use glam::{Mat4, Vec3, Vec4};
 
 const TASKS: &[Task] = &[
-    Task {
-        function: "viewport",
-        what: "(1.6) the viewport matrix: NDC x, y ∈ [−1, 1] onto [0, W] × [0, H] with y up; z kept",
-    },
-    Task {
-        function: "perspective",
-        what: "(1.3)–(1.5) the perspective projection of a vertical field of view in degrees, aspect W/H and the near and far distances (positive): near plane → NDC z = −1, far → +1, w = −z",
-    },
+    Task { function: "viewport", what: "lesson1-practice-task-viewport" },
+    Task { function: "perspective", what: "lesson1-practice-task-perspective" },
 ];
 
 /// The lesson's exercise.
@@ -28,14 +23,10 @@ pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson1.rs",
         tasks: TASKS,
-        start: "viewport: x_s = (x + 1)·W/2 and y_s = (y + 1)·H/2, z unchanged — a scale by (W/2, H/2, 1) and a \
-                translation by (W/2, H/2, 0); glam's Mat4::from_cols_array_2d takes columns, so the translation \
-                is the last array. perspective: t = near·tan(fov/2) (fov in radians: to_radians()), r = t·aspect; \
-                build the squish persp→ortho (bottom row (0, 0, −1, 0), so w = −z) and the orthographic box \
-                [−r, r] × [−t, t] × [−far, −near] → [−1, 1]³, and return ortho · squish.",
+        start: "lesson1-practice-start",
         checks,
         picture,
-        picture_caption: "The lesson's model through your perspective and viewport matrices, shaded by its normal.",
+        picture_caption: "lesson1-practice-picture-caption",
     }
 }
 
@@ -44,27 +35,27 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "viewport_maps_ndc_corners_to_the_screen_corners",
-            about: "(1.6) on 640×480 and on 90×300, NDC (−1, −1) → (0, 0), (1, 1) → (W, H), (0, 0) → (W/2, H/2), z kept",
+            about: "lesson1-practice-viewport_maps_ndc_corners_to_the_screen_corners-about",
             check: viewport_maps_ndc_corners_to_the_screen_corners,
         },
         PracticeCheck {
             name: "perspective_maps_the_frustum_corners_onto_the_cube",
-            about: "(1.5) for fov 45°, aspect 4/3, near 0.1, far 50 and two other cameras (60°, 16/9, 0.5, 20; 90°, 3/4, 2, 7): the 8 frustum corners land on (±1, ±1, ±1), near at z = −1",
+            about: "lesson1-practice-perspective_maps_the_frustum_corners_onto_the_cube-about",
             check: perspective_maps_the_frustum_corners_onto_the_cube,
         },
         PracticeCheck {
             name: "clip_w_is_the_depth_in_front_of_the_camera",
-            about: "(1.4) w = −z_view, the depth along the view axis: (0.3, −0.2, −7) gets w = 7 and (−1, 2, −3.5) gets w = 3.5",
+            about: "lesson1-practice-clip_w_is_the_depth_in_front_of_the_camera-about",
             check: clip_w_is_the_depth_in_front_of_the_camera,
         },
         PracticeCheck {
             name: "nearer_points_get_smaller_depth",
-            about: "(1.5) NDC z grows with distance, so the depth test (smaller wins) keeps the nearer surface",
+            about: "lesson1-practice-nearer_points_get_smaller_depth-about",
             check: nearer_points_get_smaller_depth,
         },
         PracticeCheck {
             name: "upright_triangle_is_upright_in_the_image",
-            about: "(1.6) a triangle with its apex up, through your matrices, has its apex in a higher image row (smaller row number)",
+            about: "lesson1-practice-upright_triangle_is_upright_in_the_image-about",
             check: upright_triangle_is_upright_in_the_image,
         },
     ]
@@ -84,16 +75,16 @@ fn viewport_case(w: u32, h: u32, stages: &dyn Stages) -> Outcome {
     } else {
         let hint = viewport_hint(&m, w, h);
         if hint.is_empty() {
-            "the matrix is the reference's, yet the points land elsewhere: is it non-finite?".into()
+            t!("lesson1-practice-viewport-case-1")
         } else {
             hint
         }
     };
     Outcome::check(
         passed,
-        format!("viewport({w}, {h}) applied to NDC {}", show(&points)),
+        t!("lesson1-practice-viewport-case-2", w = w, h = h, v3 = show(&points)),
         format!("{} (± 0.001)", show(&expected)),
-        format!("{}; matrix rows {}", show(&got), mat4_rows(&m)),
+        t!("lesson1-practice-viewport-case-3", v1 = show(&got), v2 = mat4_rows(&m)),
         hint,
     )
 }
@@ -121,8 +112,7 @@ fn camera_text((fov, aspect, near, far): (f32, f32, f32, f32)) -> String {
 fn projection_hint(m: &Mat4, (fov, aspect, near, far): (f32, f32, f32, f32)) -> String {
     let hint = perspective_hint(m, fov, aspect, near, far);
     if hint.is_empty() {
-        "the matrix is the reference's to 1e-4 of each entry, yet the check fails: is an entry non-finite?"
-            .into()
+        t!("lesson1-practice-projection-hint-1")
     } else {
         hint
     }
@@ -148,9 +138,9 @@ fn corners_case(camera: (f32, f32, f32, f32), stages: &dyn Stages) -> Outcome {
     let passed = err <= 2e-3;
     Outcome::check(
         passed,
-        format!("{}; the worst of the 8 frustum corners is view-space {}", camera_text(camera), v3(p)),
-        format!("NDC {} ± 0.002", v3(expected)),
-        format!("NDC {}; your matrix, rows: {}", v3(got), mat4_rows(&m)),
+        t!("lesson1-practice-corners-case-1", v1 = camera_text(camera), v2 = v3(p)),
+        t!("lesson1-practice-corners-case-2", v1 = v3(expected)),
+        t!("lesson1-practice-corners-case-3", v1 = v3(got), v2 = mat4_rows(&m)),
         if passed { String::new() } else { projection_hint(&m, camera) },
     )
 }
@@ -192,8 +182,8 @@ fn nearer_points_get_smaller_depth(stages: &dyn Stages) -> Outcome {
     let list = |v: &[f32]| v.iter().map(|x| format!("{x:.5}")).collect::<Vec<_>>().join(", ");
     Outcome::check(
         passed,
-        format!("{}: NDC z of the points at distances 0.5, 2, 5, 20 straight ahead", camera_text(camera)),
-        "increasing from −1 (near) to +1 (far)",
+        t!("lesson1-practice-nearer-points-get-smaller-depth-1", v1 = camera_text(camera)),
+        t!("lesson1-practice-nearer-points-get-smaller-depth-2"),
         list(&got),
         if passed { String::new() } else { projection_hint(&m, camera) },
     )
@@ -224,17 +214,22 @@ fn upright_triangle_is_upright_in_the_image(stages: &dyn Stages) -> Outcome {
             return projection;
         }
         if apex_row > base_row {
-            UPSIDE_DOWN.to_string()
+            t!(UPSIDE_DOWN)
         } else {
-            "both matrices are the reference's for this image, so the rows should be right: is a value non-finite?"
-                .to_string()
+            t!("lesson1-practice-upright-triangle-is-upright-in-the-image-1").to_string()
         }
     };
     Outcome::check(
         passed,
-        format!("{w}×{h} image, view-space apex (0, 0.6, −3) and base corner (−0.6, −0.6, −3) through your matrices"),
-        "the apex in a row above the base's (rows count down from the top), inside the image",
-        format!("apex at screen {} → row {apex_row}; base at {} → row {base_row}", v3(apex), v3(base)),
+        t!("lesson1-practice-upright-triangle-is-upright-in-the-image-2", w = w, h = h),
+        t!("lesson1-practice-upright-triangle-is-upright-in-the-image-3"),
+        t!(
+            "lesson1-practice-upright-triangle-is-upright-in-the-image-4",
+            v1 = v3(apex),
+            apex_row = apex_row,
+            v3 = v3(base),
+            base_row = base_row
+        ),
         if passed { String::new() } else { hint() },
     )
 }
