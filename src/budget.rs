@@ -5,6 +5,7 @@
 //! | input | budget | why |
 //! | --- | --- | --- |
 //! | an image to draw (`--size`, a scene's width × height) | [`MAX_PIXELS`] | `tutor raster` keeps some 120 bytes a pixel |
+//! | a frame of `tutor render` (and `tutor trace`) | [`MAX_FRAME_PIXELS`] | drawn straight into the 8-bit image: 11 bytes a pixel |
 //! | an image to read (texture, height map, `tutor diff`) | [`MAX_TEXELS`] | 16 bytes a texel as floats, and the decoder's own copy |
 //! | a model (OBJ) | [`MAX_MODEL_BYTES`], [`MAX_TRIANGLES`] | some 700 bytes a triangle through the vertex stage and the draw |
 //! | a scene file (JSON) | [`MAX_SCENE_BYTES`], [`MAX_TRIANGLES`] | parsed JSON takes about 10 times its text |
@@ -15,6 +16,11 @@ use crate::error::{Result, TutorError};
 
 /// Pixels of an image the tutor draws: 16 777 216, e.g. 4096×4096 or 8192×2048.
 pub const MAX_PIXELS: u64 = 1 << 24;
+
+/// Pixels of a frame `tutor render` draws: 33 177 600, 7680×4320 (8K). It draws into the 8-bit
+/// image with depth and ids, 11 bytes a pixel (365 MB at 7680×4320); `tutor trace` draws the same
+/// frame with float colours, 20 bytes a pixel (664 MB).
+pub const MAX_FRAME_PIXELS: u64 = 7680 * 4320;
 
 /// Texels of an image the tutor reads: 16 777 216, e.g. 4096×4096.
 pub const MAX_TEXELS: u64 = 1 << 24;
@@ -47,11 +53,21 @@ fn over(what: String, budget: String, advice: &str) -> TutorError {
 
 /// Refuses a `width`×`height` image to draw beyond [`MAX_PIXELS`].
 pub fn check_pixels(width: u32, height: u32, advice: &str) -> Result<()> {
+    pixels_within(width, height, (MAX_PIXELS, "4096x4096", "per image"), advice)
+}
+
+/// Refuses a `width`×`height` frame of `tutor render` beyond [`MAX_FRAME_PIXELS`].
+pub fn check_frame_pixels(width: u32, height: u32, advice: &str) -> Result<()> {
+    pixels_within(width, height, (MAX_FRAME_PIXELS, "7680x4320", "per frame of tutor render"), advice)
+}
+
+/// Refuses a `width`×`height` image beyond `limit` pixels, the budget written as `size` and `per`.
+fn pixels_within(width: u32, height: u32, (limit, size, per): (u64, &str, &str), advice: &str) -> Result<()> {
     let n = width as u64 * height as u64;
-    if n > MAX_PIXELS {
+    if n > limit {
         return Err(over(
             format!("{width}x{height} = {} pixels", grouped(n)),
-            format!("{} pixels (4096x4096) per image", grouped(MAX_PIXELS)),
+            format!("{} pixels ({size}) {per}", grouped(limit)),
             advice,
         ));
     }
@@ -122,6 +138,17 @@ mod tests {
         assert_eq!(
             e,
             "8192x8192 = 67 108 864 pixels is over the memory budget of 16 777 216 pixels (4096x4096) per image; use a smaller --size"
+        );
+    }
+
+    #[test]
+    fn a_frame_of_render_may_be_7680x4320_and_no_more() {
+        assert!(check_frame_pixels(7680, 4320, "").is_ok());
+        assert!(check_pixels(7680, 4320, "").is_err(), "the lessons keep their budget");
+        let e = check_frame_pixels(8192, 4321, "use a smaller --size").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "8192x4321 = 35 397 632 pixels is over the memory budget of 33 177 600 pixels (7680x4320) per frame of tutor render; use a smaller --size"
         );
     }
 }

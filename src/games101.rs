@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use glam::{Mat3, Mat4, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Colour, Framebuffer};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
 use crate::raster::{
@@ -277,10 +277,11 @@ pub struct Inputs<'a> {
     pub height_map: Option<&'a Texture>,
 }
 
-/// A finished render and what happened on the way.
-pub struct Rendered {
+/// A finished render and what happened on the way; its colours are stored as `C` (linear
+/// floats by default, 8-bit RGB for [`render_image_threads`]).
+pub struct Rendered<C = Vec3> {
     /// The frame.
-    pub framebuffer: Framebuffer,
+    pub framebuffer: Framebuffer<C>,
     /// Triangle and fragment counts.
     pub stats: DrawStats,
     /// Fragments whose interpolated normal was zero or not finite (shaded black).
@@ -289,15 +290,20 @@ pub struct Rendered {
     scratch: DrawScratch,
 }
 
-impl Rendered {
+impl<C: Colour> Rendered<C> {
     /// No frame yet: an empty framebuffer, which the first render allocates at its size.
-    fn empty() -> Rendered {
+    pub fn empty() -> Rendered<C> {
         Rendered {
-            framebuffer: Framebuffer::new(0, 0),
+            framebuffer: Framebuffer::blank(0, 0),
             stats: DrawStats::default(),
             bad_normals: 0,
             scratch: DrawScratch::default(),
         }
+    }
+
+    /// The bytes the frame's buffers and the draw's scratch hold (their capacity).
+    pub fn heap_bytes(&self) -> usize {
+        self.framebuffer.heap_bytes() + self.scratch.heap_bytes()
     }
 }
 
@@ -469,26 +475,26 @@ pub fn render_into(shader: Shader, inputs: Inputs, frame: &Frame, target: &mut R
     render_into_with(&Reference, shader, inputs, frame, target)
 }
 
-/// [`render_into`] with the stages of `stages`.
-pub fn render_into_with<S: Stages + ?Sized>(
+/// [`render_into`] with the stages of `stages`, into a target of any colour type.
+pub fn render_into_with<S: Stages + ?Sized, C: Colour>(
     stages: &S,
     shader: Shader,
     inputs: Inputs,
     frame: &Frame,
-    target: &mut Rendered,
+    target: &mut Rendered<C>,
 ) -> Result<()> {
     let setup = setup(stages, shader, inputs, frame)?;
-    clear_target(frame, target);
+    clear_target(frame, target, 1);
     let mut bad_normals = 0;
     let (fb, scratch) = (&mut target.framebuffer, &mut target.scratch);
     // One draw per shader, each with its shader a constant in the code: the loop then
     // interpolates only the attributes that shader reads and picks no shader per pixel.
     let stats = match shader {
-        Shader::Normal => draw_shader::<0, S>(stages, &setup, fb, scratch, &mut bad_normals),
-        Shader::Phong => draw_shader::<1, S>(stages, &setup, fb, scratch, &mut bad_normals),
-        Shader::Texture => draw_shader::<2, S>(stages, &setup, fb, scratch, &mut bad_normals),
-        Shader::Bump => draw_shader::<3, S>(stages, &setup, fb, scratch, &mut bad_normals),
-        Shader::Displacement => draw_shader::<4, S>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Normal => draw_shader::<0, S, C>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Phong => draw_shader::<1, S, C>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Texture => draw_shader::<2, S, C>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Bump => draw_shader::<3, S, C>(stages, &setup, fb, scratch, &mut bad_normals),
+        Shader::Displacement => draw_shader::<4, S, C>(stages, &setup, fb, scratch, &mut bad_normals),
     };
     target.stats = stats;
     target.bad_normals = bad_normals;
@@ -497,10 +503,10 @@ pub fn render_into_with<S: Stages + ?Sized>(
 
 /// The draw of [`render_into_with`] with the shader `Shader::ALL[SHADER]`, counting the bad
 /// normals in `bad_normals`.
-fn draw_shader<const SHADER: usize, S: Stages + ?Sized>(
+fn draw_shader<const SHADER: usize, S: Stages + ?Sized, C: Colour>(
     stages: &S,
     setup: &Setup,
-    fb: &mut Framebuffer,
+    fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,
     bad_normals: &mut usize,
 ) -> DrawStats {
@@ -538,22 +544,22 @@ fn shade_counting<S: Stages + ?Sized>(
 }
 
 /// [`render_into`] on `threads` threads (tiles of the frame drawn in parallel): the same bits
-/// for every number of threads.
-pub fn render_into_threads(
+/// for every number of threads. The target's colours may be of any type, e.g. 8-bit RGB.
+pub fn render_into_threads<C: Colour>(
     shader: Shader,
     inputs: Inputs,
     frame: &Frame,
     threads: usize,
-    target: &mut Rendered,
+    target: &mut Rendered<C>,
 ) -> Result<()> {
     if threads <= 1 {
         // The one-thread draw with the shader in its own closure, which the compiler inlines
         // into the draw loop (a closure the tiles also call is left out of line).
-        return render_into(shader, inputs, frame, target);
+        return render_into_with(&Reference, shader, inputs, frame, target);
     }
     let stages = &Reference;
     let setup = setup(stages, shader, inputs, frame)?;
-    clear_target(frame, target);
+    clear_target(frame, target, threads);
     let bad_normals = AtomicUsize::new(0);
     let fb = &mut target.framebuffer;
     let shading = &setup.shading;
@@ -576,6 +582,21 @@ pub fn render_threads(shader: Shader, inputs: Inputs, frame: &Frame, threads: us
     Ok(rendered)
 }
 
+/// [`render_threads`] straight into the 8-bit image: the shader's colours are quantized as they
+/// come ([`crate::framebuffer::to_rgb8`], as [`Framebuffer::to_image`] would later), so the
+/// image is the same to the bit while the frame holds 11 bytes a pixel (colour 3, depth 4,
+/// id 4) instead of 20. What `tutor render` draws with.
+pub fn render_image_threads(
+    shader: Shader,
+    inputs: Inputs,
+    frame: &Frame,
+    threads: usize,
+) -> Result<Rendered<[u8; 3]>> {
+    let mut rendered = Rendered::empty();
+    render_into_threads(shader, inputs, frame, threads, &mut rendered)?;
+    Ok(rendered)
+}
+
 /// One frame of `mesh` in the course's scene with a fragment shader of one's own: the course's
 /// matrices and vertex colour, the draw with `stages`, and `shade(fragment, n)` at every
 /// covered pixel with n the re-normalized normal (black where that is zero or not finite).
@@ -587,7 +608,7 @@ pub fn render_shaded_with<S: Stages + ?Sized>(
 ) -> Rendered {
     let mut target = Rendered::empty();
     let (_, vertices) = frame_vertices(stages, mesh, frame);
-    clear_target(frame, &mut target);
+    clear_target(frame, &mut target, 1);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
     let tris = triangles(mesh, &vertices);
@@ -633,13 +654,16 @@ fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) ->
     (m, vertices)
 }
 
-/// The target's framebuffer cleared, or allocated anew at the frame's size.
-fn clear_target(frame: &Frame, target: &mut Rendered) {
+/// The target's framebuffer cleared, or allocated anew at the frame's size (its new pages first
+/// written on `threads` threads).
+fn clear_target<C: Colour>(frame: &Frame, target: &mut Rendered<C>, threads: usize) {
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
         fb.clear();
     } else {
-        *fb = Framebuffer::new(frame.width, frame.height);
+        // The old buffers go first: a new size never holds two frames at once.
+        *fb = Framebuffer::blank(0, 0);
+        *fb = Framebuffer::blank_threads(frame.width, frame.height, threads);
     }
 }
 

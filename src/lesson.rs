@@ -490,6 +490,13 @@ pub trait Lesson: Sync {
 /// Checks `--size` against the limits: 1 to 8192 on a side, and the pixel budget
 /// ([`crate::budget::MAX_PIXELS`]).
 pub fn check_size(size: (u32, u32)) -> Result<(u32, u32)> {
+    check_sides(size)?;
+    crate::budget::check_pixels(size.0, size.1, "use a smaller --size, e.g. 4096x4096")?;
+    Ok(size)
+}
+
+/// Checks that each side of `--size` is 1 to 8192 pixels.
+pub fn check_sides(size: (u32, u32)) -> Result<()> {
     const MAX: u32 = 8192;
     if size.0 == 0 || size.1 == 0 || size.0 > MAX || size.1 > MAX {
         return Err(TutorError::Invalid(format!(
@@ -497,6 +504,5 @@ pub fn check_size(size: (u32, u32)) -> Result<(u32, u32)> {
             size.0, size.1
         )));
     }
-    crate::budget::check_pixels(size.0, size.1, "use a smaller --size, e.g. 4096x4096")?;
-    Ok(size)
+    Ok(())
 }

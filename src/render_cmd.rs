@@ -5,9 +5,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context;
 
-use crate::games101::{render_threads, render_with, Frame, Inputs, Shader};
+use crate::games101::{render_image_threads, render_into_with, Frame, Inputs, Rendered, Shader};
 use crate::learner::{Functions, Mine};
-use crate::lesson::check_size;
+use crate::lesson::{check_sides, check_size};
 use crate::mesh::Mesh;
 use crate::practice::within;
 use crate::report::{png_bytes_rgb, write_atomic};
@@ -38,11 +38,34 @@ pub enum Interp {
     Naive,
 }
 
-/// Parses `--size WxH` (each side 1 to 8192).
+/// Parses a lesson's `--size WxH`: each side 1 to 8192, within the lessons' pixel budget
+/// ([`check_size`]).
 pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    parse_size_with(s, check_size)
+}
+
+/// Parses the `--size WxH` of a frame (`tutor render`, `tutor trace`): each side 1 to 8192. The
+/// commands check the frame budget ([`check_frame_size`]) before they read anything, so that
+/// the refusal is their own one-line error.
+pub fn parse_frame_size(s: &str) -> Result<(u32, u32), String> {
+    parse_size_with(s, |size| check_sides(size).map(|()| size))
+}
+
+/// Checks the size of a frame: each side 1 to 8192 and at most
+/// [`crate::budget::MAX_FRAME_PIXELS`] (7680×4320) in all.
+pub fn check_frame_size(size: (u32, u32)) -> crate::Result<(u32, u32)> {
+    check_sides(size)?;
+    crate::budget::check_frame_pixels(size.0, size.1, "use a smaller --size, e.g. 7680x4320")?;
+    Ok(size)
+}
+
+fn parse_size_with(
+    s: &str,
+    check: fn((u32, u32)) -> crate::Result<(u32, u32)>,
+) -> Result<(u32, u32), String> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| crate::t!("error-size", value = s))?;
     let side = |t: &str| t.trim().parse::<u32>().map_err(|_| crate::t!("error-size", value = s));
-    check_size((side(w)?, side(h)?)).map_err(|e| e.to_string())
+    check((side(w)?, side(h)?)).map_err(|e| e.to_string())
 }
 
 /// The flags that say which frame to draw, shared by `tutor render` and `tutor trace` so that
@@ -74,7 +97,7 @@ pub struct RenderFlags {
     #[arg(long, value_enum, default_value = "correct")]
     pub interp: Interp,
     /// Image size.
-    #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "700x700")]
+    #[arg(long, value_name = "WxH", value_parser = parse_frame_size, default_value = "700x700")]
     pub size: (u32, u32),
 }
 
@@ -239,13 +262,14 @@ pub fn run(
 ) -> anyhow::Result<RenderSummary> {
     let started = Instant::now();
     let size = args.flags.frame();
-    crate::budget::check_pixels(size.width, size.height, "use a smaller --size")?;
+    check_frame_size((size.width, size.height))?;
     let loaded = load(&args.flags)?;
     let (shader, frame, model, mesh) = (args.flags.shader, args.flags.frame(), &loaded.model, &loaded.mesh);
     let load_time = started.elapsed();
     let mut lines = Vec::new();
+    // Straight into the 8-bit image (11 bytes a pixel), the same bits as the float frame's.
     let rendered = match functions {
-        None => render_threads(shader, loaded.inputs(), &frame, threads(args.threads))?,
+        None => render_image_threads(shader, loaded.inputs(), &frame, threads(args.threads))?,
         Some(functions) => {
             let mine = written_within(functions, limit)?;
             lines.push(stages_line(&mine));
@@ -253,7 +277,9 @@ pub fn run(
             let job = move || {
                 let inputs =
                     Inputs { mesh: &owned.0, texture: owned.1.as_ref(), height_map: owned.2.as_ref() };
-                render_with(&mine, shader, inputs, &frame).map_err(|e| e.to_string())
+                let mut rendered = Rendered::<[u8; 3]>::empty();
+                render_into_with(&mine, shader, inputs, &frame, &mut rendered).map_err(|e| e.to_string())?;
+                Ok::<_, String>(rendered)
             };
             match within(limit, job) {
                 Ok(result) => result.map_err(|e| anyhow::anyhow!(e))?,
@@ -262,9 +288,11 @@ pub fn run(
         }
     };
     let drawn = started.elapsed() - load_time;
-    let img = rendered.framebuffer.to_image();
+    let (s, bad_normals) = (rendered.stats, rendered.bad_normals);
+    let covered = rendered.framebuffer.covered_count();
+    // The colour buffer becomes the image in place; depth and ids go before the PNG is made.
+    let img = rendered.framebuffer.into_image();
     write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| crate::t!("error-image-not-written"))?;
-    let s = &rendered.stats;
     lines.extend([
         format!("shader        {}", shader.name()),
         format!("model         {} ({} triangles)", model.display(), mesh.triangles.len()),
@@ -278,7 +306,7 @@ pub fn run(
                 Interpolation::PerspectiveCorrect => "perspective-correct",
             }
         ),
-        format!("covered       {} pixels", rendered.framebuffer.covered_count()),
+        format!("covered       {covered} pixels"),
         format!("time          load {:.1} ms, render {:.1} ms", ms(load_time), ms(drawn)),
     ]);
     if s.skipped() > 0 || s.clipped > 0 {
@@ -293,13 +321,12 @@ pub fn run(
             s.clipped
         ));
     }
-    if rendered.bad_normals > 0 {
+    if bad_normals > 0 {
         lines.push(format!(
-            "warning       {} pixels had a zero or non-finite normal and were drawn black; check the model's vn lines",
-            rendered.bad_normals
+            "warning       {bad_normals} pixels had a zero or non-finite normal and were drawn black; check the model's vn lines"
         ));
     }
-    if rendered.framebuffer.covered_count() == 0 {
+    if covered == 0 {
         lines.push(
             "warning       nothing was drawn: the model is outside the view (try another --angle or model)"
                 .into(),

@@ -113,7 +113,7 @@ fn run_with<S: Stages + ?Sized>(args: &TraceArgs, stages: &S) -> anyhow::Result<
     let x = coordinate("X", &args.x, &crate::t!("error-coordinate-column"))?;
     let y = coordinate("Y", &args.y, &crate::t!("error-coordinate-row"))?;
     let frame = args.flags.frame();
-    let size = (frame.width, frame.height);
+    let size = crate::render_cmd::check_frame_size((frame.width, frame.height))?;
     if !(0..size.0 as i64).contains(&x) || !(0..size.1 as i64).contains(&y) {
         return Err(outside(x, y, size).into());
     }

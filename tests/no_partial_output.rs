@@ -89,7 +89,7 @@ fn a_render_size_over_the_budget_is_refused_before_anything_is_drawn() {
     let dir = scratch("render_size");
     let png = dir.join("x.png");
     let o = tutor(&["render", "--shader", "normal", "--size", "8192x8192", "-o", p(&png)]);
-    assert_refused(&o, "memory budget of 16 777 216 pixels");
+    assert_refused(&o, "memory budget of 33 177 600 pixels (7680x4320) per frame of tutor render");
     assert!(!png.exists());
 }
 

@@ -6,7 +6,7 @@ use glam::{Vec2, Vec3, Vec3A};
 use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
 use super::coverage::{pixel_centre, PixelRect, ScreenTriangle};
 use super::scan::Scan;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::{Stage, Stages};
 use crate::varyings::{perspective_weights, Interpolation, Varyings};
 
@@ -204,27 +204,27 @@ struct ShadePass<'p, S: ?Sized> {
     noperspective: &'p [[Varyings; 3]],
 }
 
-/// The colour and depth buffers of pass 2, as local slices: a store to a pixel then makes the
-/// loop reload no buffer's address.
-struct Pixels<'f> {
-    color: &'f mut [Vec3],
+/// The buffers of pass 2, as local slices: a store to a pixel then makes the loop reload no
+/// buffer's address.
+struct Pixels<'f, C> {
+    color: &'f mut [C],
     depth: &'f [f32],
+    id: &'f mut [i32],
     width: u32,
 }
 
 impl<S: Stages + ?Sized> ShadePass<'_, S> {
     /// Shades each pixel of `rect` that a piece won, once, in the order of a scan of the whole
-    /// image, resetting its `winner`: the number shaded.
+    /// image, giving its id the piece's triangle: the number shaded.
     #[inline(always)]
-    fn run(
+    fn run<C: Colour>(
         &self,
         mode: Interpolation,
         rect: PixelRect,
-        pixels: Pixels,
-        winner: &mut [u32],
+        pixels: Pixels<C>,
         shade: &mut impl FnMut(&Fragment) -> Vec3,
     ) -> usize {
-        let Pixels { color, depth, width } = pixels;
+        let Pixels { color, depth, id, width } = pixels;
         let mut shaded = 0;
         // Half-open ranges: an inclusive one carries an end flag through every step.
         for y in rect.y0..rect.y1 + 1 {
@@ -235,12 +235,13 @@ impl<S: Stages + ?Sized> ShadePass<'_, S> {
                 let at = At { x, y, centre };
                 centre.x += 1.0;
                 let i = row + x as usize;
-                let k = std::mem::replace(&mut winner[i], NO_WINNER);
-                let Some(piece) = self.pieces.get(k as usize) else { continue };
-                let own = if self.paths.keep_stages { Some(&self.piece_stages[k as usize]) } else { None };
+                let Some(k) = winning_piece(id[i]) else { continue };
+                let Some(piece) = self.pieces.get(k) else { continue };
+                id[i] = piece.triangle as i32;
+                let own = if self.paths.keep_stages { Some(&self.piece_stages[k]) } else { None };
                 let fragment =
                     self.paths.fragment(self.stages, mode, piece, self.noperspective, own, at, depth[i]);
-                color[i] = shade(&fragment);
+                color[i] = C::store(shade(&fragment));
                 shaded += 1;
             }
         }
@@ -428,8 +429,9 @@ pub(crate) struct PieceStages {
 }
 
 /// The memory [`draw_with`] needs besides the framebuffer, kept from one draw to the next so
-/// that drawing frame after frame allocates nothing (a fresh 700×700 winner buffer a frame is
-/// 2 MB of new pages).
+/// that drawing frame after frame allocates nothing. It grows with the triangles, not the
+/// pixels: the piece that wins a pixel is kept in the framebuffer's id buffer during the draw
+/// (coded below −1, so that it is never a triangle's id).
 #[derive(Default)]
 pub struct DrawScratch {
     /// The pieces of the current draw.
@@ -438,15 +440,36 @@ pub struct DrawScratch {
     pub(crate) piece_stages: Vec<PieceStages>,
     /// The screen-space attributes of the pieces with a vertex made by clipping.
     pub(crate) noperspective: Vec<[Varyings; 3]>,
-    /// Per pixel, the index in `pieces` of the piece that won the depth test, or `NO_WINNER`.
-    /// Between draws every entry is `NO_WINNER`: pass 2 resets each entry it reads, so a draw
-    /// need not clear 2 MB first. (After a shader panics mid-draw, start from a fresh scratch.)
-    pub(crate) winner: Vec<u32>,
     /// The tiled draw's: each piece's bounding box and NDC depths, and each tile's pieces.
     pub(crate) tiles: super::tiles::TileScratch,
 }
 
-pub(crate) const NO_WINNER: u32 = u32::MAX;
+impl DrawScratch {
+    /// The bytes its buffers hold (their capacity): some 200 bytes a drawn piece, none a pixel.
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.pieces.capacity() * size_of::<Piece>()
+            + self.piece_stages.capacity() * size_of::<PieceStages>()
+            + self.noperspective.capacity() * size_of::<[Varyings; 3]>()
+            + self.tiles.heap_bytes()
+    }
+}
+
+/// The id that pass 1 leaves at a pixel that piece `k` is winning: below −1, so never a
+/// triangle's id (0 or more) nor "none" (−1). Pass 2 reads the piece back with
+/// [`winning_piece`] and writes the triangle's id: the draw needs no per-pixel buffer of its own
+/// (4 bytes a pixel, 133 MB at 7680×4320).
+#[inline(always)]
+pub(crate) fn winning(k: u32) -> i32 {
+    debug_assert!(k < i32::MAX as u32 - 1, "piece {k} has no id below −1");
+    -2 - k as i32
+}
+
+/// The piece that [`winning`] left at a pixel whose id is `id`; `None` for a triangle's id or −1.
+#[inline(always)]
+pub(crate) fn winning_piece(id: i32) -> Option<usize> {
+    (id < -1).then(|| (-2 - id) as usize)
+}
 
 /// Draws triangles into `fb` with the stages of `stages`: coverage, the depth test (with the
 /// reference, the smaller NDC z wins and ties keep the earlier triangle), then `shade` once for
@@ -454,13 +477,14 @@ pub(crate) const NO_WINNER: u32 = u32::MAX;
 /// degenerate and fully clipped triangles are skipped and counted.
 ///
 /// It runs in two passes. Pass 1, visibility: every triangle's covered pixels go through the
-/// depth test, and each pixel remembers the triangle piece that won it. Pass 2, shading: each
-/// covered pixel is shaded once, with its winner's attributes. The image is the same as
+/// depth test, and each pixel remembers the triangle piece that won it (in its id, coded below
+/// −1 until pass 2 writes the triangle's id there). Pass 2, shading: each covered pixel is
+/// shaded once, with its winner's attributes. The image is the same as
 /// shading every fragment that passes the depth test as it arrives, but a pixel that several
 /// triangles cover is shaded once, not once per triangle.
-pub fn draw<S, I>(
+pub fn draw<S, I, C>(
     stages: &S,
-    fb: &mut Framebuffer,
+    fb: &mut Framebuffer<C>,
     triangles: I,
     settings: &RasterSettings,
     shade: impl FnMut(&Fragment) -> Vec3,
@@ -468,14 +492,15 @@ pub fn draw<S, I>(
 where
     S: Stages + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
+    C: Colour,
 {
     draw_with(stages, fb, &mut DrawScratch::default(), triangles, settings, shade)
 }
 
-/// [`draw`], reusing `scratch`'s memory for the pieces and the per-pixel winners.
-pub fn draw_with<S, I>(
+/// [`draw`], reusing `scratch`'s memory for the pieces.
+pub fn draw_with<S, I, C>(
     stages: &S,
-    fb: &mut Framebuffer,
+    fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,
     triangles: I,
     settings: &RasterSettings,
@@ -484,20 +509,20 @@ pub fn draw_with<S, I>(
 where
     S: Stages + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
+    C: Colour,
 {
     let mut stats = DrawStats::default();
     let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
     let paths = Paths::new(stages);
     let (fast_scan, keep_stages) = (paths.fast_scan, paths.keep_stages);
-    let DrawScratch { pieces, piece_stages, noperspective, winner, .. } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, .. } = scratch;
     let triangles = triangles.into_iter();
     pieces.clear();
     piece_stages.clear();
     noperspective.clear();
     // Room for a piece per triangle up front, instead of growing (and copying) as they come.
     pieces.reserve(triangles.size_hint().0);
-    winner.resize(fb.depth.len(), NO_WINNER);
     // The pixels pass 1 can touch: the union of the pieces' bounding boxes.
     let mut touched: Option<PixelRect> = None;
     // Pass 1: visibility. (The id is counted by hand: `enumerate` would copy each triangle.)
@@ -512,15 +537,14 @@ where
             let coverage = Coverage::new(stages, fast_scan, &piece.screen);
             // The buffers as local slices and the count as a local: held in registers through
             // the loop, where fields behind the closure's captures are reloaded after every store.
-            let (depth, ids, winner) = (&mut fb.depth[..], &mut fb.id[..], &mut winner[..]);
-            let (width, id32) = (width as usize, id as i32);
+            let (depth, ids) = (&mut fb.depth[..], &mut fb.id[..]);
+            let (width, won) = (width as usize, winning(k));
             let mut fragments = 0;
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 fragments += 1;
                 let i = y as usize * width + x as usize;
                 if depth_step(stages, bary_screen, z, &mut depth[i]).passed {
-                    ids[i] = id32;
-                    winner[i] = k;
+                    ids[i] = won;
                 }
             });
             stats.fragments += fragments;
@@ -549,9 +573,8 @@ where
         piece_stages: &piece_stages[..],
         noperspective: &noperspective[..],
     };
-    let (winner, pixels) =
-        (&mut winner[..], Pixels { color: &mut fb.color[..], depth: &fb.depth[..], width });
-    let shaded = pass.run(settings.interpolation, rect, pixels, winner, &mut shade);
+    let pixels = Pixels { color: &mut fb.color[..], depth: &fb.depth[..], id: &mut fb.id[..], width };
+    let shaded = pass.run(settings.interpolation, rect, pixels, &mut shade);
     stats.shaded = shaded;
     stats
 }

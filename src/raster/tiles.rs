@@ -16,11 +16,11 @@ use glam::{Vec3, Vec3A};
 use super::clip::{prepare_each, ClipVertex, ScreenMapping};
 use super::coverage::PixelRect;
 use super::draw::{
-    depth_step, draw_with, keep_piece, At, Coverage, DrawScratch, DrawStats, Fragment, Paths, Piece,
-    PieceStages, RasterSettings, NO_WINNER,
+    depth_step, draw_with, keep_piece, winning, winning_piece, At, Coverage, DrawScratch, DrawStats,
+    Fragment, Paths, Piece, PieceStages, RasterSettings,
 };
 use super::scan::Scan;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::Stages;
 use crate::varyings::{Interpolation, Varyings};
 
@@ -39,6 +39,16 @@ pub(crate) struct TileScratch {
     boxes: Vec<PieceBox>,
     /// Per tile, the pieces whose bounding box meets it, in draw order.
     bins: Vec<Vec<u32>>,
+}
+
+impl TileScratch {
+    /// The bytes its buffers hold (their capacity).
+    pub(crate) fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.boxes.capacity() * size_of::<PieceBox>()
+            + self.bins.capacity() * size_of::<Vec<u32>>()
+            + self.bins.iter().map(|b| b.capacity() * size_of::<u32>()).sum::<usize>()
+    }
 }
 
 /// A piece's bounding box and the NDC z of its corners.
@@ -60,9 +70,9 @@ pub fn default_threads() -> usize {
 /// [`draw_with`] on `threads` threads: the same image, depth, ids and counts for every number
 /// of threads. The shader must be callable from several threads at once (`Fn + Sync`); with
 /// one thread, or on wasm32, this is [`draw_with`].
-pub fn draw_threads<S, I>(
+pub fn draw_threads<S, I, C>(
     stages: &S,
-    fb: &mut Framebuffer,
+    fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,
     triangles: I,
     settings: &RasterSettings,
@@ -72,6 +82,7 @@ pub fn draw_threads<S, I>(
 where
     S: Stages + Sync + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
+    C: Colour,
 {
     if threads <= 1 || cfg!(target_arch = "wasm32") {
         // The shader straight into the one-thread draw, so that it inlines as it always did.
@@ -85,9 +96,9 @@ where
 /// [`draw_threads`] whose shader also hands back a value to keep at its pixel, written to
 /// `kept` at the framebuffer's index of the pixel (`y · width + x`, y up).
 #[allow(clippy::too_many_arguments)]
-pub fn draw_threads_keeping<S, I, T>(
+pub fn draw_threads_keeping<S, I, T, C>(
     stages: &S,
-    fb: &mut Framebuffer,
+    fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,
     triangles: I,
     settings: &RasterSettings,
@@ -99,6 +110,7 @@ where
     S: Stages + Sync + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
     T: Send,
+    C: Colour,
 {
     assert_eq!(kept.len(), fb.depth.len(), "one kept value per pixel");
     // The browser build has no threads to spawn.
@@ -112,7 +124,7 @@ where
         });
     }
     let mut stats = bin(stages, fb, scratch, triangles, settings);
-    let DrawScratch { pieces, piece_stages, noperspective, winner, tiles } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
     let shared = Shared {
         stages,
         paths: Paths::new(stages),
@@ -126,18 +138,17 @@ where
     };
     // Each tile's rows of every buffer, behind a lock its one thread takes.
     let rows = TILE_ROWS as usize * width;
-    let jobs: Vec<Mutex<Tile<T>>> = fb
+    let jobs: Vec<Mutex<Tile<T, C>>> = fb
         .depth
         .chunks_mut(rows)
         .zip(fb.id.chunks_mut(rows))
         .zip(fb.color.chunks_mut(rows))
-        .zip(winner.chunks_mut(rows))
         .zip(kept.chunks_mut(rows))
         .zip(&tiles.bins)
         .enumerate()
-        .map(|(t, (((((depth, id), color), winner), kept), bin))| {
+        .map(|(t, ((((depth, id), color), kept), bin))| {
             let y0 = t as u32 * TILE_ROWS;
-            Mutex::new(Tile { y0, depth, id, color, winner, kept, bin })
+            Mutex::new(Tile { y0, depth, id, color, kept, bin })
         })
         .collect();
     let next = AtomicUsize::new(0);
@@ -164,9 +175,9 @@ where
 }
 
 /// Prepares every triangle in order and lists each piece in the tiles its box meets.
-fn bin<S, I>(
+fn bin<S, I, C>(
     stages: &S,
-    fb: &Framebuffer,
+    fb: &Framebuffer<C>,
     scratch: &mut DrawScratch,
     triangles: I,
     settings: &RasterSettings,
@@ -179,7 +190,7 @@ where
     let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
     let Paths { fast_scan, keep_stages, .. } = Paths::new(stages);
-    let DrawScratch { pieces, piece_stages, noperspective, winner, tiles } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
     let TileScratch { boxes, bins } = tiles;
     pieces.clear();
     piece_stages.clear();
@@ -189,7 +200,6 @@ where
     bins.resize_with(count, Vec::new);
     bins.truncate(count);
     bins.iter_mut().for_each(Vec::clear);
-    winner.resize(fb.depth.len(), NO_WINNER);
     for tri in triangles {
         let id = stats.triangles;
         stats.triangles += 1;
@@ -214,14 +224,12 @@ where
     stats
 }
 
-/// One tile's rows of the framebuffer, the winners and the kept values; index
-/// `(y − y0) · width + x`.
-struct Tile<'a, T> {
+/// One tile's rows of the framebuffer and the kept values; index `(y − y0) · width + x`.
+struct Tile<'a, T, C> {
     y0: u32,
     depth: &'a mut [f32],
     id: &'a mut [i32],
-    color: &'a mut [Vec3],
-    winner: &'a mut [u32],
+    color: &'a mut [C],
     kept: &'a mut [T],
     bin: &'a [u32],
 }
@@ -245,7 +253,7 @@ where
     F: Fn(&Fragment) -> (Vec3, T),
 {
     /// Both passes over one tile: its fragments and its shaded pixels.
-    fn tile(&self, tile: &mut Tile<T>) -> (usize, usize) {
+    fn tile<C: Colour>(&self, tile: &mut Tile<T, C>) -> (usize, usize) {
         let (stages, width) = (self.stages, self.width);
         let rows = (tile.depth.len() / width as usize) as u32;
         let (y0, y1) = (tile.y0, tile.y0 + rows - 1);
@@ -262,13 +270,12 @@ where
             } else {
                 Coverage::Stages(stages, self.piece_stages[k as usize].points)
             };
-            let z = Vec3::from(b.z);
+            let (z, won) = (Vec3::from(b.z), winning(k));
             coverage.for_each_covered(rect, |x, y, bary_screen| {
                 fragments += 1;
                 let i = index(x, y);
                 if depth_step(stages, bary_screen, z, &mut tile.depth[i]).passed {
-                    tile.id[i] = piece.triangle as i32;
-                    tile.winner[i] = k;
+                    tile.id[i] = won;
                 }
             });
         }
@@ -278,9 +285,10 @@ where
         for y in rect.y0..=rect.y1 {
             for x in rect.x0..=rect.x1 {
                 let i = index(x, y);
-                let k = std::mem::replace(&mut tile.winner[i], NO_WINNER);
-                let Some(piece) = self.pieces.get(k as usize) else { continue };
-                let own = self.paths.keep_stages.then(|| &self.piece_stages[k as usize]);
+                let Some(k) = winning_piece(tile.id[i]) else { continue };
+                let Some(piece) = self.pieces.get(k) else { continue };
+                tile.id[i] = piece.triangle as i32;
+                let own = self.paths.keep_stages.then(|| &self.piece_stages[k]);
                 let fragment = self.paths.fragment(
                     stages,
                     self.mode,
@@ -291,7 +299,7 @@ where
                     tile.depth[i],
                 );
                 let (colour, value) = (self.shade)(&fragment);
-                tile.color[i] = colour;
+                tile.color[i] = C::store(colour);
                 tile.kept[i] = value;
                 shaded += 1;
             }
