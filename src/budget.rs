@@ -53,12 +53,12 @@ fn over(what: String, budget: String, advice: &str) -> TutorError {
 
 /// Refuses a `width`×`height` image to draw beyond [`MAX_PIXELS`].
 pub fn check_pixels(width: u32, height: u32, advice: &str) -> Result<()> {
-    pixels_within(width, height, (MAX_PIXELS, "4096x4096", "per image"), advice)
+    pixels_within(width, height, (MAX_PIXELS, "4096x4096", &crate::t!("budget-per-image")), advice)
 }
 
 /// Refuses a `width`×`height` frame of `tutor render` beyond [`MAX_FRAME_PIXELS`].
 pub fn check_frame_pixels(width: u32, height: u32, advice: &str) -> Result<()> {
-    pixels_within(width, height, (MAX_FRAME_PIXELS, "7680x4320", "per frame of tutor render"), advice)
+    pixels_within(width, height, (MAX_FRAME_PIXELS, "7680x4320", &crate::t!("budget-per-frame")), advice)
 }
 
 /// Refuses a `width`×`height` image beyond `limit` pixels, the budget written as `size` and `per`.
@@ -66,8 +66,8 @@ fn pixels_within(width: u32, height: u32, (limit, size, per): (u64, &str, &str),
     let n = width as u64 * height as u64;
     if n > limit {
         return Err(over(
-            format!("{width}x{height} = {} pixels", grouped(n)),
-            format!("{} pixels ({size}) {per}", grouped(limit)),
+            crate::t!("budget-pixels", w = width, h = height, n = grouped(n)),
+            crate::t!("budget-pixels-limit", limit = grouped(limit), size = size, per = per),
             advice,
         ));
     }
@@ -79,9 +79,9 @@ pub fn check_texels(path: &Path, width: u32, height: u32) -> Result<()> {
     let n = width as u64 * height as u64;
     if n > MAX_TEXELS {
         return Err(over(
-            format!("{}: {width}x{height} = {} texels", path.display(), grouped(n)),
-            format!("{} texels (4096x4096) per image read", grouped(MAX_TEXELS)),
-            "scale it down first",
+            crate::t!("budget-texels", path = path.display(), w = width, h = height, n = grouped(n)),
+            crate::t!("budget-texels-limit", limit = grouped(MAX_TEXELS)),
+            &crate::t!("budget-scale-down"),
         ));
     }
     Ok(())
@@ -91,9 +91,9 @@ pub fn check_texels(path: &Path, width: u32, height: u32) -> Result<()> {
 pub fn check_triangles(path: &Path, count: u64) -> Result<()> {
     if count > MAX_TRIANGLES {
         return Err(over(
-            format!("{}: {} triangles", path.display(), grouped(count)),
-            format!("{} triangles", grouped(MAX_TRIANGLES)),
-            "decimate the model or split the scene",
+            crate::t!("budget-triangles", path = path.display(), n = grouped(count)),
+            crate::t!("budget-triangles-limit", limit = grouped(MAX_TRIANGLES)),
+            &crate::t!("budget-decimate"),
         ));
     }
     Ok(())
@@ -103,9 +103,9 @@ pub fn check_triangles(path: &Path, count: u64) -> Result<()> {
 pub fn check_file_size(path: &Path, len: u64, budget: u64, kind: &str) -> Result<()> {
     if len > budget {
         return Err(over(
-            format!("{}: {} bytes", path.display(), grouped(len)),
-            format!("{} MiB per {kind}", budget >> 20),
-            "use a smaller file",
+            crate::t!("budget-bytes", path = path.display(), n = grouped(len)),
+            crate::t!("budget-bytes-limit", mib = budget >> 20, kind = crate::t!(kind)),
+            &crate::t!("budget-smaller-file"),
         ));
     }
     Ok(())

@@ -491,7 +491,7 @@ pub trait Lesson: Sync {
 /// ([`crate::budget::MAX_PIXELS`]).
 pub fn check_size(size: (u32, u32)) -> Result<(u32, u32)> {
     check_sides(size)?;
-    crate::budget::check_pixels(size.0, size.1, "use a smaller --size, e.g. 4096x4096")?;
+    crate::budget::check_pixels(size.0, size.1, &crate::t!("budget-smaller-size"))?;
     Ok(size)
 }
 
@@ -499,10 +499,7 @@ pub fn check_size(size: (u32, u32)) -> Result<(u32, u32)> {
 pub fn check_sides(size: (u32, u32)) -> Result<()> {
     const MAX: u32 = 8192;
     if size.0 == 0 || size.1 == 0 || size.0 > MAX || size.1 > MAX {
-        return Err(TutorError::Invalid(format!(
-            "size {}x{} is out of range: each side must be 1 to {MAX} pixels, e.g. --size 640x480",
-            size.0, size.1
-        )));
+        return Err(TutorError::Invalid(crate::t!("error-size-range", w = size.0, h = size.1, max = MAX)));
     }
     Ok(())
 }

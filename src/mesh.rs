@@ -40,7 +40,7 @@ impl Mesh {
                 return Ok(mesh);
             }
         }
-        let bytes = crate::budget::read_within(path, crate::budget::MAX_MODEL_BYTES, "model")?;
+        let bytes = crate::budget::read_within(path, crate::budget::MAX_MODEL_BYTES, "budget-kind-model")?;
         Mesh::from_obj_bytes(path, &bytes)
     }
 

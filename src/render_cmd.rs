@@ -55,7 +55,7 @@ pub fn parse_frame_size(s: &str) -> Result<(u32, u32), String> {
 /// [`crate::budget::MAX_FRAME_PIXELS`] (7680×4320) in all.
 pub fn check_frame_size(size: (u32, u32)) -> crate::Result<(u32, u32)> {
     check_sides(size)?;
-    crate::budget::check_frame_pixels(size.0, size.1, "use a smaller --size, e.g. 7680x4320")?;
+    crate::budget::check_frame_pixels(size.0, size.1, &crate::t!("budget-smaller-frame"))?;
     Ok(size)
 }
 
@@ -233,19 +233,21 @@ pub fn stages_line(mine: &Mine) -> String {
             .filter_map(|n| n.parse().ok())
             .map(crate::runner::learner_file)
             .collect();
-        format!(" ({} do not compile)", files.join(", "))
+        format!(" {}", crate::t!("render-stages-broken", files = files.join(", ")))
     };
-    if theirs.is_empty() {
-        format!("stages        none of yours yet{broken}: every stage is the reference's, so this is the reference image")
+    let value = if theirs.is_empty() {
+        crate::t!("render-stages-none", broken = broken)
     } else if reference.is_empty() {
-        format!("stages        every stage is yours: {}", theirs.join(", "))
+        crate::t!("render-stages-all", yours = theirs.join(", "))
     } else {
-        format!(
-            "stages        yours: {}; the reference's: {}{broken}",
-            theirs.join(", "),
-            reference.join(", ")
+        crate::t!(
+            "render-stages-some",
+            yours = theirs.join(", "),
+            reference = reference.join(", "),
+            broken = broken
         )
-    }
+    };
+    line("render-label-stages", value)
 }
 
 /// The learner's stages as written (each probed within `limit`).
@@ -293,46 +295,57 @@ pub fn run(
     // The colour buffer becomes the image in place; depth and ids go before the PNG is made.
     let img = rendered.framebuffer.into_image();
     write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| crate::t!("error-image-not-written"))?;
+    let mode = match frame.interpolation {
+        Interpolation::Naive => crate::t!("trace-mode-naive"),
+        Interpolation::PerspectiveCorrect => crate::t!("trace-mode-perspective-correct"),
+    };
     lines.extend([
-        format!("shader        {}", shader.name()),
-        format!("model         {} ({} triangles)", model.display(), mesh.triangles.len()),
-        format!(
-            "frame         {}x{}, angle {}°, {} interpolation",
-            frame.width,
-            frame.height,
-            frame.angle,
-            match frame.interpolation {
-                Interpolation::Naive => "naive",
-                Interpolation::PerspectiveCorrect => "perspective-correct",
-            }
+        line("render-label-shader", shader.name().to_string()),
+        line(
+            "render-label-model",
+            crate::t!("render-model", path = model.display(), triangles = mesh.triangles.len()),
         ),
-        format!("covered       {covered} pixels"),
-        format!("time          load {:.1} ms, render {:.1} ms", ms(load_time), ms(drawn)),
+        line(
+            "render-label-frame",
+            crate::t!("render-frame", w = frame.width, h = frame.height, angle = frame.angle, mode = mode),
+        ),
+        line("render-label-covered", crate::t!("render-covered", pixels = covered)),
+        line(
+            "render-label-time",
+            crate::t!(
+                "render-time",
+                load = format!("{:.1}", ms(load_time)),
+                render = format!("{:.1}", ms(drawn))
+            ),
+        ),
     ]);
     if s.skipped() > 0 || s.clipped > 0 {
-        lines.push(format!(
-            "triangles     {} skipped ({} non-finite, {} degenerate, {} behind the near plane, {} beyond the far plane, {} outside the view volume), {} clipped",
-            s.skipped(),
-            s.non_finite,
-            s.degenerate,
-            s.behind_near,
-            s.beyond_far,
-            s.outside,
-            s.clipped
+        lines.push(line(
+            "render-label-triangles",
+            crate::t!(
+                "render-triangles",
+                skipped = s.skipped(),
+                non_finite = s.non_finite,
+                degenerate = s.degenerate,
+                behind = s.behind_near,
+                beyond = s.beyond_far,
+                outside = s.outside,
+                clipped = s.clipped
+            ),
         ));
     }
     if bad_normals > 0 {
-        lines.push(format!(
-            "warning       {bad_normals} pixels had a zero or non-finite normal and were drawn black; check the model's vn lines"
-        ));
+        lines.push(line("render-label-warning", crate::t!("render-bad-normals", pixels = bad_normals)));
     }
     if covered == 0 {
-        lines.push(
-            "warning       nothing was drawn: the model is outside the view (try another --angle or model)"
-                .into(),
-        );
+        lines.push(line("render-label-warning", crate::t!("render-nothing-drawn")));
     }
     Ok(RenderSummary { out: args.out.clone(), lines })
+}
+
+/// A line of the summary: its label (the message `key`) padded to 14 columns, then `value`.
+fn line(key: &str, value: String) -> String {
+    format!("{}{value}", crate::i18n::pad(&crate::t!(key), 14))
 }
 
 fn ms(d: std::time::Duration) -> f64 {

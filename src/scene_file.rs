@@ -44,7 +44,7 @@ struct RawScene {
 impl SceneFile {
     /// Reads and checks a scene file; errors name the file, the triangle and what is wrong.
     pub fn load(path: &Path) -> Result<SceneFile> {
-        let bytes = crate::budget::read_within(path, crate::budget::MAX_SCENE_BYTES, "scene file")?;
+        let bytes = crate::budget::read_within(path, crate::budget::MAX_SCENE_BYTES, "budget-kind-scene")?;
         let text = String::from_utf8(bytes)
             .map_err(|_| TutorError::Scene { path: path.to_path_buf(), what: crate::t!("scene-not-utf8") })?;
         SceneFile::parse(path, &text)

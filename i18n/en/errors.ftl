@@ -53,3 +53,22 @@ scene-not-three = triangle { $t } has { $found } vertices; it needs exactly 3
 scene-clip-length = triangle { $t }, vertex { $k }: "clip" needs 4 numbers [x, y, z, w], found { $found }
 scene-attr-length = triangle { $t }, vertex { $k }: "attr" holds at most 4 numbers, found { $found }
 scene-not-f32 = triangle { $t }, vertex { $k }: "{ $what }"[{ $i }] = { $x } is not a finite 32-bit float (|x| must be below 3.4e38)
+# The memory budgets (src/budget.rs): "{ what } is over the memory budget of { budget }; { advice }".
+error-size-range = size { $w }x{ $h } is out of range: each side must be 1 to { $max } pixels, e.g. --size 640x480
+budget-pixels = { $w }x{ $h } = { $n } pixels
+budget-pixels-limit = { $limit } pixels ({ $size }) { $per }
+budget-per-image = per image
+budget-per-frame = per frame of tutor render
+budget-smaller-size = use a smaller --size, e.g. 4096x4096
+budget-smaller-frame = use a smaller --size, e.g. 7680x4320
+budget-texels = { $path }: { $w }x{ $h } = { $n } texels
+budget-texels-limit = { $limit } texels (4096x4096) per image read
+budget-scale-down = scale it down first
+budget-triangles = { $path }: { $n } triangles
+budget-triangles-limit = { $limit } triangles
+budget-decimate = decimate the model or split the scene
+budget-bytes = { $path }: { $n } bytes
+budget-bytes-limit = { $mib } MiB per { $kind }
+budget-kind-model = model
+budget-kind-scene = scene file
+budget-smaller-file = use a smaller file

@@ -108,3 +108,23 @@ closeup-colour = colour { $linear } → rgb { $rgb }
 closeup-arrows = arrows: the vectors' view-space x, y (z toward you); 1 = { $px } px
 closeup-caption = { $shader } at pixel ({ $x }, { $y }), { $w }x{ $h } pixels at { $zoom }x
 closeup-numbers = the numbers
+# tutor render's summary (src/render_cmd.rs): a label padded to 14 columns, then its value.
+render-label-stages = stages
+render-label-shader = shader
+render-label-model = model
+render-label-frame = frame
+render-label-covered = covered
+render-label-time = time
+render-label-triangles = triangles
+render-label-warning = warning
+render-stages-broken = ({ $files } do not compile)
+render-stages-none = none of yours yet{ $broken }: every stage is the reference's, so this is the reference image
+render-stages-all = every stage is yours: { $yours }
+render-stages-some = yours: { $yours }; the reference's: { $reference }{ $broken }
+render-model = { $path } ({ $triangles } triangles)
+render-frame = { $w }x{ $h }, angle { $angle }°, { $mode }
+render-covered = { $pixels } pixels
+render-time = load { $load } ms, render { $render } ms
+render-triangles = { $skipped } skipped ({ $non_finite } non-finite, { $degenerate } degenerate, { $behind } behind the near plane, { $beyond } beyond the far plane, { $outside } outside the view volume), { $clipped } clipped
+render-bad-normals = { $pixels } pixels had a zero or non-finite normal and were drawn black; check the model's vn lines
+render-nothing-drawn = nothing was drawn: the model is outside the view (try another --angle or model)

@@ -52,3 +52,22 @@ scene-not-three = 三角形 { $t } 有 { $found } 个顶点；它必须恰好有
 scene-clip-length = 三角形 { $t } 的顶点 { $k }："clip" 需要 4 个数 [x, y, z, w]，这里有 { $found } 个
 scene-attr-length = 三角形 { $t } 的顶点 { $k }："attr" 最多 4 个数，这里有 { $found } 个
 scene-not-f32 = 三角形 { $t } 的顶点 { $k }："{ $what }"[{ $i }] = { $x } 不是有限的 32 位浮点数（|x| 必须小于 3.4e38）
+# The memory budgets (src/budget.rs): "{ what } is over the memory budget of { budget }; { advice }".
+error-size-range = 尺寸 { $w }x{ $h } 超出范围：每条边必须是 1 到 { $max } 像素，例如 --size 640x480
+budget-pixels = { $w }x{ $h } = { $n } 个像素
+budget-pixels-limit = { $limit } 个像素（{ $size }）{ $per }
+budget-per-image = 每幅图像
+budget-per-frame = tutor render 的每一帧
+budget-smaller-size = 请用更小的 --size，例如 4096x4096
+budget-smaller-frame = 请用更小的 --size，例如 7680x4320
+budget-texels = { $path }：{ $w }x{ $h } = { $n } 个纹素
+budget-texels-limit = 每幅读入的图像 { $limit } 个纹素（4096x4096）
+budget-scale-down = 请先把它缩小
+budget-triangles = { $path }：{ $n } 个三角形
+budget-triangles-limit = { $limit } 个三角形
+budget-decimate = 请简化模型或拆分场景
+budget-bytes = { $path }：{ $n } 字节
+budget-bytes-limit = 每个{ $kind } { $mib } MiB
+budget-kind-model = 模型
+budget-kind-scene = 场景文件
+budget-smaller-file = 请用更小的文件

@@ -107,3 +107,23 @@ closeup-colour = 颜色 { $linear } → rgb { $rgb }
 closeup-arrows = 箭头：向量在观察空间中的 x、y（z 指向你）；1 = { $px } 像素
 closeup-caption = { $shader }，像素 ({ $x }, { $y }) 处，{ $w }x{ $h } 个像素，放大 { $zoom } 倍
 closeup-numbers = 数值
+# tutor render's summary (src/render_cmd.rs): a label padded to 14 columns, then its value.
+render-label-stages = 阶段
+render-label-shader = 着色器
+render-label-model = 模型
+render-label-frame = 帧
+render-label-covered = 覆盖
+render-label-time = 用时
+render-label-triangles = 三角形
+render-label-warning = 警告
+render-stages-broken = （{ $files } 无法编译）
+render-stages-none = 还没有你写的阶段{ $broken }：每个阶段都是参考实现的，所以这就是参考图像
+render-stages-all = 每个阶段都是你写的：{ $yours }
+render-stages-some = 你写的：{ $yours }；参考实现的：{ $reference }{ $broken }
+render-model = { $path }（{ $triangles } 个三角形）
+render-frame = { $w }x{ $h }，角度 { $angle }°，{ $mode }
+render-covered = { $pixels } 个像素
+render-time = 加载 { $load } ms，渲染 { $render } ms
+render-triangles = 跳过 { $skipped } 个（非有限值 { $non_finite }，退化 { $degenerate }，在近平面之后 { $behind }，在远平面之外 { $beyond }，在视体之外 { $outside }），裁剪 { $clipped } 个
+render-bad-normals = { $pixels } 个像素的法线为零或不是有限值，画成了黑色；请检查模型的 vn 行
+render-nothing-drawn = 什么也没画出来：模型在视野之外（换一个 --angle 或模型试试）
