@@ -55,9 +55,9 @@ scene-not-f32 = 三角形 { $t } 的顶点 { $k }："{ $what }"[{ $i }] = { $x }
 # The memory budgets (src/budget.rs): "{ what } is over the memory budget of { budget }; { advice }".
 error-size-range = 尺寸 { $w }x{ $h } 超出范围：每条边必须是 1 到 { $max } 像素，例如 --size 640x480
 budget-pixels = { $w }x{ $h } = { $n } 个像素
-budget-pixels-limit = { $limit } 个像素（{ $size }）{ $per }
+budget-pixels-limit = { $per } { $limit } 个像素（{ $size }）
 budget-per-image = 每幅图像
-budget-per-frame = tutor render 的每一帧
+budget-per-frame = tutor render 每帧
 budget-smaller-size = 请用更小的 --size，例如 4096x4096
 budget-smaller-frame = 请用更小的 --size，例如 7680x4320
 budget-texels = { $path }：{ $w }x{ $h } = { $n } 个纹素
