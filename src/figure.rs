@@ -192,7 +192,7 @@ pub enum Swatch {
 /// `img` with a key below it: each row's swatch and text, laid out left to right and wrapped
 /// at the image's width, on the figure background. A key under the picture never covers what
 /// it explains.
-pub fn with_key(img: &image::RgbaImage, rows: &[(Swatch, &str)]) -> image::RgbaImage {
+pub fn with_key(img: &image::RgbaImage, rows: &[(Swatch, impl AsRef<str>)]) -> image::RgbaImage {
     use crate::overlay::{Overlay, Style};
     use glam::Vec2;
     let (size, sw, gap, line_h) = (13.0, 18.0, 18.0, 22.0);
@@ -201,7 +201,7 @@ pub fn with_key(img: &image::RgbaImage, rows: &[(Swatch, &str)]) -> image::RgbaI
     let mut spots = Vec::new();
     let (mut x, mut y) = (8.0f32, 6.0f32);
     for (_, text) in rows {
-        let w = sw + 6.0 + text::measure(text, size).0;
+        let w = sw + 6.0 + text::measure(text.as_ref(), size).0;
         if x > 8.0 && x + w > width as f32 - 4.0 {
             x = 8.0;
             y += line_h;
@@ -230,7 +230,7 @@ pub fn with_key(img: &image::RgbaImage, rows: &[(Swatch, &str)]) -> image::RgbaI
             Swatch::Ring(style) => key.ring(Vec2::new(left + sw / 2.0, mid), 6.0, style),
             Swatch::Dot(style) => key.point(Vec2::new(left + sw / 2.0, mid), 4.0, style),
         }
-        key.text_box(right + 6.0, y + 1.0, text, [235, 235, 235, 255]);
+        key.text_box(right + 6.0, y + 1.0, text.as_ref(), [235, 235, 235, 255]);
     }
     stack(&[img.clone(), key.into_image()])
 }

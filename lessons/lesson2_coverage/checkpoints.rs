@@ -3,6 +3,7 @@
 //! `prepare`, `draw`) and compares real numbers, with a hint naming the likely mistake.
 
 use crate::stages::Reference;
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::scene::{centres_on, count, edge_hits, shared_edges, InsideRule, Scene};
@@ -18,87 +19,89 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "centroid_barycentrics_are_one_third",
-            about: "(2.2) at the centroid α = β = γ = ⅓, for both windings",
+            about: "lesson2-checkpoints-centroid_barycentrics_are_one_third-about",
             check: centroid_barycentrics_are_one_third,
         },
         Checkpoint {
             name: "barycentrics_sum_to_one",
-            about: "(2.2) α + β + γ = 1 inside and outside",
+            about: "lesson2-checkpoints-barycentrics_sum_to_one-about",
             check: barycentrics_sum_to_one,
         },
         Checkpoint {
             name: "point_is_rebuilt_from_barycentrics",
-            about: "(2.4) α·a + β·b + γ·c gives p back",
+            about: "lesson2-checkpoints-point_is_rebuilt_from_barycentrics-about",
             check: point_is_rebuilt_from_barycentrics,
         },
         Checkpoint {
             name: "top_left_rule_owns_top_and_left_edges",
-            about: "(2.3) centres on top and left edges are in, bottom and right out, in the written image",
+            about: "lesson2-checkpoints-top_left_rule_owns_top_and_left_edges-about",
             check: top_left_rule_owns_top_and_left_edges,
         },
         Checkpoint {
             name: "centre_on_an_edge_is_covered_by_exactly_one_triangle",
-            about: "(2.3) the 12 centres on figure 3's shared edge are hit once",
+            about: "lesson2-checkpoints-centre_on_an_edge_is_covered_by_exactly_one_triangle-about",
             check: centre_on_an_edge_is_covered_by_exactly_one_triangle,
         },
         Checkpoint {
             name: "centres_on_vertices_are_covered_once",
-            about: "(2.3) a centre on a vertex shared by a fan or a grid is hit once",
+            about: "lesson2-checkpoints-centres_on_vertices_are_covered_once-about",
             check: centres_on_vertices_are_covered_once,
         },
         Checkpoint {
             name: "jittered_triangulated_grid_has_no_gaps_and_no_double_hits",
-            about: "(2.3) a jittered mesh tiles the pixels exactly",
+            about: "lesson2-checkpoints-jittered_triangulated_grid_has_no_gaps_and_no_double_hits-about",
             check: tiling::jittered_triangulated_grid_has_no_gaps_and_no_double_hits,
         },
         Checkpoint {
             name: "sliver_triangles_are_not_lost_or_doubled",
-            about: "(2.3) 1000 thin triangles of a fan and 400 of a strip still tile",
+            about: "lesson2-checkpoints-sliver_triangles_are_not_lost_or_doubled-about",
             check: tiling::sliver_triangles_are_not_lost_or_doubled,
         },
         Checkpoint {
             name: "degenerate_triangles_cover_nothing",
-            about: "zero-area triangles are skipped and light no pixel",
+            about: "lesson2-checkpoints-degenerate_triangles_cover_nothing-about",
             check: tiling::degenerate_triangles_cover_nothing,
         },
         Checkpoint {
             name: "bounding_box_is_clamped_to_the_image",
-            about: "(2.5) the scanned box never leaves the image",
+            about: "lesson2-checkpoints-bounding_box_is_clamped_to_the_image-about",
             check: tiling::bounding_box_is_clamped_to_the_image,
         },
         Checkpoint {
             name: "depth_buffer_starts_at_infinity_and_keeps_the_nearest",
-            about: "(2.6), (2.7) cleared to +∞; afterwards +∞ where nothing drew, the nearer z at each overlap",
+            about: "lesson2-checkpoints-depth_buffer_starts_at_infinity_and_keeps_the_nearest-about",
             check: depth_checks::depth_buffer_starts_at_infinity_and_keeps_the_nearest,
         },
         Checkpoint {
             name: "cyclic_triangles_are_drawn_correctly_in_every_submission_order",
-            about: "(2.7) three triangles overlapping in a cycle: the same right picture in all 6 orders",
+            about: "lesson2-checkpoints-cyclic_triangles_are_drawn_correctly_in_every_submission_order-about",
             check: depth_checks::cyclic_triangles_are_drawn_correctly_in_every_submission_order,
         },
         Checkpoint {
             name: "painters_algorithm_fails_on_the_cyclic_overlap_in_every_order",
-            about: "without a depth test every order gets a corner of the cycle wrong",
+            about: "lesson2-checkpoints-painters_algorithm_fails_on_the_cyclic_overlap_in_every_order-about",
             check: depth_checks::painters_algorithm_fails_on_the_cyclic_overlap_in_every_order,
         },
         Checkpoint {
             name: "ndc_z_of_known_view_depths_follows_the_hyperbola",
-            about: "(2.8) near 0.1, far 50: d = 0.1, 0.1996, 1, 10, 50 give z_ndc −1, 0, 0.8036, 0.9840, +1",
+            about: "lesson2-checkpoints-ndc_z_of_known_view_depths_follows_the_hyperbola-about",
             check: depth_checks::ndc_z_of_known_view_depths_follows_the_hyperbola,
         },
         Checkpoint {
             name: "z_fighting_appears_far_away_and_a_farther_near_plane_removes_it",
-            about: "(2.9) two walls 2e-5 apart: over 10% fight beyond d = 20, under 0.1% before 5, hardly any with near = 1",
+            about:
+                "lesson2-checkpoints-z_fighting_appears_far_away_and_a_farther_near_plane_removes_it-about",
             check: depth_checks::z_fighting_appears_far_away_and_a_farther_near_plane_removes_it,
         },
         Checkpoint {
             name: "near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner",
-            about: "(2.11) z + w = 6.6667, 6.6667, −4.4444; t = 0.6; p = (−0.3, 0.64, −1, 1), q = (0.9, 0.64, −1, 1); nothing below a–b",
+            about:
+                "lesson2-checkpoints-near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner-about",
             check: depth_checks::near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner,
         },
         Checkpoint {
             name: "back_face_culling_drops_the_clockwise_triangles",
-            about: "(2.10) Cull::Back drops clockwise triangles only; a closed mesh looks the same",
+            about: "lesson2-checkpoints-back_face_culling_drops_the_clockwise_triangles-about",
             check: depth_checks::back_face_culling_drops_the_clockwise_triangles,
         },
     ]
@@ -168,11 +171,16 @@ pub fn centroid_barycentrics_are_one_third() -> Outcome {
         }
     }
     Outcome::close(
-        format!("the centroids of 5 triangles (both windings, thin, 1500 px wide); worst (α, β, γ) = ({:.6}, {:.6}, {:.6})", worst.1.x, worst.1.y, worst.1.z),
+        t!(
+            "lesson2-checkpoints-centroid-barycentrics-are-one-third-1",
+            x = format!("{:.6}", worst.1.x),
+            y = format!("{:.6}", worst.1.y),
+            z = format!("{:.6}", worst.1.z)
+        ),
         worst.0 as f64,
         0.0,
         1e-5,
-        "At (a + b + c)/3 each of α, β, γ must be ⅓. −⅓ means a clockwise triangle's edge functions were divided by |area| instead of the signed area; other values mean α is not E_bc(p)/E_bc(a) (the edge opposite a, over the doubled area).",
+        t!("lesson2-checkpoints-centroid-barycentrics-are-one-third-2"),
     )
 }
 
@@ -198,11 +206,11 @@ pub fn barycentrics_sum_to_one() -> Outcome {
         }
     }
     Outcome::close(
-        format!("max |α + β + γ − 1| over {n} random points ({outside} outside) of 5 triangles"),
+        t!("lesson2-checkpoints-barycentrics-sum-to-one-1", n = n, outside = outside),
         worst as f64,
         0.0,
         1e-4,
-        "α + β + γ = 1 holds only if all three edge functions are divided by the same doubled area E_ab(c) = E_bc(a) = E_ca(b); dividing by |area|, by a different area each, or using an edge function of the wrong edge breaks it.",
+        t!("lesson2-checkpoints-barycentrics-sum-to-one-2"),
     )
 }
 
@@ -224,11 +232,15 @@ pub fn point_is_rebuilt_from_barycentrics() -> Outcome {
         }
     }
     Outcome::close(
-        format!("max |α·a + β·b + γ·c − p| / (triangle size) over {n} random points in and around 5 triangles of 8 to 1500 px (worst {worst_px:.1e} px)"),
+        t!(
+            "lesson2-checkpoints-point-is-rebuilt-from-barycentrics-1",
+            n = n,
+            worst_px = format!("{:.1e}", worst_px)
+        ),
         worst as f64,
         0.0,
         1e-5,
-        "If p comes back mirrored or shifted, the coordinates are paired with the wrong vertices: α goes with a and is E_bc(p), the edge opposite a, over the doubled area; β with b (E_ca), γ with c (E_ab).",
+        t!("lesson2-checkpoints-point-is-rebuilt-from-barycentrics-2"),
     )
 }
 
@@ -267,7 +279,12 @@ pub fn top_left_rule_owns_top_and_left_edges() -> Outcome {
             let hit = pixels.iter().filter(|&&(x, y)| lit(&img, x, y)).count();
             passed &= hit == if *want { pixels.len() } else { 0 };
             if winding == "ccw" || hit != if *want { pixels.len() } else { 0 } {
-                report.push(format!("{name} {hit}/6{}", if winding == "cw" { " (cw)" } else { "" }));
+                report.push(t!(
+                    "lesson2-checkpoints-top-left-rule-owns-top-and-left-edges-1",
+                    name = t!(&format!("lesson2-label-edge-{name}")),
+                    hit = hit,
+                    v3 = if winding == "cw" { " (cw)" } else { "" }
+                ));
             }
         }
     }
@@ -282,18 +299,18 @@ pub fn top_left_rule_owns_top_and_left_edges() -> Outcome {
     sorted.sort_by_key(|&(x, y)| (y, x));
     passed &= sorted == expected;
     let span = |v: Vec<u32>| format!("{}–{}", v.iter().min().unwrap_or(&0), v.iter().max().unwrap_or(&0));
-    report.push(format!(
-        "rectangle: {} lit, columns {}, screen rows {}",
-        lit_set.len(),
-        span(lit_set.iter().map(|p| p.0).collect()),
-        span(lit_set.iter().map(|p| p.1).collect())
+    report.push(t!(
+        "lesson2-checkpoints-top-left-rule-owns-top-and-left-edges-2",
+        v1 = lit_set.len(),
+        v2 = span(lit_set.iter().map(|p| p.0).collect()),
+        v3 = span(lit_set.iter().map(|p| p.1).collect())
     ));
     Outcome::check(
         passed,
-        "one triangle per edge kind, both windings, drawn with `draw` on 16×16 and read from the written image (rows top-down); each edge passes through 6 centres",
-        "top 6/6, bottom 0/6, left 6/6, right 0/6; rectangle 35 lit, columns 2–8, screen rows 3–7",
+        t!("lesson2-checkpoints-top-left-rule-owns-top-and-left-edges-3"),
+        t!("lesson2-checkpoints-top-left-rule-owns-top-and-left-edges-4"),
         report.join(", "),
-        "Top and bottom swapped: \"top\" was judged in image rows (y down) against edge functions in screen y (up); a top edge is horizontal with the triangle below it on screen (at lower y). Left and right swapped, or only one winding failing: the edge direction was not flipped with the triangle's orientation before classifying top/left edges.",
+        t!("lesson2-checkpoints-top-left-rule-owns-top-and-left-edges-5"),
     )
 }
 
@@ -306,10 +323,18 @@ pub fn centre_on_an_edge_is_covered_by_exactly_one_triangle() -> Outcome {
     let hits = edge_hits(&counts, &on);
     Outcome::check(
         edges.len() == 1 && hits.centres == 12 && hits.once == 12 && counts.doubled() == 0,
-        "figure 3: two triangles (one clockwise) sharing the edge (2, 0)–(14, 12), i.e. y = x − 2",
-        "1 shared edge, 12 centres on it, 12 covered once, 0 pixels covered twice",
-        format!("{} shared edge(s), {} centres on it, {} once, {} twice, {} holes; {} pixels covered twice", edges.len(), hits.centres, hits.once, hits.doubled, hits.holes, counts.doubled()),
-        "A centre whose edge function is exactly 0 must go to one triangle: test `E > 0 || (E == 0 && the edge is top or left)`. `E >= 0` gives it to both (double hits), `E > 0` to neither (holes). Both triangles must also evaluate the shared edge the same way (anchored at the same end), or rounding decides differently for each.",
+        t!("lesson2-checkpoints-centre-on-an-edge-is-covered-by-exactly-one-triangle-1"),
+        t!("lesson2-checkpoints-centre-on-an-edge-is-covered-by-exactly-one-triangle-2"),
+        t!(
+            "lesson2-checkpoints-centre-on-an-edge-is-covered-by-exactly-one-triangle-3",
+            v1 = edges.len(),
+            centres = hits.centres,
+            once = hits.once,
+            doubled = hits.doubled,
+            holes = hits.holes,
+            v6 = counts.doubled()
+        ),
+        t!("lesson2-checkpoints-centre-on-an-edge-is-covered-by-exactly-one-triangle-4"),
     )
 }
 
@@ -353,9 +378,15 @@ pub fn centres_on_vertices_are_covered_once() -> Outcome {
     let inside_ok = (3..11).all(|y| (3..14).all(|x| counts.at(x, y) == 1));
     Outcome::check(
         fan_count == 1 && vertex_counts.iter().all(|&c| c == 1) && inside_ok && counts.doubled() == 0,
-        "a fan of 8 triangles around the centre (8.5, 8.5), and a 4×3 block of squares with corners on centres, split in 24 triangles",
-        "fan centre 1; the 6 interior vertex centres 1 each; 0 pixels covered twice",
-        format!("fan centre {fan_count}; interior vertices {vertex_counts:?}; {} pixels covered twice; every centre inside the block once: {inside_ok}", counts.doubled()),
-        "A centre on a vertex lies on two edges of every triangle around it; it is covered only where both ties (E = 0) fall on top or left edges, which holds for exactly one triangle. 0 or 2+ means ties are broken by `>=`/`>` or the top/left flags ignore the triangle's winding.",
+        t!("lesson2-checkpoints-centres-on-vertices-are-covered-once-1"),
+        t!("lesson2-checkpoints-centres-on-vertices-are-covered-once-2"),
+        t!(
+            "lesson2-checkpoints-centres-on-vertices-are-covered-once-3",
+            fan_count = fan_count,
+            vertex_counts = format!("{:?}", vertex_counts),
+            v3 = counts.doubled(),
+            inside_ok = inside_ok
+        ),
+        t!("lesson2-checkpoints-centres-on-vertices-are-covered-once-4"),
     )
 }

@@ -6,6 +6,7 @@
 //! 10, so x_ndc = x/d and y_ndc = y/d at view depth d = −z_view, and every number can be
 //! worked by hand: the near-plane distance z_clip + w is (2f/(f − n))·(d − n) = (20/9)·(d − 1).
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use crate::figure::{panels, with_key, Panel, Swatch, BACKGROUND};
@@ -106,21 +107,21 @@ fn top_view(polygon: &[Vec4]) -> image::RgbaImage {
     ov.segment(cam, to(-5.0, 5.0), Style::solid([140, 140, 160, 255], 1.0));
     ov.segment(cam, to(5.0, 5.0), Style::solid([140, 140, 160, 255], 1.0));
     ov.segment(to(-3.0, NEAR), to(3.0, NEAR), NEAR_PLANE);
-    ov.label(to(-3.0, NEAR), "near plane d = n = 1", Anchor::AboveRight);
+    ov.label(to(-3.0, NEAR), &t!("lesson2-clipping-top-view-1"), Anchor::AboveRight);
     let v = VIEW.map(|p| to(p.x, -p.z));
     ov.polygon(&v, BEHIND, None);
     // The clipped polygon: in clip space x = x_view (cot 45° = 1) and w = d.
     let poly: Vec<Vec2> = polygon.iter().map(|p| to(p.x, p.w)).collect();
     ov.polygon(&poly, OUTLINE, Some([RIGHT[0], RIGHT[1], RIGHT[2], 170]));
     ov.point(cam, 4.0, Style::solid([255, 255, 255, 255], 1.0));
-    ov.label(cam, "eye", Anchor::BelowRight);
+    ov.label(cam, &t!("lesson2-label-clipping-eye"), Anchor::BelowRight);
     for (p, name, anchor) in [
-        (v[0], "a (d = 4)", Anchor::AboveLeft),
-        (v[1], "b (d = 4)", Anchor::AboveRight),
-        (v[2], "c (d = −1, behind)", Anchor::BelowRight),
+        (v[0], "a (d = 4)".to_string(), Anchor::AboveLeft),
+        (v[1], "b (d = 4)".to_string(), Anchor::AboveRight),
+        (v[2], t!("lesson2-clipping-top-view-2"), Anchor::BelowRight),
     ] {
         ov.point(p, 3.5, Style::solid([255, 255, 255, 255], 1.0));
-        ov.label(p, name, anchor);
+        ov.label(p, &name, anchor);
     }
     for (p, name, anchor) in [
         (poly_corner(polygon, 0), "p", Anchor::BelowRight),
@@ -168,61 +169,65 @@ pub fn figure() -> Figure {
     wrong_ov.label(screen(dv[1]), "b", Anchor::AboveRight);
     let c_wrong = dv[2];
     // c/w lies below the image: named in the top-left corner, away from the triangle.
-    let c_text = format!("c/w = ({:.1}, {:.1}): below the image", c_wrong.x, c_wrong.y).replace('-', "−");
+    let c_text =
+        t!("lesson2-clipping-figure-1", x = format!("{:.1}", c_wrong.x), y = format!("{:.1}", c_wrong.y))
+            .replace('-', "−");
     wrong_ov.label(Vec2::new(0.0, SIZE.1 as f32), &c_text, Anchor::BelowRight);
     let below = covered_below_ab(&wrong);
     let picture = with_key(
         &panels(
             &[
-                Panel::new(top_view(&polygon), "top view: x across, depth d = −z_view up"),
-                Panel::new(right_ov.into_image(), "clipped in clip space, then divided"),
-                Panel::new(wrong_ov.into_image(), format!("divided by w first: {below} px wrong")),
+                Panel::new(top_view(&polygon), t!("lesson2-clipping-figure-2")),
+                Panel::new(right_ov.into_image(), t!("lesson2-clipping-figure-3")),
+                Panel::new(wrong_ov.into_image(), t!("lesson2-clipping-figure-4", below = below)),
             ],
             3,
         ),
         &[
-            (Swatch::Fill(RIGHT), "the part in front of the near plane (drawn)"),
-            (Swatch::Line(BEHIND), "the whole triangle"),
-            (Swatch::Line(NEAR_PLANE), "near plane z + w = 0"),
-            (Swatch::Fill(WRONG), "divided first: c flips through the eye"),
+            (Swatch::Fill(RIGHT), t!("lesson2-clipping-figure-5")),
+            (Swatch::Line(BEHIND), t!("lesson2-clipping-figure-6")),
+            (Swatch::Line(NEAR_PLANE), t!("lesson2-clipping-figure-7")),
+            (Swatch::Fill(WRONG), t!("lesson2-clipping-figure-8")),
         ],
     );
     let f4 = |v: f32| format!("{v:.4}").replace('-', "−");
     Figure::png(
         "lesson2_clipping.png",
-        "Clipping at the near plane, before the divide",
-        format!(
-            "A triangle with a and b 4 units in front of the camera and c 1 unit behind it (90° field of view, \
-             near 1, far 10). In clip space its distances to the near plane, z + w, are {} at a and b and {} at c \
-             (= (20/9)·(d − 1) for depths 4 and −1). The clipper (2.11) keeps a and b and cuts the edges c–a and \
-             b–c where z + w = 0: t = {}/({} + {}) = {} of the way from a to c, the same from b: p = ({}, {}) and \
-             q = ({}, {}) at w = 1, on the near plane. Left: the top view; the green quadrilateral a, b, q, p is \
-             what is drawn, {} pieces fanned by prepare, {} pixels. Middle: the shared rasterizer's picture. Right: \
-             dividing first puts c at c/w = ({}, {}) — w = −1 flips it through the eye to the other side \
-             — and the triangle a, b, c/w covers {} pixels below a–b, where nothing of the real triangle is.",
-            f4(d[0]),
-            f4(d[2]),
-            f4(d[0]),
-            f4(d[0]),
-            f4(-d[2]),
-            f4(t_ac),
-            f4(p.x),
-            f4(p.y),
-            f4(q.x),
-            f4(q.y),
-            pieces,
-            right_stats.fragments,
-            f4(c_wrong.x),
-            f4(c_wrong.y),
-            below
+        t!("lesson2-clipping-figure-9"),
+        t!(
+            "lesson2-clipping-figure-10",
+            v1 = f4(d[0]),
+            v2 = f4(d[2]),
+            v3 = f4(d[0]),
+            v4 = f4(d[0]),
+            v5 = f4(-d[2]),
+            v6 = f4(t_ac),
+            v7 = f4(p.x),
+            v8 = f4(p.y),
+            v9 = f4(q.x),
+            v10 = f4(q.y),
+            pieces = pieces,
+            fragments = right_stats.fragments,
+            v13 = f4(c_wrong.x),
+            v14 = f4(c_wrong.y),
+            below = below
         ),
         &["2.11"],
         vec![
-            Number::new("clipping: z + w at a, b, c", format!("{}, {}, {}", f4(d[0]), f4(d[1]), f4(d[2]))),
-            Number::new("clipping: t on a → c and b → c", format!("{} and {}", f4(t_ac), f4(t_bc))),
-            Number::new("clipping: corners of the clipped polygon", polygon.len()),
-            Number::new("clipping: pixels drawn, clipped / divided first", format!("{} / {}", right_stats.fragments, wrong_stats.fragments)),
-            Number::new("clipping: pixels below a–b when divided first", below),
+            Number::new(
+                t!("lesson2-clipping-figure-11"),
+                format!("{}, {}, {}", f4(d[0]), f4(d[1]), f4(d[2])),
+            ),
+            Number::new(
+                t!("lesson2-clipping-figure-12"),
+                t!("lesson2-clipping-figure-13", v1 = f4(t_ac), v2 = f4(t_bc)),
+            ),
+            Number::new(t!("lesson2-clipping-figure-14"), polygon.len()),
+            Number::new(
+                t!("lesson2-clipping-figure-15"),
+                format!("{} / {}", right_stats.fragments, wrong_stats.fragments),
+            ),
+            Number::new(t!("lesson2-clipping-figure-16"), below),
         ],
         picture,
     )

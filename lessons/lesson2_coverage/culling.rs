@@ -4,6 +4,7 @@
 //! `Cull::Back` drops them before the scan. Culling halves the work; it does not replace the
 //! depth test.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::zbuffer::Painter;
@@ -73,8 +74,8 @@ fn winding_diagram(size: (u32, u32)) -> image::RgbaImage {
     ];
     let cw = ccw.map(|p| Vec2::new(w - p.x, p.y));
     for (tri, fill, text) in [
-        (ccw, FRONT, "counter-clockwise: E_ab(c) > 0, front, drawn"),
-        (cw, BACK, "clockwise: E_ab(c) < 0, back, culled"),
+        (ccw, FRONT, t!("lesson2-culling-winding-diagram-1")),
+        (cw, BACK, t!("lesson2-culling-winding-diagram-2")),
     ] {
         ov.polygon(&tri, Style::solid([255, 255, 255, 200], 1.0), Some([fill[0], fill[1], fill[2], 110]));
         for k in 0..3 {
@@ -88,11 +89,11 @@ fn winding_diagram(size: (u32, u32)) -> image::RgbaImage {
         }
         let (x, _) = ov.to_canvas(Vec2::new(tri[0].x.min(tri[1].x), 0.0));
         let (_, y) = ov.to_canvas(Vec2::new(0.0, mid - s * 0.6));
-        let tw = crate::text::measure(text, 13.0).0;
+        let tw = crate::text::measure(&text, 13.0).0;
         let x = if tri == cw { (w - tw - 8.0).max(0.0) } else { x.max(4.0) };
         // The two captions on separate lines, so they never run into each other.
         let dy = if tri == cw { 46.0 } else { 26.0 };
-        ov.text_box(x, y + dy, text, [240, 240, 240, 255]);
+        ov.text_box(x, y + dy, &text, [240, 240, 240, 255]);
     }
     ov.into_image()
 }
@@ -110,50 +111,45 @@ pub fn figure(mesh: &Mesh, name: &str, size: (u32, u32)) -> Figure {
     let picture = with_key(
         &panels(
             &[
-                Panel::rgb(&all.to_image(), "no culling, no depth test: last drawn wins"),
+                Panel::rgb(&all.to_image(), t!("lesson2-culling-figure-1")),
                 Panel::rgb(
                     &culled.to_image(),
-                    format!("Cull::Back, no depth test: {wrong_without_depth} px wrong"),
+                    t!("lesson2-culling-figure-2", wrong_without_depth = wrong_without_depth),
                 ),
-                Panel::rgb(&right.to_image(), "Cull::Back and the depth test (2.7)"),
-                Panel::new(winding_diagram(size), "the winding on screen (y up)"),
+                Panel::rgb(&right.to_image(), t!("lesson2-culling-figure-3")),
+                Panel::new(winding_diagram(size), t!("lesson2-culling-figure-4")),
             ],
             2,
         ),
         &[
-            (Swatch::Fill(FRONT), "front face: counter-clockwise on screen"),
-            (Swatch::Fill(BACK), "back face: clockwise"),
-            (Swatch::Line(Style::solid([255, 255, 255, 255], 2.0)), "a → b → c"),
+            (Swatch::Fill(FRONT), t!("lesson2-culling-figure-5")),
+            (Swatch::Fill(BACK), t!("lesson2-culling-figure-6")),
+            (Swatch::Line(Style::solid([255, 255, 255, 255], 2.0)), "a → b → c".to_string()),
         ],
     );
     Figure::png(
         "lesson2_culling.png",
-        "Back-face culling: the winding on screen",
-        format!(
-            "{name} with the course's camera, {} triangles; each pixel is coloured by the winding of the triangle \
-             it shows (shaded by its normal so the shape reads). The mesh lists every triangle counter-clockwise \
-             as seen from outside, so on screen a triangle facing the camera runs a → b → c counter-clockwise and \
-             its E_ab(c), twice its signed area and the denominator of (2.2), is positive; one facing away is \
-             clockwise (2.10). Top left: everything, no depth test — back faces drawn after front ones cover them. \
-             Top right: Cull::Back drops the {} clockwise triangles before the scan, which removes every back face, \
-             but {wrong_without_depth} pixels are still wrong where front faces overlap each other (the inner ring), \
-             so culling does not replace the depth test. Bottom left: both; it differs from the depth test alone by \
-             {same} pixels and scans {} fragments instead of {}.",
-            tris.len(),
-            culled_stats.culled,
-            right_stats.fragments,
-            plain_stats.fragments
+        t!("lesson2-culling-figure-7"),
+        t!(
+            "lesson2-culling-figure-8",
+            name = name,
+            v2 = tris.len(),
+            culled = culled_stats.culled,
+            wrong_without_depth = wrong_without_depth,
+            same = same,
+            fragments = right_stats.fragments,
+            fragments2 = plain_stats.fragments
         ),
         &["2.10", "2.7"],
         vec![
-            Number::new("culling: triangles", tris.len()),
-            Number::new("culling: front-facing (counter-clockwise)", n_front),
-            Number::new("culling: dropped by Cull::Back", culled_stats.culled),
+            Number::new(t!("lesson2-culling-figure-9"), tris.len()),
+            Number::new(t!("lesson2-culling-figure-10"), n_front),
+            Number::new(t!("lesson2-culling-figure-11"), culled_stats.culled),
             Number::new(
-                "culling: fragments scanned, culled / not",
+                t!("lesson2-culling-figure-12"),
                 format!("{} / {}", right_stats.fragments, all_stats.fragments),
             ),
-            Number::new("culling: pixels that differ from the depth test alone", same),
+            Number::new(t!("lesson2-culling-figure-13"), same),
         ],
         picture,
     )

@@ -3,6 +3,7 @@
 //! resolves depth far away (2.9), and the z-fighting that follows when two surfaces are closer
 //! than that.
 
+use crate::t;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 use super::zbuffer::{depth_image, CLEARED};
@@ -96,36 +97,62 @@ pub fn buffer_figure(mesh: &Mesh, name: &str, size: (u32, u32)) -> Figure {
             &[
                 Panel::new(
                     with_colorbar(&depth_image(&fb), (-1.0, 1.0), "z_ndc"),
-                    "z_ndc over all of [−1, 1]",
+                    t!("lesson2-depth-buffer-figure-1"),
                 ),
-                Panel::new(with_colorbar(&slate(own), (z_lo, z_hi), "z_ndc"), "z_ndc over its own range"),
-                Panel::new(with_colorbar(&slate(linear), (d_lo, d_hi), "d = −z_view"), "d from z_ndc, (2.8)"),
+                Panel::new(
+                    with_colorbar(&slate(own), (z_lo, z_hi), "z_ndc"),
+                    t!("lesson2-depth-buffer-figure-2"),
+                ),
+                Panel::new(
+                    with_colorbar(&slate(linear), (d_lo, d_hi), "d = −z_view"),
+                    t!("lesson2-depth-buffer-figure-4"),
+                ),
             ],
             3,
         ),
         &[
-            (Swatch::Fill(CLEARED), "+∞: cleared (2.6), no fragment"),
-            (Swatch::Fill(to_rgb8(colormap(0.0))), "smallest value of the bar: nearest"),
-            (Swatch::Fill(to_rgb8(colormap(1.0))), "largest: farthest"),
+            (Swatch::Fill(CLEARED), t!("lesson2-depth-buffer-figure-5")),
+            (Swatch::Fill(to_rgb8(colormap(0.0))), t!("lesson2-depth-buffer-figure-6")),
+            (Swatch::Fill(to_rgb8(colormap(1.0))), t!("lesson2-depth-buffer-figure-7")),
         ],
     );
     Figure::png(
         "lesson2_depth_buffer.png",
-        "The depth buffer as an image",
-        format!(
-            "{name} drawn with the course's camera (eye 10 units away, near {n}, far {f}), keeping at each pixel \
-             the NDC z of the nearest fragment. Left: the buffer with the colour map over the whole range \
-             [−1, 1]: the model is one flat colour, because all its depths lie in [{z_lo:.4}, {z_hi:.4}], \
-             {spread:.2}% of the range, crowded toward +1 by the hyperbola (2.8). Middle: the same values over \
-             their own range show the shape. Right: each z turned back into the view depth \
-             d = 2fn/((f + n) − z·(f − n)), {d_lo:.2} to {d_hi:.2} units: the buffer holds enough to recover \
-             it. Slate: +∞, the clear value, where no triangle drew."
+        t!("lesson2-depth-buffer-figure-8"),
+        t!(
+            "lesson2-depth-buffer-figure-9",
+            name = name,
+            n = n,
+            f = f,
+            z_lo = format!("{:.4}", z_lo),
+            z_hi = format!("{:.4}", z_hi),
+            spread = format!("{:.2}", spread),
+            d_lo = format!("{:.2}", d_lo),
+            d_hi = format!("{:.2}", d_hi)
         ),
         &["2.6", "2.8"],
         vec![
-            Number::new("depth buffer: pixels with a fragment", format!("{covered} of {}", fb.depth.len())),
-            Number::new("depth buffer: z_ndc range", format!("[{z_lo:.5}, {z_hi:.5}] ({spread:.2}% of [−1, 1])")),
-            Number::new("depth buffer: view depth range", format!("[{d_lo:.3}, {d_hi:.3}]")),
+            Number::new(
+                t!("lesson2-depth-buffer-figure-10"),
+                t!("lesson2-depth-buffer-figure-11", covered = covered, v2 = fb.depth.len()),
+            ),
+            Number::new(
+                t!("lesson2-depth-buffer-figure-12"),
+                t!(
+                    "lesson2-depth-buffer-figure-13",
+                    z_lo = format!("{:.5}", z_lo),
+                    z_hi = format!("{:.5}", z_hi),
+                    spread = format!("{:.2}", spread)
+                ),
+            ),
+            Number::new(
+                t!("lesson2-depth-buffer-figure-14"),
+                t!(
+                    "lesson2-depth-buffer-figure-15",
+                    d_lo = format!("{:.3}", d_lo),
+                    d_hi = format!("{:.3}", d_hi)
+                ),
+            ),
         ],
         picture,
     )
@@ -199,7 +226,7 @@ fn band_text(counts: &[(usize, usize)]) -> String {
     BANDS
         .iter()
         .zip(counts)
-        .map(|(&(lo, hi), &(n, w))| format!("d {lo}–{hi}: {w} of {n}"))
+        .map(|(&(lo, hi), &(n, w))| t!("lesson2-depth-band-text-1", lo = lo, hi = hi, w = w, n = n))
         .collect::<Vec<_>>()
         .join(", ")
 }
@@ -211,17 +238,22 @@ pub fn precision_figure() -> Figure {
     let ds: Vec<f32> = (0..=400).map(|i| n + (f - n) * (i as f32 / 400.0).powi(2)).collect();
     let z_chart = Chart {
         size: (440, 300),
-        x_label: "view depth d = −z_view".into(),
+        x_label: t!("lesson2-depth-precision-figure-1"),
         y_label: "z_ndc".into(),
         series: vec![Series {
-            label: format!("z_ndc, near {n}, far {f} (2.8)"),
+            label: t!("lesson2-depth-precision-figure-2", n = n, f = f),
             points: ds.iter().map(|&d| Vec2::new(d, ndc_z_of_the_pipeline(n, f, d))).collect(),
             style: Style::solid([90, 200, 255, 255], 2.5),
             mark: Mark::Line,
         }],
         x_marks: [0.9f32, 0.99]
             .iter()
-            .map(|&z| (view_depth(n, f, z), format!("z = {z} at d = {:.2}", view_depth(n, f, z))))
+            .map(|&z| {
+                (
+                    view_depth(n, f, z),
+                    t!("lesson2-depth-precision-figure-3", z = z, v2 = format!("{:.2}", view_depth(n, f, z))),
+                )
+            })
             .collect(),
     };
     // The inset: the first few units of depth, where the curve does all its climbing and is
@@ -230,33 +262,39 @@ pub fn precision_figure() -> Figure {
     let near_ds: Vec<f32> = (0..=200).map(|i| n + (zoom_to - n) * i as f32 / 200.0).collect();
     let zoom_chart = Chart {
         size: (440, 300),
-        x_label: "view depth d = −z_view".into(),
+        x_label: t!("lesson2-depth-precision-figure-4"),
         y_label: "z_ndc".into(),
         series: vec![Series {
-            label: format!("z_ndc for d from {n} to {zoom_to:.1} (2.8)"),
+            label: t!("lesson2-depth-precision-figure-5", n = n, zoom_to = format!("{:.1}", zoom_to)),
             points: near_ds.iter().map(|&d| Vec2::new(d, ndc_z_of_the_pipeline(n, f, d))).collect(),
             style: Style::solid([90, 200, 255, 255], 2.5),
             mark: Mark::Line,
         }],
         x_marks: vec![
-            (view_depth(n, f, 0.0), format!("z = 0 at d = {:.2}", view_depth(n, f, 0.0))),
-            (view_depth(n, f, 0.9), format!("z = 0.9 at d = {:.2}", view_depth(n, f, 0.9))),
+            (
+                view_depth(n, f, 0.0),
+                t!("lesson2-depth-precision-figure-6", v1 = format!("{:.2}", view_depth(n, f, 0.0))),
+            ),
+            (
+                view_depth(n, f, 0.9),
+                t!("lesson2-depth-precision-figure-7", v1 = format!("{:.2}", view_depth(n, f, 0.9))),
+            ),
         ],
     };
     let step = |near: f32, d: f32| depth_resolution(near, f, d, f32_step(ndc_z(near, f, d)));
     let res_chart = Chart {
         size: (440, 300),
-        x_label: "view depth d = −z_view".into(),
-        y_label: "Δd: depth one f32 step of z_ndc spans".into(),
+        x_label: t!("lesson2-depth-precision-figure-8"),
+        y_label: t!("lesson2-depth-precision-figure-9"),
         series: vec![
             Series {
-                label: format!("near {n} (the course's)"),
+                label: t!("lesson2-depth-precision-figure-10", n = n),
                 points: ds.iter().map(|&d| Vec2::new(d, step(n, d))).collect(),
                 style: Style::solid([255, 140, 50, 255], 2.5),
                 mark: Mark::Line,
             },
             Series {
-                label: "near 1".into(),
+                label: t!("lesson2-depth-precision-figure-11"),
                 points: ds.iter().filter(|&&d| d >= 1.0).map(|&d| Vec2::new(d, step(1.0, d))).collect(),
                 style: Style::solid([120, 230, 140, 255], 2.5),
                 mark: Mark::Line,
@@ -272,49 +310,57 @@ pub fn precision_figure() -> Figure {
     let picture = with_key(
         &panels(
             &[
-                Panel::new(z_chart.draw(), "(2.8) z_ndc against view depth"),
-                Panel::new(zoom_chart.draw(), format!("zoomed: d from {n} to {zoom_to:.1}")),
-                Panel::new(res_chart.draw(), "(2.9) what one f32 step of z resolves"),
+                Panel::new(z_chart.draw(), t!("lesson2-depth-precision-figure-12")),
+                Panel::new(
+                    zoom_chart.draw(),
+                    t!("lesson2-depth-precision-figure-13", n = n, zoom_to = format!("{:.1}", zoom_to)),
+                ),
+                Panel::new(res_chart.draw(), t!("lesson2-depth-precision-figure-14")),
                 Panel::rgb(
                     &course.to_image(),
-                    format!("near {n}: the wall shows through ({} px)", wrong(&course_px)),
+                    t!("lesson2-depth-precision-figure-15", n = n, v2 = wrong(&course_px)),
                 ),
-                Panel::rgb(&pushed.to_image(), format!("near 1: {} px", wrong(&pushed_px))),
+                Panel::rgb(
+                    &pushed.to_image(),
+                    t!("lesson2-depth-precision-figure-16", v1 = wrong(&pushed_px)),
+                ),
             ],
             3,
         ),
         &[
-            (Swatch::Fill([230, 77, 64]), "the poster, drawn second, should hide the wall"),
-            (Swatch::Fill([64, 115, 242]), "the wall, behind it by 2e-5: seen = z-fighting"),
+            (Swatch::Fill([230, 77, 64]), t!("lesson2-depth-precision-figure-17")),
+            (Swatch::Fill([64, 115, 242]), t!("lesson2-depth-precision-figure-18")),
         ],
     );
     let (d0, d9, d99) = (view_depth(n, f, 0.0), view_depth(n, f, 0.9), view_depth(n, f, 0.99));
     Figure::png(
         "lesson2_z_precision.png",
-        "z_ndc is not linear in depth: precision far away, and z-fighting",
-        format!(
-            "Top left: NDC z of a point at view depth d, through the pipeline's projection with the course's \
-             near {n} and far {f}. It is (2.8), a hyperbola: half of [−1, 1] is used up by d = {d0:.3}, z = 0.9 \
-             is reached at d = {d9:.2} and 0.99 at d = {d99:.1}; everything beyond shares the last 1%. Top middle: \
-             the same curve for d up to {zoom_to:.1}, where it does all its climbing. Top right: \
-             the depth difference that one step of an f32 z spans, (2.9): it grows as d², to {:.1e} at d = {f} \
-             with near {n}; moving the near plane out to 1 makes it about ten times finer. Bottom: a red poster \
-             {GAP:e} in front of a blue wall, both from depth 2 to 50 on the right, drawn wall first. Where the \
-             two depths differ by less than the rounding of z, the test (2.7) picks at random and the wall shows \
-             through (z-fighting): wall pixels per poster pixels, with near {n}: {}; with near 1: {}.",
-            step(n, f),
-            band_text(&bands_course),
-            band_text(&bands_pushed)
+        t!("lesson2-depth-precision-figure-19"),
+        t!(
+            "lesson2-depth-precision-figure-20",
+            n = n,
+            f = f,
+            d0 = format!("{:.3}", d0),
+            d9 = format!("{:.2}", d9),
+            d99 = format!("{:.1}", d99),
+            zoom_to = format!("{:.1}", zoom_to),
+            v7 = format!("{:.1e}", step(n, f)),
+            GAP = format!("{:e}", GAP),
+            v12 = band_text(&bands_course),
+            v13 = band_text(&bands_pushed)
         ),
         &["2.8", "2.9"],
         vec![
-            Number::new(format!("z_ndc = 0 at d (near {n}, far {f})"), format!("{d0:.4} = 2fn/(f + n)")),
-            Number::new("z_ndc = 0.9 at d", format!("{d9:.3}")),
-            Number::new("z_ndc = 0.99 at d", format!("{d99:.2}")),
-            Number::new(format!("Δd of one f32 step at d = {f}, near {n}"), format!("{:.2e}", step(n, f))),
-            Number::new(format!("Δd of one f32 step at d = {f}, near 1"), format!("{:.2e}", step(1.0, f))),
-            Number::new(format!("z-fighting, near {n} (wall px of poster px)"), band_text(&bands_course)),
-            Number::new("z-fighting, near 1", band_text(&bands_pushed)),
+            Number::new(
+                t!("lesson2-depth-precision-figure-21", n = n, f = f),
+                t!("lesson2-depth-precision-figure-22", d0 = format!("{:.4}", d0)),
+            ),
+            Number::new(t!("lesson2-depth-precision-figure-23"), format!("{d9:.3}")),
+            Number::new(t!("lesson2-depth-precision-figure-24"), format!("{d99:.2}")),
+            Number::new(t!("lesson2-depth-precision-figure-25", f = f, n = n), format!("{:.2e}", step(n, f))),
+            Number::new(t!("lesson2-depth-precision-figure-26", f = f), format!("{:.2e}", step(1.0, f))),
+            Number::new(t!("lesson2-depth-precision-figure-27", n = n), band_text(&bands_course)),
+            Number::new(t!("lesson2-depth-precision-figure-28"), band_text(&bands_pushed)),
         ],
         picture,
     )

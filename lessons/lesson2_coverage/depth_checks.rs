@@ -2,6 +2,7 @@
 //! every order, the painter's algorithm failing on them, NDC z of known depths, z-fighting far
 //! away, and back-face culling. `tests/lesson2.rs` runs each under the same name.
 
+use crate::t;
 use glam::{DVec2, Vec4};
 
 use super::culling::model_triangles;
@@ -32,21 +33,33 @@ pub fn depth_buffer_starts_at_infinity_and_keeps_the_nearest() -> Outcome {
         let want = plane_z(nearer, p);
         let got = last.depth[last.index(x, y)];
         bad |= (got as f64 - want).abs() > 1e-5;
-        report.push(format!("corner {k} pixel ({x}, {y}): {got:+.5} (T{nearer}'s plane {want:+.5})"));
+        report.push(t!(
+            "lesson2-depth_checks-depth-buffer-starts-at-infinity-and-keeps-the-nearest-1",
+            k = k,
+            x = x,
+            y = y,
+            got = format!("{:+.5}", got),
+            nearer = nearer,
+            want = format!("{:+.5}", want)
+        ));
     }
     let empty = last.id.iter().zip(&last.depth).filter(|(id, _)| **id < 0).all(|(_, z)| z.is_infinite());
     bad |= !empty;
     Outcome::check(
         !bad,
-        format!("a fresh {}×{} buffer; then T0, T1, T2 of the cyclic overlap drawn into it", SIZE.0, SIZE.1),
-        "every depth +∞ at first (2.6); afterwards +∞ exactly where nothing drew, and at each corner the nearer \
-         triangle's z (±1e-5), about −0.4 against the other's +0.4",
-        format!(
-            "fresh buffer all +∞: {all_infinite}; uncovered pixels still +∞: {empty}; {}",
-            report.join("; ")
+        t!(
+            "lesson2-depth_checks-depth-buffer-starts-at-infinity-and-keeps-the-nearest-2",
+            v1 = SIZE.0,
+            v2 = SIZE.1
         ),
-        "(2.6) clear the depth buffer to +∞ (f32::INFINITY), not 0 or 1: with 0 no fragment passes z < 0 behind the \
-         camera's half of NDC; (2.7) on a pass store the fragment's z, else leave the buffer as it is.",
+        t!("lesson2-depth_checks-depth-buffer-starts-at-infinity-and-keeps-the-nearest-3"),
+        t!(
+            "lesson2-depth_checks-depth-buffer-starts-at-infinity-and-keeps-the-nearest-4",
+            all_infinite = all_infinite,
+            empty = empty,
+            v3 = report.join("; ")
+        ),
+        t!("lesson2-depth_checks-depth-buffer-starts-at-infinity-and-keeps-the-nearest-5"),
     )
 }
 
@@ -65,14 +78,17 @@ pub fn cyclic_triangles_are_drawn_correctly_in_every_submission_order() -> Outco
     let (d, order, wrong) = worst;
     Outcome::check(
         d == 0 && wrong.is_empty(),
-        "the three cyclic triangles (T0 over T1 over T2 over T0), drawn in each of the 6 orders",
-        "the same winner at every pixel in every order; at corner k the triangle k − 1 (z −0.4 against +0.4)",
-        format!(
-            "order T{} T{} T{}: {d} pixels differ from order T0 T1 T2; corners with the wrong winner {wrong:?}",
-            order[0], order[1], order[2]
+        t!("lesson2-depth_checks-cyclic-triangles-are-drawn-correctly-in-every-submission-order-1"),
+        t!("lesson2-depth_checks-cyclic-triangles-are-drawn-correctly-in-every-submission-order-2"),
+        t!(
+            "lesson2-depth_checks-cyclic-triangles-are-drawn-correctly-in-every-submission-order-3",
+            v1 = order[0],
+            v2 = order[1],
+            v3 = order[2],
+            d = d,
+            wrong = format!("{:?}", wrong)
         ),
-        "with a depth test the order must not matter: if it does, the test is not z < stored (2.7) — `<=` lets a \
-         later triangle win ties, a missing store keeps comparing against +∞ — or the stored depth is not NDC z",
+        t!("lesson2-depth_checks-cyclic-triangles-are-drawn-correctly-in-every-submission-order-4"),
     )
 }
 
@@ -80,15 +96,24 @@ pub fn cyclic_triangles_are_drawn_correctly_in_every_submission_order() -> Outco
 pub fn painters_algorithm_fails_on_the_cyclic_overlap_in_every_order() -> Outcome {
     let results: Vec<([usize; 3], Vec<usize>)> =
         ORDERS.iter().map(|&o| (o, wrong_corners(&draw_order(&Painter, o).0))).collect();
-    let text: Vec<String> =
-        results.iter().map(|(o, w)| format!("T{}T{}T{} wrong at {w:?}", o[0], o[1], o[2])).collect();
+    let text: Vec<String> = results
+        .iter()
+        .map(|(o, w)| {
+            t!(
+                "lesson2-depth_checks-painters-algorithm-fails-on-the-cyclic-overlap-in-every-order-1",
+                v1 = o[0],
+                v2 = o[1],
+                v3 = o[2],
+                w = format!("{:?}", w)
+            )
+        })
+        .collect();
     Outcome::check(
         results.iter().all(|(_, w)| !w.is_empty()),
-        "the cyclic triangles drawn with no depth test (each fragment replaces the stored one), in all 6 orders",
-        "at least one corner wrong in every order: somewhere a triangle is drawn after one it should lie under",
+        t!("lesson2-depth_checks-painters-algorithm-fails-on-the-cyclic-overlap-in-every-order-2"),
+        t!("lesson2-depth_checks-painters-algorithm-fails-on-the-cyclic-overlap-in-every-order-3"),
         text.join("; "),
-        "the painter's pipeline must overwrite unconditionally (depth_test → true); if an order comes out right, \
-         the triangles are no longer cyclic (check z_at_corner: each is nearer at one corner, farther at the other)",
+        t!("lesson2-depth_checks-painters-algorithm-fails-on-the-cyclic-overlap-in-every-order-4"),
     )
 }
 
@@ -103,14 +128,14 @@ pub fn ndc_z_of_known_view_depths_follows_the_hyperbola() -> Outcome {
     let back = got.iter().map(|&(d, _, z)| (view_depth(n, f, z) - d).abs() / d).fold(0.0, f32::max);
     Outcome::check(
         worst < 2e-6 && back < 1e-4,
-        "the pipeline's perspective (1.5) with near 0.1, far 50, at view depths 0.1, 10/50.1, 1, 10, 50",
-        "z_ndc = 1.0040080 − 0.2004008/d: −1, 0, 0.8036072, 0.9839679, +1; and d back from z (2.8)",
-        format!(
-            "{}; d from z within {back:.1e} (relative)",
-            got.iter().map(|(d, _, z)| format!("d {d:.4} → {z:.7}")).collect::<Vec<_>>().join(", ")
+        t!("lesson2-depth_checks-ndc-z-of-known-view-depths-follows-the-hyperbola-1"),
+        t!("lesson2-depth_checks-ndc-z-of-known-view-depths-follows-the-hyperbola-2"),
+        t!(
+            "lesson2-depth_checks-ndc-z-of-known-view-depths-follows-the-hyperbola-3",
+            v1 = got.iter().map(|(d, _, z)| format!("d {d:.4} → {z:.7}")).collect::<Vec<_>>().join(", "),
+            back = format!("{:.1e}", back)
         ),
-        "z_ndc = (f + n)/(f − n) − 2fn/((f − n)·d) is the third row of (1.5) divided by w = d: a linear z means w was \
-         not −z_view; near → +1 means the z scale of M_ortho has the lecture's sign (1.9)",
+        t!("lesson2-depth_checks-ndc-z-of-known-view-depths-follows-the-hyperbola-4"),
     )
 }
 
@@ -131,13 +156,17 @@ pub fn z_fighting_appears_far_away_and_a_farther_near_plane_removes_it() -> Outc
             .join(", ")
     };
     Outcome::check(
-        near_band < 1e-3 && far_band > 0.1 && (pushed_total as f64) < 0.05 * course.iter().map(|b| b.1).sum::<usize>() as f64,
-        "a poster 2e-5 in front of a wall, both from depth 2 to 50, drawn wall first, 440×300, near 0.1 and near 1",
-        "near 0.1: under 0.1% of the poster shows the wall at d < 5, over 10% at d ≥ 20; near 1: under 5% as many wall pixels",
-        format!("near 0.1: {}; near 1: {}", describe(&course), describe(&pushed)),
-        "z-fighting comes from the rounding of z_ndc far away (2.9); none at all means the poster does not lie in \
-         front (check GAP and the draw order), fighting near the camera means the depth is not interpolated in \
-         f32 NDC z with the screen weights (3.4)",
+        near_band < 1e-3
+            && far_band > 0.1
+            && (pushed_total as f64) < 0.05 * course.iter().map(|b| b.1).sum::<usize>() as f64,
+        t!("lesson2-depth_checks-z-fighting-appears-far-away-and-a-farther-near-plane-removes-it-1"),
+        t!("lesson2-depth_checks-z-fighting-appears-far-away-and-a-farther-near-plane-removes-it-2"),
+        t!(
+            "lesson2-depth_checks-z-fighting-appears-far-away-and-a-farther-near-plane-removes-it-3",
+            v1 = describe(&course),
+            v2 = describe(&pushed)
+        ),
+        t!("lesson2-depth_checks-z-fighting-appears-far-away-and-a-farther-near-plane-removes-it-4"),
     )
 }
 
@@ -155,9 +184,9 @@ pub fn back_face_culling_drops_the_clockwise_triangles() -> Outcome {
             return Outcome::check(
                 false,
                 "assets/torus.obj",
-                "a model",
+                t!("lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-1"),
                 e.to_string(),
-                "the tutor's assets are missing",
+                t!("lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-2"),
             )
         }
     };
@@ -180,15 +209,17 @@ pub fn back_face_culling_drops_the_clockwise_triangles() -> Outcome {
         && differ <= 2;
     Outcome::check(
         passed,
-        "a counter-clockwise triangle and its reverse; the torus with the course's camera at 160×160",
-        format!("the counter-clockwise one drawn, the clockwise one culled (drawn with Cull::None); on the torus the {back} clockwise triangles culled and the picture the same (≤ 2 pixels)"),
-        format!(
-            "ccw: {kept:?} pieces, cw: {dropped:?} (Cull::None: {both:?}); torus: {} culled, {differ} pixels differ",
-            culled.culled
+        t!("lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-3"),
+        t!("lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-4", back = back),
+        t!(
+            "lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-5",
+            kept = format!("{:?}", kept),
+            dropped = format!("{:?}", dropped),
+            both = format!("{:?}", both),
+            culled = culled.culled,
+            differ = differ
         ),
-        "(2.10) a triangle faces away when its screen winding is clockwise, E_ab(c) = area2 < 0 with y up; culling \
-         the positive ones drops the front faces, and testing before the divide by w gets triangles that cross \
-         w = 0 wrong",
+        t!("lesson2-depth_checks-back-face-culling-drops-the-clockwise-triangles-6"),
     )
 }
 
@@ -218,14 +249,18 @@ pub fn near_plane_clipping_cuts_at_t_and_dividing_first_flips_the_corner() -> Ou
         && wrong_below > 1000;
     Outcome::check(
         ok,
-        "a = (−1.5, −0.8, −4), b = (1.5, −0.8, −4), c = (0.5, 1.6, 1) in view space; 90° field of view, near 1, far 10; 240×240",
-        "z + w = 6.6667 at a and b, −4.4444 at c; t = 0.6; a 4-corner polygon with p = (−0.3, 0.64, −1, 1) and q = (0.9, 0.64, −1, 1) (±1e-5); \
-         the draw covers no pixel below a–b, the triangle divided first more than 1000 there",
-        format!(
-            "z + w = {:.4}, {:.4}, {:.4}; t = {t:.6}; polygon {polygon:?}; below a–b: clipped {right_below}, divided first {wrong_below}",
-            d[0], d[1], d[2]
+        t!("lesson2-depth_checks-near-plane-clipping-cuts-at-t-and-dividing-first-flips-the-corner-1"),
+        t!("lesson2-depth_checks-near-plane-clipping-cuts-at-t-and-dividing-first-flips-the-corner-2"),
+        t!(
+            "lesson2-depth_checks-near-plane-clipping-cuts-at-t-and-dividing-first-flips-the-corner-3",
+            v1 = format!("{:.4}", d[0]),
+            v2 = format!("{:.4}", d[1]),
+            v3 = format!("{:.4}", d[2]),
+            t = format!("{:.6}", t),
+            polygon = format!("{:?}", polygon),
+            right_below = right_below,
+            wrong_below = wrong_below
         ),
-        "(2.11) clip before the divide: d = z + w, t = d_a/(d_a − d_b) from the inside corner, cut the position and \
-         the attributes at the same t; dividing by a negative w flips the corner through the eye",
+        t!("lesson2-depth_checks-near-plane-clipping-cuts-at-t-and-dividing-first-flips-the-corner-4"),
     )
 }

@@ -2,6 +2,7 @@
 //! covered ones are filled, the bounding box is dashed, and a few pixels carry their α β γ.
 //! Also the drawing helpers the other figures share (the view, the canvas, the triangle).
 
+use crate::t;
 use glam::Vec2;
 
 use super::scene::{centre, oriented_edges, Scene};
@@ -251,40 +252,53 @@ pub fn figure(scene: &Scene, learner: bool) -> (Figure, Vec<Number>) {
     let share = n_covered as f64 / bbox.area() as f64;
     let (bw, bh) = (bbox.x1 - bbox.x0 + 1, bbox.y1 - bbox.y0 + 1);
     let crop = view.region != scene.full_rect();
-    let caption_top = format!(
-        "{} covered of {bw}×{bh} = {} in the box · filled = centre inside (2.3) · dashed = box (2.5)",
-        n_covered,
-        bbox.area()
-    );
+    let caption_top =
+        t!("lesson2-label-grid-panel", covered = n_covered, bw = bw, bh = bh, area = bbox.area());
     let picture = panels(&[Panel::new(ov.into_image(), caption_top)], 1);
     let which = if learner {
-        format!("triangle {} of {}", scene.input_index[k], scene.name)
+        t!("lesson2-figure-grid-which-learner", index = scene.input_index[k], scene = scene.name.as_str())
     } else {
-        "the lesson's triangle".into()
+        t!("lesson2-figure-grid-which-lesson")
     };
-    let mut caption = format!(
-        "{which} on a {}×{} image, each pixel drawn as a {z}×{z} square{}. A pixel is covered (filled) exactly when its centre dot passes the inside test (2.3) with the edge functions E_bc, E_ca, E_ab (2.1); the dashed box is the clamped bounding box (2.5), the only pixels the scan tests. ",
-        scene.width,
-        scene.height,
-        if crop { format!(", cropped to pixels x {}–{}, y {}–{} around vertex a", view.region.x0, view.region.x1, view.region.y0, view.region.y1) } else { String::new() },
-        z = view.zoom
-    );
-    if labelled.is_empty() {
-        caption.push_str(
-            "The squares are too small here to write α β γ on; figure 5 shows the edge-function signs pixel by pixel.",
-        );
+    let cropped = if crop {
+        t!(
+            "lesson2-figure-grid-cropped",
+            x0 = view.region.x0,
+            x1 = view.region.x1,
+            y0 = view.region.y0,
+            y1 = view.region.y1
+        )
     } else {
-        caption.push_str("On a few pixels α (top), β (lower left), γ (lower right) are written (2.2): all ≥ 0 inside and summing to 1; outside, the one belonging to the edge the centre is beyond is negative.");
+        String::new()
+    };
+    let mut caption = crate::i18n::lead(t!(
+        "lesson2-figure-grid-caption",
+        which = which,
+        width = scene.width,
+        height = scene.height,
+        z = view.zoom,
+        cropped = cropped
+    ));
+    if labelled.is_empty() {
+        caption.push_str(&t!("lesson2-figure-grid-caption-small"));
+    } else {
+        caption.push_str(&t!("lesson2-figure-grid-caption-labelled"));
     }
     let numbers = vec![
-        Number::new("figure 1: covered pixels", n_covered),
-        Number::new("figure 1: bounding box", format!("{bw} × {bh} = {} pixels", bbox.area())),
-        Number::new("figure 1: share of the box covered", format!("{:.1} %", share * 100.0)),
-        Number::new("figure 1: triangle area", format!("{area:.2} px² (≈ covered count)")),
+        Number::new(t!("lesson2-number-grid-covered"), n_covered),
+        Number::new(
+            t!("lesson2-number-grid-box"),
+            t!("lesson2-number-grid-box-value", bw = bw, bh = bh, area = bbox.area()),
+        ),
+        Number::new(t!("lesson2-number-grid-share"), format!("{:.1} %", share * 100.0)),
+        Number::new(
+            t!("lesson2-number-grid-area"),
+            t!("lesson2-number-grid-area-value", area = format!("{area:.2}")),
+        ),
     ];
     let fig = Figure {
         file: "lesson2_grid.png".into(),
-        title: "Which pixel centres are inside: edge functions on a zoomed pixel grid".into(),
+        title: t!("lesson2-figure-grid-title"),
         caption,
         tags: vec!["2.1", "2.2", "2.3", "2.5"],
         numbers: numbers.clone(),

@@ -3,6 +3,7 @@
 //! differ (so no permutation passes for another), coverage rules by the coverage count they
 //! give every pixel centre of the fan, depth tests by their answers to every case.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use crate::practice::{attempt, close3, suspect, v3};
@@ -14,40 +15,19 @@ fn bary_suspects(tri: [Vec2; 3], p: Vec2) -> Vec<(Vec3, &'static str)> {
     let Some(t) = ScreenTriangle::flat(tri) else { return Vec::new() };
     let e = t.edge_values(p);
     let g = Reference.barycentric(tri, p);
-    const ROTATED: &str =
-        "the weights are rotated: α belongs to vertex a and comes from the edge opposite it, E(b, c, p) (2.1)";
-    let negated = if t.area2 > 0.0 {
-        "the signs are flipped: each edge function must be taken the way round (2.1) gives it — α from E(b, c, p) = \
-         (c − b) × (p − b), β from E(c, a, p), γ from E(a, b, p) — and divided by A = E(a, b, c), not −A"
-    } else {
-        "divided by |A|: for a clockwise triangle the edge functions and A = E(a, b, c) are both negative, so divide \
-         by the signed A, not |A|, and α, β, γ stay positive inside"
-    };
+    const ROTATED: &str = "lesson2-mistakes-bary-suspects-1";
+    let negated =
+        if t.area2 > 0.0 { "lesson2-mistakes-bary-suspects-2" } else { "lesson2-mistakes-bary-suspects-3" };
     vec![
-        (e, "the edge functions were not divided by the doubled area: α, β, γ = E/A must sum to 1 (2.2)"),
-        (
-            2.0 * g,
-            "divided by the triangle's area, not its doubled area: A = E(a, b, c) is twice the area, and α, β, γ \
-             = E/A sum to 1 (2.2)",
-        ),
+        (e, "lesson2-mistakes-bary-suspects-4"),
+        (2.0 * g, "lesson2-mistakes-bary-suspects-5"),
         (Vec3::new(g.y, g.z, g.x), ROTATED),
         (Vec3::new(g.z, g.x, g.y), ROTATED),
-        (
-            Vec3::new(g.y, g.x, g.z),
-            "α and β are swapped: α = E(b, c, p)/A belongs to a, β = E(c, a, p)/A to b (each weight comes from the \
-             edge opposite its vertex)",
-        ),
-        (
-            Vec3::new(g.z, g.y, g.x),
-            "α and γ are swapped: α = E(b, c, p)/A belongs to a, γ = E(a, b, p)/A to c (each weight comes from the \
-             edge opposite its vertex)",
-        ),
-        (Vec3::new(g.x, g.z, g.y), "β and γ are swapped: β = E(c, a, p)/A belongs to b, γ = E(a, b, p)/A to c"),
+        (Vec3::new(g.y, g.x, g.z), "lesson2-mistakes-bary-suspects-6"),
+        (Vec3::new(g.z, g.y, g.x), "lesson2-mistakes-bary-suspects-7"),
+        (Vec3::new(g.x, g.z, g.y), "lesson2-mistakes-bary-suspects-8"),
         (-g, negated),
-        (
-            e.abs() / e.abs().element_sum(),
-            "absolute values were taken: the weights are signed (negative outside the triangle), divide by the signed area",
-        ),
+        (e.abs() / e.abs().element_sum(), "lesson2-mistakes-bary-suspects-9"),
     ]
 }
 
@@ -63,14 +43,10 @@ pub fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3, stages: &dyn Stages) -> 
         same(actual, *sp) && at_q.is_none_or(|t| same(t, *sq)) && !(same(good_p, *sp) && same(good_q, *sq))
     });
     match found {
-        Some(((_, hint), _)) => hint.into(),
+        Some(((_, hint), _)) => t!(hint),
         None => {
             let a = ScreenTriangle::flat(tri).map_or(f32::NAN, |t| t.area2);
-            format!(
-                "α, β, γ are E(b, c, p)/A, E(c, a, p)/A, E(a, b, p)/A with E(a, b, p) = (b − a) × (p − a) and \
-                 A = E(a, b, c) = {a} here (2.1), (2.2): at p that is {}",
-                v3(good_p)
-            )
+            t!("lesson2-mistakes-bary-hint-1", a = a, v2 = v3(good_p))
         }
     }
 }
@@ -80,31 +56,16 @@ pub fn bary_hint(tri: [Vec2; 3], p: Vec2, actual: Vec3, stages: &dyn Stages) -> 
 pub fn inside_hint(got: [bool; 4]) -> String {
     let hint = match got {
         [true, true, false, false] => return String::new(),
-        [true, false, false, false] => {
-            "only counter-clockwise triangles are covered: when the doubled area A is negative (clockwise), flip the \
-             edge functions' signs before testing them — a model seen from behind is clockwise"
-        }
-        [false, true, false, false] => {
-            "only clockwise triangles are covered: your test wants the edge functions negative inside, which they are \
-             only for a clockwise triangle; multiply them by the sign of A so that inside is positive for both windings"
-        }
-        [false, false, false, false] => {
-            "nothing is covered, not even a centroid: inside means all three edge functions have the sign of A, \
-             multiplied by that sign all three are positive (2.3)"
-        }
-        [true, true, ..] => {
-            "a point beyond the edge b–c is covered: all three edge functions must pass, not one or two (2.3)"
-        }
+        [true, false, false, false] => "lesson2-mistakes-inside-hint-1",
+        [false, true, false, false] => "lesson2-mistakes-inside-hint-2",
+        [false, false, false, false] => "lesson2-mistakes-inside-hint-3",
+        [true, true, ..] => "lesson2-mistakes-inside-hint-4",
         _ => "",
     };
     if hint.is_empty() {
-        format!(
-            "expected both centroids covered and the point beyond b–c not, for either winding; yours answered {}, {} \
-             (centroids) and {}, {} (beyond b–c): a pixel is covered when E·sign(A) > 0 for all three edges (2.3)",
-            got[0], got[1], got[2], got[3]
-        )
+        t!("lesson2-mistakes-inside-hint-5", v1 = got[0], v2 = got[1], v3 = got[2], v4 = got[3])
     } else {
-        hint.into()
+        t!(hint)
     }
 }
 
@@ -134,36 +95,15 @@ fn top(d: Vec2) -> bool {
 /// The usual wrong coverage rules, each with its hint.
 fn coverage_suspects() -> [(Option<TieRule>, bool, &'static str); 5] {
     [
-        (
-            None,
-            true,
-            "centres exactly on a shared edge are covered by both triangles (double hits): a tie, an edge function of \
-             exactly 0, counts only on a top or left edge (2.3) — `>= 0` on every edge is the usual cause",
-        ),
-        (
-            None,
-            false,
-            "centres exactly on an edge are covered by no triangle (gaps): a tie, an edge function of exactly 0, must \
-             count on a top or left edge (2.3) — `> 0` on every edge is the usual cause",
-        ),
+        (None, true, "lesson2-mistakes-coverage-suspects-1"),
+        (None, false, "lesson2-mistakes-coverage-suspects-2"),
         (
             Some(|ccw, _| left(ccw) || (ccw.y == 0.0 && ccw.x > 0.0)),
             false,
-            "ties on horizontal edges go to the triangle below: a top edge, walked counter-clockwise with screen y up, \
-             is horizontal and goes left (b.x < a.x); yours takes the bottom edges (2.3)",
+            "lesson2-mistakes-coverage-suspects-3",
         ),
-        (
-            Some(|ccw, _| top(ccw) || ccw.y > 0.0),
-            false,
-            "ties on slanted and vertical edges go to the triangle on the right: a left edge, walked \
-             counter-clockwise with screen y up, goes down (b.y < a.y); yours takes the edges that go up (2.3)",
-        ),
-        (
-            Some(|_, listed| left(listed) || top(listed)),
-            false,
-            "ties on the clockwise triangles go to the wrong side: ask whether an edge is top or left after turning \
-             it counter-clockwise — flip a → b together with the edge function's sign when A < 0 (2.3)",
-        ),
+        (Some(|ccw, _| top(ccw) || ccw.y > 0.0), false, "lesson2-mistakes-coverage-suspects-4"),
+        (Some(|_, listed| left(listed) || top(listed)), false, "lesson2-mistakes-coverage-suspects-5"),
     ]
 }
 
@@ -182,14 +122,11 @@ pub fn fan_hint(tris: &[[Vec2; 3]], (w, h): (u32, u32), stages: &dyn Stages, all
         .into_iter()
         .map(|(rule, keep, hint)| (counts(&|t, p| covers(t, p, rule, keep)), hint))
         .collect();
-    suspect(&theirs, &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
+    suspect(&theirs, &expected, &suspects, |a, b| a == b).map(|id| t!(id)).unwrap_or_else(|| {
         if all_on_edges {
-            "ties go to the wrong triangle: walking a counter-clockwise triangle's edge a → b, a left edge goes down \
-             (b.y < a.y) and a top edge is horizontal going left (b.y = a.y, b.x < a.x), screen y up (2.3); flip \
-             the edge's direction together with its sign for clockwise triangles"
-                .into()
+            t!("lesson2-mistakes-fan-hint-1")
         } else {
-            "centres away from the edges are wrong too: check inside_covers_both_windings first".into()
+            t!("lesson2-mistakes-fan-hint-2")
         }
     })
 }
@@ -205,35 +142,20 @@ pub const DEPTH_CASES: [(f32, f32, bool); 5] = [
 
 /// The hint for the depth test's answers to [`DEPTH_CASES`]: the wrong test that gives them all.
 pub fn depth_hint(got: &[bool]) -> String {
-    const REVERSED: &str =
-        "reversed depth test: the smaller NDC z is nearer (near plane → −1, far → +1), so \
-         `z < stored` wins; `z > stored` keeps the farthest surface and the model is drawn inside out";
+    const REVERSED: &str = "lesson2-mistakes-depth-hint-1";
     let suspects: [(fn(f32, f32) -> bool, &str); 7] = [
         (|z, s| z > s, REVERSED),
         (|z, s| z > s || s.is_infinite(), REVERSED),
         (|z, s| z >= s, REVERSED),
-        (
-            |z, s| z <= s,
-            "a tie replaced the stored fragment: use z < stored, not ≤, so the earlier triangle keeps a pixel of \
-             equal depth",
-        ),
-        (
-            |z: f32, s: f32| z.abs() < s.abs(),
-            "compared |z|: NDC z is signed, −1 at the near plane, so −0.2 is nearer than 0.6 and −0.5 nearer than \
-             0.3 — compare z itself",
-        ),
-        (|_, _| true, "every fragment replaces the stored one: that is no depth test, the last triangle drawn wins"),
-        (
-            |z, s| z < s && s.is_finite(),
-            "nothing beats the cleared buffer: the depth buffer starts at +∞ and any finite z is nearer",
-        ),
+        (|z, s| z <= s, "lesson2-mistakes-depth-hint-2"),
+        (|z: f32, s: f32| z.abs() < s.abs(), "lesson2-mistakes-depth-hint-3"),
+        (|_, _| true, "lesson2-mistakes-depth-hint-4"),
+        (|z, s| z < s && s.is_finite(), "lesson2-mistakes-depth-hint-5"),
     ];
     let answers = |f: fn(f32, f32) -> bool| DEPTH_CASES.iter().map(|&(z, s, _)| f(z, s)).collect::<Vec<_>>();
     let expected: Vec<bool> = DEPTH_CASES.iter().map(|c| c.2).collect();
     let suspects: Vec<(Vec<bool>, &str)> = suspects.iter().map(|(f, h)| (answers(*f), *h)).collect();
-    suspect(&got.to_vec(), &expected, &suspects, |a, b| a == b).map(str::to_string).unwrap_or_else(|| {
-        "the depth test is one comparison, z < stored_z: true when the fragment is nearer (smaller z), false on a \
-         tie, true against the cleared +∞"
-            .into()
-    })
+    suspect(&got.to_vec(), &expected, &suspects, |a, b| a == b)
+        .map(|id| t!(id))
+        .unwrap_or_else(|| t!("lesson2-mistakes-depth-hint-6"))
 }

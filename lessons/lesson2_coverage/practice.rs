@@ -9,19 +9,14 @@ use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, v2, v3, Exercise, PracticeCheck, Task};
 use crate::raster::{draw, ClipVertex, RasterSettings};
 use crate::stages::{Reference, Stages};
+use crate::t;
 use crate::varyings::Varyings;
 use glam::{Vec2, Vec3, Vec4};
 
 const TASKS: &[Task] = &[
-    Task {
-        function: "barycentric",
-        what: "(2.1), (2.2) the edge functions at p divided by the doubled signed area: α from the edge opposite a, β opposite b, γ opposite c",
-    },
-    Task {
-        function: "inside",
-        what: "(2.3) whether p is covered: inside all three edges for either winding, and on an edge only when it is a top or left edge",
-    },
-    Task { function: "depth_test", what: "whether a fragment at NDC z replaces the stored one: the smaller z wins, a tie keeps the stored one" },
+    Task { function: "barycentric", what: "lesson2-practice-task-barycentric" },
+    Task { function: "inside", what: "lesson2-practice-task-inside" },
+    Task { function: "depth_test", what: "lesson2-practice-task-depth_test" },
 ];
 
 /// The lesson's exercise.
@@ -29,13 +24,10 @@ pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson2.rs",
         tasks: TASKS,
-        start: "Start with the edge function E(a, b, p) = (b − a) × (p − a) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x) \
-                (glam: (b - a).perp_dot(p - a)). barycentric: α = E(b, c, p)/A, β = E(c, a, p)/A, γ = E(a, b, p)/A with \
-                A = E(a, b, c). inside: multiply the three by the sign of A so inside is positive for both windings; \
-                covered when all are > 0, or one is exactly 0 on a top or left edge. depth_test: one comparison.",
+        start: "lesson2-practice-start",
         checks,
         picture,
-        picture_caption: "A fan of eight triangles of both windings, every edge through pixel centres, with one triangle in front and one behind, each pixel coloured by your (α, β, γ); magenta marks a centre two fan triangles both covered.",
+        picture_caption: "lesson2-practice-picture-caption",
     }
 }
 
@@ -44,27 +36,27 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "barycentrics_at_the_vertices_centroid_and_a_point",
-            about: "(2.2) on a = (1, 1), b = (9, 2), c = (4, 8): (1, 0, 0) at a, ⅓ each at the centroid, the exact value at (5, 4)",
+            about: "lesson2-practice-barycentrics_at_the_vertices_centroid_and_a_point-about",
             check: barycentrics_at_the_vertices_centroid_and_a_point,
         },
         PracticeCheck {
             name: "barycentrics_of_a_clockwise_triangle_are_positive_inside",
-            about: "(2.2) the same triangle listed clockwise gives the same positive weights, in its own vertex order",
+            about: "lesson2-practice-barycentrics_of_a_clockwise_triangle_are_positive_inside-about",
             check: barycentrics_of_a_clockwise_triangle_are_positive_inside,
         },
         PracticeCheck {
             name: "inside_covers_both_windings",
-            about: "(2.3) the centroid is inside a counter-clockwise and a clockwise triangle; a point beyond an edge is not",
+            about: "lesson2-practice-inside_covers_both_windings-about",
             check: inside_covers_both_windings,
         },
         PracticeCheck {
             name: "shared_edges_are_covered_exactly_once",
-            about: "(2.3) on the 8-triangle fan, every pixel centre of the square, many exactly on edges, is covered by exactly one triangle",
+            about: "lesson2-practice-shared_edges_are_covered_exactly_once-about",
             check: shared_edges_are_covered_exactly_once,
         },
         PracticeCheck {
             name: "depth_test_keeps_the_nearer_fragment",
-            about: "smaller NDC z wins, a tie keeps the stored fragment, anything beats the cleared +∞",
+            about: "lesson2-practice-depth_test_keeps_the_nearer_fragment-about",
             check: depth_test_keeps_the_nearer_fragment,
         },
     ]
@@ -108,13 +100,17 @@ fn inside_covers_both_windings(stages: &dyn Stages) -> Outcome {
     Outcome::all(cases.into_iter().zip(got).map(|((tri, p, expected), actual)| {
         Outcome::check(
             actual == expected,
-            format!(
-                "inside([{}, {}, {}] ({}), p = {})",
-                v2(tri[0]),
-                v2(tri[1]),
-                v2(tri[2]),
-                if tri == cw { "clockwise" } else { "counter-clockwise" },
-                v2(p)
+            t!(
+                "lesson2-practice-inside-covers-both-windings-1",
+                v1 = v2(tri[0]),
+                v2 = v2(tri[1]),
+                v3 = v2(tri[2]),
+                v4 = if tri == cw {
+                    t!("lesson2-label-clockwise")
+                } else {
+                    t!("lesson2-label-counter-clockwise")
+                },
+                v5 = v2(p)
             ),
             expected.to_string(),
             actual.to_string(),
@@ -176,14 +172,14 @@ fn shared_edges_are_covered_exactly_once(stages: &dyn Stages) -> Outcome {
     let all_on_edges = twice.iter().chain(&none).all(|t| t.2);
     Outcome::check(
         passed,
-        format!("the 8-triangle fan on [10.5, 38.5] × [4.5, 32.5], 4 of them clockwise; {on_edges} centres lie on edges"),
-        "every centre covered as often as the reference (once inside the square, including its bottom and left sides)",
-        format!(
-            "{} centres covered too often [{}], {} too seldom [{}]",
-            twice.len(),
-            show(&twice),
-            none.len(),
-            show(&none)
+        t!("lesson2-practice-shared-edges-are-covered-exactly-once-1", on_edges = on_edges),
+        t!("lesson2-practice-shared-edges-are-covered-exactly-once-2"),
+        t!(
+            "lesson2-practice-shared-edges-are-covered-exactly-once-3",
+            v1 = twice.len(),
+            v2 = show(&twice),
+            v3 = none.len(),
+            v4 = show(&none)
         ),
         if passed { String::new() } else { fan_hint(&tris, size, stages, all_on_edges) },
     )
@@ -195,7 +191,7 @@ fn depth_test_keeps_the_nearer_fragment(stages: &dyn Stages) -> Outcome {
     let show = |v: Vec<String>| v.join(", ");
     Outcome::check(
         passed,
-        "depth_test(z, stored) for (−0.5, 0.3), (0.3, −0.5), (0.2, 0.2), (0.999, +∞), (−0.2, 0.6)",
+        t!("lesson2-practice-depth-test-keeps-the-nearer-fragment-1"),
         show(DEPTH_CASES.iter().map(|c| c.2.to_string()).collect()),
         show(got.iter().map(|g| g.to_string()).collect()),
         if passed { String::new() } else { depth_hint(&got) },

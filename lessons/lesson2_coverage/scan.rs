@@ -2,6 +2,7 @@
 //! (the current pixel highlighted, its three edge-function signs written, covered pixels
 //! accumulating), row by row when it is large.
 
+use crate::t;
 use glam::Vec2;
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
@@ -91,7 +92,7 @@ fn frame(scene: &Scene, tri: &ScreenTriangle, bbox: &PixelRect, view: &View, sta
         let anchor = if x + 4 > view.region.x1 { Anchor::AboveLeft } else { Anchor::AboveRight };
         let corner =
             Vec2::new(if anchor == Anchor::AboveLeft { x as f32 } else { x as f32 + 1.0 }, y as f32 + 1.0);
-        ov.label(corner, &format!("E_bc {}, E_ca {}, E_ab {}", s[0], s[1], s[2]), anchor);
+        ov.label(corner, &t!("lesson2-scan-frame-1", v1 = s[0], v2 = s[1], v3 = s[2]), anchor);
     }
     ov.into_pixmap()
 }
@@ -201,7 +202,7 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
     frames.push((
         shrink(with_status(
             frame(scene, tri, &bbox, &view, &first),
-            &format!("box (2.5): {bw} × {bh} = {total} pixels to test"),
+            &t!("lesson2-scan-figure-1", bw = bw, bh = bh, total = total),
         )),
         1500,
     ));
@@ -214,12 +215,16 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
                 covered_so_far += inside as usize;
                 let s = signs(tri, x, y);
                 let state = State { done: order(&bbox, x, y), current: Some((x, y)), rows: None };
-                let text = format!(
-                    "pixel ({x}, {y}): E_bc {}, E_ca {}, E_ab {} → {}; covered so far {covered_so_far} of {total} in the box",
-                    s[0],
-                    s[1],
-                    s[2],
-                    if inside { "in" } else { "out" }
+                let text = t!(
+                    "lesson2-scan-figure-2",
+                    x = x,
+                    y = y,
+                    v3 = s[0],
+                    v4 = s[1],
+                    v5 = s[2],
+                    v6 = if inside { t!("lesson2-label-scan-in") } else { t!("lesson2-label-scan-out") },
+                    covered_so_far = covered_so_far,
+                    total = total
                 );
                 frames.push((with_status(frame(scene, tri, &bbox, &view, &state), &text), 220));
             }
@@ -234,10 +239,18 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
                 }
             }
             let state = State { done: order(&bbox, bbox.x1, last) + 1, current: None, rows: Some((y, last)) };
-            let rows = if last == y { format!("row {y}") } else { format!("rows {y}–{last}") };
-            let text = format!(
-                "{rows} of {}–{} done: {covered_so_far} of {total} pixels in the box covered so far",
-                bbox.y0, bbox.y1
+            let rows = if last == y {
+                t!("lesson2-scan-figure-3", y = y)
+            } else {
+                t!("lesson2-scan-figure-4", y = y, last = last)
+            };
+            let text = t!(
+                "lesson2-scan-figure-5",
+                rows = rows,
+                y0 = bbox.y0,
+                y1 = bbox.y1,
+                covered_so_far = covered_so_far,
+                total = total
             );
             frames.push((shrink(with_status(frame(scene, tri, &bbox, &view, &state), &text)), 200));
             y = last + 1;
@@ -248,30 +261,44 @@ pub fn figure(scene: &Scene) -> anyhow::Result<Figure> {
     frames.push((
         shrink(with_status(
             frame(scene, tri, &bbox, &view, &end),
-            &format!("done: {covered_total} of {total} covered ({share:.0} %)"),
+            &t!(
+                "lesson2-scan-figure-6",
+                covered_total = covered_total,
+                total = total,
+                share = format!("{:.0}", share)
+            ),
         )),
         3000,
     ));
     let n_frames = frames.len();
     let bytes = encode(frames.into_iter())?;
     let mode = if by_pixel {
-        "one pixel per frame".to_string()
+        t!("lesson2-scan-figure-7")
     } else {
-        format!("{rows_per_frame} row{} per frame", if rows_per_frame == 1 { "" } else { "s" })
+        if rows_per_frame == 1 {
+            t!("lesson2-scan-figure-8-one")
+        } else {
+            t!("lesson2-scan-figure-8", rows_per_frame = rows_per_frame)
+        }
     };
     Ok(Figure {
         file: "lesson2_scan.gif".into(),
-        title: "The bounding-box scan, step by step (animated)".into(),
-        caption: format!(
-            "The scan visits every pixel of the clamped bounding box (2.5), bottom row first, left to right, {mode}. {} For each it evaluates E_bc, E_ca, E_ab at the centre (2.1), signs flipped for a clockwise triangle so inside is positive; the pixel is covered (blue) only when all three are > 0 (or = 0 on a top or left edge, 2.3); tested pixels that fail turn grey. The status line counts the pixels covered so far out of all the pixels in the box.",
-            if by_pixel { "The current pixel is ringed (green: covered, red: not) and its three signs are written beside it and above the frame." } else { "The box is too large to show pixel by pixel, so each frame finishes some rows." }
+        title: t!("lesson2-scan-figure-9"),
+        caption: t!(
+            "lesson2-scan-figure-10",
+            mode = mode,
+            v2 =
+                if by_pixel { t!("lesson2-figure-scan-by-pixel") } else { t!("lesson2-figure-scan-by-rows") }
         ),
         tags: vec!["2.1", "2.3", "2.5"],
         numbers: vec![
-            Number::new("frames", n_frames),
-            Number::new("pixels tested", total),
-            Number::new("pixels covered", covered_total),
-            Number::new("GIF size", format!("{:.0} kB", bytes.len() as f64 / 1000.0)),
+            Number::new(t!("lesson2-number-scan-frames"), n_frames),
+            Number::new(t!("lesson2-scan-figure-11"), total),
+            Number::new(t!("lesson2-scan-figure-12"), covered_total),
+            Number::new(
+                t!("lesson2-scan-figure-13"),
+                t!("lesson2-scan-figure-14", v1 = format!("{:.0}", bytes.len() as f64 / 1000.0)),
+            ),
         ],
         picture: Picture::Gif(bytes),
     })

@@ -2,6 +2,7 @@
 //! screen-space triangles; coverage counts under the top-left rule and two wrong rules; and
 //! the edges that two triangles share, with the pixel centres that lie exactly on them.
 
+use crate::t;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -70,21 +71,18 @@ impl Scene {
         let (width, height) = size.unwrap_or((file.width, file.height));
         let scene = Scene::from_clip(&path.display().to_string(), width, height, &file.triangles);
         if file.triangles.is_empty() {
-            anyhow::bail!("{}: \"triangles\" is empty; give at least one [v0, v1, v2]", path.display());
+            anyhow::bail!(t!("lesson2-scene-load-1", path = path.display()));
         }
         if scene.triangles.is_empty() {
-            anyhow::bail!(
-                "{}: none of its {} triangles can be drawn ({}); check for numbers too large for f32 (over 3.4e38), triangles of zero area, or triangles wholly outside the view volume -w ≤ x, y, z ≤ w (behind the eye, w < 0, is always outside)",
-                path.display(),
-                scene.submitted,
-                scene.skip_summary()
-            );
+            anyhow::bail!(t!(
+                "lesson2-scene-load-2",
+                path = path.display(),
+                submitted = scene.submitted,
+                skipped = scene.skip_summary()
+            ));
         }
         if scene.focus().is_none() {
-            anyhow::bail!(
-                "{}: no triangle lands on the {width}x{height} image; clip-space x/w and y/w must overlap [-1, 1]",
-                path.display()
-            );
+            anyhow::bail!(t!("lesson2-scene-load-3", path = path.display(), width = width, height = height));
         }
         Ok((scene, file))
     }
@@ -104,22 +102,22 @@ impl Scene {
     /// "2 non-finite, 1 degenerate", or "none".
     pub fn skip_summary(&self) -> String {
         let kinds = [
-            (Skip::NonFinite, "non-finite (NaN, infinite or over f32's range)"),
-            (Skip::Degenerate, "degenerate (zero area)"),
-            (Skip::BehindNear, "behind the near plane"),
-            (Skip::BeyondFar, "beyond the far plane"),
-            (Skip::Outside, "outside the view volume"),
-            (Skip::Culled, "culled"),
+            (Skip::NonFinite, t!("lesson2-scene-skip-summary-1")),
+            (Skip::Degenerate, t!("lesson2-scene-skip-summary-2")),
+            (Skip::BehindNear, t!("lesson2-scene-skip-summary-3")),
+            (Skip::BeyondFar, t!("lesson2-scene-skip-summary-4")),
+            (Skip::Outside, t!("lesson2-scene-skip-summary-5")),
+            (Skip::Culled, t!("lesson2-scene-skip-summary-culled")),
         ];
         let parts: Vec<String> = kinds
             .iter()
             .filter_map(|(kind, what)| {
                 let n = self.skipped.iter().filter(|(_, s)| s == kind).count();
-                (n > 0).then(|| format!("{n} {what}"))
+                (n > 0).then(|| t!("lesson2-scene-skip-summary-6", n = n, what = what))
             })
             .collect();
         if parts.is_empty() {
-            "none".into()
+            t!("lesson2-scene-skip-summary-none")
         } else {
             parts.join(", ")
         }
@@ -177,11 +175,11 @@ impl InsideRule {
     }
 
     /// A short name for captions.
-    pub fn label(self) -> &'static str {
+    pub fn label(self) -> String {
         match self {
-            InsideRule::TopLeft => "top-left rule (2.3)",
-            InsideRule::Inclusive => "naive E ≥ 0",
-            InsideRule::Strict => "naive E > 0",
+            InsideRule::TopLeft => t!("lesson2-scene-label-1"),
+            InsideRule::Inclusive => t!("lesson2-scene-label-2"),
+            InsideRule::Strict => t!("lesson2-scene-label-3"),
         }
     }
 }

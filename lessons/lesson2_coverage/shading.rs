@@ -3,6 +3,7 @@
 //! point rebuilt from its coordinates (2.4).
 
 use crate::stages::Reference;
+use crate::t;
 use glam::Vec2;
 
 use super::grid::{corners, short};
@@ -45,7 +46,7 @@ pub fn identity_errors(scene: &Scene) -> (f32, f32, usize) {
 pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) -> (Figure, Vec<Number>) {
     let (width, height) = size;
     let (fb, stats) = barycentric_frame(width, height, triangles);
-    let scene = Scene::from_clip("figure 2", width, height, triangles);
+    let scene = Scene::from_clip(&t!("lesson2-shading-figure-1"), width, height, triangles);
     let zoom = (480 / width.max(height)).clamp(1, 8);
     let mut ov = Overlay::from_framebuffer(&fb, zoom);
     for tri in scene.triangles.iter().take(500) {
@@ -53,11 +54,11 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
     }
     let (sum_err, rebuild_err, n) = identity_errors(&scene);
     let mut numbers = vec![
-        Number::new("figure 2: fragments drawn", stats.fragments),
-        Number::new("figure 2: max |α + β + γ − 1|", format!("{sum_err:.1e}")),
+        Number::new(t!("lesson2-shading-figure-2"), stats.fragments),
+        Number::new(t!("lesson2-shading-figure-3"), format!("{sum_err:.1e}")),
         Number::new(
-            "figure 2: max |α·a + β·b + γ·c − p| (2.4)",
-            format!("{rebuild_err:.1e} px over {n} centres"),
+            t!("lesson2-shading-figure-4"),
+            t!("lesson2-shading-figure-5", rebuild_err = format!("{:.1e}", rebuild_err), n = n),
         ),
     ];
     if let Some((k, _)) = scene.focus() {
@@ -65,7 +66,11 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
         let [a, b, c] = corners(tri);
         ov.polygon(&[a, b, c], Style::WIRE.with_width(1.5), None);
         let centroid = (a + b + c) / 3.0;
-        for (v, text) in [(a, "a: α = 1 (red)"), (b, "b: β = 1 (green)"), (c, "c: γ = 1 (blue)")] {
+        for (v, text) in [
+            (a, t!("lesson2-shading-figure-6")),
+            (b, t!("lesson2-shading-figure-7")),
+            (c, t!("lesson2-shading-figure-8")),
+        ] {
             let out = (v - centroid).normalize_or_zero();
             ov.point(v, 4.0, Style::MARK.with_width(1.0));
             let anchor = if out.x >= 0.0 {
@@ -77,7 +82,7 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
             } else {
                 Anchor::AboveLeft
             };
-            ov.label(v, text, anchor);
+            ov.label(v, &text, anchor);
         }
         // (2.4) a point made from chosen weights, and the library's barycentrics of it.
         let (alpha, beta, gamma) = (0.2, 0.5, 0.3);
@@ -93,27 +98,30 @@ pub fn figure(size: (u32, u32), triangles: &[[ClipVertex; 3]], learner: bool) ->
         let third = tri.barycentric(centroid);
         ov.label(
             centroid,
-            &format!("centroid: α{} β{} γ{}", short(third.x), short(third.y), short(third.z)),
+            &t!("lesson2-shading-figure-9", v1 = short(third.x), v2 = short(third.y), v3 = short(third.z)),
             Anchor::AboveLeft,
         );
         numbers.push(Number::new(
-            "figure 2: barycentrics of the centroid",
+            t!("lesson2-shading-figure-10"),
             format!("({:.6}, {:.6}, {:.6})", third.x, third.y, third.z),
         ));
         numbers.push(Number::new(
-            "figure 2: barycentrics of p = .2a + .5b + .3c",
+            t!("lesson2-shading-figure-11"),
             format!("({:.6}, {:.6}, {:.6})", back.x, back.y, back.z),
         ));
     }
-    let which = if learner { "your scene's triangles, each" } else { "the lesson's triangle" };
-    let caption = format!(
-        "{which} drawn by the rasterizer at {width}×{height}{} with the colour of each pixel set to its (α, β, γ) (2.2): red = α, green = β, blue = γ. Each vertex is pure red, green or blue; along the edge opposite a vertex its coordinate is 0, so that colour is missing there; the centroid is the grey (⅓, ⅓, ⅓). The ringed point p was made as .2a + .5b + .3c, and the library's barycentrics give those weights back (2.4).",
-        if zoom > 1 { format!(" (shown {zoom}× larger)") } else { String::new() }
+    let which = if learner { t!("lesson2-shading-figure-12") } else { t!("lesson2-shading-figure-13") };
+    let caption = t!(
+        "lesson2-shading-figure-14",
+        which = which,
+        width = width,
+        height = height,
+        v4 = if zoom > 1 { t!("lesson2-figure-barycentric-shown", zoom = zoom) } else { String::new() }
     );
-    let picture = panels(&[Panel::new(ov.into_image(), "(α, β, γ) as (red, green, blue)")], 1);
+    let picture = panels(&[Panel::new(ov.into_image(), t!("lesson2-shading-figure-15"))], 1);
     let fig = Figure {
         file: "lesson2_barycentric.png".into(),
-        title: "Barycentric coordinates as colour".into(),
+        title: t!("lesson2-shading-figure-16"),
         caption,
         tags: vec!["2.2", "2.4"],
         numbers: numbers.clone(),

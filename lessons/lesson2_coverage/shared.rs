@@ -2,6 +2,7 @@
 //! triangle that covers it and rings the centres lying exactly on the shared edge; figure 4
 //! counts fragments per pixel under the top-left rule and under two naive inside tests.
 
+use crate::t;
 use glam::Vec2;
 
 use super::grid::{canvas, centre_dots, corners, View};
@@ -70,12 +71,12 @@ fn count_panel(scene: &Scene, view: &View, counts: &Counts, on_edges: &[(u32, u3
 fn legend_panel(size: (u32, u32)) -> image::RgbaImage {
     let mut ov = Overlay::blank(size.0, size.1, BACKGROUND, 1.0);
     ov.text_size = 15.0;
-    let rows: [(Option<[u8; 3]>, &str); 5] = [
-        (None, "0 fragments: not covered"),
-        (Some(COUNT[0]), "1 fragment: covered once"),
-        (Some(COUNT[1]), "2 fragments: a double hit"),
-        (Some(COUNT[2]), "3 or more"),
-        (None, ""),
+    let rows: [(Option<[u8; 3]>, String); 5] = [
+        (None, t!("lesson2-shared-legend-panel-1")),
+        (Some(COUNT[0]), t!("lesson2-shared-legend-panel-2")),
+        (Some(COUNT[1]), t!("lesson2-shared-legend-panel-3")),
+        (Some(COUNT[2]), t!("lesson2-shared-legend-panel-4")),
+        (None, String::new()),
     ];
     let h = size.1 as f32;
     for (k, (fill, text)) in rows.iter().enumerate().take(4) {
@@ -92,9 +93,9 @@ fn legend_panel(size: (u32, u32)) -> image::RgbaImage {
     }
     let y = 20.0 + 4.0 * 34.0 + 12.0;
     ov.ring(Vec2::new(32.0, h - y), 9.0, RING);
-    ov.text_box(56.0, y - 9.0, "centre exactly on a shared edge", [240, 240, 240, 255]);
+    ov.text_box(56.0, y - 9.0, &t!("lesson2-shared-legend-panel-5"), [240, 240, 240, 255]);
     ov.ring(Vec2::new(32.0, h - y - 34.0), 9.0, HOLE);
-    ov.text_box(56.0, y + 25.0, "… not covered by either: a hole", [240, 240, 240, 255]);
+    ov.text_box(56.0, y + 25.0, &t!("lesson2-shared-legend-panel-6"), [240, 240, 240, 255]);
     ov.into_image()
 }
 
@@ -150,38 +151,35 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
     }
     let owners: Vec<String> = owner_tally(right, &on_edges);
     let top = if edges.is_empty() {
-        "no two triangles share an edge: nothing to split".to_string()
+        t!("lesson2-shared-figures-1")
     } else {
-        let s = if edges.len() == 1 { "" } else { "s" };
-        format!(
-            "{} centres on the shared edge{s}: {} covered once · {} twice · {} holes",
-            hits[0].centres, hits[0].once, hits[0].doubled, hits[0].holes
-        )
+        let key =
+            if edges.len() == 1 { "lesson2-shared-figures-2" } else { "lesson2-shared-figures-2-edges" };
+        t!(key, v1 = hits[0].centres, v3 = hits[0].once, v4 = hits[0].doubled, v5 = hits[0].holes)
     };
     let owner_img = panels(&[Panel::new(ov.into_image(), top)], 1);
     let which = if learner {
-        format!("Your scene ({})", scene.name)
+        t!("lesson2-shared-figures-3", name = scene.name.as_str())
     } else {
-        "Two triangles, T0 and T1 (wound clockwise), share the edge from (2, 0) to (14, 12); it lies on y = x − 2, so it passes exactly through 12 pixel centres".into()
+        t!("lesson2-shared-figures-4")
     };
-    let mut caption = format!(
-        "{which}. Each pixel is filled with the colour of the triangle that covers it; white rings mark the centres exactly on a shared edge (edge function 0.0). With the top-left rule (2.3) each such centre has one owner: {}. ",
-        if owners.is_empty() { "there are none here".to_string() } else { owners.join(", ") }
-    );
+    let owners =
+        if owners.is_empty() { t!("lesson2-figure-shared-edge-no-owners") } else { owners.join(", ") };
+    let mut caption = crate::i18n::lead(t!("lesson2-shared-figures-5", which = which, v2 = owners));
     if edges.is_empty() {
-        caption.push_str("No two triangles of this scene share an edge (same two screen vertices), so there is nothing to split; try assets/scenes/two_triangles.json.");
+        caption.push_str(&t!("lesson2-shared-figures-6"));
     } else if !learner {
-        caption.push_str("They all go to T0, for which the edge is a left edge (T0 lies to its right); for T1 the same edge is a right edge.");
+        caption.push_str(&t!("lesson2-shared-figures-7"));
     }
     let fig3 = Figure {
         file: "lesson2_shared_edge.png".into(),
-        title: "A shared edge: every centre on it has exactly one owner".into(),
+        title: t!("lesson2-shared-figures-8"),
         caption,
         tags: vec!["2.1", "2.3"],
         numbers: vec![
-            Number::new("shared edges", edges.len()),
-            Number::new("centres exactly on shared edges", hits[0].centres),
-            Number::new("… covered exactly once (top-left rule)", hits[0].once),
+            Number::new(t!("lesson2-shared-figures-9"), edges.len()),
+            Number::new(t!("lesson2-shared-figures-10"), hits[0].centres),
+            Number::new(t!("lesson2-shared-figures-11"), hits[0].once),
         ],
         picture: Picture::Png(owner_img),
     };
@@ -191,36 +189,41 @@ pub fn figures(scene: &Scene, learner: bool) -> (Vec<Figure>, Vec<Number>) {
     let mut list: Vec<Panel> = (0..3)
         .map(|k| {
             let c = &counts[k];
-            let caption = format!("{}: {} twice, {} holes", rules[k].label(), hits[k].doubled, hits[k].holes);
+            let caption = t!(
+                "lesson2-shared-figures-12",
+                v1 = rules[k].label(),
+                v2 = hits[k].doubled,
+                v3 = hits[k].holes
+            );
             Panel::new(count_panel(scene, &small, c, &on_edges), caption)
         })
         .collect();
     let size = list[0].image.dimensions();
-    list.push(Panel::new(legend_panel(size), "legend"));
+    list.push(Panel::new(legend_panel(size), t!("lesson2-label-legend")));
     if small.region != scene.full_rect() {
         let whole = View::around(scene, scene.full_rect(), Vec2::ZERO, (u32::MAX, u32::MAX), (440, 330), 28);
-        list.push(Panel::new(count_panel(scene, &whole, right, &on_edges), "whole image, top-left rule"));
+        list.push(Panel::new(count_panel(scene, &whole, right, &on_edges), t!("lesson2-shared-figures-13")));
     }
     let picture = panels(&list, 2);
-    let caption = format!(
-        "Fragments per pixel over all triangles, with no depth test. Top-left rule (2.3): every centre on the shared edge is counted once, {} pixels anywhere are counted twice{}. The naive E ≥ 0 test (all three edge functions ≥ 0) gives those centres to both triangles: {} double hits, which blending or a depth tie would show as seams. The naive E > 0 test gives them to neither: {} holes (red rings), the cracks of a mesh with gaps. The naive tests are written in this lesson only, for this picture.",
-        right.doubled(),
-        if learner && right.doubled() > 0 { " (where your triangles overlap, which is not a shared edge)" } else { "" },
-        hits[1].doubled,
-        hits[2].holes
+    let caption = t!(
+        "lesson2-shared-figures-14",
+        v1 = right.doubled(),
+        v2 = if learner && right.doubled() > 0 { t!("lesson2-figure-counts-overlap") } else { String::new() },
+        v3 = hits[1].doubled,
+        v4 = hits[2].holes
     );
     let numbers = vec![
-        Number::new("shared edges", edges.len()),
-        Number::new("centres exactly on shared edges", hits[0].centres),
-        Number::new("… hit once with the top-left rule", hits[0].once),
-        Number::new("… hit twice with naive E ≥ 0", hits[1].doubled),
-        Number::new("… not hit (holes) with naive E > 0", hits[2].holes),
-        Number::new("pixels hit twice anywhere (top-left rule)", right.doubled()),
+        Number::new(t!("lesson2-shared-figures-15"), edges.len()),
+        Number::new(t!("lesson2-shared-figures-16"), hits[0].centres),
+        Number::new(t!("lesson2-shared-figures-17"), hits[0].once),
+        Number::new(t!("lesson2-shared-figures-18"), hits[1].doubled),
+        Number::new(t!("lesson2-shared-figures-19"), hits[2].holes),
+        Number::new(t!("lesson2-shared-figures-20"), right.doubled()),
     ];
     let numbers = [numbers, fragment_counts(&counts, &hits)].concat();
     let fig4 = Figure {
         file: "lesson2_counts.png".into(),
-        title: "Fragments per pixel: the top-left rule against two naive tests".into(),
+        title: t!("lesson2-shared-figures-21"),
         caption,
         tags: vec!["2.3"],
         numbers: numbers.clone(),
@@ -241,7 +244,7 @@ fn owner_tally(counts: &Counts, on_edges: &[(u32, u32)]) -> Vec<String> {
         }
     }
     tally.sort();
-    tally.iter().take(8).map(|(k, n)| format!("{n} in T{k}")).collect()
+    tally.iter().take(8).map(|(k, n)| t!("lesson2-shared-owner-tally-1", n = n, k = k)).collect()
 }
 
 /// The three rules' fragment totals, each written as the top-left rule's total and what the
@@ -254,21 +257,32 @@ fn fragment_counts(counts: &[Counts; 3], hits: &[EdgeHits; 3]) -> Vec<Number> {
     let outer_lost = right as i64 - strict as i64 - hits[2].holes as i64;
     vec![
         Number::new(
-            "fragments, top-left rule (pixels covered, once each)",
-            format!("{right} (= {} pixels + {} second hits)", counts[0].covered(), right - counts[0].covered()),
-        ),
-        Number::new(
-            "fragments, naive E ≥ 0",
-            format!(
-                "{inclusive} = {right} + {} second hits on the shared edge + {outer_extra} centres on an outer edge that is not top or left",
-                hits[1].doubled
+            t!("lesson2-shared-fragment-counts-1"),
+            t!(
+                "lesson2-shared-fragment-counts-2",
+                right = right,
+                v2 = counts[0].covered(),
+                v3 = right - counts[0].covered()
             ),
         ),
         Number::new(
-            "fragments, naive E > 0",
-            format!(
-                "{strict} = {right} − {} holes on the shared edge − {outer_lost} centres on an outer top or left edge",
-                hits[2].holes
+            t!("lesson2-shared-fragment-counts-3"),
+            t!(
+                "lesson2-shared-fragment-counts-4",
+                inclusive = inclusive,
+                right = right,
+                v3 = hits[1].doubled,
+                outer_extra = outer_extra
+            ),
+        ),
+        Number::new(
+            t!("lesson2-shared-fragment-counts-5"),
+            t!(
+                "lesson2-shared-fragment-counts-6",
+                strict = strict,
+                right = right,
+                v3 = hits[2].holes,
+                outer_lost = outer_lost
             ),
         ),
     ]

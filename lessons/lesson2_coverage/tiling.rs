@@ -2,6 +2,7 @@
 //! triangles and triangles larger than the image. Listed by [`super::checkpoints::all`].
 
 use crate::stages::Reference;
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::checkpoints::{clip_at, clip_counts, clip_tri, Rng};
@@ -48,7 +49,10 @@ pub fn jittered_triangulated_grid_has_no_gaps_and_no_double_hits() -> Outcome {
     let mut rng = Rng(2024);
     let mut parts = Vec::new();
     let mut passed = true;
-    for (name, quarter) in [("quarter-pixel jitter, w = 1", true), ("float jitter, w in [0.5, 3]", false)] {
+    for (name, quarter) in [
+        (t!("lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-1"), true),
+        (t!("lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-2"), false),
+    ] {
         let tris = jittered_grid(&mut rng, quarter);
         let scene = Scene::from_clip("grid", 64, 64, &tris);
         let counts = count(&scene, InsideRule::TopLeft);
@@ -70,14 +74,22 @@ pub fn jittered_triangulated_grid_has_no_gaps_and_no_double_hits() -> Outcome {
             }
         }
         passed &= holes == 0 && doubled == 0 && scene.triangles.len() == 98 && (!quarter || on_edge > 0);
-        parts.push(format!("{name}: {n} centres, {holes} holes, {doubled} double hits, {on_edge} exactly on an edge, {} triangles drawn", scene.triangles.len()));
+        parts.push(t!(
+            "lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-3",
+            name = name,
+            n = n,
+            holes = holes,
+            doubled = doubled,
+            on_edge = on_edge,
+            v6 = scene.triangles.len()
+        ));
     }
     Outcome::check(
         passed,
-        "two 7×7-quad grids on 64×64 (seed 2024), interior vertices jittered ±1.5 px, quads split on random diagonals, random windings, through `prepare`",
-        "0 holes and 0 double hits over the 3136 centres inside each grid (and some centres exactly on edges)",
+        t!("lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-4"),
+        t!("lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-5"),
         parts.join("; "),
-        "Holes or double hits along jittered shared edges mean the two triangles disagree about centres on (or within rounding of) their common edge: evaluate a shared edge the same way from both sides (same anchor vertex, so the values are exactly negated) and break E = 0 ties with the top-left rule.",
+        t!("lesson2-tiling-jittered-triangulated-grid-has-no-gaps-and-no-double-hits-6"),
     )
 }
 
@@ -124,10 +136,21 @@ pub fn sliver_triangles_are_not_lost_or_doubled() -> Outcome {
     }
     Outcome::check(
         lost == 0 && doubled == 0 && outside == 0,
-        format!("a fan of {n} slivers around the centre (32.5, 32.5), {:.3} px wide at the rim, and a strip of {m} needles 0.15 px wide, on 64×64", 2.0 * radius * (std::f32::consts::PI / n as f32).sin()),
-        format!("all {checked} centres inside covered once; 0 double hits; 0 outside covered"),
-        format!("{lost} lost, {doubled} double hits, {outside} covered outside, of {checked} inside centres"),
-        "A sliver covers few centres, many of them within rounding of an edge: if some vanish or double, the two triangles of a shared edge compute its edge function differently (use one setup per edge, anchored at the same end) or a tie rule other than top-left decides E = 0.",
+        t!(
+            "lesson2-tiling-sliver-triangles-are-not-lost-or-doubled-1",
+            n = n,
+            v2 = format!("{:.3}", 2.0 * radius * (std::f32::consts::PI / n as f32).sin()),
+            m = m
+        ),
+        t!("lesson2-tiling-sliver-triangles-are-not-lost-or-doubled-2", checked = checked),
+        t!(
+            "lesson2-tiling-sliver-triangles-are-not-lost-or-doubled-3",
+            lost = lost,
+            doubled = doubled,
+            outside = outside,
+            checked = checked
+        ),
+        t!("lesson2-tiling-sliver-triangles-are-not-lost-or-doubled-4"),
     )
 }
 
@@ -146,10 +169,18 @@ pub fn degenerate_triangles_cover_nothing() -> Outcome {
     let stats = draw(&Reference, &mut fb, tris, &RasterSettings::default(), |_| Vec3::ONE);
     Outcome::check(
         screen_none == 4 && stats.fragments == 0 && fb.covered_count() == 0 && stats.skipped() == 4,
-        "4 zero-area triangles whose lines pass through centres (collinear, repeated vertex, a point, a flat horizontal one), drawn on 16×16",
-        "ScreenTriangle::new rejects 4 of 4; 0 fragments; 0 pixels lit; 4 skipped",
-        format!("rejected {screen_none} of 4; {} fragments; {} pixels lit; {} skipped ({} degenerate, {} non-finite)", stats.fragments, fb.covered_count(), stats.skipped(), stats.degenerate, stats.non_finite),
-        "Reject a triangle whose doubled area is 0 (or not finite) before scanning: its barycentrics divide by zero (NaN), and an `E >= 0` test lights the pixels on its line.",
+        t!("lesson2-tiling-degenerate-triangles-cover-nothing-1"),
+        t!("lesson2-tiling-degenerate-triangles-cover-nothing-2"),
+        t!(
+            "lesson2-tiling-degenerate-triangles-cover-nothing-3",
+            screen_none = screen_none,
+            fragments = stats.fragments,
+            v3 = fb.covered_count(),
+            v4 = stats.skipped(),
+            degenerate = stats.degenerate,
+            non_finite = stats.non_finite
+        ),
+        t!("lesson2-tiling-degenerate-triangles-cover-nothing-4"),
     )
 }
 
@@ -176,10 +207,26 @@ pub fn bounding_box_is_clamped_to_the_image() -> Outcome {
     let want_huge = PixelRect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
     let want_partial = PixelRect { x0: 0, y0: 10, x1: 20, y1: 30 };
     Outcome::check(
-        huge_box == Some(want_huge) && partial_box == Some(want_partial) && off_box.is_none() && outside_image == 0 && scanned == brute,
-        "on 64×48: a triangle far larger than the image, one hanging off the left edge, one wholly off-screen",
-        format!("{want_huge:?}; {want_partial:?}; None; 0 pixels outside; scan = brute force"),
-        format!("{huge_box:?}; {partial_box:?}; {off_box:?}; {outside_image} outside; scan {scanned}, brute force {brute}"),
-        "Clamp x₀ to 0 and x₁ to W − 1 (not W): min(W, …) scans a column past the image and writes out of bounds. Shrink to centres first: x₀ = ⌈min − ½⌉, x₁ = ⌊max − ½⌋; a plain floor/ceil tests a useless extra row and column, and an empty box (x₀ > x₁) must mean no scan.",
+        huge_box == Some(want_huge)
+            && partial_box == Some(want_partial)
+            && off_box.is_none()
+            && outside_image == 0
+            && scanned == brute,
+        t!("lesson2-tiling-bounding-box-is-clamped-to-the-image-1"),
+        t!(
+            "lesson2-tiling-bounding-box-is-clamped-to-the-image-2",
+            want_huge = format!("{:?}", want_huge),
+            want_partial = format!("{:?}", want_partial)
+        ),
+        t!(
+            "lesson2-tiling-bounding-box-is-clamped-to-the-image-3",
+            huge_box = format!("{:?}", huge_box),
+            partial_box = format!("{:?}", partial_box),
+            off_box = format!("{:?}", off_box),
+            outside_image = outside_image,
+            scanned = scanned,
+            brute = brute
+        ),
+        t!("lesson2-tiling-bounding-box-is-clamped-to-the-image-4"),
     )
 }

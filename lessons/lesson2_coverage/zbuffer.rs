@@ -4,6 +4,7 @@
 //! cleared to +∞, each triangle's fragments compared with what is stored and kept only when
 //! nearer.
 
+use crate::t;
 use glam::{DVec2, Vec2, Vec3, Vec4};
 
 use crate::figure::{colormap, panels, with_colorbar, with_key, Panel, Swatch};
@@ -179,8 +180,13 @@ fn outlined(fb: &Framebuffer) -> Overlay {
 fn depth_labels(ov: &mut Overlay) {
     for k in 0..3 {
         let (front, back) = ((k + 2) % 3, k);
-        let text =
-            format!("T{front} {} < T{back} {}", signed(z_at_corner(front, k)), signed(z_at_corner(back, k)));
+        let text = t!(
+            "lesson2-zbuffer-depth-labels-1",
+            front = front,
+            v2 = signed(z_at_corner(front, k)),
+            back = back,
+            v4 = signed(z_at_corner(back, k))
+        );
         corner_label(ov, k, 62.0, &text);
     }
 }
@@ -207,26 +213,30 @@ pub fn painter_figure() -> Figure {
         for &k in wrong {
             let ((x, y), nearer) = corner_pixel(k);
             ov.ring(Vec2::new(x as f32 + 0.5, y as f32 + 0.5), 16.0, WRONG);
-            corner_label(&mut ov, k, 52.0, &format!("T{nearer} is nearer"));
+            corner_label(&mut ov, k, 52.0, &t!("lesson2-zbuffer-painter-figure-1", nearer = nearer));
         }
         let o = ORDERS[i];
-        let caption = format!("painter T{}, T{}, T{}: {bad} px wrong", o[0], o[1], o[2]);
+        let caption = t!("lesson2-zbuffer-painter-figure-2", v1 = o[0], v2 = o[1], v3 = o[2], bad = bad);
         Panel::new(ov.into_image(), caption)
     };
     let mut z_ov = outlined(&zbuf);
     depth_labels(&mut z_ov);
     let picture = panels(
-        &[painter_panel(0), painter_panel(5), Panel::new(z_ov.into_image(), "depth test (2.7), any order")],
+        &[
+            painter_panel(0),
+            painter_panel(5),
+            Panel::new(z_ov.into_image(), t!("lesson2-zbuffer-painter-figure-3")),
+        ],
         3,
     );
     let picture = with_key(
         &picture,
         &[
-            (Swatch::Fill(COLOURS[0]), "T0"),
-            (Swatch::Fill(COLOURS[1]), "T1"),
-            (Swatch::Fill(COLOURS[2]), "T2"),
-            (Swatch::Line(Style::solid([255, 255, 255, 150], 1.0)), "triangle outlines"),
-            (Swatch::Ring(WRONG), "corner the painter gets wrong"),
+            (Swatch::Fill(COLOURS[0]), "T0".to_string()),
+            (Swatch::Fill(COLOURS[1]), "T1".to_string()),
+            (Swatch::Fill(COLOURS[2]), "T2".to_string()),
+            (Swatch::Line(Style::solid([255, 255, 255, 150], 1.0)), t!("lesson2-zbuffer-painter-figure-4")),
+            (Swatch::Ring(WRONG), t!("lesson2-zbuffer-painter-figure-5")),
         ],
     );
     let worst = painted.iter().map(|p| p.2).max().unwrap_or(0);
@@ -235,29 +245,43 @@ pub fn painter_figure() -> Figure {
     let corners_wrong: Vec<usize> = painted.iter().map(|p| p.1.len()).collect();
     Figure::png(
         "lesson2_painter.png",
-        "Why the painter's algorithm fails: three triangles that overlap in a cycle",
-        format!(
-            "Each triangle is a long wedge, far (z = {}) at its base and near (z = {}) at its tip, so T0 lies \
-             over T1 at one corner, T1 over T2 at the next and T2 over T0 at the third. The painter's algorithm \
-             draws back to front and lets the last triangle win; here there is no back to start from: the three \
-             have the same mean depth ({}), and in any order a triangle drawn after one it should be under covers \
-             it. Left and middle: two of the six orders, wrong at the ringed corners. {} of the 6 orders fail, at \
-             {} corners, with {least}–{worst} wrong pixels. Right: the depth buffer keeps at every pixel the \
-             nearest fragment (2.7), and all 6 orders give {} the same picture. Labels: NDC z of the two triangles \
-             at each corner (smaller is nearer), from z = 0.6 − 1.2·s with s the share of the way from base to \
-             tip: s = 5/6 gives −0.4, s = 1/6 gives +0.4.",
-            signed(FAR_Z),
-            signed(NEAR_Z),
-            signed((FAR_Z * 2.0 + NEAR_Z) / 3.0),
-            if every_order_fails { "All" } else { "Not all" },
-            corners_wrong.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
-            if zbuffer_orders_agree { "exactly" } else { "not quite" }
+        t!("lesson2-zbuffer-painter-figure-6"),
+        t!(
+            "lesson2-zbuffer-painter-figure-7",
+            v1 = signed(FAR_Z),
+            v2 = signed(NEAR_Z),
+            v3 = signed((FAR_Z * 2.0 + NEAR_Z) / 3.0),
+            v4 = if every_order_fails {
+                t!("lesson2-figure-painter-all")
+            } else {
+                t!("lesson2-figure-painter-not-all")
+            },
+            v5 = corners_wrong.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
+            least = least,
+            worst = worst,
+            v8 = if zbuffer_orders_agree {
+                t!("lesson2-figure-painter-exactly")
+            } else {
+                t!("lesson2-figure-painter-not-quite")
+            }
         ),
         &["2.6", "2.7"],
         vec![
-            Number::new("painter: orders that get a corner wrong", format!("{} of 6", painted.iter().filter(|p| !p.1.is_empty()).count())),
-            Number::new("painter: wrong pixels per order", painted.iter().map(|p| p.2.to_string()).collect::<Vec<_>>().join(", ")),
-            Number::new("depth buffer: pixels that differ between orders", if zbuffer_orders_agree { "0" } else { "some" }),
+            Number::new(
+                t!("lesson2-zbuffer-painter-figure-8"),
+                t!(
+                    "lesson2-zbuffer-painter-figure-9",
+                    v1 = painted.iter().filter(|p| !p.1.is_empty()).count()
+                ),
+            ),
+            Number::new(
+                t!("lesson2-zbuffer-painter-figure-10"),
+                painted.iter().map(|p| p.2.to_string()).collect::<Vec<_>>().join(", "),
+            ),
+            Number::new(
+                t!("lesson2-zbuffer-painter-figure-11"),
+                if zbuffer_orders_agree { "0".to_string() } else { t!("lesson2-number-painter-some") },
+            ),
         ],
         picture,
     )
@@ -333,8 +357,12 @@ pub fn steps_figure() -> Figure {
     let cleared = Framebuffer::new(SIZE.0, SIZE.1);
     let mut list = Vec::new();
     let mut ov = Overlay::from_image(&depth_image(&cleared), 1);
-    ov.label(Vec2::new(SIZE.0 as f32, SIZE.1 as f32) / 2.0, "every depth +∞", Anchor::Centre);
-    list.push(Panel::new(ov.into_image(), "(2.6) cleared: z_buf = +∞"));
+    ov.label(
+        Vec2::new(SIZE.0 as f32, SIZE.1 as f32) / 2.0,
+        &t!("lesson2-zbuffer-steps-figure-1"),
+        Anchor::Centre,
+    );
+    list.push(Panel::new(ov.into_image(), t!("lesson2-zbuffer-steps-figure-2")));
     for (k, s) in steps.iter().enumerate() {
         let mut ov = Overlay::from_image(&depth_image(&s.fb), 1);
         ov.text_size = 13.0;
@@ -349,11 +377,23 @@ pub fn steps_figure() -> Figure {
                 continue;
             }
             let (mine, theirs) = (z_at_corner(k, j), z_at_corner(other, j));
-            let verdict = if mine < theirs { "replaces" } else { "rejected" };
-            let text = format!("T{k} {} vs stored {} (T{other}): {verdict}", signed(mine), signed(theirs));
+            let verdict = if mine < theirs {
+                t!("lesson2-label-zbuffer-replaces")
+            } else {
+                t!("lesson2-label-zbuffer-rejected")
+            };
+            let text = t!(
+                "lesson2-zbuffer-steps-figure-3",
+                k = k,
+                v2 = signed(mine),
+                v3 = signed(theirs),
+                other = other,
+                verdict = verdict
+            );
             corner_label(&mut ov, j % 3, 70.0, &text);
         }
-        let caption = format!("(2.7) + T{k}: {} stored, {} rejected", s.replaced, s.rejected.len());
+        let caption =
+            t!("lesson2-zbuffer-steps-figure-4", k = k, replaced = s.replaced, v3 = s.rejected.len());
         let img = ov.into_image();
         let img = if k == 2 {
             let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
@@ -366,11 +406,11 @@ pub fn steps_figure() -> Figure {
     let picture = with_key(
         &panels(&list, 2),
         &[
-            (Swatch::Fill(CLEARED), "+∞: cleared, nothing drawn yet"),
-            (Swatch::Fill(to3(colormap(0.2))), "z = −0.6, a tip (near)"),
-            (Swatch::Fill(to3(colormap(0.8))), "z = +0.6, a base (far)"),
-            (Swatch::Fill([150, 60, 62]), "fragment rejected: z ≥ stored, buffer unchanged"),
-            (Swatch::Line(Style::solid([255, 255, 255, 230], 1.5)), "the triangle just drawn"),
+            (Swatch::Fill(CLEARED), t!("lesson2-zbuffer-steps-figure-5")),
+            (Swatch::Fill(to3(colormap(0.2))), t!("lesson2-zbuffer-steps-figure-6")),
+            (Swatch::Fill(to3(colormap(0.8))), t!("lesson2-zbuffer-steps-figure-7")),
+            (Swatch::Fill([150, 60, 62]), t!("lesson2-zbuffer-steps-figure-8")),
+            (Swatch::Line(Style::solid([255, 255, 255, 230], 1.5)), t!("lesson2-zbuffer-steps-figure-9")),
         ],
     );
     let numbers = steps
@@ -378,7 +418,7 @@ pub fn steps_figure() -> Figure {
         .enumerate()
         .map(|(k, s)| {
             Number::new(
-                format!("T{k}: fragments = onto +∞ + replaced a farther one + rejected"),
+                t!("lesson2-zbuffer-steps-figure-10", k = k),
                 format!(
                     "{} = {} + {} + {}",
                     s.fragments,
@@ -391,14 +431,8 @@ pub fn steps_figure() -> Figure {
         .collect();
     Figure::png(
         "lesson2_zbuffer.png",
-        "The depth buffer, step by step: clear to +∞, compare, replace",
-        "The buffer of the cyclic triangles drawn in the order T0, T1, T2, shown as an image: NDC z through the \
-         colour map of the bar (dark near, bright far), +∞ in slate. (2.6) Before the first triangle every depth \
-         is +∞, so T0's fragments all pass. (2.7) Each later fragment is compared with the depth stored at its \
-         pixel: nearer (smaller z), it replaces it (and its colour); otherwise it is dropped and the buffer keeps \
-         what it had (red). T1 is rejected where it passes under T0's tip; T2 replaces T0's base and is \
-         rejected under T1's tip. The labels give the two depths the test compared at each corner. Each \
-         triangle's fragments are the pixels it covers: those stored plus those rejected.",
+        t!("lesson2-zbuffer-steps-figure-11"),
+        t!("lesson2-zbuffer-steps-figure-12"),
         &["2.6", "2.7"],
         numbers,
         picture,
