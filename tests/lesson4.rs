@@ -152,3 +152,41 @@ fn lesson4_printed_arithmetic_recomputes_from_the_printed_digits() {
         assert!(n >= 20, "only {n} equations found in lesson 4's text at {size:?}");
     }
 }
+
+/// `tutor` with `--lang zh` and the given arguments: its standard output (it must succeed).
+fn tutor_in_chinese(args: &[&str]) -> String {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .arg("--lang")
+        .arg("zh")
+        .args(args)
+        .env_remove("TUTOR_LANG")
+        .output()
+        .expect("tutor runs");
+    assert!(o.status.success(), "tutor {args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).expect("UTF-8")
+}
+
+/// In Chinese the explanation and the checkpoints come from i18n/zh/lesson4.ftl, with the
+/// glossary's terms, while the formulas stay as they are.
+#[test]
+fn explanation_and_checkpoints_read_in_chinese_with_the_formulas_unchanged() {
+    let explain = tutor_in_chinese(&["explain", "lesson4"]);
+    assert!(explain.starts_with("第 4 课：Blinn-Phong 模型的各项"), "{explain}");
+    for text in
+        ["Ls = ks·(I/r²)·max(0, n·h)^p", "h = (l + v)/|l + v|", "半程向量", "环境光", "漫反射", "高光"]
+    {
+        assert!(explain.contains(text), "explain lesson4 in Chinese lacks {text}:\n{explain}");
+    }
+    assert!(!explain.contains("The half vector, halfway"), "an English meaning is left:\n{explain}");
+    let check = tutor_in_chinese(&["check", "lesson4"]);
+    assert!(check.contains("三个点上的 La、Ld、Ls 等于手算写出的结果"), "{check}");
+    assert!(!check.contains("equal the arithmetic written out by hand"), "{check}");
+}
+
+/// The contents page's line for the lesson is a message of its own (a Chinese summary has no
+/// ". " to cut at); in English it is still the summary's first sentence, up to a colon.
+#[test]
+fn the_line_in_the_contents_is_the_english_summary_s_first_clause() {
+    let lesson = tutor::lessons::find("lesson4").unwrap();
+    assert_eq!(lesson.in_one_line(), tutor::lesson::first_clause(&lesson.explanation().summary));
+}

@@ -3,6 +3,7 @@
 //! numbers the code reproduces (see `mistakes.rs`).
 
 use crate::stages::Reference;
+use crate::t;
 use glam::Vec3;
 
 use super::mistakes::{diagnose, Term};
@@ -15,49 +16,47 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "terms_match_hand_computed_values_at_probe_points",
-            about: "La, Ld, Ls at three points equal the arithmetic written out by hand",
+            about: "lesson4-checks-terms_match_hand_computed_values_at_probe_points-about",
             check: terms_match_hand_computed_values_at_probe_points,
         },
         Checkpoint {
             name: "light_behind_the_surface_gives_no_diffuse_or_specular",
-            about: "n·l < 0 gives Ld = 0, and n·h < 0 gives Ls = 0: no negative light, no NaN",
+            about: "lesson4-checks-light_behind_the_surface_gives_no_diffuse_or_specular-about",
             check: light_behind_the_surface_gives_no_diffuse_or_specular,
         },
         Checkpoint {
             name: "specular_peaks_where_n_equals_h",
-            about: "turning n through the plane of l and v, Ls peaks at n = h with the value ks·I/r²",
+            about: "lesson4-checks-specular_peaks_where_n_equals_h-about",
             check: specular_peaks_where_n_equals_h,
         },
         Checkpoint {
             name: "intensity_falls_off_as_one_over_r_squared",
-            about: "doubling the distance to the light quarters Ld and Ls",
+            about: "lesson4-checks-intensity_falls_off_as_one_over_r_squared-about",
             check: intensity_falls_off_as_one_over_r_squared,
         },
         Checkpoint {
             name: "ambient_is_independent_of_the_light_direction",
-            about: "La = ka·Ia for lights all around the point, near and far, in front and behind",
+            about: "lesson4-checks-ambient_is_independent_of_the_light_direction-about",
             check: ambient_is_independent_of_the_light_direction,
         },
         Checkpoint {
             name: "half_vector_is_unit_and_halfway_between_l_and_v",
-            about: "|h| = 1 and h makes equal angles with l and v, in their plane",
+            about: "lesson4-checks-half_vector_is_unit_and_halfway_between_l_and_v-about",
             check: half_vector_is_unit_and_halfway_between_l_and_v,
         },
         Checkpoint {
             name: "the_course_adds_the_ambient_once_per_light",
-            about: "with the lights behind the surface, the sum over n lights is n·ka·Ia",
+            about: "lesson4-checks-the_course_adds_the_ambient_once_per_light-about",
             check: the_course_adds_the_ambient_once_per_light,
         },
         Checkpoint {
             name: "gouraud_loses_the_highlight_between_the_vertices",
-            about: "on a 22.5°-spaced sphere Phong shading peaks at ks·I/r², Gouraud only at its brightest vertex, \
-                    flat once per facet",
+            about: "lesson4-checks-gouraud_loses_the_highlight_between_the_vertices-about",
             check: super::frequencies::gouraud_loses_the_highlight_between_the_vertices,
         },
         Checkpoint {
             name: "rendered_sphere_matches_the_formulas_on_the_true_sphere",
-            about:
-                "the shaded sphere mesh agrees with Blinn-Phong on the exact sphere under each pixel centre",
+            about: "lesson4-checks-rendered_sphere_matches_the_formulas_on_the_true_sphere-about",
             check: rendered_sphere_matches_the_formulas_on_the_true_sphere,
         },
     ]
@@ -81,14 +80,16 @@ fn compare(w: &Worked, ambient_intensity: Vec3, m: &Material) -> Outcome {
     for term in [Term::Ambient, Term::Diffuse, Term::Specular] {
         let (a, e) = (term.of(&actual), term.of(&w.expected));
         for (k, channel) in ["R", "G", "B"].iter().enumerate() {
-            let fallback = format!(
-                "recompute {} by hand for {}: the values are written out in checks.rs",
-                term.name(),
-                w.name
-            );
+            let fallback =
+                t!("lesson4-checks-compare-1", v1 = term.name(), name = crate::i18n::localized(w.name));
             let hint = diagnose(a, e, term, (w.p, w.n, w.eye), &w.light, ambient_intensity, m, &fallback);
             outcomes.push(Outcome::close(
-                format!("{}: {} ({channel})", w.name, term.name()),
+                t!(
+                    "lesson4-checks-compare-2",
+                    name = crate::i18n::localized(w.name),
+                    v2 = term.name(),
+                    channel = channel
+                ),
                 a[k] as f64,
                 e[k] as f64,
                 1e-5,
@@ -115,7 +116,7 @@ pub fn terms_match_hand_computed_values_at_probe_points() -> Outcome {
     // l = (0,0,1), r² = 25, I/r² = 1, n·l = 1 → Ld = kd·1·1 = (0.25, 0.5, 1).
     // v = (0,0,1), h = (0,0,2)/2 = (0,0,1), n·h = 1 → Ls = ks·1·1^10 = 0.5.
     let a = Worked {
-        name: "point A (light and eye straight above)",
+        name: "lesson4-checks-point-a",
         p: Vec3::ZERO,
         n: Vec3::Z,
         eye: Vec3::new(0.0, 0.0, 10.0),
@@ -128,7 +129,7 @@ pub fn terms_match_hand_computed_values_at_probe_points() -> Outcome {
     // v = (0,0,1), l + v = (0.6, 0, 1.8), |l + v|² = 0.36 + 3.24 = 3.6,
     // (n·h)² = 1.8²/3.6 = 3.24/3.6 = 0.9, so (n·h)^10 = 0.9^5 = 0.59049 → Ls = 0.5·2·0.59049 = 0.59049.
     let b = Worked {
-        name: "point B (light at 37° from n)",
+        name: "lesson4-checks-point-b",
         p: Vec3::ZERO,
         n: Vec3::Z,
         eye: Vec3::new(0.0, 0.0, 10.0),
@@ -144,7 +145,7 @@ pub fn terms_match_hand_computed_values_at_probe_points() -> Outcome {
     // n·(l + v) = 0.6·0.8 + 0.8·1.6 = 1.76, (n·h)² = 1.76²/3.2 = 3.0976/3.2 = 0.968,
     // (n·h)^4 = 0.968² = 0.937024 → Ls = 0.5·4·0.937024 = 1.874048.
     let c = Worked {
-        name: "point C (tilted normal)",
+        name: "lesson4-checks-point-c",
         p: Vec3::ONE,
         n: Vec3::new(0.0, 0.6, 0.8),
         eye: Vec3::new(1.0, 1.0, 3.0),
@@ -169,14 +170,22 @@ pub fn light_behind_the_surface_gives_no_diffuse_or_specular() -> Outcome {
         (
             light(3.0, 0.0, -4.0),
             Vec3::new(0.0, 0.0, -10.0),
-            "light (3,0,−4), eye (0,0,−10): n·l = −0.8, n·h < 0",
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-1"),
         ),
-        (light(0.0, 4.0, -3.0), Vec3::new(-6.0, 0.0, -8.0), "light (0,4,−3), eye (−6,0,−8)"),
-        (light(5.0, 0.0, -0.5), Vec3::new(-8.0, 0.0, -6.0), "light just below the horizon, eye behind"),
+        (
+            light(0.0, 4.0, -3.0),
+            Vec3::new(-6.0, 0.0, -8.0),
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-2"),
+        ),
+        (
+            light(5.0, 0.0, -0.5),
+            Vec3::new(-8.0, 0.0, -6.0),
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-3"),
+        ),
         (
             light(0.0, 0.0, -5.0),
             Vec3::new(0.0, 0.0, 10.0),
-            "light straight behind, eye straight in front: l = −v, h undefined",
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-4"),
         ),
     ];
     let mut outcomes = Vec::new();
@@ -191,7 +200,7 @@ pub fn light_behind_the_surface_gives_no_diffuse_or_specular() -> Outcome {
             &l,
             ia,
             &m,
-            "Ld = kd·(I/r²)·max(0, n·l): clamp n·l at 0 (4.2)",
+            &t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-5"),
         );
         let hint_s = diagnose(
             t.specular,
@@ -201,11 +210,22 @@ pub fn light_behind_the_surface_gives_no_diffuse_or_specular() -> Outcome {
             &l,
             ia,
             &m,
-            "Ls = ks·(I/r²)·max(0, n·h)^p: clamp n·h at 0 before the power; for l = −v, h = normalize(0) is NaN and \
-             max(0, NaN) must still give 0 (4.3)",
+            &t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-6"),
         );
-        outcomes.push(Outcome::close(format!("{what}: Ld (R)"), t.diffuse.x as f64, 0.0, 0.0, hint_d));
-        outcomes.push(Outcome::close(format!("{what}: Ls (R)"), t.specular.x as f64, 0.0, 0.0, hint_s));
+        outcomes.push(Outcome::close(
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-7", what = what),
+            t.diffuse.x as f64,
+            0.0,
+            0.0,
+            hint_d,
+        ));
+        outcomes.push(Outcome::close(
+            t!("lesson4-checks-light-behind-the-surface-gives-no-diffuse-or-specular-8", what = what),
+            t.specular.x as f64,
+            0.0,
+            0.0,
+            hint_s,
+        ));
     }
     Outcome::all(outcomes)
 }
@@ -228,30 +248,36 @@ pub fn specular_peaks_where_n_equals_h() -> Outcome {
         }
     }
     let peak_hint = if (best - 60.0).abs() < 1.0 {
-        "the peak sits at n = l: h was built from l alone; h = normalize(l + v) (4.4)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-1")
     } else if (best - 20.0).abs() > 1.0 {
-        "the peak is not halfway between l (60°) and v (−20°): is v = normalize(eye − p), pointing to the eye? (4.4)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-2")
     } else {
-        "the peak is near but not at h: check that h = normalize(l + v) (4.4)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-3")
     };
     let value_hint = if (best_ls / 0.8 - 5.0).abs() < 0.01 {
-        "the peak is ks·I/r = 0.8·25/5: divided by r instead of r² (4.3)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-4")
     } else if (best_ls / 0.8 - 25.0).abs() < 0.05 {
-        "the peak is ks·I = 0.8·25: no falloff, the light reaching p is I/r² (4.3)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-5")
     } else if best_ls > 0.8 + 1e-3 {
-        "the peak exceeds ks·I/r²: h = l + v not normalized, so n·h > 1 (4.4)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-6")
     } else {
-        "at n = h, (n·h)^p = 1, so the peak must be ks·I/r² = 0.8·25/25 = 0.8: check the falloff I/r² (4.3)"
+        t!("lesson4-checks-specular-peaks-where-n-equals-h-7")
     };
     Outcome::all([
         Outcome::close(
-            "angle of n (degrees from +z) where Ls is largest; l at 60°, v at −20°",
+            t!("lesson4-checks-specular-peaks-where-n-equals-h-8"),
             best as f64,
             20.0,
             0.051,
             peak_hint,
         ),
-        Outcome::close("Ls at its peak, ks = 0.8, I/r² = 1", best_ls as f64, 0.8, 1e-4, value_hint),
+        Outcome::close(
+            t!("lesson4-checks-specular-peaks-where-n-equals-h-9"),
+            best_ls as f64,
+            0.8,
+            1e-4,
+            value_hint,
+        ),
     ])
 }
 
@@ -265,11 +291,11 @@ pub fn intensity_falls_off_as_one_over_r_squared() -> Outcome {
     };
     let hint = |ratio: f32| {
         if (ratio - 0.5).abs() < 0.01 {
-            "the ratio is ½: divided by r instead of r² (4.2, 4.3)".to_string()
+            t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-1")
         } else if (ratio - 1.0).abs() < 0.01 {
-            "the ratio is 1: no falloff, the light reaching p is I/r² (4.2, 4.3)".to_string()
+            t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-2")
         } else {
-            format!("the ratio is {ratio:.4}: the falloff must be I/r² with r² = |light − p|² (4.2, 4.3)")
+            t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-3", ratio = format!("{:.4}", ratio))
         }
     };
     let mut outcomes = Vec::new();
@@ -278,14 +304,14 @@ pub fn intensity_falls_off_as_one_over_r_squared() -> Outcome {
         let rd = far.diffuse.x / near.diffuse.x;
         let rs = far.specular.x / near.specular.x;
         outcomes.push(Outcome::close(
-            format!("Ld(r = {}) / Ld(r = {d}), light along n", 2.0 * d),
+            t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-4", v1 = 2.0 * d, d = d),
             rd as f64,
             0.25,
             1e-5,
             hint(rd),
         ));
         outcomes.push(Outcome::close(
-            format!("Ls(r = {}) / Ls(r = {d}), light along n", 2.0 * d),
+            t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-5", v1 = 2.0 * d, d = d),
             rs as f64,
             0.25,
             1e-5,
@@ -294,7 +320,7 @@ pub fn intensity_falls_off_as_one_over_r_squared() -> Outcome {
     }
     // Ld·r² = kd·I: at r = 8, Ld = 0.25·16/64 = 0.0625.
     outcomes.push(Outcome::close(
-        "Ld (R) at r = 8 with I = 16, kd = 0.25",
+        t!("lesson4-checks-intensity-falls-off-as-one-over-r-squared-6"),
         at(8.0).diffuse.x as f64,
         0.0625,
         1e-6,
@@ -325,20 +351,28 @@ pub fn ambient_is_independent_of_the_light_direction() -> Outcome {
                     let err = (la - expected).abs().max_element();
                     // A NaN error counts as the worst.
                     if err > worst.0 || err.is_nan() {
-                        worst =
-                            (err, format!("light at {:.2?}, n = {n:?}, eye = {eye:?}", light.position), la);
+                        worst = (
+                            err,
+                            t!(
+                                "lesson4-checks-ambient-is-independent-of-the-light-direction-1",
+                                position = format!("{:.2?}", light.position),
+                                n = format!("{:?}", n),
+                                eye = format!("{:?}", eye)
+                            ),
+                            la,
+                        );
                     }
                 }
             }
         }
     }
     let hint = if worst.2.max_element() == 0.0 {
-        "La is 0 here: the ambient is ka·Ia whatever the light does (4.1)".to_string()
+        t!("lesson4-checks-ambient-is-independent-of-the-light-direction-2")
     } else {
-        "La changed with the light: it is ka·Ia, with no n·l and no I/r² (4.1)".to_string()
+        t!("lesson4-checks-ambient-is-independent-of-the-light-direction-3")
     };
     Outcome::close(
-        format!("largest |La − ka·Ia| over 104 lights × 2 eyes × 2 normals (at {})", worst.1),
+        t!("lesson4-checks-ambient-is-independent-of-the-light-direction-4", v1 = worst.1),
         worst.0 as f64,
         0.0,
         1e-7,
@@ -356,29 +390,40 @@ pub fn half_vector_is_unit_and_halfway_between_l_and_v() -> Outcome {
     let mut outcomes = Vec::new();
     for (p, light, eye) in cases {
         let sv = shading_vectors(p, light, eye);
-        let what = format!("p = {p:?}, light {light:?}, eye {eye:?}");
+        let what = t!(
+            "lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-1",
+            p = format!("{:?}", p),
+            light = format!("{:?}", light),
+            eye = format!("{:?}", eye)
+        );
         let len_hint = if (sv.h.length() - (sv.l + sv.v).length()).abs() < 1e-4 {
-            "|h| = |l + v|: h = l + v not normalized (4.4)"
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-2")
         } else if (sv.h.length() - (sv.l + sv.v).length() / 2.0).abs() < 1e-4 {
-            "h = (l + v)/2 is not a unit vector unless l = v: divide by |l + v| (4.4)"
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-3")
         } else {
-            "h must be a unit vector: h = (l + v)/|l + v| (4.4)"
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-4")
         };
-        outcomes.push(Outcome::close(format!("|h| at {what}"), sv.h.length() as f64, 1.0, 1e-5, len_hint));
+        outcomes.push(Outcome::close(
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-5", what = what),
+            sv.h.length() as f64,
+            1.0,
+            1e-5,
+            len_hint,
+        ));
         let (al, av) = (sv.h.angle_between(sv.l), sv.h.angle_between(sv.v));
         outcomes.push(Outcome::close(
-            format!("angle(h, l) − angle(h, v) in degrees at {what}"),
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-6", what = what),
             (al - av).to_degrees() as f64,
             0.0,
             1e-2,
-            "h must bisect l and v: are l and v both unit and both pointing away from p? (4.4)",
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-7"),
         ));
         outcomes.push(Outcome::close(
-            format!("h·(l × v), out of the plane of l and v, at {what}"),
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-8", what = what),
             sv.h.dot(sv.l.cross(sv.v)) as f64,
             0.0,
             1e-5,
-            "h must lie in the plane of l and v: h = normalize(l + v) (4.4)",
+            t!("lesson4-checks-half-vector-is-unit-and-halfway-between-l-and-v-9"),
         ));
     }
     Outcome::all(outcomes)
@@ -397,16 +442,16 @@ pub fn the_course_adds_the_ambient_once_per_light() -> Outcome {
         // Every light is behind the surface, so only the ambient is left: count·0.1·2.
         let expected = count as f64 * 0.2;
         let hint = if (sum.x - 0.2).abs() < 1e-6 && count > 1 {
-            "the ambient was added once in all; the course's framework adds it inside the loop over lights, once per light"
+            t!("lesson4-checks-the-course-adds-the-ambient-once-per-light-1")
         } else if (sum.x as f64) < expected - 1e-6 {
-            "the sum is below the ambient: a light behind the surface subtracts light; missing max(0, ·) in (4.2)"
+            t!("lesson4-checks-the-course-adds-the-ambient-once-per-light-2")
         } else if (sum.x as f64) > expected + 1e-6 {
-            "a light behind the surface adds light: missing max(0, ·) in (4.2)/(4.3), or Phong's reflect vector in (4.3)"
+            t!("lesson4-checks-the-course-adds-the-ambient-once-per-light-3")
         } else {
-            "with every light behind the surface the sum is the ambient alone, ka·Ia once per light"
+            t!("lesson4-checks-the-course-adds-the-ambient-once-per-light-4")
         };
         outcomes.push(Outcome::close(
-            format!("{count} light(s) behind the surface: sum (R)"),
+            t!("lesson4-checks-the-course-adds-the-ambient-once-per-light-5", count = count),
             sum.x as f64,
             expected,
             1e-6,
@@ -429,9 +474,9 @@ pub fn rendered_sphere_matches_the_formulas_on_the_true_sphere() -> Outcome {
             return Outcome::check(
                 false,
                 path.display().to_string(),
-                "the sphere asset",
+                t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-1"),
                 e.to_string(),
-                "run from the repository, or set TUTOR_ASSETS",
+                t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-2"),
             )
         }
     };
@@ -475,21 +520,29 @@ pub fn rendered_sphere_matches_the_formulas_on_the_true_sphere() -> Outcome {
         }
     }
     Outcome::all([
-        Outcome::check(count > 1000, "pixels compared", "more than 1000", count.to_string(), "the sphere did not render where expected: check the scene's matrices"),
+        Outcome::check(
+            count > 1000,
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-3"),
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-4"),
+            count.to_string(),
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-5"),
+        ),
         Outcome::close(
-            "largest distance between the interpolated p and the exact sphere point",
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-6"),
             worst_p as f64,
             0.0,
             0.02,
-            "the shading point must be the interpolated view-space position (varyings.p_view), not a vertex or a world-space point",
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-7"),
         ),
         Outcome::close(
-            format!("largest |shaded − exact| over the pixels (worst at {worst_at:?})"),
+            t!(
+                "lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-8",
+                worst_at = format!("{:?}", worst_at)
+            ),
             worst as f64,
             0.0,
             0.04,
-            "if the other checkpoints pass: shade at the interpolated view-space p with n = normalize(interpolated normal); an \
-             unnormalized normal dims the highlight by up to 0.19",
+            t!("lesson4-checks-rendered-sphere-matches-the-formulas-on-the-true-sphere-9"),
         ),
     ])
 }

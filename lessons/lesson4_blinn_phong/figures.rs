@@ -1,6 +1,7 @@
 //! The figures on the model: the three terms and their sum, the vectors at the probe, and the
 //! highlight for several exponents.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::scene::{GBuffer, Probe, ProbeKind, Projector, Scene, Surface};
@@ -81,7 +82,7 @@ impl Range {
         let show = |v: f32| {
             if v.is_infinite() {
                 // An f32 overflow, not a value: say so rather than print ∞.
-                if v > 0.0 { "> 3.4·10³⁸ (f32 overflow)" } else { "< −3.4·10³⁸ (f32 overflow)" }.to_string()
+                if v > 0.0 { t!("lesson4-figures-text-1") } else { t!("lesson4-figures-text-2") }.to_string()
             } else {
                 Shown::sig(v).text
             }
@@ -113,35 +114,28 @@ pub fn terms_figure(scene: &Scene, g: &GBuffer) -> (Figure, [Range; 4]) {
             Some(s) => (s.factor(), s.text()),
             None => (1.0, "×1".to_string()),
         };
-        let caption = format!("{tag} {name} {k_text}: red {}", r.text());
+        let caption =
+            t!("lesson4-figures-terms-figure-1", tag = tag, name = name, k_text = k_text, v4 = r.text());
         Panel::rgb(&values.image(k), caption)
     };
     let list = [
         panel("(4.1)", "La", &values[0], &ambient, Some(Scale::of(ambient.peak))),
         panel("(4.2)", "Ld", &values[1], &diffuse, Some(Scale::of(diffuse.peak))),
         panel("(4.3)", "Ls", &values[2], &specular, Some(Scale::of(specular.peak))),
-        panel("sum", "La+Ld+Ls", &values[3], &sum, None),
+        panel(&t!("lesson4-label-sum"), "La+Ld+Ls", &values[3], &sum, None),
     ];
-    let caption = format!(
-        "The three terms of (4.1)–(4.3), each summed over the course's two lights, and their sum, which is the \
-         frame the shader writes. Each term panel is multiplied by the factor k written after its name, k = 1/peak with \
-         peak the term's largest value in any channel, so that the peak shows as full brightness (the ambient, a \
-         constant, becomes flat white); the sum is shown as written, ×1, clamped at 1 ({clamped} pixels clip). The \
-         numbers after “red” are the red channel's min and max over the model (for these colours red is also the \
-         largest channel, so its max is the peak). The ambient is 2·ka·Ia = 2·0.005·10 = 0.1 everywhere: the course adds it once per light. \
-         The diffuse is 0 where both lights are behind the surface; the specular is two small spots, one per light."
-    );
+    let caption = t!("lesson4-figures-terms-figure-2", clamped = clamped);
     let numbers = vec![
-        Number::new("La, red min … max", ambient.text()),
-        Number::new("Ld, red min … max", diffuse.text()),
-        Number::new("Ls, red min … max", specular.text()),
-        Number::new("sum, red min … max", sum.text()),
-        Number::new("pixels clamped at 1", clamped),
-        Number::new("pixels drawn", g.pixels().count()),
+        Number::new(t!("lesson4-figures-terms-figure-3"), ambient.text()),
+        Number::new(t!("lesson4-figures-terms-figure-4"), diffuse.text()),
+        Number::new(t!("lesson4-figures-terms-figure-5"), specular.text()),
+        Number::new(t!("lesson4-figures-terms-figure-6"), sum.text()),
+        Number::new(t!("lesson4-figures-terms-figure-7"), clamped),
+        Number::new(t!("lesson4-figures-terms-figure-8"), g.pixels().count()),
     ];
     let figure = Figure {
         file: "lesson4_terms.png".into(),
-        title: "Ambient, diffuse and specular, and their sum".into(),
+        title: t!("lesson4-figures-terms-figure-9"),
         caption,
         tags: vec!["4.1", "4.2", "4.3"],
         numbers,
@@ -251,27 +245,30 @@ pub fn probe_lines(scene: &Scene, probe: &Probe) -> Vec<(String, [u8; 4])> {
     let total = Shown::fixed(sum1.value + sum2.value, 3);
     let p = Shown::sig(m.p);
     vec![
-        (format!("probe pixel ({}, {}); light 1 at (20, 20, 20), I = {intensity}", probe.x, probe.y), white),
-        (format!("p = {} (view space)", vec_text(s.p)), white),
+        (t!("lesson4-figures-probe-lines-1", x = probe.x, y = probe.y, intensity = intensity), white),
+        (t!("lesson4-figures-probe-lines-2", v1 = vec_text(s.p)), white),
         (format!("n = {}", vec_text(s.n)), Style::NORMAL.rgba),
         (format!("l = {}", vec_text(sv.l)), Style::LIGHT.rgba),
         (format!("v = {}", vec_text(sv.v)), Style::VIEW.rgba),
         (format!("h = {}", vec_text(sv.h)), Style::HALF.rgba),
-        (format!("r² = {r2},  I/r² = {intensity}/{r2} = {falloff}"), white),
-        (format!("n·l = {n_dot_l},  n·h = {n_dot_h}"), white),
-        (format!("(n·h)^p = {n_dot_h}^{p} = {power}"), white),
-        (format!("(4.1) La = ka·Ia = {ka}·{ia} = {la}"), white),
+        (t!("lesson4-figures-probe-lines-3", r2 = r2, intensity = intensity, falloff = falloff), white),
+        (t!("lesson4-figures-probe-lines-4", n_dot_l = n_dot_l, n_dot_h = n_dot_h), white),
+        (t!("lesson4-figures-probe-lines-5", n_dot_h = n_dot_h, p = p, power = power), white),
+        (t!("lesson4-figures-probe-lines-6", ka = ka, ia = ia, la = la), white),
         (
-            format!(
-                "(4.2) Ld = kd·(I/r²)·max(0, n·l) = {kd}·{falloff}·{} = {ld}",
-                Shown::fixed(n_dot_l.value.max(0.0), 4)
+            t!(
+                "lesson4-figures-probe-lines-7",
+                kd = kd,
+                falloff = falloff,
+                v3 = Shown::fixed(n_dot_l.value.max(0.0), 4),
+                ld = ld
             ),
             white,
         ),
-        (format!("(4.3) Ls = ks·(I/r²)·max(0, n·h)^p = {ks}·{falloff}·{power} = {ls}"), white),
-        (format!("light 1: La + Ld + Ls = {la} + {ld} + {ls} = {sum1}"), white),
-        (format!("both lights: light 1 + light 2 = {sum1} + {sum2} = {total}"), white),
-        ("(values: red channel, each from the digits above it)".into(), [170, 170, 170, 255]),
+        (t!("lesson4-figures-probe-lines-8", ks = ks, falloff = falloff, power = power, ls = ls), white),
+        (t!("lesson4-figures-probe-lines-9", la = la, ld = ld, ls = ls, sum1 = sum1), white),
+        (t!("lesson4-figures-probe-lines-10", sum1 = sum1, sum2 = sum2, total = total), white),
+        (t!("lesson4-figures-probe-lines-11"), [170, 170, 170, 255]),
     ]
 }
 
@@ -285,9 +282,9 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     let (n_dot_l, n_dot_h) = (s.n.dot(sv.l), s.n.dot(sv.h));
     let arrows: Arrows = vec![
         (s.n, Style::NORMAL, "n".into()),
-        (sv.l, Style::LIGHT, format!("l   n·l = {n_dot_l:.3}")),
+        (sv.l, Style::LIGHT, t!("lesson4-figures-probe-figure-1", n_dot_l = format!("{:.3}", n_dot_l))),
         (sv.v, Style::VIEW, "v".into()),
-        (sv.h, Style::HALF, format!("h   n·h = {n_dot_h:.4}")),
+        (sv.h, Style::HALF, t!("lesson4-figures-probe-figure-2", n_dot_h = format!("{:.4}", n_dot_h))),
     ];
     // Drawn in this order, so n ends up on top of h where they nearly coincide.
     let draw_order = [3, 1, 2, 0];
@@ -321,8 +318,12 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     let mut whole = Overlay::from_image(&frame, 1);
     whole.pixel_rect(shown, Style::BBOX);
     whole.ring(probe.centre(), 7.0, Style::MARK);
-    whole.legend(&["the camera's view, shaded (the sum)", "dashed: the region zoomed on the right"]);
-    whole.label(probe.centre(), &format!("probe ({}, {})", probe.x, probe.y), Anchor::BelowRight);
+    whole.legend(&[&t!("lesson4-figures-probe-figure-3"), &t!("lesson4-figures-probe-figure-4")]);
+    whole.label(
+        probe.centre(),
+        &t!("lesson4-figures-probe-figure-5", x = probe.x, y = probe.y),
+        Anchor::BelowRight,
+    );
 
     let mut zoomed = Overlay::zoomed(&padded, region, zoom);
     let camera = camera.shifted(Vec2::splat(half as f32));
@@ -333,10 +334,7 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     let dimmed = Values::of(&side_g, |q| scene.shade(q)).image(0.6);
     let mut side_ov = Overlay::from_image(&dimmed, 1);
     draw_arrows(&mut side_ov, &side, s.p, &arrows, &draw_order, length);
-    side_ov.legend(&[
-        "side view from −x, orthographic (model dimmed):",
-        "z_view → right, toward the eye; y_view ↑",
-    ]);
+    side_ov.legend(&[&t!("lesson4-figures-probe-figure-6"), &t!("lesson4-figures-probe-figure-7")]);
 
     let mut numbers = Overlay::blank(w.max(420), h.max(420), BACKGROUND, 1.0);
     numbers.text_size = (w.max(420) as f32 / 30.0).clamp(11.0, 15.0);
@@ -347,60 +345,55 @@ pub fn probe_figure(scene: &Scene, g: &GBuffer, probe: &Probe) -> Figure {
     }
 
     let list = [
-        Panel::new(whole.into_image(), "the probe on the model"),
-        Panel::new(zoomed.into_image(), format!("n, l, v, h projected like the model, ×{zoom}")),
-        Panel::new(side_ov.into_image(), "the same arrows from the side"),
-        Panel::new(numbers.into_image(), "the numbers at the probe"),
+        Panel::new(whole.into_image(), t!("lesson4-figures-probe-figure-8")),
+        Panel::new(zoomed.into_image(), t!("lesson4-figures-probe-figure-9", zoom = zoom)),
+        Panel::new(side_ov.into_image(), t!("lesson4-figures-probe-figure-10")),
+        Panel::new(numbers.into_image(), t!("lesson4-figures-probe-figure-11")),
     ];
     let angle_to_camera = sv.v.angle_between(-s.p.normalize()).to_degrees();
     let where_ = match probe.kind {
-        ProbeKind::Flank => "on the flank of light 1's highlight",
+        ProbeKind::Flank => t!("lesson4-figures-probe-figure-12"),
         ProbeKind::Peak => {
-            "light 1's brightest specular pixel (this model shows no clear highlight at this p)"
+            t!("lesson4-figures-probe-figure-13")
         }
     };
     // The caption's n·h as printed, raised to p: the printed factor is its power.
     let nh_shown = Shown::fixed(n_dot_h, 5);
     let factor = nh_shown.value.max(0.0).powf(scene.course.material.p);
     let bright = if factor > 0.05 {
-        "which is why this pixel is bright in the specular term"
+        t!("lesson4-figures-probe-figure-14")
     } else {
-        "so the specular term is negligible here"
+        t!("lesson4-figures-probe-figure-15")
     };
-    let caption = format!(
-        "At the probe pixel ({}, {}), {where_}: the normal n, the direction to light 1 l, \
-         the direction to the eye v and the half vector h, each {length:.2} view units long, drawn from the probe's \
-         interpolated view-space position p. Top right: projected to the screen like the model (zoomed ×{zoom}). \
-         There v is almost a dot and n and h are short because they point nearly at the camera, and h falls along l, \
-         since adding v, which points at the camera, changes mostly the depth. The course's eye \
-         point (0, 0, 10) is used in view space, so v is {angle_to_camera:.1}° off the true direction to the camera \
-         at the view origin. Bottom left: a side view seen from −x with an orthographic projection, which keeps the \
-         y and z parts of each arrow at true length (the x parts are not shown). h lies halfway between l and v; \
-         n·h = {nh_shown}, about {:.1}° between n and h, gives (n·h)^{} = {nh_shown}^{} = {factor:.3}, {bright}.",
-        probe.x,
-        probe.y,
-        n_dot_h.clamp(-1.0, 1.0).acos().to_degrees(),
-        scene.course.material.p,
-        scene.course.material.p
+    let caption = t!(
+        "lesson4-figures-probe-figure-16",
+        x = probe.x,
+        y = probe.y,
+        where_ = where_,
+        length = format!("{:.2}", length),
+        zoom = zoom,
+        angle_to_camera = format!("{:.1}", angle_to_camera),
+        nh_shown = nh_shown,
+        v8 = format!("{:.1}", n_dot_h.clamp(-1.0, 1.0).acos().to_degrees()),
+        p = scene.course.material.p,
+        factor = format!("{:.3}", factor),
+        bright = bright
     );
     Figure {
         file: "lesson4_probe.png".into(),
-        title: "n, l, v and h at the probe, and each term's value".into(),
+        title: t!("lesson4-figures-probe-figure-17"),
         caption,
         tags: vec!["4.1", "4.2", "4.3", "4.4"],
         numbers: vec![
-            Number::new("probe pixel (x, y from the bottom)", format!("({}, {})", probe.x, probe.y)),
+            Number::new(t!("lesson4-figures-probe-figure-18"), format!("({}, {})", probe.x, probe.y)),
             Number::new("n·l", format!("{n_dot_l:.4}")),
             Number::new("n·h", format!("{n_dot_h:.5}")),
             Number::new("r²", format!("{:.2}", sv.r2)),
             Number::new(
-                "La, Ld, Ls of light 1 (red)",
+                t!("lesson4-figures-probe-figure-19"),
                 format!("{:.4}, {:.4}, {:.4}", t.ambient.x, t.diffuse.x, t.specular.x),
             ),
-            Number::new(
-                "angle between v and the true direction to the camera",
-                format!("{angle_to_camera:.2}°"),
-            ),
+            Number::new(t!("lesson4-figures-probe-figure-20"), format!("{angle_to_camera:.2}°")),
         ],
         picture: Picture::Png(panels(&list, 2)),
     }
@@ -469,19 +462,19 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
             .count();
         areas.push(area);
         let r = spec.range();
-        sums.push(Panel::rgb(&sum.image(1.0), format!("p = {}: the sum, ×1", m.p)));
+        sums.push(Panel::rgb(&sum.image(1.0), t!("lesson4-figures-exponents-figure-1", p = m.p)));
         let shown_as = if Shown::sig(r.peak).text == scale.peak.text {
             scale.text()
         } else {
-            format!("×{}, the row's scale", scale.k)
+            t!("lesson4-figures-exponents-figure-2", k = scale.k)
         };
         speculars.push(Panel::rgb(
             &spec.image(k),
-            format!("p = {}: Ls max {}, {shown_as}", m.p, Shown::sig(r.max)),
+            t!("lesson4-figures-exponents-figure-3", p = m.p, v2 = Shown::sig(r.max), shown_as = shown_as),
         ));
         numbers.push(Number::new(
-            format!("p = {}: θ½ = acos(0.5^(1/p)); light 1's highlight (n·h)^p ≥ ½", m.p),
-            format!("{:.2}°; {area} px", half_angle(m.p)),
+            t!("lesson4-figures-exponents-figure-4", p = m.p),
+            t!("lesson4-figures-exponents-figure-5", v1 = format!("{:.2}", half_angle(m.p)), area = area),
         ));
     }
     // Where the broadest lobe (p = 10) peaks, how much of it each light gives: its two lobes
@@ -490,31 +483,31 @@ pub fn exponents_figure(scene: &Scene, g: &GBuffer) -> Figure {
     let predicted = (half_angle(EXPONENTS[0]) / half_angle(EXPONENTS[2])).powi(2);
     let measured = areas[0] as f32 / areas[2].max(1) as f32;
     numbers.push(Number::new(
-        "highlight area p=10 / p=150: measured, and (θ½ ratio)²",
-        format!("{measured:.1}, {predicted:.1}"),
+        t!("lesson4-figures-exponents-figure-6"),
+        t!(
+            "lesson4-figures-exponents-figure-7",
+            measured = format!("{:.1}", measured),
+            predicted = format!("{:.1}", predicted)
+        ),
     ));
     sums.extend(speculars);
-    let caption = format!(
-        "The exponent p of (4.3) sets the highlight's size, not its peak: at n = h, (n·h)^p = 1 for every p, so the \
-         peak is ks·I/r² in all three (bottom row, one shared scale {}, 1 over the largest max). p = 10's max is a \
-         little higher because its broad lobes overlap: at its brightest pixel light 1 gives {} and light 2 adds {}. (n·h)^p falls to one half at θ½ = \
-         acos(0.5^(1/p)) between n and h: {:.1}° for p = 10, {:.1}° for p = 50, {:.1}° for p = 150 (the course's \
-         value). Light 1's highlight covers {} / {} / {} pixels where (n·h)^p ≥ ½; the area ratio {measured:.1} \
-         between p = 10 and p = 150 is close to (θ½ ratio)² = {predicted:.1}, as a small spot's area grows with its \
-         angular radius squared.",
-        scale.text(),
-        Shown::fixed(l1, 3),
-        Shown::fixed(l2, 3),
-        half_angle(10.0),
-        half_angle(50.0),
-        half_angle(150.0),
-        areas[0],
-        areas[1],
-        areas[2]
+    let caption = t!(
+        "lesson4-figures-exponents-figure-8",
+        v1 = scale.text(),
+        v2 = Shown::fixed(l1, 3),
+        v3 = Shown::fixed(l2, 3),
+        v4 = format!("{:.1}", half_angle(10.0)),
+        v5 = format!("{:.1}", half_angle(50.0)),
+        v6 = format!("{:.1}", half_angle(150.0)),
+        v7 = areas[0],
+        v8 = areas[1],
+        v9 = areas[2],
+        measured = format!("{:.1}", measured),
+        predicted = format!("{:.1}", predicted)
     );
     Figure {
         file: "lesson4_exponents.png".into(),
-        title: "The specular exponent p = 10, 50, 150".into(),
+        title: t!("lesson4-figures-exponents-figure-9"),
         caption,
         tags: vec!["4.3", "4.4"],
         numbers,

@@ -4,6 +4,7 @@
 //! All three run through the shared rasterizer; only what the vertices carry and what the
 //! fragment shader does differ.
 
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::scene::{Scene, Surface};
@@ -31,12 +32,12 @@ impl Frequency {
     pub const ALL: [Frequency; 3] = [Frequency::Flat, Frequency::Gouraud, Frequency::Phong];
 
     /// Its name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Frequency::Flat => "flat",
-            Frequency::Gouraud => "Gouraud",
-            Frequency::Phong => "Phong",
-        }
+    pub fn name(self) -> String {
+        t!(match self {
+            Frequency::Flat => "lesson4-frequency-Flat-name",
+            Frequency::Gouraud => "lesson4-frequency-Gouraud-name",
+            Frequency::Phong => "lesson4-frequency-Phong-name",
+        })
     }
 }
 
@@ -66,7 +67,7 @@ pub fn coarse_sphere(segments: u32, rings: u32) -> Mesh {
         }
     }
     Mesh {
-        path: format!("a coarse UV sphere ({segments} segments × {rings} rings, built in lesson 4)").into(),
+        path: t!("lesson4-frequencies-coarse-sphere-1", segments = segments, rings = rings).into(),
         normals: positions.clone(),
         positions,
         uvs: None,
@@ -198,10 +199,13 @@ pub fn frequencies_figure(size: (u32, u32)) -> crate::lesson::Figure {
         let mut o = Overlay::from_image(&sums[k_f].to_image(bg, |v| *v), 1);
         o.ring(ring_at, 14.0, ring);
         if k_f == 0 {
-            o.legend(&["cyan ring: where Phong's highlight peaks"]);
+            o.legend(&[&t!("lesson4-frequencies-frequencies-figure-1")]);
         }
         let tag = ["(4.5)", "(4.6)", "(4.7)"][k_f];
-        list.push(Panel::new(o.into_image(), format!("{tag} {}: the sum, ×1", f.name())));
+        list.push(Panel::new(
+            o.into_image(),
+            t!("lesson4-frequencies-frequencies-figure-2", tag = tag, v2 = f.name()),
+        ));
     }
     for (k_f, f) in Frequency::ALL.iter().enumerate() {
         let mut o = Overlay::from_image(&speculars[k_f].to_image(bg, |v| *v * k), 1);
@@ -210,48 +214,49 @@ pub fn frequencies_figure(size: (u32, u32)) -> crate::lesson::Figure {
             for (p, _) in &vertices {
                 o.point(*p, 2.5, Style::solid([255, 210, 60, 255], 1.0));
             }
-            o.legend(&["yellow dots: the vertices, where", "Gouraud evaluates (4.3)"]);
+            o.legend(&[
+                &t!("lesson4-frequencies-frequencies-figure-3"),
+                &t!("lesson4-frequencies-frequencies-figure-4"),
+            ]);
         }
         if k_f == 0 {
-            let one = format!("one scale for this row: {}, Phong's peak", scale.text());
+            let one = t!("lesson4-frequencies-frequencies-figure-5", v1 = scale.text());
             o.legend(&[&one]);
         }
         let peak = crate::lessons::shown::Shown::sig(peaks[k_f].0);
-        let caption = format!("{}: Ls peak {peak}, shown ×{}", f.name(), scale.k);
+        let caption = t!("lesson4-frequencies-frequencies-figure-6", v1 = f.name(), peak = peak, k = scale.k);
         list.push(Panel::new(o.into_image(), caption));
     }
     let numbers = vec![
-        Number::new("model", format!("{} triangles", scene.mesh.triangles.len())),
-        Number::new("peak Ls (red, both lights): flat, Gouraud, Phong", {
+        Number::new(
+            t!("lesson4-label-model"),
+            t!("lesson4-frequencies-frequencies-figure-7", v1 = scene.mesh.triangles.len()),
+        ),
+        Number::new(t!("lesson4-frequencies-frequencies-figure-8"), {
             let p = peaks.map(|p| format_number(p.0));
             format!("{}, {}, {}", p[0], p[1], p[2])
         }),
-        Number::new("largest Ls at a front-facing vertex", format_number(best_vertex)),
-        Number::new("from Phong's peak to the nearest vertex", format!("{nearest:.1} px")),
+        Number::new(t!("lesson4-frequencies-frequencies-figure-9"), format_number(best_vertex)),
+        Number::new(
+            t!("lesson4-frequencies-frequencies-figure-10"),
+            t!("lesson4-frequencies-frequencies-figure-11", nearest = format!("{:.1}", nearest)),
+        ),
     ];
-    let caption = format!(
-        "The same Blinn-Phong (4.1)–(4.4) evaluated at three frequencies on a sphere of only {} triangles ({} \
-         segments × {} rings, 22.5° apart), in the course's scene. Flat (4.5): once per triangle, at its centroid \
-         with its face normal: every facet one colour. Gouraud (4.6): once per vertex, and the rasterizer \
-         interpolates the colours: smooth, but a highlight can only be as bright as the brightest vertex. Phong \
-         (4.7): the normal is interpolated and re-normalized and the terms evaluated at every pixel, as in the rest \
-         of this lesson. Bottom row: the specular term alone, all three multiplied by one scale {}, so that \
-         Phong's peak is full white and the others' peaks show how much of it they keep. With p = 150 the highlight is \
-         about 11° wide (twice θ½) while the vertices are 22.5° apart; the nearest vertex is {nearest:.0} px from \
-         Phong's peak, so Gouraud's highlight peaks at {} (the largest Ls at any front vertex, {}) instead of {}: \
-         it is lost between the vertices. Flat shading's peak, {}, is that of the best-facing facet's centroid.",
-        scene.mesh.triangles.len(),
-        SEGMENTS,
-        RINGS,
-        scale.text(),
-        format_number(peaks[1].0),
-        format_number(best_vertex),
-        format_number(phong_peak),
-        format_number(peaks[0].0),
+    let caption = t!(
+        "lesson4-frequencies-frequencies-figure-12",
+        v1 = scene.mesh.triangles.len(),
+        v2 = SEGMENTS,
+        v3 = RINGS,
+        v4 = scale.text(),
+        nearest = format!("{:.0}", nearest),
+        v6 = format_number(peaks[1].0),
+        v7 = format_number(best_vertex),
+        v8 = format_number(phong_peak),
+        v9 = format_number(peaks[0].0)
     );
     Figure::png(
         "lesson4_frequencies.png",
-        "Shading frequencies: flat, Gouraud, Phong",
+        t!("lesson4-frequencies-frequencies-figure-13"),
         caption,
         &["4.5", "4.6", "4.7"],
         numbers,
@@ -296,34 +301,45 @@ pub fn gouraud_loses_the_highlight_between_the_vertices() -> crate::lesson::Outc
     };
     Outcome::all([
         Outcome::close(
-            "Phong shading: the largest Ls on the coarse sphere, against ks·I/r² of the nearer light at that pixel's p (within 5%: the nearest pixel centre is a degree or two from n = h)",
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-1"),
             phong_peak as f64,
             full as f64,
             0.05 * full as f64,
-            "per-pixel shading must reach the highlight's peak ks·I/r² where n = h: interpolate the normal, \
-             re-normalize it and evaluate (4.3) at every pixel (4.7)",
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-2"),
         ),
         Outcome::check(
             gouraud_peak <= best_vertex + 1e-6 && gouraud_peak >= 0.9 * best_vertex,
-            "Gouraud shading: the largest Ls against the largest Ls at a front-facing vertex",
-            format!("at most that vertex's {best_vertex:.4}, and at least 90% of it"),
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-3"),
+            t!(
+                "lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-4",
+                best_vertex = format!("{:.4}", best_vertex)
+            ),
             format!("{gouraud_peak:.4}"),
-            "interpolated colours cannot exceed their vertices (4.6): evaluate at the vertices, interpolate the \
-             colour, evaluate nothing per pixel",
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-5"),
         ),
         Outcome::check(
             gouraud_peak < 0.25 * phong_peak,
-            "Gouraud's peak against Phong's on 22.5°-spaced vertices, with a p = 150 highlight 11° wide",
-            format!("below a quarter of Phong's {phong_peak:.4}"),
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-6"),
+            t!(
+                "lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-7",
+                phong_peak = format!("{:.4}", phong_peak)
+            ),
             format!("{gouraud_peak:.4}"),
-            "no vertex lies in the highlight, so Gouraud must miss it (4.6)",
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-8"),
         ),
         Outcome::check(
             facet_values <= scene.mesh.triangles.len() && flat_peak <= phong_peak,
-            "flat shading: distinct Ls values over the image, against the number of triangles",
-            format!("at most {} (one per triangle), peak at most Phong's", scene.mesh.triangles.len()),
-            format!("{facet_values} values, peak {flat_peak:.4}"),
-            "flat shading evaluates once per triangle, at its centroid with its face normal (4.5)",
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-9"),
+            t!(
+                "lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-10",
+                v1 = scene.mesh.triangles.len()
+            ),
+            t!(
+                "lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-11",
+                facet_values = facet_values,
+                flat_peak = format!("{:.4}", flat_peak)
+            ),
+            t!("lesson4-frequencies-gouraud-loses-the-highlight-between-the-vertices-12"),
         ),
     ])
 }

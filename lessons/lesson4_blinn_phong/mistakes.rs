@@ -3,6 +3,7 @@
 //! mistake whose numbers the code under test reproduces.
 
 use crate::stages::Reference;
+use crate::t;
 use glam::Vec3;
 
 use crate::shading::{Light, Material, Terms};
@@ -60,60 +61,43 @@ impl Mistake {
     ];
 
     /// The hint a checkpoint prints when the code reproduces this mistake.
-    pub fn hint(self) -> &'static str {
-        match self {
-            Mistake::NoClamp => "missing max(0, ·): a light behind the surface gives negative light (4.2, 4.3)",
-            Mistake::OverR => "divided by r instead of r²: the falloff is I/r² with r² = |light − p|² (4.2, 4.3)",
-            Mistake::NoFalloff => "no falloff: the light reaching p is I/r², not I (4.2, 4.3)",
-            Mistake::UnnormalizedHalf => "h = l + v not normalized: |l + v| is up to 2, so n·h can exceed 1 (4.4)",
-            Mistake::PhongReflect => {
-                "used the reflect vector (Phong, (r·v)^p) instead of the half vector (Blinn-Phong, (n·h)^p) (4.3, 4.4)"
-            }
-            Mistake::HalfIsLight => "h built from l alone: h = normalize(l + v) needs the view direction too (4.4)",
-            Mistake::ViewFlipped => "v points from the eye to the point: v = normalize(eye − p), toward the eye (4.4)",
-            Mistake::AmbientFromLight => "ambient scaled by n·l: La = ka·Ia does not depend on the light (4.1)",
-            Mistake::UnnormalizedLight => {
-                "l is not normalized: l = (light − p)/r is a unit vector; used as it is, n·l carries a factor r and \
-                 tilts h toward the light (4.2, 4.4)"
-            }
-            Mistake::UnnormalizedView => {
-                "v is not normalized: v = (eye − p)/|eye − p| is a unit vector; used as it is, h leans toward the \
-                 eye (4.4)"
-            }
-            Mistake::LightFlipped => {
-                "l points from the light to the point: l = normalize(light − p), from p toward the light (4.2)"
-            }
-            Mistake::FromOrigin => {
-                "l, r and v were measured from the origin: they start at the shading point, l = normalize(light − p), \
-                 r = |light − p|, v = normalize(eye − p) (4.2, 4.4)"
-            }
-            Mistake::NoExponent => {
-                "the exponent p is missing: Ls = ks·(I/r²)·max(0, n·h)^p — the power makes the highlight small (4.3)"
-            }
-            Mistake::CourseExponent => {
-                "the exponent is fixed to 150, the course's value: raise max(0, n·h) to the exponent passed in (4.3)"
-            }
-        }
+    pub fn hint(self) -> String {
+        t!(match self {
+            Mistake::NoClamp => "lesson4-mistake-NoClamp-hint",
+            Mistake::OverR => "lesson4-mistake-OverR-hint",
+            Mistake::NoFalloff => "lesson4-mistake-NoFalloff-hint",
+            Mistake::UnnormalizedHalf => "lesson4-mistake-UnnormalizedHalf-hint",
+            Mistake::PhongReflect => "lesson4-mistake-PhongReflect-hint",
+            Mistake::HalfIsLight => "lesson4-mistake-HalfIsLight-hint",
+            Mistake::ViewFlipped => "lesson4-mistake-ViewFlipped-hint",
+            Mistake::AmbientFromLight => "lesson4-mistake-AmbientFromLight-hint",
+            Mistake::UnnormalizedLight => "lesson4-mistake-UnnormalizedLight-hint",
+            Mistake::UnnormalizedView => "lesson4-mistake-UnnormalizedView-hint",
+            Mistake::LightFlipped => "lesson4-mistake-LightFlipped-hint",
+            Mistake::FromOrigin => "lesson4-mistake-FromOrigin-hint",
+            Mistake::NoExponent => "lesson4-mistake-NoExponent-hint",
+            Mistake::CourseExponent => "lesson4-mistake-CourseExponent-hint",
+        })
     }
 
     /// A short name for figure captions.
-    pub fn label(self) -> &'static str {
-        match self {
-            Mistake::NoClamp => "no max(0, ·)",
-            Mistake::OverR => "I/r instead of I/r²",
-            Mistake::NoFalloff => "no falloff",
-            Mistake::UnnormalizedHalf => "h = l + v, not normalized",
-            Mistake::PhongReflect => "Phong: (r·v)^p",
-            Mistake::HalfIsLight => "h = l",
-            Mistake::ViewFlipped => "v = p − eye",
-            Mistake::AmbientFromLight => "ambient × n·l",
-            Mistake::UnnormalizedLight => "l = light − p, not normalized",
-            Mistake::UnnormalizedView => "v = eye − p, not normalized",
-            Mistake::LightFlipped => "l = p − light",
-            Mistake::FromOrigin => "l, r, v from the origin",
-            Mistake::NoExponent => "no exponent",
-            Mistake::CourseExponent => "exponent 150",
-        }
+    pub fn label(self) -> String {
+        t!(match self {
+            Mistake::NoClamp => "lesson4-mistake-NoClamp-label",
+            Mistake::OverR => "lesson4-mistake-OverR-label",
+            Mistake::NoFalloff => "lesson4-mistake-NoFalloff-label",
+            Mistake::UnnormalizedHalf => "lesson4-mistake-UnnormalizedHalf-label",
+            Mistake::PhongReflect => "lesson4-mistake-PhongReflect-label",
+            Mistake::HalfIsLight => "lesson4-mistake-HalfIsLight-label",
+            Mistake::ViewFlipped => "lesson4-mistake-ViewFlipped-label",
+            Mistake::AmbientFromLight => "lesson4-mistake-AmbientFromLight-label",
+            Mistake::UnnormalizedLight => "lesson4-mistake-UnnormalizedLight-label",
+            Mistake::UnnormalizedView => "lesson4-mistake-UnnormalizedView-label",
+            Mistake::LightFlipped => "lesson4-mistake-LightFlipped-label",
+            Mistake::FromOrigin => "lesson4-mistake-FromOrigin-label",
+            Mistake::NoExponent => "lesson4-mistake-NoExponent-label",
+            Mistake::CourseExponent => "lesson4-mistake-CourseExponent-label",
+        })
     }
 
     /// The three terms of one light at `p`, computed with this mistake. Written out here in
@@ -202,12 +186,12 @@ impl Term {
     }
 
     /// Its name with its symbol.
-    pub fn name(self) -> &'static str {
-        match self {
-            Term::Ambient => "ambient La",
-            Term::Diffuse => "diffuse Ld",
-            Term::Specular => "specular Ls",
-        }
+    pub fn name(self) -> String {
+        t!(match self {
+            Term::Ambient => "lesson4-term-Ambient-name",
+            Term::Diffuse => "lesson4-term-Diffuse-name",
+            Term::Specular => "lesson4-term-Specular-name",
+        })
     }
 }
 
@@ -229,7 +213,7 @@ pub fn diagnose(
     for mistake in Mistake::ALL {
         let wrong = term.of(&mistake.terms(p, n, eye, light, ambient_intensity, m));
         if !close(wrong, expected) && close(actual, wrong) {
-            return format!("your {} equals that of this mistake: {}", term.name(), mistake.hint());
+            return t!("lesson4-mistakes-diagnose-1", v1 = term.name(), v2 = mistake.hint());
         }
     }
     fallback.to_string()
@@ -256,7 +240,7 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
         scene.course.blinn_phong(&Reference, s.p, s.n_interpolated, scene.course.material.kd)
     };
     let correct = Values::of(g, |s| scene.shade(s));
-    let mut list = vec![Panel::rgb(&correct.image(1.0), "correct: (4.1)–(4.4) as written")];
+    let mut list = vec![Panel::rgb(&correct.image(1.0), t!("lesson4-mistakes-mistakes-figure-1"))];
     let mut numbers = Vec::new();
     // h = l + v: (n·(l + v))^150 passes f32's largest value, 3.4·10³⁸, so the render holds +∞
     // there; its panel says how large the value is, computed in f64.
@@ -267,41 +251,42 @@ pub fn mistakes_figure(scene: &super::scene::Scene, g: &super::scene::GBuffer) -
         let (r, n) = (values.range(), values.changed_from(&correct));
         let range = match max_in_f64 {
             Some(max) => {
-                format!("{} … {} (in f64)", crate::lessons::shown::Shown::sig(r.min), scientific(max))
+                t!(
+                    "lesson4-mistakes-mistakes-figure-2",
+                    v1 = crate::lessons::shown::Shown::sig(r.min),
+                    v2 = scientific(max)
+                )
             }
             None => r.text(),
         };
-        list.push(Panel::rgb(&values.image(1.0), format!("{label}: red {range}")));
-        numbers.push(Number::new(format!("{label}: red min … max; pixels changed"), format!("{range}; {n}")));
+        list.push(Panel::rgb(
+            &values.image(1.0),
+            t!("lesson4-mistakes-mistakes-figure-3", label = label, range = range),
+        ));
+        numbers.push(Number::new(
+            t!("lesson4-mistakes-mistakes-figure-4", label = label),
+            t!("lesson4-mistakes-mistakes-figure-5", range = range, n = n),
+        ));
         n
     };
     for mistake in [Mistake::NoClamp, Mistake::OverR, Mistake::UnnormalizedHalf, Mistake::PhongReflect] {
         let max = (mistake == Mistake::UnnormalizedHalf).then_some(peak);
-        add(mistake.label(), Values::of(g, |s| wrong(mistake, s)), max);
+        add(&mistake.label(), Values::of(g, |s| wrong(mistake, s)), max);
     }
-    let n = add("n not re-normalized", Values::of(g, not_renormalized), None);
+    let n = add(&t!("lesson4-mistakes-mistakes-figure-6"), Values::of(g, not_renormalized), None);
     let shortest = g.pixels().map(|(_, _, s)| s.n_interpolated.length()).fold(f32::INFINITY, f32::min);
-    numbers.push(Number::new("shortest interpolated normal", format!("{shortest:.5}")));
-    numbers.push(Number::new("h = l + v: largest (n·h)^p, in f64", scientific(power)));
-    numbers
-        .push(Number::new("h = l + v: pixels where (n·h)^p passes f32's largest value 3.4·10³⁸", overflowed));
+    numbers.push(Number::new(t!("lesson4-mistakes-mistakes-figure-7"), format!("{shortest:.5}")));
+    numbers.push(Number::new(t!("lesson4-mistakes-mistakes-figure-8"), scientific(power)));
+    numbers.push(Number::new(t!("lesson4-mistakes-mistakes-figure-9"), overflowed));
     Figure {
         file: "lesson4_mistakes.png".into(),
-        title: "What the common mistakes look like".into(),
-        caption: format!(
-            "The frame as (4.1)–(4.4) make it (top left), then with one mistake each, all shown ×1 and clamped, with \
-             the red channel's min … max before clamping. Without max(0, ·) a light behind the surface subtracts \
-             light: the side facing away from one light goes darker than the ambient, and values go negative. \
-             Dividing by r instead of r² makes the light r times too strong (r ≈ 29 and 39 here), so nearly all is white. An \
-             unnormalized h = l + v has a length near 2, so (n·h)^150 explodes into a white disc: (n·h)^150 reaches {}, past \
-             f32's largest value 3.4·10³⁸, on {overflowed} pixels, where a float render holds +∞ (the panel's \
-             maximum, {}, is the sum computed in f64). Phong's reflect \
-             vector with the same p gives a smaller highlight: the angle between r and v is about twice the angle \
-             between n and h. Shading with the interpolated normal without re-normalizing it (shortest {shortest:.4}) \
-             dims the highlight between vertices ({n} pixels change). The checkpoints' hints name these mistakes \
-             when your numbers reproduce one.",
-            scientific(power),
-            scientific(peak),
+        title: t!("lesson4-mistakes-mistakes-figure-10"),
+        caption: t!(
+            "lesson4-mistakes-mistakes-figure-11",
+            v1 = scientific(power),
+            overflowed = overflowed,
+            v3 = scientific(peak),
+            shortest = format!("{:.4}", shortest),
             n = n
         ),
         tags: vec!["4.2", "4.3", "4.4"],

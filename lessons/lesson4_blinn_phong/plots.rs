@@ -2,6 +2,7 @@
 //! 1/r² falloff measured on a lit plane.
 
 use crate::stages::Reference;
+use crate::t;
 use glam::{Vec2, Vec3};
 
 use super::figures::{half_angle, Values, EXPONENTS};
@@ -112,7 +113,7 @@ pub fn lobe_figure(size: (u32, u32)) -> Figure {
         (0.0, 1.0),
         &x_ticks,
         &[0.0, 0.25, 0.5, 0.75, 1.0],
-        ("θ: angle between n and h, degrees", "max(0, n·h)^p"),
+        (&t!("lesson4-plots-lobe-figure-1"), &t!("lesson4-plots-lobe-figure-2")),
     );
     let styles = [Style::NORMAL, Style::VIEW, Style::LIGHT, Style::HALF];
     let exponents = [1.0, EXPONENTS[0], EXPONENTS[1], EXPONENTS[2]];
@@ -126,19 +127,15 @@ pub fn lobe_figure(size: (u32, u32)) -> Figure {
         let at = plot.at(t_half, 0.5);
         plot.ov.segment(at, plot.at(t_half, 0.0), Style { width: 1.0, dashed: true, ..style });
         plot.ov.point(at, 4.5, style);
-        legend.push((format!("p = {p}: θ½ = {t_half:.1}°"), style));
-        numbers.push(Number::new(format!("θ½ for p = {p}"), format!("{t_half:.2}°")));
+        legend.push((t!("lesson4-plots-lobe-figure-3", p = p, t_half = format!("{:.1}", t_half)), style));
+        numbers.push(Number::new(t!("lesson4-plots-lobe-figure-4", p = p), format!("{t_half:.2}°")));
     }
     let entries: Vec<(&str, Style)> = legend.iter().map(|(s, st)| (s.as_str(), *st)).collect();
     plot.legend(&entries);
     Figure {
         file: "lesson4_lobe.png".into(),
-        title: "The specular lobe max(0, n·h)^p against the angle between n and h".into(),
-        caption: "The factor (4.3) puts on the light, as a function of θ, the angle between the normal and the half \
-                  vector (n·h = cos θ for unit vectors). Every curve is 1 at θ = 0 (n = h); a larger p makes the \
-                  lobe narrower, so the highlight smaller. The dots mark θ½ = acos(0.5^(1/p)), where the factor is \
-                  one half (dashed line). p = 1 is shown for comparison: it is as broad as the diffuse cosine."
-            .into(),
+        title: t!("lesson4-plots-lobe-figure-5"),
+        caption: t!("lesson4-plots-lobe-figure-6"),
         tags: vec!["4.3", "4.4"],
         numbers,
         picture: Picture::Png(plot.ov.into_image()),
@@ -186,9 +183,9 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
     let light_screen = proj.screen(light.position);
     image.segment(foot, light_screen, Style { rgba: [255, 210, 60, 200], width: 1.5, dashed: true });
     image.point(light_screen, 5.0, Style::LIGHT);
-    image.label(light_screen, "light, 1 above the plane (r = 1 at its foot)", Anchor::AboveRight);
+    image.label(light_screen, &t!("lesson4-plots-falloff-figure-1"), Anchor::AboveRight);
     image.ring(foot, 5.0, Style::MARK);
-    image.legend(&["Ld = kd·(I/r²)·max(0, n·l), kd = 1, I = 1, ×1", "dashed orange: the sampled row"]);
+    image.legend(&[&t!("lesson4-plots-falloff-figure-2"), &t!("lesson4-plots-falloff-figure-3")]);
 
     let r_max = (samples.iter().map(|s| s.0).fold(1.0, f32::max) * 2.0).ceil().max(3.0) / 2.0;
     let x_ticks: Vec<f32> = (2..=((r_max * 2.0).round() as i32)).map(|k| k as f32 * 0.5).collect();
@@ -199,7 +196,7 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
         (0.0, 1.05),
         &x_ticks,
         &[0.0, 0.25, 0.5, 0.75, 1.0],
-        ("r: distance from the light", "light reaching p"),
+        (&t!("lesson4-plots-falloff-figure-4"), &t!("lesson4-plots-falloff-figure-5")),
     );
     let one_over_r = Style { rgba: [160, 160, 160, 255], width: 2.0, dashed: true };
     let cube = Style { rgba: [255, 90, 200, 200], width: 1.5, dashed: true };
@@ -221,36 +218,37 @@ pub fn falloff_figure(plane: &Mesh, size: (u32, u32)) -> Figure {
     plot.ov.ring(at2, 6.0, Style::MARK);
     plot.ov.label(at2, "r = 2: I/r² = ¼ (I/r: ½)", Anchor::AboveRight);
     plot.legend(&[
-        ("I/r² (4.2): the falloff", Style::LIGHT),
-        ("I/r: the mistake", one_over_r),
-        ("white dots: Ld/(kd·n·l), from the render", Style::solid([255, 255, 255, 255], 1.0)),
-        ("pink dots: Ld itself; dashed: I·(1/r)/r² = 1/r³", Style::HALF),
+        (t!("lesson4-plots-falloff-figure-6").as_str(), Style::LIGHT),
+        (t!("lesson4-plots-falloff-figure-7").as_str(), one_over_r),
+        (t!("lesson4-plots-falloff-figure-8").as_str(), Style::solid([255, 255, 255, 255], 1.0)),
+        (t!("lesson4-plots-falloff-figure-9").as_str(), Style::HALF),
     ]);
 
     let worst = samples.iter().map(|&(r, f, _)| (f * r * r - 1.0).abs()).fold(0.0, f32::max);
     let near2 = samples.iter().min_by(|a, b| (a.0 - 2.0).abs().total_cmp(&(b.0 - 2.0).abs()));
     let list = [
-        Panel::new(image.into_image(), "a plane under a light 1 unit above it"),
-        Panel::new(plot.ov.into_image(), "along the dashed row, against r"),
+        Panel::new(image.into_image(), t!("lesson4-plots-falloff-figure-10")),
+        Panel::new(plot.ov.into_image(), t!("lesson4-plots-falloff-figure-11")),
     ];
     let mut numbers = vec![
-        Number::new("pixels sampled on the row", samples.len()),
-        Number::new("largest |falloff·r² − I| on the row", format!("{worst:.2e}")),
+        Number::new(t!("lesson4-plots-falloff-figure-12"), samples.len()),
+        Number::new(t!("lesson4-plots-falloff-figure-13"), format!("{worst:.2e}")),
     ];
     if let Some(&(r, f, ld)) = near2 {
-        numbers.push(Number::new("sample nearest r = 2: r, falloff, Ld", format!("{r:.3}, {f:.4}, {ld:.4}")));
+        numbers.push(Number::new(
+            t!("lesson4-plots-falloff-figure-14"),
+            t!(
+                "lesson4-plots-falloff-figure-15",
+                r = format!("{:.3}", r),
+                f = format!("{:.4}", f),
+                ld = format!("{:.4}", ld)
+            ),
+        ));
     }
     Figure {
         file: "lesson4_falloff.png".into(),
-        title: "The 1/r² falloff on a lit plane".into(),
-        caption: format!(
-            "A plane 6 units wide (assets/plane.obj scaled by 3) under a light of intensity I = 1 placed 1 unit above \
-             its centre, in world space and moved into view space with the geometry (unlike the course's lights). \
-             Left: the diffuse term (4.2) with kd = 1, shown ×1. Right: for every pixel on the dashed row, the light \
-             the render let reach p, Ld/(kd·n·l) (white dots), against the distance r to the light: the dots lie on \
-             I/r² (largest deviation {worst:.1e}), a quarter at r = 2, not on I/r (grey dashed, the mistake). Ld \
-             itself (pink) falls faster, as 1/r³, because on a plane n·l = 1/r too."
-        ),
+        title: t!("lesson4-plots-falloff-figure-16"),
+        caption: t!("lesson4-plots-falloff-figure-17", worst = format!("{:.1e}", worst)),
         tags: vec!["4.2"],
         numbers,
         picture: Picture::Png(panels(&list, 2)),

@@ -8,6 +8,7 @@ use crate::lesson::{Outcome, RunContext};
 use crate::practice::{attempt, close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::shading::{Light, Material};
 use crate::stages::{Reference, Stages};
+use crate::t;
 use glam::Vec3;
 
 fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
@@ -15,12 +16,9 @@ fn material(ka: Vec3, kd: Vec3, ks: Vec3, p: f32) -> Material {
 }
 
 const TASKS: &[Task] = &[
-    Task { function: "ambient", what: "(4.1) La = ka·Ia" },
-    Task { function: "diffuse", what: "(4.2) Ld = kd·(I/r²)·max(0, n·l), l the unit vector from p to the light, r its distance" },
-    Task {
-        function: "specular",
-        what: "(4.3), (4.4) Ls = ks·(I/r²)·max(0, n·h)^p, h = normalize(l + v), v the unit vector from p to the eye",
-    },
+    Task { function: "ambient", what: "lesson4-practice-task-ambient" },
+    Task { function: "diffuse", what: "lesson4-practice-task-diffuse" },
+    Task { function: "specular", what: "lesson4-practice-task-specular" },
 ];
 
 /// The lesson's exercise.
@@ -28,13 +26,10 @@ pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson4.rs",
         tasks: TASKS,
-        start: "ambient is one product (Vec3 * Vec3 is component-wise). For diffuse and specular: to_light = \
-                light.position − p, r² = to_light.length_squared(), l = to_light / r (unit), the light arriving is \
-                light.intensity / r². diffuse: kd · arriving · n.dot(l).max(0.0). specular: v = (eye − p).normalize(), \
-                h = (l + v).normalize(), ks · arriving · n.dot(h).max(0.0).powf(exponent).",
+        start: "lesson4-practice-start",
         checks,
         picture,
-        picture_caption: "The lesson's model in the course's scene (two lights, eye at z = 10), lit with your ambient + diffuse + specular.",
+        picture_caption: "lesson4-practice-picture-caption",
     }
 }
 
@@ -43,27 +38,27 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "ambient_is_ka_times_ia",
-            about: "(4.1) ka = (0.1, 0.2, 0.3), Ia = (2, 4, 0.5) give La = (0.2, 0.8, 0.15)",
+            about: "lesson4-practice-ambient_is_ka_times_ia-about",
             check: ambient_is_ka_times_ia,
         },
         PracticeCheck {
             name: "diffuse_matches_hand_computed_values",
-            about: "(4.2) at three worked points: kd·1, kd·1.6 and kd·3.84 with kd = (0.25, 0.5, 1)",
+            about: "lesson4-practice-diffuse_matches_hand_computed_values-about",
             check: diffuse_matches_hand_computed_values,
         },
         PracticeCheck {
             name: "specular_matches_hand_computed_values",
-            about: "(4.3) at the same points: 0.5, 0.59049 and 1.874048",
+            about: "lesson4-practice-specular_matches_hand_computed_values-about",
             check: specular_matches_hand_computed_values,
         },
         PracticeCheck {
             name: "light_behind_gives_no_diffuse_or_specular",
-            about: "(4.2), (4.3) a light below the surface gives exactly zero diffuse and specular",
+            about: "lesson4-practice-light_behind_gives_no_diffuse_or_specular-about",
             check: light_behind_gives_no_diffuse_or_specular,
         },
         PracticeCheck {
             name: "light_falls_off_as_one_over_r_squared",
-            about: "(4.2) moving the light from distance 2 to 4 straight above divides the diffuse term by 4",
+            about: "lesson4-practice-light_falls_off_as_one_over_r_squared-about",
             check: light_falls_off_as_one_over_r_squared,
         },
     ]
@@ -83,7 +78,7 @@ struct Point {
 fn points() -> [Point; 3] {
     [
         Point {
-            name: "point A (light (0, 0, 5), I = 25, eye (0, 0, 10), n = +z, p = 0, exponent 10)",
+            name: "lesson4-practice-point-a",
             p: Vec3::ZERO,
             n: Vec3::Z,
             eye: Vec3::new(0.0, 0.0, 10.0),
@@ -91,7 +86,7 @@ fn points() -> [Point; 3] {
             exponent: 10.0,
         },
         Point {
-            name: "point B (light (3, 0, 4), I = 50, eye (0, 0, 10), n = +z, p = 0, exponent 10)",
+            name: "lesson4-practice-point-b",
             p: Vec3::ZERO,
             n: Vec3::Z,
             eye: Vec3::new(0.0, 0.0, 10.0),
@@ -99,7 +94,7 @@ fn points() -> [Point; 3] {
             exponent: 10.0,
         },
         Point {
-            name: "point C (p = (1, 1, 1), n = (0, 0.6, 0.8), light (1, 5, 4), I = 100, eye (1, 1, 3), exponent 4)",
+            name: "lesson4-practice-point-c",
             p: Vec3::ONE,
             n: Vec3::new(0.0, 0.6, 0.8),
             eye: Vec3::new(1.0, 1.0, 3.0),
@@ -192,13 +187,17 @@ fn hint(which: Which, pt: &Point, actual: Vec3, stages: &dyn Stages) -> String {
     match found.as_slice() {
         [one] => one.hint().to_string(),
         [] => expected_text(which, pt),
-        several => format!(
-            "your {} equals that of {} mistakes, which give the same {} here (your {} does not tell them apart): {}",
-            which.name(),
-            several.len(),
-            which.name(),
-            which.other().name(),
-            several.iter().map(|m| m.hint()).collect::<Vec<_>>().join("; or ")
+        several => t!(
+            "lesson4-practice-hint-1",
+            v1 = which.name(),
+            v2 = several.len(),
+            v3 = which.name(),
+            v4 = which.other().name(),
+            v5 = several
+                .iter()
+                .map(|m| m.hint())
+                .collect::<Vec<_>>()
+                .join(&crate::i18n::lead(t!("lesson4-practice-hint-or")))
         ),
     }
 }
@@ -209,24 +208,24 @@ fn expected_text(which: Which, pt: &Point) -> String {
     let r2 = to_light.length_squared();
     let l = to_light / r2.sqrt();
     match which {
-        Which::Diffuse => format!(
-            "at this point l = normalize(light − p) = {}, r² = |light − p|² = {r2}, n·l = {:.6}: \
-             kd·(I/r²)·max(0, n·l) = {} (4.2)",
-            v3(l),
-            pt.n.dot(l),
-            v3(which.of(&Reference, pt))
+        Which::Diffuse => t!(
+            "lesson4-practice-expected-text-1",
+            v1 = v3(l),
+            r2 = r2,
+            v3 = format!("{:.6}", pt.n.dot(l)),
+            v4 = v3(which.of(&Reference, pt))
         ),
         Which::Specular => {
             let v = (pt.eye - pt.p).normalize();
             let h = (l + v).normalize();
-            format!(
-                "at this point l = {}, v = normalize(eye − p) = {}, h = normalize(l + v) = {}, n·h = {:.6}, \
-                 r² = {r2}: ks·(I/r²)·max(0, n·h)^p = {} (4.3), (4.4)",
-                v3(l),
-                v3(v),
-                v3(h),
-                pt.n.dot(h),
-                v3(which.of(&Reference, pt))
+            t!(
+                "lesson4-practice-expected-text-2",
+                v1 = v3(l),
+                v2 = v3(v),
+                v3 = v3(h),
+                v4 = format!("{:.6}", pt.n.dot(h)),
+                r2 = r2,
+                v6 = v3(which.of(&Reference, pt))
             )
         }
     }
@@ -235,8 +234,8 @@ fn expected_text(which: Which, pt: &Point) -> String {
 fn compare(which: Which, pt: &Point, stages: &dyn Stages) -> Outcome {
     let (expected, actual) = (which.of(&Reference, pt), which.of(stages, pt));
     let call = match which {
-        Which::Diffuse => format!("diffuse(kd = {}, …) at {}", v3(KD), pt.name),
-        Which::Specular => format!("specular(ks = 0.5, …) at {}", pt.name),
+        Which::Diffuse => t!("lesson4-practice-compare-1", v1 = v3(KD), v2 = crate::i18n::localized(pt.name)),
+        Which::Specular => t!("lesson4-practice-compare-2", v1 = crate::i18n::localized(pt.name)),
     };
     let passed = close3(actual, expected, 1e-5 * expected.max_element().max(1.0));
     Outcome::check(
@@ -254,29 +253,21 @@ fn ambient_is_ka_times_ia(stages: &dyn Stages) -> Outcome {
     let actual = stages.ambient(ka, ia);
     let passed = close3(actual, expected, 1e-6);
     let suspects = [
-        (ka, "Ia is missing: La = ka·Ia (4.1)"),
-        (ia, "ka is missing: La = ka·Ia (4.1)"),
-        (ka + ia, "added instead of multiplied: La = ka·Ia, component by component (4.1)"),
-        (
-            ka * 10.0,
-            "the course's Ia = (10, 10, 10) is written in: use the ambient intensity passed in, La = ka·Ia (4.1)",
-        ),
+        (ka, "lesson4-practice-ambient-is-ka-times-ia-1"),
+        (ia, "lesson4-practice-ambient-is-ka-times-ia-2"),
+        (ka + ia, "lesson4-practice-ambient-is-ka-times-ia-3"),
+        (ka * 10.0, "lesson4-practice-ambient-is-ka-times-ia-4"),
     ];
     let hint = if passed {
         String::new()
     } else {
         suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, 1e-6))
-            .map(str::to_string)
-            .unwrap_or_else(|| {
-                format!(
-                    "La = ka·Ia, the product of two colours, component by component (4.1): here {}",
-                    v3(expected)
-                )
-            })
+            .map(|id| t!(id))
+            .unwrap_or_else(|| t!("lesson4-practice-ambient-is-ka-times-ia-5", v1 = v3(expected)))
     };
     Outcome::check(
         passed,
-        format!("ambient(ka = {}, Ia = {})", v3(ka), v3(ia)),
+        t!("lesson4-practice-ambient-is-ka-times-ia-6", v1 = v3(ka), v2 = v3(ia)),
         v3(expected),
         v3(actual),
         hint,
@@ -293,7 +284,7 @@ fn specular_matches_hand_computed_values(stages: &dyn Stages) -> Outcome {
 
 fn light_behind_gives_no_diffuse_or_specular(stages: &dyn Stages) -> Outcome {
     let pt = Point {
-        name: "p = 0, n = +z, light (1, 0, −3) below the surface, I = 10, eye (−1, 0.5, 1), exponent 2",
+        name: "lesson4-practice-point-behind",
         p: Vec3::ZERO,
         n: Vec3::Z,
         eye: Vec3::new(-1.0, 0.5, 1.0),
@@ -314,16 +305,19 @@ fn light_behind_gives_no_diffuse_or_specular(stages: &dyn Stages) -> Outcome {
     };
     Outcome::check(
         passed,
-        format!("diffuse and specular at {}", pt.name),
-        "diffuse (0, 0, 0) and specular (0, 0, 0)",
-        format!("diffuse {}, specular {}", v3(d), v3(s)),
+        t!(
+            "lesson4-practice-light-behind-gives-no-diffuse-or-specular-1",
+            v1 = crate::i18n::localized(pt.name)
+        ),
+        t!("lesson4-practice-light-behind-gives-no-diffuse-or-specular-2"),
+        t!("lesson4-practice-light-behind-gives-no-diffuse-or-specular-3", v1 = v3(d), v2 = v3(s)),
         hint,
     )
 }
 
 fn light_falls_off_as_one_over_r_squared(stages: &dyn Stages) -> Outcome {
     let above = |d: f32| Point {
-        name: "p = 0, n = +z, light I = 16 straight above",
+        name: "lesson4-practice-point-above",
         p: Vec3::ZERO,
         n: Vec3::Z,
         eye: Vec3::new(0.0, 0.0, 10.0),
@@ -345,9 +339,14 @@ fn light_falls_off_as_one_over_r_squared(stages: &dyn Stages) -> Outcome {
     };
     Outcome::check(
         passed,
-        "diffuse with kd = (0.25, 0.5, 1), n = +z at p = 0, light I = 16 straight above at distance 2, then 4",
-        "(1, 2, 4) then (0.25, 0.5, 1): a ratio of 4",
-        format!("{} then {}: a ratio of {ratio:.4}", v3(near), v3(far)),
+        t!("lesson4-practice-light-falls-off-as-one-over-r-squared-1"),
+        t!("lesson4-practice-light-falls-off-as-one-over-r-squared-2"),
+        t!(
+            "lesson4-practice-light-falls-off-as-one-over-r-squared-3",
+            v1 = v3(near),
+            v2 = v3(far),
+            ratio = format!("{:.4}", ratio)
+        ),
         hint,
     )
 }
