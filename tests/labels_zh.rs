@@ -1,4 +1,4 @@
-//! The labels drawn in Chinese never collide either: lesson 4, run with `--lang zh`'s
+//! The labels drawn in Chinese never collide either: lessons 4 and 7, run with `--lang zh`'s
 //! catalogue on the default inputs, at a small odd size and on the torus, place every label so
 //! that no two overlap, none covers the marker it names and none leaves its image — the same
 //! rule `tests/labels.rs` holds the English ones to. This is a test binary of its own because
@@ -53,4 +53,15 @@ fn lesson4_chinese_labels_do_not_collide() {
         "97x61",
     );
     assert_chinese_labels_fit("lesson4", torus_at_160x120(), "torus.obj 160x120");
+}
+
+#[test]
+fn lesson7_chinese_labels_do_not_collide() {
+    assert_chinese_labels_fit("lesson7", RunContext::default(), "default inputs");
+    assert_chinese_labels_fit(
+        "lesson7",
+        RunContext { size: Some((97, 61)), ..RunContext::default() },
+        "97x61",
+    );
+    assert_chinese_labels_fit("lesson7", torus_at_160x120(), "torus.obj 160x120");
 }

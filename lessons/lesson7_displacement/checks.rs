@@ -1,6 +1,7 @@
 //! The checkpoints of lesson 7, each on a small input with real numbers, and a hint that names
 //! the likely mistake.
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4};
 
 use super::shade::{
@@ -21,57 +22,57 @@ pub fn all() -> Vec<Checkpoint> {
     vec![
         Checkpoint {
             name: "zero_height_map_changes_nothing",
-            about: "h ≡ 0: the displacement shader's image equals bump's, true displacement moves no vertex",
+            about: "lesson7-checks-zero_height_map_changes_nothing-about",
             check: zero_height_map_changes_nothing,
         },
         Checkpoint {
             name: "shading_point_moves_along_n_by_kn_times_h",
-            about: "(7.1) p' − p = kn·h·n on both height scales (7.5)",
+            about: "lesson7-checks-shading_point_moves_along_n_by_kn_times_h-about",
             check: shading_point_moves_along_n_by_kn_times_h,
         },
         Checkpoint {
             name: "displacement_uses_the_unperturbed_normal",
-            about: "(7.1) p moves along n even where the bump normal n' is tilted",
+            about: "lesson7-checks-displacement_uses_the_unperturbed_normal-about",
             check: displacement_uses_the_unperturbed_normal,
         },
         Checkpoint {
             name: "displaced_vertices_move_by_exactly_kn_h_along_their_normals",
-            about: "(7.3) v' − v = kn·h(uv)·n for every vertex of a subdivided torus",
+            about: "lesson7-checks-displaced_vertices_move_by_exactly_kn_h_along_their_normals-about",
             check: displaced_vertices_move_by_exactly_kn_h_along_their_normals,
         },
         Checkpoint {
             name: "subdivision_keeps_the_mesh_watertight",
-            about: "(7.4) every edge shared by two triangles, V' = V + E, T' = 4T",
+            about: "lesson7-checks-subdivision_keeps_the_mesh_watertight-about",
             check: subdivision_keeps_the_mesh_watertight,
         },
         Checkpoint {
             name: "midpoints_have_unit_normals_and_averaged_uvs",
-            about: "(7.4) n_m = normalize(n_a + n_b), uv_m and m the averages",
+            about: "lesson7-checks-midpoints_have_unit_normals_and_averaged_uvs-about",
             check: midpoints_have_unit_normals_and_averaged_uvs,
         },
         Checkpoint {
             name: "subdivision_alone_keeps_the_silhouette",
-            about: "(7.4) midpoints lie on the flat triangles: coverage unchanged",
+            about: "lesson7-checks-subdivision_alone_keeps_the_silhouette-about",
             check: subdivision_alone_keeps_the_silhouette,
         },
         Checkpoint {
             name: "shader_keeps_the_silhouette_but_true_displacement_changes_it",
-            about: "(7.1) moves no pixel; (7.3) grows the outline by the expected amount",
+            about: "lesson7-checks-shader_keeps_the_silhouette_but_true_displacement_changes_it-about",
             check: shader_keeps_the_silhouette_but_true_displacement_changes_it,
         },
         Checkpoint {
             name: "seam_copies_move_together_so_no_crack_opens",
-            about: "uv seam copies move by one shared vector; split, they crack",
+            about: "lesson7-checks-seam_copies_move_together_so_no_crack_opens-about",
             check: seam_copies_move_together_so_no_crack_opens,
         },
         Checkpoint {
             name: "course_constants_reproduce_the_games101_displacement_shader",
-            about: "the lesson's course-scale shader equals src/games101.rs's",
+            about: "lesson7-checks-course_constants_reproduce_the_games101_displacement_shader-about",
             check: course_constants_reproduce_the_games101_displacement_shader,
         },
         Checkpoint {
             name: "bump_normal_matches_the_truly_displaced_surface",
-            about: "(7.6) the bump slope equals the slope of the displaced surface",
+            about: "lesson7-checks-bump_normal_matches_the_truly_displaced_surface-about",
             check: bump_normal_matches_the_truly_displaced_surface,
         },
     ]
@@ -79,13 +80,7 @@ pub fn all() -> Vec<Checkpoint> {
 
 fn asset(name: &str) -> Result<Mesh, Outcome> {
     crate::assets::load_mesh(name).map_err(|e| {
-        Outcome::check(
-            false,
-            name,
-            "the asset loads",
-            e.to_string(),
-            "run `cargo run --release --bin make-assets`",
-        )
+        Outcome::check(false, name, t!("lesson7-checks-asset-1"), e.to_string(), t!("lesson7-checks-asset-2"))
     })
 }
 
@@ -95,9 +90,9 @@ fn bricks() -> Result<Texture, Outcome> {
         Outcome::check(
             false,
             name,
-            "the asset loads",
+            t!("lesson7-checks-bricks-1"),
             e.to_string(),
-            "run `cargo run --release --bin make-assets`",
+            t!("lesson7-checks-bricks-2"),
         )
     })
 }
@@ -147,15 +142,26 @@ fn zero_height_map_changes_nothing() -> Outcome {
     let moved = match displace(&sub, 0.1, Seams::Shared, |uv| tutor_height(&zero, uv)) {
         Ok(d) => d.mesh.positions.iter().zip(&sub.positions).map(|(a, b)| a.distance(*b)).fold(0.0, f32::max),
         Err(e) => {
-            return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+            return Outcome::check(
+                false,
+                "sphere.obj",
+                "uvs",
+                e.to_string(),
+                t!("lesson7-checks-zero-height-map-changes-nothing-1"),
+            )
         }
     };
     Outcome::check(
         colour == 0.0 && shader_move == 0.0 && moved == 0.0,
-        "sphere.obj, an all-black height map (h = 0), kn = 0.2, 64×64; true displacement of level 1",
-        "largest colour difference 0, largest shading-point move 0, largest vertex move 0",
-        format!("colour {colour:e}, shading point {shader_move:e}, vertex {moved:e}"),
-        "with h = 0 nothing may move: look for an offset that does not vanish with h — heights centred as h − 0.5, kn added instead of multiplied, or the point moved by kn·n alone",
+        t!("lesson7-checks-zero-height-map-changes-nothing-2"),
+        t!("lesson7-checks-zero-height-map-changes-nothing-3"),
+        t!(
+            "lesson7-checks-zero-height-map-changes-nothing-4",
+            colour = format!("{:e}", colour),
+            shader_move = format!("{:e}", shader_move),
+            moved = format!("{:e}", moved)
+        ),
+        t!("lesson7-checks-zero-height-map-changes-nothing-5"),
     )
 }
 
@@ -166,23 +172,37 @@ fn shading_point_moves_along_n_by_kn_times_h() -> Outcome {
     let s = point(Vec3::new(0.3, -0.2, -9.0), n, Vec2::new(0.4, 0.6), 2.0, 3.0);
     let kn = 0.2;
     let (mut expected_text, mut actual_text, mut worst) = (Vec::new(), Vec::new(), (0.0f32, String::new()));
-    for (scale, h, what) in
-        [(HeightScale::Tutor { kn }, grey, "tutor"), (HeightScale::Course, 128.0 * 3f32.sqrt(), "course")]
-    {
+    for (scale, h, what) in [
+        (HeightScale::Tutor { kn }, grey, t!("lesson7-label-tutor")),
+        (HeightScale::Course, 128.0 * 3f32.sqrt(), t!("lesson7-label-course")),
+    ] {
         let moved = shading_point(&s, &map, scale, Mode::ShaderDisplacement).p - s.p;
         let expected = scale.kn() * h * n;
         let error = (moved - expected).length() / expected.length();
-        expected_text.push(format!("{what} {:.6}", expected.length()));
-        actual_text.push(format!("{what} {:.6} (error {error:.1e})", moved.length()));
+        expected_text.push(t!(
+            "lesson7-checks-shading-point-moves-along-n-by-kn-times-h-1",
+            what = what,
+            v2 = format!("{:.6}", expected.length())
+        ));
+        actual_text.push(t!(
+            "lesson7-checks-shading-point-moves-along-n-by-kn-times-h-2",
+            what = what,
+            v2 = format!("{:.6}", moved.length()),
+            error = format!("{:.1e}", error)
+        ));
         let ratio = moved.length() / expected.length();
         let hint = if (ratio - 255.0).abs() < 1.0 {
-            "h taken as the raw 0–255 value where the scale expects 0–1 (7.5)".to_string()
+            t!("lesson7-checks-shading-point-moves-along-n-by-kn-times-h-3")
         } else if (ratio - 3f32.sqrt()).abs() < 0.01 || (ratio - 1.0 / 3f32.sqrt()).abs() < 0.01 {
-            "h off by √3: the tutor's h is |RGB|/√3, the course's |RGB| on 0–255 (7.5)".to_string()
+            t!("lesson7-checks-shading-point-moves-along-n-by-kn-times-h-4")
         } else if moved.length() < 1e-9 {
-            "the shading point did not move: p' = p + kn·n·h (7.1) must be the point that is lit".to_string()
+            t!("lesson7-checks-shading-point-moves-along-n-by-kn-times-h-5")
         } else {
-            format!("on the {what} scale p' − p is {ratio:.4} times kn·h·n: p' = p + kn·n·h(u, v) (7.1), h read at the fragment's uv")
+            t!(
+                "lesson7-checks-shading-point-moves-along-n-by-kn-times-h-6",
+                what = what,
+                ratio = format!("{:.4}", ratio)
+            )
         };
         if error.is_nan() || error >= worst.0 {
             worst = (error, hint);
@@ -190,8 +210,8 @@ fn shading_point_moves_along_n_by_kn_times_h() -> Outcome {
     }
     Outcome::check(
         worst.0 <= 1e-4,
-        "grey texel 128, n = (1, 2, 2)/3; tutor: h = |RGB|/√3 = 0.502, kn = 0.2; course: h = |RGB| on 0–255 = 221.7, kn = 0.1",
-        format!("p' − p = kn·h·n, |p' − p|: {} (relative error ≤ 1e-4)", expected_text.join(", ")),
+        t!("lesson7-checks-shading-point-moves-along-n-by-kn-times-h-7"),
+        t!("lesson7-checks-shading-point-moves-along-n-by-kn-times-h-8", v1 = expected_text.join(", ")),
         actual_text.join(", "),
         worst.1,
     )
@@ -207,15 +227,20 @@ fn displacement_uses_the_unperturbed_normal() -> Outcome {
     let tilt = angle_deg(shaded.n, n);
     let off_bumped = angle_deg(moved, shaded.n);
     let hint = if off_bumped < 0.01 {
-        "displaced along the perturbed normal instead of the unperturbed one: (7.1) moves p along the interpolated n; the bump normal n' is only for the lighting (7.2)"
+        t!("lesson7-checks-displacement-uses-the-unperturbed-normal-1")
     } else {
-        "p' − p must point along the interpolated, unperturbed normal n (7.1)"
+        t!("lesson7-checks-displacement-uses-the-unperturbed-normal-2")
     };
     Outcome::check(
         off_n < 0.01 && tilt > 5.0,
-        "a ramp height map (h = u), n = (0, 0.6, 0.8), kn = 0.2",
-        "p' − p within 0.01° of n, while n' is tilted more than 5° from n",
-        format!("p' − p is {off_n:.4}° from n and {off_bumped:.2}° from n'; n' is tilted {tilt:.2}°"),
+        t!("lesson7-checks-displacement-uses-the-unperturbed-normal-3"),
+        t!("lesson7-checks-displacement-uses-the-unperturbed-normal-4"),
+        t!(
+            "lesson7-checks-displacement-uses-the-unperturbed-normal-5",
+            off_n = format!("{:.4}", off_n),
+            off_bumped = format!("{:.2}", off_bumped),
+            tilt = format!("{:.2}", tilt)
+        ),
         hint,
     )
 }
@@ -229,7 +254,15 @@ fn displaced_vertices_move_by_exactly_kn_h_along_their_normals() -> Outcome {
     let kn = 0.05;
     let d = match displace(&sub, kn, Seams::Split, |uv| tutor_height(&map, uv)) {
         Ok(d) => d,
-        Err(e) => return Outcome::check(false, "torus.obj", "uvs", e.to_string(), "the torus asset has uvs"),
+        Err(e) => {
+            return Outcome::check(
+                false,
+                "torus.obj",
+                "uvs",
+                e.to_string(),
+                t!("lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-1"),
+            )
+        }
     };
     let uvs = sub.uvs.as_deref().unwrap_or(&[]);
     let (mut max_err, mut max_angle, mut max_move) = (0.0f32, 0.0f32, 0.0f32);
@@ -243,20 +276,25 @@ fn displaced_vertices_move_by_exactly_kn_h_along_their_normals() -> Outcome {
         }
     }
     let hint = if max_angle > 0.01 {
-        "moved the vertex but not along its normal (along the position vector, or a recomputed normal?): v' = v + kn·h(uv)·n with the vertex's own n (7.3)"
+        t!("lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-2")
     } else if max_move > kn {
-        "h taken as the raw 0–255 value where the scale expects 0–1: no vertex may move further than kn (7.5)"
+        t!("lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-3")
     } else {
-        "moved along n by the wrong amount: kn·h(uv) with h on the tutor's 0–1 scale, read at the vertex's uv (7.3) (7.5)"
+        t!("lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-4")
     };
     Outcome::check(
         max_err <= 1e-6 && max_move <= kn,
-        format!(
-            "torus.obj subdivided once ({} vertices), bricks height map, kn = 0.05, seams split",
-            sub.positions.len()
+        t!(
+            "lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-5",
+            v1 = sub.positions.len()
         ),
-        "|v' − v − kn·h(uv)·n| ≤ 1e-6 for every vertex, and no move beyond kn (h ≤ 1)",
-        format!("largest error {max_err:e}, largest angle to n {max_angle:.4}°, largest move {max_move:.4}"),
+        t!("lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-6"),
+        t!(
+            "lesson7-checks-displaced-vertices-move-by-exactly-kn-h-along-their-normals-7",
+            max_err = format!("{:e}", max_err),
+            max_angle = format!("{:.4}", max_angle),
+            max_move = format!("{:.4}", max_move)
+        ),
         hint,
     )
 }
@@ -281,10 +319,18 @@ fn subdivision_keeps_the_mesh_watertight() -> Outcome {
         if v2 != v + e || t2 != 4 * t || !s.watertight() || euler != 2 {
             return Outcome::check(
                 false,
-                format!("octahedron, level {level}"),
-                format!("V' = V + E = {}, T' = 4T = {}, every edge shared by two triangles, V − E + T = 2", v + e, 4 * t),
-                format!("V' = {v2}, T' = {t2}, {} open and {} over-shared of {e2} edges, V − E + T = {euler}", s.open, s.over_shared),
-                "a midpoint made per triangle instead of per edge: the two triangles on an edge must share ONE new vertex, or the edge splits in two and a crack opens",
+                t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-1", level = level),
+                t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-2", v1 = v + e, v2 = 4 * t),
+                t!(
+                    "lesson7-checks-subdivision-keeps-the-mesh-watertight-3",
+                    v2 = v2,
+                    t2 = t2,
+                    open = s.open,
+                    over_shared = s.over_shared,
+                    e2 = e2,
+                    euler = euler
+                ),
+                t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-4"),
             );
         }
         counts.push(v2.to_string());
@@ -299,17 +345,18 @@ fn subdivision_keeps_the_mesh_watertight() -> Outcome {
     let welded = edge_sharing(&sub, Some(&weld(&sub.positions)));
     Outcome::check(
         sub.positions.len() == sphere.positions.len() + e && welded.watertight(),
-        "octahedron at levels 1–3; sphere.obj (uv seams welded by position) at level 1",
-        "V' = V + E at every level, every edge shared by exactly two triangles",
-        format!(
-            "octahedron V {}; sphere V {} + E {e} = {}, {} of {} welded edges shared by two",
-            counts.join(" → "),
-            sphere.positions.len(),
-            sub.positions.len(),
-            welded.shared_by_two,
-            welded.edges
+        t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-5"),
+        t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-6"),
+        t!(
+            "lesson7-checks-subdivision-keeps-the-mesh-watertight-7",
+            v1 = counts.join(" → "),
+            v2 = sphere.positions.len(),
+            e = e,
+            v4 = sub.positions.len(),
+            shared_by_two = welded.shared_by_two,
+            edges = welded.edges
         ),
-        "on the sphere, seam copies have the same position but different uvs: a watertight split gives seam edges coinciding midpoints",
+        t!("lesson7-checks-subdivision-keeps-the-mesh-watertight-8"),
     )
 }
 
@@ -331,15 +378,21 @@ fn midpoints_have_unit_normals_and_averaged_uvs() -> Outcome {
         p_err = p_err.max((sub.positions[m] - (sphere.positions[a] + sphere.positions[b]) / 2.0).length());
     }
     let hint = if min_len < 0.9999 {
-        "normals averaged but not renormalized: |(n_a + n_b)/2| = cos(θ/2) < 1, which darkens the diffuse term at every midpoint (7.4)"
+        t!("lesson7-checks-midpoints-have-unit-normals-and-averaged-uvs-1")
     } else {
-        "the midpoint's uv and position are the averages of the edge's two ends (7.4)"
+        t!("lesson7-checks-midpoints-have-unit-normals-and-averaged-uvs-2")
     };
     Outcome::check(
         (min_len - 1.0).abs() < 1e-5 && n_err < 1e-5 && uv_err < 1e-6 && p_err < 1e-6,
-        format!("sphere.obj subdivided once: {} midpoints", edges.len()),
-        "|n_m| = 1, n_m = normalize(n_a + n_b), uv_m and m the averages (errors < 1e-5)",
-        format!("smallest |n_m| {min_len:.6}, errors: normal {n_err:e}, uv {uv_err:e}, position {p_err:e}"),
+        t!("lesson7-checks-midpoints-have-unit-normals-and-averaged-uvs-3", v1 = edges.len()),
+        t!("lesson7-checks-midpoints-have-unit-normals-and-averaged-uvs-4"),
+        t!(
+            "lesson7-checks-midpoints-have-unit-normals-and-averaged-uvs-5",
+            min_len = format!("{:.6}", min_len),
+            n_err = format!("{:e}", n_err),
+            uv_err = format!("{:e}", uv_err),
+            p_err = format!("{:e}", p_err)
+        ),
         hint,
     )
 }
@@ -354,10 +407,10 @@ fn subdivision_alone_keeps_the_silhouette() -> Outcome {
     let (gained, lost) = coverage_changes(&a, &b);
     Outcome::check(
         gained + lost <= 2,
-        format!("sphere.obj at 96×96 ({} pixels covered), as loaded and subdivided twice", a.covered_count()),
-        "at most 2 pixels of coverage differ (rounding at the outline)",
-        format!("{gained} gained, {lost} lost"),
-        "midpoints pushed out (normalized onto the sphere, or moved along their normals): subdivision alone must keep each midpoint on its flat edge; the moving is (7.3)'s job",
+        t!("lesson7-checks-subdivision-alone-keeps-the-silhouette-1", v1 = a.covered_count()),
+        t!("lesson7-checks-subdivision-alone-keeps-the-silhouette-2"),
+        t!("lesson7-checks-subdivision-alone-keeps-the-silhouette-3", gained = gained, lost = lost),
+        t!("lesson7-checks-subdivision-alone-keeps-the-silhouette-4"),
     )
 }
 
@@ -376,7 +429,13 @@ fn shader_keeps_the_silhouette_but_true_displacement_changes_it() -> Outcome {
     let displaced = match displace(&sub, kn, Seams::Shared, |uv| tutor_height(&map, uv)) {
         Ok(d) => render_phong(&d.mesh, &f),
         Err(e) => {
-            return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+            return Outcome::check(
+                false,
+                "sphere.obj",
+                "uvs",
+                e.to_string(),
+                t!("lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-1"),
+            )
         }
     };
     let (gained, lost) = coverage_changes(&bump, &displaced);
@@ -387,19 +446,26 @@ fn shader_keeps_the_silhouette_but_true_displacement_changes_it() -> Outcome {
     let ok_shader = ids_differ == 0;
     let ok_true = (gained as f32) >= low && (gained as f32) <= high && lost <= 2;
     let hint = if !ok_shader {
-        "the displacement shader changed which triangle won a pixel: p' may only feed the lighting (7.2); coverage and depth come from the vertices"
+        t!("lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-2")
     } else if (gained as f32) < low {
-        "true displacement grew the outline too little: were the vertices moved (7.3), and by kn·h with h in [0, 1]?"
+        t!("lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-3")
     } else {
-        "true displacement moved the outline too far (or inward): kn·h(uv) along the outward normal, h on the 0–1 scale (7.5)"
+        t!("lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-4")
     };
     Outcome::check(
         ok_shader && ok_true,
-        format!("sphere.obj with the bricks height map, kn = 0.08, 96×96 ({area} pixels covered)"),
-        format!(
-            "shader: 0 pixels change owner; true (level 2): {low:.0} to {high:.0} pixels gained, ≤ 2 lost"
+        t!("lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-5", area = area),
+        t!(
+            "lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-6",
+            low = format!("{:.0}", low),
+            high = format!("{:.0}", high)
         ),
-        format!("shader: {ids_differ} pixels changed owner; true: {gained} gained, {lost} lost"),
+        t!(
+            "lesson7-checks-shader-keeps-the-silhouette-but-true-displacement-changes-it-7",
+            ids_differ = ids_differ,
+            gained = gained,
+            lost = lost
+        ),
         hint,
     )
 }
@@ -419,17 +485,32 @@ fn seam_copies_move_together_so_no_crack_opens() -> Outcome {
         match displace(&sub, kn, seams, |uv| tutor_height(&ramp, uv)) {
             Ok(d) => gaps.push((seam_gap(&d.mesh.positions, &groups), edge_sharing(&d.mesh, Some(&groups)))),
             Err(e) => {
-                return Outcome::check(false, "sphere.obj", "uvs", e.to_string(), "the sphere asset has uvs")
+                return Outcome::check(
+                    false,
+                    "sphere.obj",
+                    "uvs",
+                    e.to_string(),
+                    t!("lesson7-checks-seam-copies-move-together-so-no-crack-opens-1"),
+                )
             }
         }
     }
     let (split, shared) = (gaps[0].0, gaps[1].0);
     Outcome::check(
         split > 0.5 * kn && shared <= before + 1e-6 && gaps[1].1.watertight(),
-        "sphere.obj subdivided once, height h = u (0 on one side of the seam, 1 on the other), kn = 0.1",
-        format!("split: a crack near kn = {kn}; shared: no wider than before ({before:e}), every welded edge shared by two"),
-        format!("split: crack {split:.4}; shared: {shared:e}, {} open edges", gaps[1].1.open),
-        "each copy of a seam vertex sampled its own uv and moved alone: give the copies at one position one move (their mean), or the surface tears along the seam",
+        t!("lesson7-checks-seam-copies-move-together-so-no-crack-opens-2"),
+        t!(
+            "lesson7-checks-seam-copies-move-together-so-no-crack-opens-3",
+            kn = kn,
+            before = format!("{:e}", before)
+        ),
+        t!(
+            "lesson7-checks-seam-copies-move-together-so-no-crack-opens-4",
+            split = format!("{:.4}", split),
+            shared = format!("{:e}", shared),
+            v3 = gaps[1].1.open
+        ),
+        t!("lesson7-checks-seam-copies-move-together-so-no-crack-opens-5"),
     )
 }
 
@@ -444,7 +525,13 @@ fn course_constants_reproduce_the_games101_displacement_shader() -> Outcome {
     let theirs = match games101::render(Shader::Displacement, inputs, &f) {
         Ok(r) => r.framebuffer,
         Err(e) => {
-            return Outcome::check(false, "games101::render", "a frame", e.to_string(), "see src/games101.rs")
+            return Outcome::check(
+                false,
+                "games101::render",
+                t!("lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-1"),
+                e.to_string(),
+                t!("lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-2"),
+            )
         }
     };
     let differ = (0..ours.color.len())
@@ -456,10 +543,14 @@ fn course_constants_reproduce_the_games101_displacement_shader() -> Outcome {
     let ids = ours.id.iter().zip(&theirs.id).filter(|(a, b)| a != b).count();
     Outcome::check(
         differ == 0 && ids == 0,
-        "sphere.obj with the bricks height map at 96×96: the lesson's course-scale shader and games101::render(displacement)",
-        "no pixel differs by more than 1/255, the same triangles win",
-        format!("{differ} pixels differ, {ids} pixels won by another triangle"),
-        "the course's scale drifted from src/games101.rs: h = |RGB|·255 of the nearest texel, dU = kh·kn·Δh, the frame course_tbn(n), p' = p + kn·n·h",
+        t!("lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-3"),
+        t!("lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-4"),
+        t!(
+            "lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-5",
+            differ = differ,
+            ids = ids
+        ),
+        t!("lesson7-checks-course-constants-reproduce-the-games101-displacement-shader-6"),
     )
 }
 
@@ -472,7 +563,15 @@ fn bump_normal_matches_the_truly_displaced_surface() -> Outcome {
     let kn = 0.1;
     let d = match displace(&plane, kn, Seams::Shared, |uv| tutor_height(&ramp, uv)) {
         Ok(d) => d,
-        Err(e) => return Outcome::check(false, "plane.obj", "uvs", e.to_string(), "the plane asset has uvs"),
+        Err(e) => {
+            return Outcome::check(
+                false,
+                "plane.obj",
+                "uvs",
+                e.to_string(),
+                t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-1"),
+            )
+        }
     };
     let uvs = plane.uvs.as_deref().unwrap_or(&[]);
     // The vertex nearest the plane's centre, uv (0.5, 0.5).
@@ -483,7 +582,13 @@ fn bump_normal_matches_the_truly_displaced_surface() -> Outcome {
     let Some((dp_du, dp_dv)) =
         triangle_tangents(t.map(|i| plane.positions[i as usize]), t.map(|i| uvs[i as usize]))
     else {
-        return Outcome::check(false, "plane.obj", "uv derivatives", "degenerate uvs", "plane.obj's uvs");
+        return Outcome::check(
+            false,
+            "plane.obj",
+            t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-2"),
+            t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-3"),
+            t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-4"),
+        );
     };
     let s =
         SurfacePoint { p: plane.positions[centre], n: plane.normals[centre], uv: uvs[centre], dp_du, dp_dv };
@@ -492,13 +597,14 @@ fn bump_normal_matches_the_truly_displaced_surface() -> Outcome {
     let angle = angle_deg(bumped, truth);
     Outcome::check(
         angle < 0.2,
-        "plane.obj (2 units across, u along +x), height h = u, kn = 0.1: the bump normal at its centre against the normal of the truly displaced plane",
-        "within 0.2° of each other",
-        format!(
-            "{angle:.3}° apart; displaced surface tilted {:.3}°, bump normal {:.3}°",
-            angle_deg(truth, s.n),
-            angle_deg(bumped, s.n)
+        t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-5"),
+        t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-6"),
+        t!(
+            "lesson7-checks-bump-normal-matches-the-truly-displaced-surface-7",
+            angle = format!("{:.3}", angle),
+            v2 = format!("{:.3}", angle_deg(truth, s.n)),
+            v3 = format!("{:.3}", angle_deg(bumped, s.n))
         ),
-        "the bump slope is rise over run (7.6): kn·Δh divided by the surface length of one texel, |∂p/∂u|/W — not the course's fixed kh = 0.2 (or the true displacement did not move the plane's vertices along n by kn·h)",
+        t!("lesson7-checks-bump-normal-matches-the-truly-displaced-surface-8"),
     )
 }

@@ -1,6 +1,7 @@
 //! Drawing helpers of the lesson's figures: coverage outlines and classes, wireframe close-ups,
 //! a legend strip, and the midpoint-rule diagram.
 
+use crate::t;
 use glam::{Vec2, Vec3, Vec4Swizzles};
 use image::RgbImage;
 
@@ -219,7 +220,7 @@ pub fn midpoint_figure() -> Figure {
     o.ring(at(sub.positions[5]), 11.0, Style::MARK);
     let shared = edge_sharing(&sub, None);
     let lines = [
-        "a b c and b d c share edge bc: ONE midpoint m_bc for both".to_string(),
+        t!("lesson7-drawing-midpoint-figure-1"),
         format!(
             "V' = V + E = {} + {} = {},  T' = 4T = 4·{} = {}",
             mesh.positions.len(),
@@ -228,38 +229,40 @@ pub fn midpoint_figure() -> Figure {
             mesh.triangles.len(),
             sub.triangles.len()
         ),
-        format!(
-            "E' = 2E + 3T = 2·5 + 3·{} = {}: {} inner, shared by two triangles; {} on the border",
-            mesh.triangles.len(),
-            shared.edges,
-            shared.shared_by_two,
-            shared.open
+        t!(
+            "lesson7-drawing-midpoint-figure-2",
+            v1 = mesh.triangles.len(),
+            edges = shared.edges,
+            shared_by_two = shared.shared_by_two,
+            open = shared.open
         ),
     ];
     o.legend(&lines.iter().map(String::as_str).collect::<Vec<_>>());
-    let key = [
-        (Swatch::Line(Style::EDGE.with_width(2.5)), "the two triangles abc, bdc"),
-        (Swatch::Dot(Style::MARK), "a new vertex at each edge's midpoint"),
-        (Swatch::Ring(Style::MARK), "m_bc, shared by both"),
-        (Swatch::Fill([150, 100, 80]), "abc's four children"),
-        (Swatch::Fill([70, 110, 150]), "bdc's four children"),
-        (Swatch::Line(Style::WIRE), "1–3 keep a corner, 4 is the middle one"),
+    let key: [(Swatch, &str); 6] = [
+        (Swatch::Line(Style::EDGE.with_width(2.5)), &t!("lesson7-drawing-midpoint-figure-3")),
+        (Swatch::Dot(Style::MARK), &t!("lesson7-drawing-midpoint-figure-4")),
+        (Swatch::Ring(Style::MARK), &t!("lesson7-drawing-midpoint-figure-5")),
+        (Swatch::Fill([150, 100, 80]), &t!("lesson7-drawing-midpoint-figure-6")),
+        (Swatch::Fill([70, 110, 150]), &t!("lesson7-drawing-midpoint-figure-7")),
+        (Swatch::Line(Style::WIRE), &t!("lesson7-drawing-midpoint-figure-8")),
     ];
     let picture = with_key(&o.into_image(), &key);
     Figure {
         file: "lesson7_midpoint_rule.png".into(),
-        title: "The midpoint rule (7.4): one new vertex per edge, four triangles per triangle".into(),
-        caption: "Two triangles (yellow edges) sharing edge bc, after one level of midpoint subdivision. Each \
-                  edge got one new vertex (red) at its midpoint; the triangles on both sides of bc use the same \
-                  m_bc (ringed), so their new edges meet and no crack can open, now or after the vertices move. \
-                  Children 1–3 keep a corner, child 4 is the middle one; all keep the winding."
-            .into(),
+        title: t!("lesson7-drawing-midpoint-figure-9"),
+        caption: t!("lesson7-drawing-midpoint-figure-10"),
         tags: vec!["7.4"],
         numbers: vec![
-            Number::new("vertices before → after", format!("{} → {}", mesh.positions.len(), sub.positions.len())),
-            Number::new("triangles before → after", format!("{} → {}", mesh.triangles.len(), sub.triangles.len())),
-            Number::new("edges of the two triangles", 5),
-            Number::new("edges after: E' = 2E + 3T", shared.edges),
+            Number::new(
+                t!("lesson7-drawing-midpoint-figure-11"),
+                format!("{} → {}", mesh.positions.len(), sub.positions.len()),
+            ),
+            Number::new(
+                t!("lesson7-drawing-midpoint-figure-12"),
+                format!("{} → {}", mesh.triangles.len(), sub.triangles.len()),
+            ),
+            Number::new(t!("lesson7-drawing-midpoint-figure-13"), 5),
+            Number::new(t!("lesson7-drawing-midpoint-figure-14"), shared.edges),
         ],
         picture: Picture::Png(picture),
     }

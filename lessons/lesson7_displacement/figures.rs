@@ -1,6 +1,7 @@
 //! The lesson's pictures and numbers: bump against shader displacement (tutor's and course's
 //! scale), true displacement, the two silhouettes, a wireframe close-up, the midpoint rule.
 
+use crate::t;
 use image::RgbImage;
 
 use super::drawing::{
@@ -71,18 +72,18 @@ fn shader_figure(
     let heat = heatmap(fb.width, fb.height, range, |x, y| d.per_pixel.at(x, y).copied());
     let picture = panels(
         &[
-            Panel::rgb(&fb.to_image(), "bump: n' at p"),
-            Panel::rgb(&shader.framebuffer.to_image(), "displacement shader: n' at p' (7.1)"),
-            Panel::new(with_colorbar(&heat, range, "|Δ| (0–255)"), "|bump − displacement|"),
+            Panel::rgb(&fb.to_image(), t!("lesson7-figures-shader-figure-1")),
+            Panel::rgb(&shader.framebuffer.to_image(), t!("lesson7-figures-shader-figure-2")),
+            Panel::new(with_colorbar(&heat, range, "|Δ| (0–255)"), t!("lesson7-figures-shader-figure-3")),
         ],
         3,
     );
     let mut numbers = numbers;
     numbers.extend([
-        Number::new("mean |bump − displacement| over covered pixels (0–255)", format!("{:.2}", d.mean)),
-        Number::new("max |bump − displacement| (0–255)", d.max),
-        Number::new("pixels whose colour changed", d.changed),
-        Number::new("pixels whose coverage changed", d.coverage_changed),
+        Number::new(t!("lesson7-figures-shader-figure-4"), format!("{:.2}", d.mean)),
+        Number::new(t!("lesson7-figures-shader-figure-5"), d.max),
+        Number::new(t!("lesson7-figures-shader-figure-6"), d.changed),
+        Number::new(t!("lesson7-figures-shader-figure-7"), d.coverage_changed),
     ]);
     Figure {
         file: file.into(),
@@ -101,13 +102,16 @@ fn max_move(m: &Mapped) -> f32 {
 
 /// The level table as text.
 fn level_table(rows: &[Level]) -> String {
+    // The header's word right-aligned in 5 terminal columns (a Chinese character takes two).
+    let level = t!("lesson7-label-level");
+    let lead = " ".repeat(5usize.saturating_sub(crate::i18n::columns_of(&level)));
     let mut s = format!(
-        "{:>5}  {:>9}  {:>9}  {:>9}  {:<22}  {:<28}  {}\n",
-        "level", "V", "E", "T", "V = V_prev + E_prev", "E = 2·E_prev + 3·T_prev", "T = 4·T_prev"
+        "{lead}{level}  {:>9}  {:>9}  {:>9}  {:<22}  {:<28}  {}\n",
+        "V", "E", "T", "V = V_prev + E_prev", "E = 2·E_prev + 3·T_prev", "T = 4·T_prev"
     );
     for (k, r) in rows.iter().enumerate() {
         let (v, e, t) = match k {
-            0 => ("(as loaded)".to_string(), String::new(), String::new()),
+            0 => (t!("lesson7-figures-level-table-4"), String::new(), String::new()),
             _ => {
                 let p = rows[k - 1];
                 (
@@ -118,8 +122,12 @@ fn level_table(rows: &[Level]) -> String {
             }
         };
         s.push_str(&format!(
-            "{:>5}  {:>9}  {:>9}  {:>9}  {v:<22}  {e:<28}  {t}\n",
-            r.level, r.vertices, r.edges, r.triangles
+            "{:>5}  {:>9}  {:>9}  {:>9}  {}  {e:<28}  {t}\n",
+            r.level,
+            r.vertices,
+            r.edges,
+            r.triangles,
+            crate::i18n::pad(&v, 22)
         ));
     }
     s
@@ -169,7 +177,7 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     let subdivision_changed = difference(original, &smooth).coverage_changed;
     let tutor_diff = difference(original, &shader.framebuffer);
     let course_diff = difference(&course_bump.framebuffer, &course_shader.framebuffer);
-    let name = mesh.path.file_name().map_or("model".into(), |n| n.to_string_lossy().into_owned());
+    let name = mesh.path.file_name().map_or(t!("lesson7-label-model"), |n| n.to_string_lossy().into_owned());
     let last = rows.last().copied().expect("level 0 is always there");
     let first = rows[0];
 
@@ -181,87 +189,83 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     let view_scale = Shown::fixed(view_units_per_model_unit(&frame), 2);
     let r_shown = Shown::fixed(r, 3);
     let kn_model_shown = Shown::fixed(AMPLITUDE * r_shown.value, 3);
-    let kn_text = format!(
-        "kn = {AMPLITUDE}·R = {AMPLITUDE}·{r_shown} = {kn_model_shown} model units = {kn_model_shown}·{view_scale} = {} \
-         view units ({view_scale} view units per model unit: the model matrix's scale)",
-        Shown::fixed(kn_model_shown.value * view_scale.value, 3)
+    let kn_text = t!(
+        "lesson7-figures-run-1",
+        AMPLITUDE = AMPLITUDE,
+        r_shown = r_shown,
+        kn_model_shown = kn_model_shown,
+        view_scale = view_scale,
+        v7 = Shown::fixed(kn_model_shown.value * view_scale.value, 3)
     );
     let mut figures = Vec::new();
     figures.push(shader_figure(
         "lesson7_shader_displacement.png",
-        "Bump against displacement in the shader, the tutor's scale: same outline, slightly different light",
-        format!(
-            "{name}, {}×{}. Left: Blinn-Phong with the bump normal at the interpolated point p. Middle: the same \
-             normal at p' = p + kn·n·h (7.1) (7.2), kn = {} view units (8 % of the radius, see the key numbers), so \
-             points move by up to kn·h_max = {}·{} = {}, h_max being the largest height the drawn pixels read. \
-             Right: the difference of the 8-bit colours, mean {:.2} and at most {}/255: rounding noise, \
-             and the bevels' highlights, where the moved p changed l, v and r² the most. A move of {} next to \
-             lights about 40 units away barely changes the light. The outline is identical, pixel for pixel: the \
-             rasterizer had decided coverage before the shader ran.",
-            size.0, size.1, format_number(kn_view), kn_shown, h_max, moved_shown, tutor_diff.mean, tutor_diff.max,
-            format_number(max_move(&shader))
+        &t!("lesson7-figures-run-2"),
+        t!(
+            "lesson7-figures-run-3",
+            name = name,
+            v2 = size.0,
+            v3 = size.1,
+            v4 = format_number(kn_view),
+            shown = kn_shown,
+            max = h_max,
+            shown2 = moved_shown,
+            mean = format!("{:.2}", tutor_diff.mean),
+            max2 = tutor_diff.max,
+            v10 = format_number(max_move(&shader))
         ),
         &bump,
         &shader,
         vec![
-            Number::new("kn (view units)", format_number(kn_view)),
-            Number::new("largest move of the shading point (view units)", format_number(max_move(&shader))),
+            Number::new(t!("lesson7-figures-run-4"), format_number(kn_view)),
+            Number::new(t!("lesson7-figures-run-5"), format_number(max_move(&shader))),
         ],
     ));
     // The course's kn = 0.1 on 0–255 heights: h_max from the largest move, to one decimal.
     let course_h = Shown::fixed(max_move(&course_shader) / 0.1, 1);
     figures.push(shader_figure(
         "lesson7_course_scale.png",
-        "The same with the course's constants: h on 0–255, kn = 0.1 — huge moves, still the same outline",
-        format!(
-            "GAMES101's displacement shader as the assignment has it: h = |RGB| of the nearest texel on the \
-             0–255 scale (up to 441), kn = 0.1, kh = 0.2, the course's tangent frame (6.4). The shading point \
-             moves by up to kn·h_max = 0.1·{} = {} view units (h_max, the largest |RGB| the drawn pixels read) — \
-             the camera is only 10 away. High points (the brick faces of the \
-             default map, h ≈ 350) jump past the camera and the lights' depth, are lit from behind and go \
-             dark; low ones (the mortar, h ≈ 70) keep some light. The coverage still changes in {} pixels: \
-             moving p in the shader moves no pixel.",
-            course_h,
-            Shown::fixed(0.1 * course_h.value, 1),
-            course_diff.coverage_changed
+        &t!("lesson7-figures-run-6"),
+        t!(
+            "lesson7-figures-run-7",
+            h = course_h,
+            v2 = Shown::fixed(0.1 * course_h.value, 1),
+            coverage_changed = course_diff.coverage_changed
         ),
         &course_bump,
         &course_shader,
-        vec![Number::new(
-            "largest move of the shading point (view units)",
-            format_number(max_move(&course_shader)),
-        )],
+        vec![Number::new(t!("lesson7-figures-run-8"), format_number(max_move(&course_shader)))],
     ));
     let three = panels(
         &[
-            Panel::rgb(&smooth.to_image(), &format!("subdivided ×{levels}, not moved")),
-            Panel::rgb(&shader.framebuffer.to_image(), "displacement shader (7.1)"),
-            Panel::rgb(&displaced.to_image(), "true displacement (7.3)"),
+            Panel::rgb(&smooth.to_image(), &t!("lesson7-figures-run-9", levels = levels)),
+            Panel::rgb(&shader.framebuffer.to_image(), t!("lesson7-figures-run-10")),
+            Panel::rgb(&displaced.to_image(), t!("lesson7-figures-run-11")),
         ],
         3,
     );
     figures.push(Figure {
         file: "lesson7_true_displacement.png".into(),
-        title: "True displacement: the subdivided mesh with its vertices moved — now the outline changes".into(),
-        caption: format!(
-            "Left: {name} subdivided {levels} times by the midpoint rule (7.4), {} → {} triangles, not yet moved: \
-             it looks like the original, since midpoints lie on the flat triangles ({} pixels of coverage \
-             differ from the original). Middle: the shader-only displacement of figure 1. Right: every vertex \
-             moved by kn·h(uv) along its normal (7.3), kn = {} model units, normals recomputed from the moved \
-             faces: the outline follows the heights — on the default bricks, the mortar notches it and the \
-             bricks stand out.",
-            first.triangles,
-            last.triangles,
-            subdivision_changed,
-            format_number(kn_model)
+        title: t!("lesson7-figures-run-12"),
+        caption: t!(
+            "lesson7-figures-run-13",
+            name = name,
+            levels = levels,
+            triangles = first.triangles,
+            triangles2 = last.triangles,
+            changed = subdivision_changed,
+            v6 = format_number(kn_model)
         ),
         tags: vec!["7.3", "7.4", "7.5"],
         numbers: vec![
-            Number::new("subdivision levels", levels),
-            Number::new("vertices / triangles before", format!("{} / {}", first.vertices, first.triangles)),
-            Number::new("vertices / triangles after", format!("{} / {}", last.vertices, last.triangles)),
-            Number::new("largest vertex move (model units)", format_number(max_vertex_move)),
-            Number::new("covered pixels: original → displaced", format!("{} → {}", original.covered_count(), displaced.covered_count())),
+            Number::new(t!("lesson7-figures-run-14"), levels),
+            Number::new(t!("lesson7-figures-run-15"), format!("{} / {}", first.vertices, first.triangles)),
+            Number::new(t!("lesson7-figures-run-16"), format!("{} / {}", last.vertices, last.triangles)),
+            Number::new(t!("lesson7-figures-run-17"), format_number(max_vertex_move)),
+            Number::new(
+                t!("lesson7-figures-run-18"),
+                format!("{} → {}", original.covered_count(), displaced.covered_count()),
+            ),
         ],
         picture: Picture::Png(three),
     });
@@ -271,13 +275,10 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     let mut full = Overlay::from_image(&silhouette_image(original, &displaced, true), 1);
     full.pixel_rect(rect, Style::BBOX);
     let legend = [
-        format!("green: gained {gained} px   magenta: lost {lost} px"),
-        format!(
-            "grey: covered by both ({} px), the displaced render dimmed",
-            displaced.covered_count() - gained
-        ),
-        "cyan: original outline   yellow: displaced outline".to_string(),
-        format!("dashed orange: the region shown ×{zoom} on the right"),
+        t!("lesson7-figures-run-19", gained = gained, lost = lost),
+        t!("lesson7-figures-run-20", v1 = displaced.covered_count() - gained),
+        t!("lesson7-figures-run-21"),
+        t!("lesson7-figures-run-22", zoom = zoom),
     ];
     let full = with_lines_below(full.into_image(), &legend);
     let mut close = Overlay::zoomed(&silhouette_image(original, &displaced, false), rect, zoom);
@@ -285,26 +286,27 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     draw_outline(&mut close, &displaced, rect, style_of(DISPLACED_OUTLINE, 3.0));
     figures.push(Figure {
         file: "lesson7_silhouettes.png".into(),
-        title: "The two silhouettes: original coverage against truly displaced coverage".into(),
-        caption: format!(
-            "From the id buffers of the two renders. Grey: covered by both (the displaced render, dimmed). Green: \
-             pixels true displacement gained, {gained}; magenta: pixels it lost, {lost}. Cyan is the outline of \
-             the original coverage (which the displacement shader keeps exactly), yellow that of the displaced \
-             mesh. Right: the dashed box, ×{zoom}. Covered pixels: {covered} originally, + {gained} gained − {lost} lost \
-             = {after} after. The heights are all ≥ 0 here, so the surface only grows; the yellow line dips where h \
-             is low (the mortar of the default bricks).",
+        title: t!("lesson7-figures-run-23"),
+        caption: t!(
+            "lesson7-figures-run-24",
+            gained = gained,
+            lost = lost,
+            zoom = zoom,
             covered = original.covered_count(),
             after = displaced.covered_count()
         ),
         tags: vec!["7.1", "7.3"],
         numbers: vec![
-            Number::new("pixels gained", gained),
-            Number::new("pixels lost", lost),
-            Number::new("pixels covered, original", original.covered_count()),
-            Number::new("pixels covered, displaced", displaced.covered_count()),
+            Number::new(t!("lesson7-figures-run-25"), gained),
+            Number::new(t!("lesson7-figures-run-26"), lost),
+            Number::new(t!("lesson7-figures-run-27"), original.covered_count()),
+            Number::new(t!("lesson7-figures-run-28"), displaced.covered_count()),
         ],
         picture: Picture::Png(panels(
-            &[Panel::new(full, "coverage: both, gained, lost"), Panel::new(close.into_image(), format!("close-up ×{zoom}"))],
+            &[
+                Panel::new(full, t!("lesson7-figures-run-29")),
+                Panel::new(close.into_image(), t!("lesson7-figures-run-30", zoom = zoom)),
+            ],
             2,
         )),
     });
@@ -316,11 +318,11 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
         &[
             Panel::new(
                 wire_panel(original, mesh, &frame, wire_rect, zoom_w, coarse).into_image(),
-                "the asset's triangles (level 0)",
+                t!("lesson7-figures-run-31"),
             ),
             Panel::new(
                 wire_panel(&smooth, &subdivided, &frame, wire_rect, zoom_w, coarse).into_image(),
-                format!("subdivided, level {levels}"),
+                t!("lesson7-figures-run-32", levels = levels),
             ),
             Panel::new(
                 wire_panel(
@@ -332,7 +334,7 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
                     WireExtras { outline: Some(original), ..Default::default() },
                 )
                 .into_image(),
-                "vertices moved (7.3)",
+                t!("lesson7-figures-run-33"),
             ),
         ],
         3,
@@ -340,52 +342,73 @@ pub fn run(mesh: &Mesh, map: &Texture, size: (u32, u32)) -> anyhow::Result<Lesso
     let wire = with_key(
         &wire,
         &[
-            (Swatch::Line(Style::EDGE), "the asset's triangles, dots: their vertices"),
-            (Swatch::Line(Style::solid([235, 235, 235, 255], 1.0)), "the subdivided triangles"),
-            (Swatch::Line(style_of(ORIGINAL_OUTLINE, 3.0)), "the original outline"),
+            (Swatch::Line(Style::EDGE), t!("lesson7-figures-run-34").as_str()),
+            (Swatch::Line(Style::solid([235, 235, 235, 255], 1.0)), t!("lesson7-figures-run-35").as_str()),
+            (Swatch::Line(style_of(ORIGINAL_OUTLINE, 3.0)), t!("lesson7-figures-run-36").as_str()),
         ],
     );
     figures.push(Figure {
         file: "lesson7_wireframe.png".into(),
-        title: "Close-up at the outline: the triangles before and after subdivision and displacement".into(),
-        caption: format!(
-            "A {side}×{side}-pixel box at the right edge of the outline, ×{zoom_w}, with the edges of the \
-             triangles that won a pixel. Left: the asset's own triangles (yellow, with their vertices) — far \
-             too coarse to carry the height map. Middle: after {levels} levels, {}× as many (white), inside the \
-             same yellow triangles: the same flat shape. Right: the same vertices moved along their normals \
-             (7.3); the cyan line is the original outline, which the moved surface now reaches past.",
-            4usize.pow(levels),
-            side = wire_rect.x1 - wire_rect.x0 + 1
+        title: t!("lesson7-figures-run-37"),
+        caption: t!(
+            "lesson7-figures-run-38",
+            side = wire_rect.x1 - wire_rect.x0 + 1,
+            zoom_w = zoom_w,
+            levels = levels,
+            v5 = 4usize.pow(levels)
         ),
         tags: vec!["7.3", "7.4"],
         numbers: vec![
-            Number::new("triangles per original triangle", 4usize.pow(levels)),
-            Number::new("box (screen pixels)", format!("x {}–{}, y {}–{}", wire_rect.x0, wire_rect.x1, wire_rect.y0, wire_rect.y1)),
+            Number::new(t!("lesson7-figures-run-39"), 4usize.pow(levels)),
+            Number::new(
+                t!("lesson7-figures-run-40"),
+                format!("x {}–{}, y {}–{}", wire_rect.x0, wire_rect.x1, wire_rect.y0, wire_rect.y1),
+            ),
         ],
         picture: Picture::Png(wire),
     });
     figures.push(midpoint_figure());
 
     let numbers = vec![
-        Number::new("model", format!("{name}: {} vertices, {} triangles", first.vertices, first.triangles)),
-        Number::new("height map", format!("{}×{}", map.width, map.height)),
-        Number::new("radius R (model units)", format_number(r)),
-        Number::new("kd", "the course's vertex colour (148, 121, 92)/255 — its displacement shader reads no colour texture, so --texture is not used"),
-        Number::new("kn, tutor's scale (7.5)", kn_text),
-        Number::new("subdivision levels", levels),
-        Number::new("vertices before → after", format!("{} → {}", first.vertices, last.vertices)),
-        Number::new("triangles before → after", format!("{} → {}", first.triangles, last.triangles)),
-        Number::new("vertices after subdivision that repeat another's position (uv seam copies, moved together)", seam_vertices),
-        Number::new("open edges (seams welded), before → after displacement", format!("{} → {}", closed_before.open, closed_after.open)),
-        Number::new("max vertex displacement (model units)", format!("{} ({:.1} % of R)", format_number(max_vertex_move), 100.0 * max_vertex_move / r)),
-        Number::new("max shading-point move, tutor / course (view units)", format!("{} / {}", format_number(max_move(&shader)), format_number(max_move(&course_shader)))),
-        Number::new("silhouette pixels gained / lost", format!("{gained} / {lost}")),
-        Number::new("coverage changed by the displacement shader", format!("{} px (tutor), {} px (course)", tutor_diff.coverage_changed, course_diff.coverage_changed)),
-        Number::new("mean |bump − displacement|, tutor / course (0–255)", format!("{:.2} / {:.2}", tutor_diff.mean, course_diff.mean)),
+        Number::new(
+            t!("lesson7-label-model"),
+            t!("lesson7-figures-run-41", name = name, vertices = first.vertices, triangles = first.triangles),
+        ),
+        Number::new(t!("lesson7-figures-run-42"), format!("{}×{}", map.width, map.height)),
+        Number::new(t!("lesson7-figures-run-43"), format_number(r)),
+        Number::new("kd", t!("lesson7-figures-run-44")),
+        Number::new(t!("lesson7-figures-run-45"), kn_text),
+        Number::new(t!("lesson7-figures-run-46"), levels),
+        Number::new(t!("lesson7-figures-run-47"), format!("{} → {}", first.vertices, last.vertices)),
+        Number::new(t!("lesson7-figures-run-48"), format!("{} → {}", first.triangles, last.triangles)),
+        Number::new(t!("lesson7-figures-run-49"), seam_vertices),
+        Number::new(t!("lesson7-figures-run-50"), format!("{} → {}", closed_before.open, closed_after.open)),
+        Number::new(
+            t!("lesson7-figures-run-51"),
+            t!(
+                "lesson7-figures-run-52",
+                v1 = format_number(max_vertex_move),
+                v2 = format!("{:.1}", 100.0 * max_vertex_move / r)
+            ),
+        ),
+        Number::new(
+            t!("lesson7-figures-run-53"),
+            format!("{} / {}", format_number(max_move(&shader)), format_number(max_move(&course_shader))),
+        ),
+        Number::new(t!("lesson7-figures-run-54"), t!("lesson7-figures-run-55", gained = gained, lost = lost)),
+        Number::new(
+            t!("lesson7-figures-run-56"),
+            t!(
+                "lesson7-figures-run-57",
+                coverage_changed = tutor_diff.coverage_changed,
+                coverage_changed2 = course_diff.coverage_changed
+            ),
+        ),
+        Number::new(
+            t!("lesson7-figures-run-58"),
+            format!("{:.2} / {:.2}", tutor_diff.mean, course_diff.mean),
+        ),
     ];
-    let blocks = vec![TextBlock {
-        title: "Subdivision levels (7.4): V' = V + E, E' = 2E + 3T (each edge splits in two, each triangle adds three inner edges), T' = 4T".into(),
-        body: level_table(&rows),
-    }];
+    let blocks = vec![TextBlock { title: t!("lesson7-figures-run-59"), body: level_table(&rows) }];
     Ok(LessonRun { figures, numbers, blocks, ..Default::default() })
 }

@@ -7,24 +7,21 @@ use crate::lesson::{Outcome, RunContext};
 use crate::practice::{close3, suspect, v3, Exercise, PracticeCheck, Task};
 use crate::stages::Reference;
 use crate::stages::Stages;
+use crate::t;
 use crate::tangent::{course_tbn, perturbed_normal};
 use glam::Vec3;
 
-const TASKS: &[Task] = &[Task {
-    function: "displaced_point",
-    what: "(7.1) the shading point moved by the height: p' = p + kn·n·h(u, v), along the surface normal n (n_bumped is what the point is lit with, not where it moves)",
-}];
+const TASKS: &[Task] = &[Task { function: "displaced_point", what: "lesson7-practice-task-displaced_point" }];
 
 /// The lesson's exercise.
 pub fn exercise() -> Exercise {
     Exercise {
         file: "learner/lesson7.rs",
         tasks: TASKS,
-        start: "One line: p + kn * h * n. The function is given both normals because the shader has both at hand; the \
-                point moves along the interpolated surface normal n, and is then lit with n_bumped.",
+        start: "lesson7-practice-start",
         checks,
         picture,
-        picture_caption: "The lesson's model and height map with the course's displacement shader: Blinn-Phong at your displaced point with the bumped normal.",
+        picture_caption: "lesson7-practice-picture-caption",
     }
 }
 
@@ -33,17 +30,17 @@ pub fn checks() -> Vec<PracticeCheck> {
     vec![
         PracticeCheck {
             name: "zero_height_leaves_the_point_where_it_is",
-            about: "(7.1) h = 0 gives p' = p exactly, with kn = 0.1 and with kn = 0.35",
+            about: "lesson7-practice-zero_height_leaves_the_point_where_it_is-about",
             check: zero_height_leaves_the_point_where_it_is,
         },
         PracticeCheck {
             name: "point_moves_along_n_by_kn_times_h",
-            about: "(7.1) p = (1, 2, 3), n = normalize(1, 1, 0): kn = 0.1, h = 2.5 give p' = p + 0.25·n and kn = 0.4, h = 1.5 give p + 0.6·n, whatever n_bumped is",
+            about: "lesson7-practice-point_moves_along_n_by_kn_times_h-about",
             check: point_moves_along_n_by_kn_times_h,
         },
         PracticeCheck {
             name: "move_is_kn_h_long_at_the_course_scale",
-            about: "(7.1) with heights up to 441 as in the course, |p' − p| = kn·h along n at five points, for the course's kn = 0.1 and for kn = 0.02 and 0.25",
+            about: "lesson7-practice-move_is_kn_h_long_at_the_course_scale-about",
             check: move_is_kn_h_long_at_the_course_scale,
         },
     ]
@@ -52,26 +49,20 @@ pub fn checks() -> Vec<PracticeCheck> {
 fn hint(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, actual: Vec3) -> String {
     let expected = Reference.displaced_point(p, n, n_bumped, kn, h);
     let suspects = [
-        (p + kn * h * n_bumped, "the displacement uses the perturbed normal: move p along the surface normal n (interpolated, unperturbed) — n_bumped is only for lighting the moved point (7.1)"),
-        (p + h * n, "kn is missing: p' = p + kn·n·h; without it the point jumps h units (the course's heights go up to 441)"),
-        (p + kn * n, "h is missing: p' = p + kn·n·h(u, v), the move is proportional to the height"),
-        (p - kn * h * n, "moved against n: p' = p + kn·n·h goes outward for a positive height"),
-        (kn * h * n, "returned the offset, not the moved point: p' = p + kn·n·h"),
-        (p + KH * kn * h * n, "kh does not belong here: kh·kn scales the bump slopes (6.2); the displacement is kn·h (7.1)"),
-        (p + KN * h * n, "kn is fixed to 0.1, the course's value: use the kn passed in, p' = p + kn·n·h"),
-        (p + KH * h * n, "kh took kn's place: kh = 0.2 scales the height differences of the bump (6.2); the point moves by kn·h (7.1)"),
-        (p + kn * h / 255.0 * n, "the height was divided by 255: h is used as the course reads it, the norm of the texel's colour in 0 … 255 units (up to 441)"),
+        (p + kn * h * n_bumped, "lesson7-practice-hint-1"),
+        (p + h * n, "lesson7-practice-hint-2"),
+        (p + kn * n, "lesson7-practice-hint-3"),
+        (p - kn * h * n, "lesson7-practice-hint-4"),
+        (kn * h * n, "lesson7-practice-hint-5"),
+        (p + KH * kn * h * n, "lesson7-practice-hint-6"),
+        (p + KN * h * n, "lesson7-practice-hint-7"),
+        (p + KH * h * n, "lesson7-practice-hint-8"),
+        (p + kn * h / 255.0 * n, "lesson7-practice-hint-9"),
     ];
     let tol = 1e-5 * (1.0 + expected.abs().max_element());
-    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, tol)).map(str::to_string).unwrap_or_else(
-        || {
-            format!(
-            "p' = p + kn·n·h(u, v) along the unperturbed n (7.1): here kn·h = {} and the move kn·h·n = {}",
-            kn * h,
-            v3(kn * h * n)
-        )
-        },
-    )
+    suspect(&actual, &expected, &suspects, |a, b| close3(*a, *b, tol))
+        .map(|id| t!(id))
+        .unwrap_or_else(|| t!("lesson7-practice-hint-10", v1 = kn * h, v2 = v3(kn * h * n)))
 }
 
 fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, stages: &dyn Stages) -> Outcome {
@@ -81,13 +72,8 @@ fn compare(p: Vec3, n: Vec3, n_bumped: Vec3, kn: f32, h: f32, stages: &dyn Stage
     let passed = close3(actual, expected, tol);
     Outcome::check(
         passed,
-        format!(
-            "displaced_point(p = {}, n = {}, n_bumped = {}, kn = {kn}, h = {h})",
-            v3(p),
-            v3(n),
-            v3(n_bumped)
-        ),
-        format!("{} ± {tol:.0e}", v3(expected)),
+        t!("lesson7-practice-compare-1", v1 = v3(p), v2 = v3(n), v3 = v3(n_bumped), kn = kn, h = h),
+        t!("lesson7-practice-compare-2", v1 = v3(expected), tol = format!("{:.0e}", tol)),
         v3(actual),
         if passed { String::new() } else { hint(p, n, n_bumped, kn, h, actual) },
     )
@@ -102,7 +88,7 @@ fn zero_height_leaves_the_point_where_it_is(stages: &dyn Stages) -> Outcome {
         let passed = actual == p;
         Outcome::check(
             passed,
-            format!("displaced_point(p = {}, n, n_bumped, kn = {kn}, h = 0)", v3(p)),
+            t!("lesson7-practice-zero-height-leaves-the-point-where-it-is-1", v1 = v3(p), kn = kn),
             v3(p),
             v3(actual),
             if passed { String::new() } else { hint(p, n, n_bumped, kn, 0.0, actual) },
@@ -135,7 +121,7 @@ fn move_is_kn_h_long_at_the_course_scale(stages: &dyn Stages) -> Outcome {
 /// displacement` with `stages`: Blinn-Phong at their displaced point (7.1) with the bumped normal.
 pub fn picture(stages: &dyn Stages, ctx: &RunContext) -> anyhow::Result<image::RgbImage> {
     let mesh = ctx.load_model("sphere.obj")?;
-    mesh.require_uvs("lesson 7's displacement")?;
+    mesh.require_uvs(&t!("lesson7-practice-picture-1"))?;
     let map = ctx.load_height_map("bricks_height.png")?;
     let frame = Frame::fitted(&mesh, ctx.size_or((400, 400)));
     let inputs = Inputs { mesh: &mesh, texture: None, height_map: Some(&map) };
