@@ -59,51 +59,6 @@ impl Explanation {
     }
 }
 
-/// A formula as a lesson whose texts are not yet in the catalogue writes it: English constants.
-#[derive(Clone, Copy, Debug)]
-pub struct StaticFormula {
-    /// The tag, e.g. "3.2".
-    pub tag: &'static str,
-    /// The formula in plain Unicode.
-    pub text: &'static str,
-    /// The same formula in LaTeX.
-    pub tex: &'static str,
-    /// What it says, in English.
-    pub meaning: &'static str,
-}
-
-/// An explanation as a lesson whose texts are not yet in the catalogue writes it: English
-/// constants, turned into an [`Explanation`] with `.into()`.
-#[derive(Clone, Copy, Debug)]
-pub struct StaticExplanation {
-    /// A paragraph on the stage.
-    pub summary: &'static str,
-    /// The steps of the stage, in order.
-    pub steps: &'static [&'static str],
-    /// The numbered formulas.
-    pub formulas: &'static [StaticFormula],
-    /// What to look at in the pictures.
-    pub look_for: &'static [&'static str],
-}
-
-impl From<StaticFormula> for Formula {
-    fn from(f: StaticFormula) -> Formula {
-        Formula { tag: f.tag, text: f.text, tex: f.tex, meaning: f.meaning.to_string() }
-    }
-}
-
-impl From<StaticExplanation> for Explanation {
-    fn from(e: StaticExplanation) -> Explanation {
-        let strings = |v: &[&str]| v.iter().map(|s| s.to_string()).collect();
-        Explanation {
-            summary: e.summary.to_string(),
-            steps: strings(e.steps),
-            formulas: e.formulas.iter().map(|&f| f.into()).collect(),
-            look_for: strings(e.look_for),
-        }
-    }
-}
-
 /// A key number of a run or a figure.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Number {

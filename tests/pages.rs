@@ -6,10 +6,7 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use tutor::lesson::{
-    Explanation, Figure, Lesson, LessonRun, Number, RunContext, StaticExplanation, StaticFormula as Formula,
-    TextBlock,
-};
+use tutor::lesson::{Explanation, Figure, Formula, Lesson, LessonRun, Number, RunContext, TextBlock};
 use tutor::report::{self, PageInfo};
 use tutor::{lessons, Checkpoint};
 
@@ -27,11 +24,14 @@ fn tutor(args: &[&str]) -> Output {
 /// A lesson with three formulas, for pages whose layout the test knows.
 struct Sample;
 
-const FORMULAS: &[Formula] = &[
-    Formula { tag: "9.1", text: "a = b − c", tex: "a = b - c", meaning: "The first." },
-    Formula { tag: "9.2", text: "d = e·f", tex: r"d = e\,f", meaning: "The second." },
-    Formula { tag: "9.3", text: "g = h / i", tex: r"g = \frac{h}{i}", meaning: "The third." },
-];
+fn formulas() -> Vec<Formula> {
+    let f = |tag, text, tex, meaning: &str| Formula { tag, text, tex, meaning: meaning.into() };
+    vec![
+        f("9.1", "a = b − c", "a = b - c", "The first."),
+        f("9.2", "d = e·f", r"d = e\,f", "The second."),
+        f("9.3", "g = h / i", r"g = \frac{h}{i}", "The third."),
+    ]
+}
 
 impl Lesson for Sample {
     fn id(&self) -> &'static str {
@@ -44,17 +44,16 @@ impl Lesson for Sample {
         "A sample".into()
     }
     fn explanation(&self) -> Explanation {
-        StaticExplanation {
-            summary: "A sample lesson: three formulas.",
-            steps: &["Apply (9.1), then (9.3)."],
-            formulas: FORMULAS,
-            look_for: &[
-                "Figure 2: the thing to see in figure 2.",
-                "sample_c.png: the thing to see in figure 3.",
-                "Something about the whole run.",
+        Explanation {
+            summary: "A sample lesson: three formulas.".into(),
+            steps: vec!["Apply (9.1), then (9.3).".into()],
+            formulas: formulas(),
+            look_for: vec![
+                "Figure 2: the thing to see in figure 2.".into(),
+                "sample_c.png: the thing to see in figure 3.".into(),
+                "Something about the whole run.".into(),
             ],
         }
-        .into()
     }
     fn run(&self, _: &RunContext) -> anyhow::Result<LessonRun> {
         let picture = |w: u32| image::RgbaImage::from_pixel(w, 40, image::Rgba([200, 60, 60, 255]));
