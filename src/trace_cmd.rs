@@ -94,14 +94,14 @@ fn run_mine(args: &TraceArgs, functions: Functions, limit: Duration) -> anyhow::
     } else {
         let verdict = match &difference {
             Some(d) => d.to_string(),
-            None => {
-                "no difference: at this pixel your stages give the reference's numbers, to 1e-4".to_string()
-            }
+            None => crate::t!("trace-no-difference"),
         };
         format!(
-            "{}\n{verdict}\n\n── yours ──\n{}\n\n── the reference's ──\n{}\n\n{verdict}",
+            "{}\n{verdict}\n\n{}\n{}\n\n{}\n{}\n\n{verdict}",
             stages_line(&mine),
+            crate::t!("trace-heading-yours"),
             yours.text,
+            crate::t!("trace-heading-reference"),
             reference.text
         )
     };
@@ -131,7 +131,7 @@ fn run_with<S: Stages + ?Sized>(args: &TraceArgs, stages: &S) -> anyhow::Result<
     };
     let mut printed = if args.json { json(&t) } else { text(&t) };
     if let (Some(out), false) = (&written, args.json) {
-        printed.push_str(&format!("\n\nwrote close-up {}", out.display()));
+        printed.push_str(&format!("\n\n{}", crate::t!("trace-wrote-closeup", path = out.display())));
     }
     Ok(TraceOutput { trace: t, text: printed, written })
 }

@@ -128,3 +128,9 @@ render-time = load { $load } ms, render { $render } ms
 render-triangles = { $skipped } skipped ({ $non_finite } non-finite, { $degenerate } degenerate, { $behind } behind the near plane, { $beyond } beyond the far plane, { $outside } outside the view volume), { $clipped } clipped
 render-bad-normals = { $pixels } pixels had a zero or non-finite normal and were drawn black; check the model's vn lines
 render-nothing-drawn = nothing was drawn: the model is outside the view (try another --angle or model)
+# tutor trace --mine (src/trace_cmd.rs, src/trace/compare.rs).
+trace-first-difference = first difference: { $step } — yours ({ $yours }), reference ({ $reference }): { $value }
+trace-no-difference = no difference: at this pixel your stages give the reference's numbers, to 1e-4
+trace-heading-yours = ── yours ──
+trace-heading-reference = ── the reference's ──
+trace-wrote-closeup = wrote close-up { $path }

@@ -127,3 +127,9 @@ render-time = 加载 { $load } ms，渲染 { $render } ms
 render-triangles = 跳过 { $skipped } 个（非有限值 { $non_finite }，退化 { $degenerate }，在近平面之后 { $behind }，在远平面之外 { $beyond }，在视体之外 { $outside }），裁剪 { $clipped } 个
 render-bad-normals = { $pixels } 个像素的法线为零或不是有限值，画成了黑色；请检查模型的 vn 行
 render-nothing-drawn = 什么也没画出来：模型在视野之外（换一个 --angle 或模型试试）
+# tutor trace --mine (src/trace_cmd.rs, src/trace/compare.rs).
+trace-first-difference = 第一处差异：{ $step }——你的 ({ $yours })，参考实现的 ({ $reference })：{ $value }
+trace-no-difference = 没有差异：在这个像素上，你的各阶段给出的数值与参考实现的相同，容差 1e-4
+trace-heading-yours = ── 你的 ──
+trace-heading-reference = ── 参考实现的 ──
+trace-wrote-closeup = 已写出特写 { $path }

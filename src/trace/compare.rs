@@ -29,11 +29,14 @@ pub struct Difference {
 
 impl fmt::Display for Difference {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        write!(
-            f,
-            "first difference: {} — yours ({}), reference ({}): {}",
-            self.step, self.yours, self.reference, self.value
-        )
+        let line = crate::t!(
+            "trace-first-difference",
+            step = &self.step,
+            yours = &self.yours,
+            reference = &self.reference,
+            value = &self.value
+        );
+        f.write_str(&line)
     }
 }
 
