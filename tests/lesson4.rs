@@ -153,24 +153,11 @@ fn lesson4_printed_arithmetic_recomputes_from_the_printed_digits() {
     }
 }
 
-/// `tutor` with `--lang zh` and the given arguments: its standard output (it must succeed).
-fn tutor_in_chinese(args: &[&str]) -> String {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_tutor"))
-        .arg("--lang")
-        .arg("zh")
-        .args(args)
-        .env_remove("TUTOR_LANG")
-        .output()
-        .expect("tutor runs");
-    assert!(o.status.success(), "tutor {args:?}: {}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8(o.stdout).expect("UTF-8")
-}
-
 /// In Chinese the explanation and the checkpoints come from i18n/zh/lesson4.ftl, with the
 /// glossary's terms, while the formulas stay as they are.
 #[test]
 fn explanation_and_checkpoints_read_in_chinese_with_the_formulas_unchanged() {
-    let explain = tutor_in_chinese(&["explain", "lesson4"]);
+    let explain = common::tutor_in_chinese(&["explain", "lesson4"]);
     assert!(explain.starts_with("第 4 课：Blinn-Phong 模型的各项"), "{explain}");
     for text in
         ["Ls = ks·(I/r²)·max(0, n·h)^p", "h = (l + v)/|l + v|", "半程向量", "环境光", "漫反射", "高光"]
@@ -178,7 +165,7 @@ fn explanation_and_checkpoints_read_in_chinese_with_the_formulas_unchanged() {
         assert!(explain.contains(text), "explain lesson4 in Chinese lacks {text}:\n{explain}");
     }
     assert!(!explain.contains("The half vector, halfway"), "an English meaning is left:\n{explain}");
-    let check = tutor_in_chinese(&["check", "lesson4"]);
+    let check = common::tutor_in_chinese(&["check", "lesson4"]);
     assert!(check.contains("三个点上的 La、Ld、Ls 等于手算写出的结果"), "{check}");
     assert!(!check.contains("equal the arithmetic written out by hand"), "{check}");
 }

@@ -117,24 +117,11 @@ fn lesson7_printed_arithmetic_recomputes_from_the_printed_digits() {
     assert!(table.contains("2·3430 + 3·2208 = 13484") && table.contains("4·2208 = 8832"), "{table}");
 }
 
-/// `tutor` with `--lang zh` and the given arguments: its standard output (it must succeed).
-fn tutor_in_chinese(args: &[&str]) -> String {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_tutor"))
-        .arg("--lang")
-        .arg("zh")
-        .args(args)
-        .env_remove("TUTOR_LANG")
-        .output()
-        .expect("tutor runs");
-    assert!(o.status.success(), "tutor {args:?}: {}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8(o.stdout).expect("UTF-8")
-}
-
 /// In Chinese the explanation and the checkpoints come from i18n/zh/lesson7.ftl, with the
 /// glossary's terms, while the formulas stay as they are.
 #[test]
 fn explanation_and_checkpoints_read_in_chinese_with_the_formulas_unchanged() {
-    let explain = tutor_in_chinese(&["explain", "lesson7"]);
+    let explain = common::tutor_in_chinese(&["explain", "lesson7"]);
     assert!(explain.starts_with("第 7 课：位移贴图"), "{explain}");
     for text in ["p' = p + kn·n·h(u, v)", "V' = V + E,  T' = 4T", "高度图", "凹凸贴图", "着色器", "图 1："]
     {
@@ -144,7 +131,7 @@ fn explanation_and_checkpoints_read_in_chinese_with_the_formulas_unchanged() {
         !explain.contains("Midpoint subdivision: one new vertex"),
         "an English meaning is left:\n{explain}"
     );
-    let check = tutor_in_chinese(&["check", "lesson7"]);
+    let check = common::tutor_in_chinese(&["check", "lesson7"]);
     assert!(check.contains("(7.4) 中点位于平的三角形上：覆盖不变"), "{check}");
     assert!(!check.contains("midpoints lie on the flat triangles"), "{check}");
 }

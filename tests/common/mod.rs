@@ -117,3 +117,16 @@ pub fn assert_fails_in_one_line(o: &Output, needle: &str) {
     assert!(err.starts_with("error: ") && err.contains(needle), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
 }
+
+/// `tutor` with `--lang zh` and the given arguments: its standard output (it must succeed).
+pub fn tutor_in_chinese(args: &[&str]) -> String {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_tutor"))
+        .arg("--lang")
+        .arg("zh")
+        .args(args)
+        .env_remove("TUTOR_LANG")
+        .output()
+        .expect("tutor runs");
+    assert!(o.status.success(), "tutor {args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).expect("UTF-8")
+}
