@@ -84,8 +84,10 @@ impl OutputSet {
         let mut staged = Vec::new();
         for (path, bytes) in &self.files {
             if path.is_dir() {
-                let e =
-                    std::io::Error::new(std::io::ErrorKind::IsADirectory, "a folder has the output's name");
+                let e = std::io::Error::new(
+                    std::io::ErrorKind::IsADirectory,
+                    crate::t!("error-output-is-folder"),
+                );
                 return Err(self.unstage(&staged, path, e));
             }
             let tmp = sibling(path, "tmp-tutor");

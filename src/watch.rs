@@ -120,7 +120,7 @@ fn watch(dir: &Path) -> anyhow::Result<(RecommendedWatcher, Receiver<notify::Res
         .map_err(|e| anyhow!(crate::t!("watch-cannot-watch", dir = dir.display(), cause = e)))?;
     watcher
         .watch(dir, RecursiveMode::Recursive)
-        .map_err(|e| anyhow!("cannot watch {}: {e}", dir.display()))?;
+        .map_err(|e| anyhow!(crate::t!("watch-cannot-watch-dir", dir = dir.display(), cause = e)))?;
     Ok((watcher, rx))
 }
 

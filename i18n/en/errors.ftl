@@ -72,3 +72,4 @@ budget-bytes-limit = { $mib } MiB per { $kind }
 budget-kind-model = model
 budget-kind-scene = scene file
 budget-smaller-file = use a smaller file
+error-output-is-folder = a folder has the output's name

@@ -82,3 +82,4 @@ delegate-lesson-check = { $lesson }'s check
 delegate-render = the render with your code
 delegate-crashed = { $what } did not finish: { $why } — your code is the likely cause; the tutor goes on
 delegate-stopped = { $what } was stopped: it ran far past the time limit of { $limit }
+watch-cannot-watch-dir = cannot watch { $dir }: { $cause }

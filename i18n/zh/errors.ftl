@@ -71,3 +71,4 @@ budget-bytes-limit = 每个{ $kind } { $mib } MiB
 budget-kind-model = 模型
 budget-kind-scene = 场景文件
 budget-smaller-file = 请用更小的文件
+error-output-is-folder = 有一个文件夹与输出文件同名

@@ -82,3 +82,4 @@ delegate-lesson-check = { $lesson } 的检查
 delegate-render = 用你的代码进行的渲染
 delegate-crashed = { $what } 没有完成：{ $why }——很可能是你的代码造成的；tutor 继续运行
 delegate-stopped = { $what } 被停止了：它运行得远远超过了时限 { $limit }
+watch-cannot-watch-dir = 无法监视 { $dir }：{ $cause }
