@@ -11,8 +11,8 @@
 //               (a `pre` or a `.scroll`, with overflow-x auto)
 //   mathml      no <merror>, no latex2mathml "PARSE ERROR", no ASCII hyphen-minus in any
 //               formula (minus is U+2212), every <math> has a size (it rendered)
-//   squeezed    no text column narrower than 12em that holds a sentence (the old flex row
-//               squeezed each meaning into one word a line)
+//   squeezed    no text column narrower than 12em that holds a sentence wrapped over several
+//               lines (the old flex row squeezed each meaning into one word a line)
 //   pixelated   no image drawn smaller than its pixels with image-rendering: pixelated
 // Prints one line per failure and, last, "N passed, N failed"; exits 1 when any check failed.
 // CHROMIUM overrides the browser's path (default /usr/bin/chromium).
@@ -92,8 +92,13 @@ function inspect() {
   const em = parseFloat(getComputedStyle(document.body).fontSize);
   for (const el of document.querySelectorAll('p, li, figcaption, td, .meaning, .say')) {
     const words = (el.textContent || '').trim().split(/\s+/).length;
-    const w = el.getBoundingClientRect().width;
-    if (words >= 6 && w > 0 && w < 12 * em) problems.push(`squeezed: ${describe(el)} is ${w.toFixed(0)} px wide`);
+    const r = el.getBoundingClientRect();
+    // A text that fits on one line is not squeezed, however narrow its column ("10 × 7 = 70 像素").
+    const style = getComputedStyle(el);
+    const lineHeight = parseFloat(style.lineHeight) || 1.4 * parseFloat(style.fontSize);
+    const content = r.height - parseFloat(style.paddingTop) - parseFloat(style.paddingBottom);
+    const wraps = content > 1.5 * lineHeight;
+    if (words >= 6 && wraps && r.width > 0 && r.width < 12 * em) problems.push(`squeezed: ${describe(el)} is ${r.width.toFixed(0)} px wide`);
   }
   return problems;
 }
