@@ -188,17 +188,7 @@ pub fn state_word(lesson: &dyn Lesson) -> String {
         Some(e) if e.state == State::Failing => {
             crate::t!("state-failing-count", passed = e.passed, total = e.total)
         }
-        Some(e) => state_text(e.state),
-        None => state_text(State::NotStarted),
-    }
-}
-
-/// A state as the chosen language says it (`State::word` is the English).
-fn state_text(state: State) -> String {
-    match state {
-        State::NotStarted => crate::t!("state-not-started"),
-        State::Failing => crate::t!("state-failing"),
-        State::Passing => crate::t!("state-passing"),
-        State::NotCompiling => crate::t!("state-not-compiling"),
+        Some(e) => e.state.word(),
+        None => State::NotStarted.word(),
     }
 }

@@ -295,10 +295,7 @@ pub fn run(
     // The colour buffer becomes the image in place; depth and ids go before the PNG is made.
     let img = rendered.framebuffer.into_image();
     write_atomic(&args.out, &png_bytes_rgb(&img)).with_context(|| crate::t!("error-image-not-written"))?;
-    let mode = match frame.interpolation {
-        Interpolation::Naive => crate::t!("trace-mode-naive"),
-        Interpolation::PerspectiveCorrect => crate::t!("trace-mode-perspective-correct"),
-    };
+    let mode = frame.interpolation.described();
     lines.extend([
         line("render-label-shader", shader.name().to_string()),
         line(

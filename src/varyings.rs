@@ -65,6 +65,16 @@ pub enum Interpolation {
     PerspectiveCorrect,
 }
 
+impl Interpolation {
+    /// "naive interpolation" or "perspective-correct interpolation", in the current language.
+    pub fn described(self) -> String {
+        crate::t!(match self {
+            Interpolation::Naive => "interpolation-naive",
+            Interpolation::PerspectiveCorrect => "interpolation-perspective-correct",
+        })
+    }
+}
+
 /// (3.2) The perspective-correct weights from screen-space (α, β, γ) and the reciprocal clip
 /// w of the three vertices. Returns the weights and the view depth (3.3)
 /// `Z = 1 / (α/w0 + β/w1 + γ/w2)`.

@@ -33,8 +33,8 @@ diff-colorbar = max channel |A − B|
 # tutor trace (src/trace/): the summary, notes and reasons; then the text form's step and value names
 # (`trace-step-…`, `trace-key-…`; the JSON keeps the English names).
 trace-summary = pixel ({ $x }, { $y }) of the { $w }x{ $h } frame, shader { $shader }, { $mode }: { $who }, rgb { $rgb }
-trace-mode-naive = naive interpolation
-trace-mode-perspective-correct = perspective-correct interpolation
+interpolation-naive = naive interpolation
+interpolation-perspective-correct = perspective-correct interpolation
 trace-covered-by = covered by triangle { $triangle }
 trace-not-covered = not covered
 trace-yes = yes

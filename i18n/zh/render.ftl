@@ -32,8 +32,8 @@ diff-colorbar = 最大通道 |A − B|
 # tutor trace (src/trace/): the summary, notes and reasons; then the text form's step and value names
 # (`trace-step-…`, `trace-key-…`; the JSON keeps the English names).
 trace-summary = { $w }x{ $h } 帧中的像素 ({ $x }, { $y })，着色器 { $shader }，{ $mode }：{ $who }，rgb { $rgb }
-trace-mode-naive = 朴素插值
-trace-mode-perspective-correct = 透视校正插值
+interpolation-naive = 朴素插值
+interpolation-perspective-correct = 透视校正插值
 trace-covered-by = 被三角形 { $triangle } 覆盖
 trace-not-covered = 未被覆盖
 trace-yes = 是

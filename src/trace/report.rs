@@ -128,10 +128,7 @@ pub fn text(trace: &Trace) -> String {
         Some(t) => crate::t!("trace-covered-by", triangle = t),
         None => crate::t!("trace-not-covered"),
     };
-    let mode = match trace.interpolation {
-        Interpolation::Naive => crate::t!("trace-mode-naive"),
-        Interpolation::PerspectiveCorrect => crate::t!("trace-mode-perspective-correct"),
-    };
+    let mode = trace.interpolation.described();
     let rgb = format!("({r}, {g}, {b})");
     let summary = crate::t!(
         "trace-summary",
