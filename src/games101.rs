@@ -11,7 +11,8 @@ use crate::framebuffer::{Colour, Framebuffer};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
 use crate::raster::{
-    draw_threads, draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings,
+    clear_and_draw_threads, draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap,
+    RasterSettings,
 };
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
@@ -557,22 +558,62 @@ pub fn render_into_threads<C: Colour>(
         // into the draw loop (a closure the tiles also call is left out of line).
         return render_into_with(&Reference, shader, inputs, frame, target);
     }
-    let stages = &Reference;
-    let setup = setup(stages, shader, inputs, frame)?;
-    clear_target(frame, target, threads);
-    let bad_normals = AtomicUsize::new(0);
+    let setup = setup(&Reference, shader, inputs, frame)?;
     let fb = &mut target.framebuffer;
-    let shading = &setup.shading;
-    let tris = setup.triangles();
-    target.stats =
-        draw_threads(stages, fb, &mut target.scratch, tris, &setup.settings, threads, |frag: &Fragment| {
-            shade(stages, shading, frag, &mut NoRecord).unwrap_or_else(|| {
-                bad_normals.fetch_add(1, Ordering::Relaxed);
-                BAD_NORMAL
-            })
-        });
+    if (fb.width, fb.height) != (frame.width, frame.height) {
+        clear_target(frame, target, threads);
+    }
+    // The draw clears the frame, each tile on the thread that draws it.
+    let bad_normals = AtomicUsize::new(0);
+    let (fb, scratch) = (&mut target.framebuffer, &mut target.scratch);
+    // As in `render_into_with`: one draw per shader, the shader a constant in the code.
+    let stats = match shader {
+        Shader::Normal => draw_shader_threads::<0, C>(&setup, fb, scratch, threads, &bad_normals),
+        Shader::Phong => draw_shader_threads::<1, C>(&setup, fb, scratch, threads, &bad_normals),
+        Shader::Texture => draw_shader_threads::<2, C>(&setup, fb, scratch, threads, &bad_normals),
+        Shader::Bump => draw_shader_threads::<3, C>(&setup, fb, scratch, threads, &bad_normals),
+        Shader::Displacement => draw_shader_threads::<4, C>(&setup, fb, scratch, threads, &bad_normals),
+    };
+    target.stats = stats;
     target.bad_normals = bad_normals.into_inner();
     Ok(())
+}
+
+/// [`draw_shader`] on `threads` threads, the frame cleared by the draw: the triangles by index,
+/// so that every thread prepares its share of them, and the bad normals counted in
+/// `bad_normals` from any thread.
+fn draw_shader_threads<const SHADER: usize, C: Colour>(
+    setup: &Setup,
+    fb: &mut Framebuffer<C>,
+    scratch: &mut DrawScratch,
+    threads: usize,
+    bad_normals: &AtomicUsize,
+) -> DrawStats {
+    let stages = &Reference;
+    let shading = &setup.shading;
+    let (indices, vertices) = (&setup.mesh.triangles[..], &setup.vertices[..]);
+    // Written out as `triangles` does, not `t.map(vertex)`.
+    let triangle = |i: usize| {
+        let t = indices[i];
+        [vertices[t[0] as usize], vertices[t[1] as usize], vertices[t[2] as usize]]
+    };
+    let tris = ByIndex { count: indices.len(), triangle };
+    let settings = &setup.settings;
+    let black = || {
+        bad_normals.fetch_add(1, Ordering::Relaxed);
+        BAD_NORMAL
+    };
+    // COURSE as a constant when it is the frame's scene, as in `draw_shader`.
+    if shading.scene == COURSE {
+        clear_and_draw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
+            shade_in(stages, &COURSE, shading, Shader::ALL[SHADER], frag, &mut NoRecord).unwrap_or_else(black)
+        })
+    } else {
+        clear_and_draw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
+            shade_in(stages, &shading.scene, shading, Shader::ALL[SHADER], frag, &mut NoRecord)
+                .unwrap_or_else(black)
+        })
+    }
 }
 
 /// [`render`] on `threads` threads.

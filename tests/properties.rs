@@ -6,6 +6,7 @@
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use proptest::prelude::*;
+use tutor::raster::{clear_and_draw_threads, ByIndex};
 use tutor::raster::{prepare, ClipVertex, Cull, RasterSettings};
 use tutor::transform::{perspective, Frustum};
 use tutor::{draw, draw_threads, DrawScratch, Framebuffer, Interpolation, Reference, Varyings};
@@ -299,5 +300,16 @@ proptest! {
              fb.color.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>())
         };
         prop_assert!(bits(&one) == bits(&many), "{} threads changed a depth or a colour", threads);
+        // The same triangles fetched by index, prepared on every thread, into a dirty frame.
+        let mut indexed = Framebuffer::new(width, height);
+        indexed.depth.fill(-1.0);
+        indexed.id.fill(5);
+        let by_index = ByIndex { count: triangles.len(), triangle: |i: usize| triangles[i] };
+        let indexed_stats = clear_and_draw_threads(&Reference, &mut indexed, &mut DrawScratch::default(), by_index, &settings, threads, |f| {
+            Vec3::new(f.varyings.attr.x, f.z_ndc, f.bary.y)
+        });
+        prop_assert_eq!(one_stats, indexed_stats);
+        prop_assert_eq!(&one.id, &indexed.id);
+        prop_assert!(bits(&one) == bits(&indexed), "{} threads by index changed a depth or a colour", threads);
     }
 }

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use glam::{Vec3, Vec4};
 use tutor::games101::{render_threads, Frame, Inputs, Rendered, Shader};
+use tutor::raster::{clear_and_draw_threads, ByIndex};
 use tutor::raster_cmd::{rasterize_threads, Rasterized};
 use tutor::scene_file::SceneFile;
 use tutor::{draw, draw_threads, ClipVertex, DrawScratch, Framebuffer, Interpolation, Mesh, RasterSettings};
@@ -133,6 +134,85 @@ fn depth_ties_keep_the_earliest_triangle_on_every_thread_count() {
             assert_eq!(stats, stats_one, "{threads} threads");
             assert_eq!(fb.id, first, "{threads} threads: a tie must keep the earlier triangle");
             assert_eq!(bits(&fb), bits(&one), "{threads} threads");
+        }
+    }
+}
+
+/// `n` triangles of random clip-space corners: most in view, some across the near plane (cut
+/// into several pieces), some beyond it, behind the eye or degenerate.
+fn clipped_triangles(n: usize) -> Vec<[ClipVertex; 3]> {
+    let mut seed = 777u64;
+    let mut next = move |lo: f32, hi: f32| {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        lo + (seed >> 40) as f32 / (1u64 << 24) as f32 * (hi - lo)
+    };
+    let mut vertex = |k: usize| {
+        let w = next(0.2, 3.0);
+        let p_clip = Vec4::new(next(-1.3, 1.3) * w, next(-1.3, 1.3) * w, next(-1.4, 1.1) * w, w);
+        ClipVertex {
+            p_clip,
+            varyings: Varyings { attr: Vec4::new(k as f32, next(0.0, 1.0), 0.0, 0.0), ..Default::default() },
+        }
+    };
+    (0..n)
+        .map(|k| {
+            let mut t = [vertex(k), vertex(k), vertex(k)];
+            match k % 13 {
+                5 => t[2] = t[1],
+                11 => t.iter_mut().for_each(|v| v.p_clip.w = -1.0),
+                _ => {}
+            }
+            t
+        })
+        .collect()
+}
+
+#[test]
+fn triangles_prepared_on_every_thread_make_the_frame_of_one_thread() {
+    let (w, h) = (203, 141);
+    let shade = |f: &tutor::Fragment| Vec3::new(f.varyings.attr.x / 900.0, f.varyings.attr.y, f.bary.z);
+    // Many more triangles than threads, fewer than threads, and none.
+    for n in [900, 3, 0] {
+        let tris = clipped_triangles(n);
+        for interpolation in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
+            let settings = RasterSettings { interpolation, ..Default::default() };
+            let mut one = Framebuffer::new(w, h);
+            let stats_one = draw(&Reference, &mut one, tris.iter().copied(), &settings, shade);
+            if n == 900 {
+                assert!(stats_one.clipped > 50 && stats_one.skipped() > 50, "{stats_one:?}");
+                assert!(one.covered_count() > 10_000, "{} covered", one.covered_count());
+            }
+            for threads in THREADS {
+                let mut fb = Framebuffer::new(w, h);
+                let mut scratch = DrawScratch::default();
+                let mut bytes = Vec::new();
+                // Twice into a frame left dirty: the draw clears it, and the second frame sees
+                // nothing of the first nor takes more memory.
+                for _ in 0..2 {
+                    fb.clear_color(Vec3::splat(0.25));
+                    fb.depth.fill(-3.0);
+                    fb.id.fill(77);
+                    let tris = ByIndex { count: tris.len(), triangle: |i: usize| tris[i] };
+                    let stats = clear_and_draw_threads(
+                        &Reference,
+                        &mut fb,
+                        &mut scratch,
+                        tris,
+                        &settings,
+                        threads,
+                        shade,
+                    );
+                    let what = format!("{n} triangles {interpolation:?} on {threads} threads");
+                    assert_eq!(stats, stats_one, "{what}");
+                    assert_eq!(fb.id, one.id, "{what}");
+                    assert_eq!(bits(&fb), bits(&one), "{what}");
+                    bytes.push(scratch.heap_bytes());
+                }
+                assert_eq!(
+                    bytes[0], bytes[1],
+                    "{n} triangles on {threads} threads: the second frame's memory"
+                );
+            }
         }
     }
 }

@@ -25,4 +25,6 @@ pub use clip::{
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
 pub use probe::{probe, Candidate, PixelProbe};
-pub use tiles::{default_threads, draw_threads, draw_threads_keeping, TILE_ROWS};
+pub use tiles::{
+    clear_and_draw_threads, default_threads, draw_threads, draw_threads_keeping, ByIndex, TILE_ROWS,
+};

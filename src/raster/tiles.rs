@@ -1,20 +1,24 @@
 //! The draw in tiles, on several threads: the same two passes as [`draw_with`], with the frame
-//! cut into tiles of [`TILE_ROWS`] rows. Every triangle is prepared once, in order, and its
-//! piece listed in the tiles its bounding box meets (binning); then each tile, on whichever
-//! thread takes it next, runs pass 1 (coverage and the depth test) over its own pieces in
-//! triangle order and pass 2 (shading) over its own pixels.
+//! cut into tiles of [`TILE_ROWS`] rows. The triangles are prepared in runs of consecutive
+//! triangles, and each piece is listed in the tiles its bounding box meets (binning): one run
+//! for triangles that come one by one ([`draw_threads`]), one run per thread, prepared side by
+//! side, for triangles fetched by index ([`clear_and_draw_threads`]). Then each tile, on
+//! whichever thread takes it next, runs pass 1 (coverage and the depth test) over its pieces of
+//! every run, the runs in triangle order, and pass 2 (shading) over its own pixels.
 //!
 //! A pixel belongs to one tile, and there it meets the same fragments in the same order as in
 //! [`draw_with`], with the same bits: so the depth test, its ties, the ids, the counts and the
 //! colours are the same for every number of threads.
 
+use std::ops::Range;
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Barrier, Mutex, OnceLock};
 
 use glam::{Vec3, Vec3A};
 
 use super::clip::{prepare_each, ClipVertex, ScreenMapping};
-use super::coverage::PixelRect;
+use super::coverage::{pixel_centre, PixelRect};
 use super::draw::{
     depth_step, draw_with, keep_piece, winning, winning_piece, At, Coverage, DrawScratch, DrawStats,
     Fragment, Paths, Piece, PieceStages, RasterSettings,
@@ -32,20 +36,38 @@ pub const TILE_ROWS: u32 = 16;
 /// that cover no pixel centre.
 const SMALL_BOX: usize = 16;
 
-/// What the tiled draw keeps between frames besides [`DrawScratch`]'s pieces.
+/// What the tiled draw keeps between frames: a [`Run`] per thread that bins.
 #[derive(Default)]
 pub(crate) struct TileScratch {
-    /// Per piece, what pass 1 needs that [`Piece`] does not keep.
-    boxes: Vec<PieceBox>,
-    /// Per tile, the pieces whose bounding box meets it, in draw order.
-    bins: Vec<Vec<u32>>,
+    runs: Vec<Run>,
 }
 
 impl TileScratch {
     /// The bytes its buffers hold (their capacity).
     pub(crate) fn heap_bytes(&self) -> usize {
+        self.runs.capacity() * std::mem::size_of::<Run>()
+            + self.runs.iter().map(Run::heap_bytes).sum::<usize>()
+    }
+}
+
+/// The pieces of a run of consecutive triangles, as [`DrawScratch`] keeps a draw's, with each
+/// piece's box, and per tile the run's pieces whose box meets it, in draw order.
+#[derive(Default)]
+struct Run {
+    pieces: Vec<Piece>,
+    piece_stages: Vec<PieceStages>,
+    noperspective: Vec<[Varyings; 3]>,
+    boxes: Vec<PieceBox>,
+    bins: Vec<Vec<u32>>,
+}
+
+impl Run {
+    fn heap_bytes(&self) -> usize {
         use std::mem::size_of;
-        self.boxes.capacity() * size_of::<PieceBox>()
+        self.pieces.capacity() * size_of::<Piece>()
+            + self.piece_stages.capacity() * size_of::<PieceStages>()
+            + self.noperspective.capacity() * size_of::<[Varyings; 3]>()
+            + self.boxes.capacity() * size_of::<PieceBox>()
             + self.bins.capacity() * size_of::<Vec<u32>>()
             + self.bins.iter().map(|b| b.capacity() * size_of::<u32>()).sum::<usize>()
     }
@@ -55,6 +77,16 @@ impl TileScratch {
 struct PieceBox {
     rect: PixelRect,
     z: Vec3A,
+}
+
+/// Triangles that any thread can fetch by their index, so that each thread of
+/// [`clear_and_draw_threads`] prepares its own run of them.
+#[derive(Clone, Copy, Debug)]
+pub struct ByIndex<F> {
+    /// The number of triangles.
+    pub count: usize,
+    /// The clip-space vertices of triangle `i`, for `i` in `0..count`.
+    pub triangle: F,
 }
 
 /// The number of threads to draw with: `$TUTOR_THREADS` when it is a positive number, else
@@ -94,7 +126,9 @@ where
 }
 
 /// [`draw_threads`] whose shader also hands back a value to keep at its pixel, written to
-/// `kept` at the framebuffer's index of the pixel (`y · width + x`, y up).
+/// `kept` at the framebuffer's index of the pixel (`y · width + x`, y up). The triangles come
+/// one by one, so they are prepared on one thread; [`clear_and_draw_threads`] prepares them on
+/// all.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_threads_keeping<S, I, T, C>(
     stages: &S,
@@ -123,75 +157,243 @@ where
             colour
         });
     }
-    let mut stats = bin(stages, fb, scratch, triangles, settings);
-    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
-    let shared = Shared {
-        stages,
-        paths: Paths::new(stages),
-        mode: settings.interpolation,
-        pieces,
-        piece_stages,
-        noperspective,
-        boxes: &tiles.boxes,
-        width: fb.width,
-        shade: &shade,
+    let runs = &mut scratch.tiles.runs;
+    if runs.is_empty() {
+        runs.push(Run::default());
+    }
+    let stats = bin(stages, settings, (fb.width, fb.height), &mut runs[0], 0, triangles);
+    let draw = Draw { stages, settings, threads, start: Start::AsItIs };
+    let binned: Binning<fn(usize) -> [ClipVertex; 3]> = Binning::Done(stats);
+    tiled(draw, fb, &mut scratch.tiles, binned, kept, &shade)
+}
+
+/// Clears `fb` ([`Framebuffer::clear`]) and draws `triangles` on `threads` threads as
+/// [`draw_threads`] does, with the same bits; the threads also prepare the triangles, each a
+/// run of consecutive ones, and clear the frame, each tile just before drawing it.
+pub fn clear_and_draw_threads<S, F, C>(
+    stages: &S,
+    fb: &mut Framebuffer<C>,
+    scratch: &mut DrawScratch,
+    triangles: ByIndex<F>,
+    settings: &RasterSettings,
+    threads: usize,
+    shade: impl Fn(&Fragment) -> Vec3 + Sync,
+) -> DrawStats
+where
+    S: Stages + Sync + ?Sized,
+    F: Fn(usize) -> [ClipVertex; 3] + Sync,
+    C: Colour,
+{
+    let threads = if cfg!(target_arch = "wasm32") { 1 } else { threads.max(1) };
+    if threads == 1 || fb.height <= TILE_ROWS {
+        fb.clear();
+        let each = (0..triangles.count).map(&triangles.triangle);
+        return draw_with(stages, fb, scratch, each, settings, shade);
+    }
+    let draw = Draw { stages, settings, threads, start: Start::Cleared };
+    let mut nothing = vec![(); fb.depth.len()];
+    tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &|f| (shade(f), ()))
+}
+
+/// What a tiled draw is asked: the stages, the settings, the threads and the tiles' start.
+struct Draw<'a, S: ?Sized> {
+    stages: &'a S,
+    settings: &'a RasterSettings,
+    threads: usize,
+    start: Start,
+}
+
+/// What a tile holds before its pass 1.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Start {
+    /// The framebuffer as it is.
+    AsItIs,
+    /// Its rows cleared, as [`Framebuffer::clear`] clears them.
+    Cleared,
+}
+
+/// Where the tiled draw's pieces come from.
+enum Binning<F> {
+    /// The first run, already binned, with the counts of its triangles.
+    Done(DrawStats),
+    /// A run per thread, each of its share of these triangles, binned on that thread.
+    Parallel(ByIndex<F>),
+}
+
+/// The tiles of `fb` drawn on `draw.threads` threads (at least 2) from the pieces of `binning`.
+fn tiled<S, F, T, C, G>(
+    draw: Draw<S>,
+    fb: &mut Framebuffer<C>,
+    tiles: &mut TileScratch,
+    binning: Binning<F>,
+    kept: &mut [T],
+    shade: &G,
+) -> DrawStats
+where
+    S: Stages + Sync + ?Sized,
+    F: Fn(usize) -> [ClipVertex; 3] + Sync,
+    T: Send,
+    C: Colour,
+    G: Fn(&Fragment) -> (Vec3, T) + Sync,
+{
+    let Draw { stages, settings, threads, start } = draw;
+    let size = (fb.width, fb.height);
+    let (count, mut stats) = match &binning {
+        Binning::Done(stats) => (1, *stats),
+        Binning::Parallel(_) => (threads, DrawStats::default()),
     };
+    if tiles.runs.len() < count {
+        tiles.runs.resize_with(count, Run::default);
+    }
     // Each tile's rows of every buffer, behind a lock its one thread takes.
-    let rows = TILE_ROWS as usize * width;
+    let rows = TILE_ROWS as usize * fb.width as usize;
     let jobs: Vec<Mutex<Tile<T, C>>> = fb
         .depth
         .chunks_mut(rows)
         .zip(fb.id.chunks_mut(rows))
         .zip(fb.color.chunks_mut(rows))
         .zip(kept.chunks_mut(rows))
-        .zip(&tiles.bins)
         .enumerate()
-        .map(|(t, ((((depth, id), color), kept), bin))| {
-            let y0 = t as u32 * TILE_ROWS;
-            Mutex::new(Tile { y0, depth, id, color, kept, bin })
-        })
+        .map(|(index, (((depth, id), color), kept))| Mutex::new(Tile { index, depth, id, color, kept }))
         .collect();
     let next = AtomicUsize::new(0);
-    let work = || {
-        let mut counts = (0, 0);
+    // Each run, once binned; every thread waits at the barrier until all are.
+    let binned: Vec<OnceLock<&Run>> = (0..count).map(|_| OnceLock::new()).collect();
+    let barrier = Barrier::new(threads);
+    let shared = Shared {
+        stages,
+        paths: Paths::new(stages),
+        mode: settings.interpolation,
+        runs: &binned,
+        width: fb.width,
+        start,
+        shade,
+    };
+    let work = for_runs(|own| {
+        let mut counts = Counts::default();
+        if let Some((r, run)) = own {
+            if let Binning::Parallel(triangles) = &binning {
+                let share = share(triangles.count, r, count);
+                let each = share.clone().map(&triangles.triangle);
+                // A panic waits for the others at the barrier, so that none waits forever.
+                let prepared =
+                    catch_unwind(AssertUnwindSafe(|| bin(stages, settings, size, run, share.start, each)));
+                match prepared {
+                    Ok(run_stats) => counts.stats = run_stats,
+                    Err(panic) => {
+                        barrier.wait();
+                        resume_unwind(panic)
+                    }
+                }
+            }
+            binned[r].set(run).unwrap_or_else(|_| unreachable!("run {r} is binned once"));
+        }
+        barrier.wait();
+        if binned.iter().any(|r| r.get().is_none()) {
+            // A thread's binning panicked: it hands the panic on.
+            return counts;
+        }
         while let Some(job) = jobs.get(next.fetch_add(1, Ordering::Relaxed)) {
             let (fragments, shaded) = shared.tile(&mut job.lock().expect("a tile's lock"));
-            counts = (counts.0 + fragments, counts.1 + shaded);
-        }
-        counts
-    };
-    let (fragments, shaded) = std::thread::scope(|s| {
-        let helpers: Vec<_> = (1..threads).map(|_| s.spawn(work)).collect();
-        let mut counts = work();
-        for helper in helpers {
-            let (f, s) = helper.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            counts = (counts.0 + f, counts.1 + s);
+            counts.fragments += fragments;
+            counts.shaded += shaded;
         }
         counts
     });
-    stats.fragments = fragments;
-    stats.shaded = shaded;
+    let mut own = tiles.runs[..count].iter_mut().enumerate();
+    let counts = std::thread::scope(|s| {
+        let work = &work;
+        let mine = own.next();
+        let helpers: Vec<_> = (1..threads)
+            .map(|_| {
+                let theirs = own.next();
+                s.spawn(move || work(theirs))
+            })
+            .collect();
+        let mut counts = work(mine);
+        for helper in helpers {
+            counts.add(helper.join().unwrap_or_else(|panic| resume_unwind(panic)));
+        }
+        counts
+    });
+    add(&mut stats, counts.stats);
+    stats.fragments = counts.fragments;
+    stats.shaded = counts.shaded;
     stats
 }
 
-/// Prepares every triangle in order and lists each piece in the tiles its box meets.
-fn bin<S, I, C>(
+/// `work` as the work of a thread given the run it bins, if any, for as long as the runs are
+/// borrowed (the signature a closure alone would take for any borrow).
+fn for_runs<'r, W: Fn(Option<(usize, &'r mut Run)>) -> Counts + Sync>(work: W) -> W {
+    work
+}
+
+/// Triangles `r·count/runs .. (r+1)·count/runs`: run `r`'s share of `count`.
+fn share(count: usize, r: usize, runs: usize) -> Range<usize> {
+    r * count / runs..(r + 1) * count / runs
+}
+
+/// What one thread counted: its run's triangles, its tiles' fragments and shaded pixels.
+#[derive(Default)]
+struct Counts {
+    stats: DrawStats,
+    fragments: usize,
+    shaded: usize,
+}
+
+impl Counts {
+    fn add(&mut self, other: Counts) {
+        add(&mut self.stats, other.stats);
+        self.fragments += other.fragments;
+        self.shaded += other.shaded;
+    }
+}
+
+/// Adds `b`'s counts to `a`'s.
+fn add(a: &mut DrawStats, b: DrawStats) {
+    // Every field named: a new count cannot be left out.
+    let DrawStats {
+        triangles,
+        clipped,
+        non_finite,
+        behind_near,
+        beyond_far,
+        outside,
+        degenerate,
+        culled,
+        fragments,
+        shaded,
+    } = b;
+    a.triangles += triangles;
+    a.clipped += clipped;
+    a.non_finite += non_finite;
+    a.behind_near += behind_near;
+    a.beyond_far += beyond_far;
+    a.outside += outside;
+    a.degenerate += degenerate;
+    a.culled += culled;
+    a.fragments += fragments;
+    a.shaded += shaded;
+}
+
+/// Prepares `triangles`, whose first has id `first`, in order into `run`, and lists each
+/// piece in the tiles of a `size` frame that its box meets.
+fn bin<S, I>(
     stages: &S,
-    fb: &Framebuffer<C>,
-    scratch: &mut DrawScratch,
-    triangles: I,
     settings: &RasterSettings,
+    (width, height): (u32, u32),
+    run: &mut Run,
+    first: usize,
+    triangles: I,
 ) -> DrawStats
 where
     S: Stages + ?Sized,
     I: IntoIterator<Item = [ClipVertex; 3]>,
 {
     let mut stats = DrawStats::default();
-    let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
     let Paths { fast_scan, keep_stages, .. } = Paths::new(stages);
-    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
-    let TileScratch { boxes, bins } = tiles;
+    let Run { pieces, piece_stages, noperspective, boxes, bins } = run;
     pieces.clear();
     piece_stages.clear();
     noperspective.clear();
@@ -201,7 +403,7 @@ where
     bins.truncate(count);
     bins.iter_mut().for_each(Vec::clear);
     for tri in triangles {
-        let id = stats.triangles;
+        let id = first + stats.triangles;
         stats.triangles += 1;
         let prepared = prepare_each(&tri, &map, settings.cull, |piece| {
             let Some(rect) = piece.screen.bounding_box(width, height) else { return };
@@ -226,78 +428,102 @@ where
 
 /// One tile's rows of the framebuffer and the kept values; index `(y − y0) · width + x`.
 struct Tile<'a, T, C> {
-    y0: u32,
+    /// The tile's number: its rows start at `index · TILE_ROWS`.
+    index: usize,
     depth: &'a mut [f32],
     id: &'a mut [i32],
     color: &'a mut [C],
     kept: &'a mut [T],
-    bin: &'a [u32],
 }
 
-/// What every tile reads: the stages, the pieces and the shader.
-struct Shared<'a, S: ?Sized, F> {
+/// What every tile reads: the stages, the binned runs and the shader.
+struct Shared<'a, S: ?Sized, G> {
     stages: &'a S,
     paths: Paths,
     mode: Interpolation,
-    pieces: &'a [Piece],
-    piece_stages: &'a [PieceStages],
-    noperspective: &'a [[Varyings; 3]],
-    boxes: &'a [PieceBox],
+    runs: &'a [OnceLock<&'a Run>],
     width: u32,
-    shade: &'a F,
+    start: Start,
+    shade: &'a G,
 }
 
-impl<S, F, T> Shared<'_, S, F>
+impl<'a, S, G, T> Shared<'a, S, G>
 where
     S: Stages + ?Sized,
-    F: Fn(&Fragment) -> (Vec3, T),
+    G: Fn(&Fragment) -> (Vec3, T),
 {
+    /// The runs in triangle order (all binned when the tiles are drawn).
+    fn runs(&self) -> impl Iterator<Item = &'a Run> + 'a {
+        self.runs.iter().filter_map(|r| r.get().copied())
+    }
+
+    /// The run of piece `k` counted over all runs in order, and its index there.
+    #[inline]
+    fn locate(&self, mut k: usize) -> Option<(&'a Run, usize)> {
+        for run in self.runs() {
+            if k < run.pieces.len() {
+                return Some((run, k));
+            }
+            k -= run.pieces.len();
+        }
+        None
+    }
+
     /// Both passes over one tile: its fragments and its shaded pixels.
     fn tile<C: Colour>(&self, tile: &mut Tile<T, C>) -> (usize, usize) {
         let (stages, width) = (self.stages, self.width);
+        if self.start == Start::Cleared {
+            tile.color.fill(C::CLEAR);
+            // (2.6) the depth buffer starts at +∞.
+            tile.depth.fill(f32::INFINITY);
+            tile.id.fill(-1);
+        }
         let rows = (tile.depth.len() / width as usize) as u32;
-        let (y0, y1) = (tile.y0, tile.y0 + rows - 1);
+        let y0 = tile.index as u32 * TILE_ROWS;
+        let y1 = y0 + rows - 1;
         let index = |x: u32, y: u32| ((y - y0) * width + x) as usize;
         let mut fragments = 0;
         let mut touched: Option<PixelRect> = None;
-        // Pass 1: visibility, the tile's pieces in draw order.
-        for &k in tile.bin {
-            let (piece, b) = (&self.pieces[k as usize], &self.boxes[k as usize]);
-            let rect = PixelRect { y0: b.rect.y0.max(y0), y1: b.rect.y1.min(y1), ..b.rect };
-            touched = Some(touched.map_or(rect, |t| t.union(&rect)));
-            let coverage = if self.paths.fast_scan {
-                Coverage::Scan(piece.scan)
-            } else {
-                Coverage::Stages(stages, self.piece_stages[k as usize].points)
-            };
-            let (z, won) = (Vec3::from(b.z), winning(k));
-            coverage.for_each_covered(rect, |x, y, bary_screen| {
-                fragments += 1;
-                let i = index(x, y);
-                if depth_step(stages, bary_screen, z, &mut tile.depth[i]).passed {
-                    tile.id[i] = won;
-                }
-            });
+        // Pass 1: visibility, the tile's pieces in draw order: run by run, each in its order.
+        let mut first = 0;
+        for run in self.runs() {
+            for &k in &run.bins[tile.index] {
+                let (piece, b) = (&run.pieces[k as usize], &run.boxes[k as usize]);
+                let rect = PixelRect { y0: b.rect.y0.max(y0), y1: b.rect.y1.min(y1), ..b.rect };
+                touched = Some(touched.map_or(rect, |t| t.union(&rect)));
+                let coverage = if self.paths.fast_scan {
+                    Coverage::Scan(piece.scan)
+                } else {
+                    Coverage::Stages(stages, run.piece_stages[k as usize].points)
+                };
+                let (z, won) = (Vec3::from(b.z), winning(first + k));
+                coverage.for_each_covered(rect, |x, y, bary_screen| {
+                    fragments += 1;
+                    let i = index(x, y);
+                    if depth_step(stages, bary_screen, z, &mut tile.depth[i]).passed {
+                        tile.id[i] = won;
+                    }
+                });
+            }
+            first += run.pieces.len() as u32;
         }
         // Pass 2: shading, once per covered pixel of the tile.
         let Some(rect) = touched else { return (fragments, 0) };
         let mut shaded = 0;
-        for y in rect.y0..=rect.y1 {
-            for x in rect.x0..=rect.x1 {
+        for y in rect.y0..rect.y1 + 1 {
+            // The centre's x stepped by 1, exact as in the scan: no conversion per pixel.
+            let mut centre = pixel_centre(rect.x0, y);
+            for x in rect.x0..rect.x1 + 1 {
+                let at = At { x, y, centre };
+                centre.x += 1.0;
                 let i = index(x, y);
                 let Some(k) = winning_piece(tile.id[i]) else { continue };
-                let Some(piece) = self.pieces.get(k) else { continue };
+                let Some((run, k)) = self.locate(k) else { continue };
+                let piece = &run.pieces[k];
                 tile.id[i] = piece.triangle as i32;
-                let own = self.paths.keep_stages.then(|| &self.piece_stages[k]);
-                let fragment = self.paths.fragment(
-                    stages,
-                    self.mode,
-                    piece,
-                    self.noperspective,
-                    own,
-                    At::new(x, y),
-                    tile.depth[i],
-                );
+                let own = self.paths.keep_stages.then(|| &run.piece_stages[k]);
+                let fragment =
+                    self.paths.fragment(stages, self.mode, piece, &run.noperspective, own, at, tile.depth[i]);
                 let (colour, value) = (self.shade)(&fragment);
                 tile.color[i] = C::store(colour);
                 tile.kept[i] = value;
@@ -307,3 +533,6 @@ where
         (fragments, shaded)
     }
 }
+
+#[cfg(test)]
+mod tests;
