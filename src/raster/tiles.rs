@@ -10,31 +10,30 @@
 //! [`draw_with`], with the same bits: so the depth test, its ties, the ids, the counts and the
 //! colours are the same for every number of threads.
 
-use std::ops::Range;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Barrier, Mutex, OnceLock};
 
-use glam::{Vec3, Vec3A};
+use glam::Vec3;
 
-use super::clip::{prepare_each, ClipVertex, ScreenMapping};
+use super::clip::ClipVertex;
 use super::coverage::{pixel_centre, PixelRect};
 use super::draw::{
-    depth_step, draw_with, keep_piece, winning, winning_piece, At, Coverage, DrawScratch, DrawStats,
-    Fragment, Paths, Piece, PieceStages, RasterSettings,
+    depth_step, draw_with, winning, winning_piece, At, Coverage, DrawScratch, DrawStats, Fragment, Paths,
+    RasterSettings,
 };
-use super::scan::Scan;
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::Stages;
-use crate::varyings::{Interpolation, Varyings};
+use crate::varyings::Interpolation;
+
+mod bin;
+
+pub use bin::ByIndex;
+use bin::{add, bin, share, Run};
 
 /// The rows of one tile: a tile is a band the width of the frame, so that its pixels are one
 /// contiguous run of every buffer.
 pub const TILE_ROWS: u32 = 16;
-
-/// Bounding boxes of at most this many pixels are scanned when binned, to drop the pieces
-/// that cover no pixel centre.
-const SMALL_BOX: usize = 16;
 
 /// What the tiled draw keeps between frames: a [`Run`] per thread that bins.
 #[derive(Default)]
@@ -48,45 +47,6 @@ impl TileScratch {
         self.runs.capacity() * std::mem::size_of::<Run>()
             + self.runs.iter().map(Run::heap_bytes).sum::<usize>()
     }
-}
-
-/// The pieces of a run of consecutive triangles, as [`DrawScratch`] keeps a draw's, with each
-/// piece's box, and per tile the run's pieces whose box meets it, in draw order.
-#[derive(Default)]
-struct Run {
-    pieces: Vec<Piece>,
-    piece_stages: Vec<PieceStages>,
-    noperspective: Vec<[Varyings; 3]>,
-    boxes: Vec<PieceBox>,
-    bins: Vec<Vec<u32>>,
-}
-
-impl Run {
-    fn heap_bytes(&self) -> usize {
-        use std::mem::size_of;
-        self.pieces.capacity() * size_of::<Piece>()
-            + self.piece_stages.capacity() * size_of::<PieceStages>()
-            + self.noperspective.capacity() * size_of::<[Varyings; 3]>()
-            + self.boxes.capacity() * size_of::<PieceBox>()
-            + self.bins.capacity() * size_of::<Vec<u32>>()
-            + self.bins.iter().map(|b| b.capacity() * size_of::<u32>()).sum::<usize>()
-    }
-}
-
-/// A piece's bounding box and the NDC z of its corners.
-struct PieceBox {
-    rect: PixelRect,
-    z: Vec3A,
-}
-
-/// Triangles that any thread can fetch by their index, so that each thread of
-/// [`clear_and_draw_threads`] prepares its own run of them.
-#[derive(Clone, Copy, Debug)]
-pub struct ByIndex<F> {
-    /// The number of triangles.
-    pub count: usize,
-    /// The clip-space vertices of triangle `i`, for `i` in `0..count`.
-    pub triangle: F,
 }
 
 /// The number of threads to draw with: `$TUTOR_THREADS` when it is a positive number, else
@@ -328,11 +288,6 @@ fn for_runs<'r, W: Fn(Option<(usize, &'r mut Run)>) -> Counts + Sync>(work: W) -
     work
 }
 
-/// Triangles `r·count/runs .. (r+1)·count/runs`: run `r`'s share of `count`.
-fn share(count: usize, r: usize, runs: usize) -> Range<usize> {
-    r * count / runs..(r + 1) * count / runs
-}
-
 /// What one thread counted: its run's triangles, its tiles' fragments and shaded pixels.
 #[derive(Default)]
 struct Counts {
@@ -347,83 +302,6 @@ impl Counts {
         self.fragments += other.fragments;
         self.shaded += other.shaded;
     }
-}
-
-/// Adds `b`'s counts to `a`'s.
-fn add(a: &mut DrawStats, b: DrawStats) {
-    // Every field named: a new count cannot be left out.
-    let DrawStats {
-        triangles,
-        clipped,
-        non_finite,
-        behind_near,
-        beyond_far,
-        outside,
-        degenerate,
-        culled,
-        fragments,
-        shaded,
-    } = b;
-    a.triangles += triangles;
-    a.clipped += clipped;
-    a.non_finite += non_finite;
-    a.behind_near += behind_near;
-    a.beyond_far += beyond_far;
-    a.outside += outside;
-    a.degenerate += degenerate;
-    a.culled += culled;
-    a.fragments += fragments;
-    a.shaded += shaded;
-}
-
-/// Prepares `triangles`, whose first has id `first`, in order into `run`, and lists each
-/// piece in the tiles of a `size` frame that its box meets.
-fn bin<S, I>(
-    stages: &S,
-    settings: &RasterSettings,
-    (width, height): (u32, u32),
-    run: &mut Run,
-    first: usize,
-    triangles: I,
-) -> DrawStats
-where
-    S: Stages + ?Sized,
-    I: IntoIterator<Item = [ClipVertex; 3]>,
-{
-    let mut stats = DrawStats::default();
-    let map = ScreenMapping::new(stages, width, height);
-    let Paths { fast_scan, keep_stages, .. } = Paths::new(stages);
-    let Run { pieces, piece_stages, noperspective, boxes, bins } = run;
-    pieces.clear();
-    piece_stages.clear();
-    noperspective.clear();
-    boxes.clear();
-    let count = height.div_ceil(TILE_ROWS) as usize;
-    bins.resize_with(count, Vec::new);
-    bins.truncate(count);
-    bins.iter_mut().for_each(Vec::clear);
-    for tri in triangles {
-        let id = first + stats.triangles;
-        stats.triangles += 1;
-        let prepared = prepare_each(&tri, &map, settings.cull, |piece| {
-            let Some(rect) = piece.screen.bounding_box(width, height) else { return };
-            let scan = Scan::new(&piece.screen);
-            // Most pieces of a dense mesh are smaller than a pixel and cover no centre: a small
-            // box is scanned here once, and such a piece never kept (it touches nothing).
-            if fast_scan && rect.area() <= SMALL_BOX && !scan.covers_any(rect) {
-                return;
-            }
-            let k = pieces.len() as u32;
-            for t in rect.y0 / TILE_ROWS..=rect.y1 / TILE_ROWS {
-                bins[t as usize].push(k);
-            }
-            let z = Vec3A::new(piece.screen.v[0].z, piece.screen.v[1].z, piece.screen.v[2].z);
-            boxes.push(PieceBox { rect, z });
-            keep_piece(pieces, piece_stages, noperspective, piece, scan, id, keep_stages);
-        });
-        stats.record(prepared);
-    }
-    stats
 }
 
 /// One tile's rows of the framebuffer and the kept values; index `(y − y0) · width + x`.

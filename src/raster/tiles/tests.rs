@@ -3,7 +3,7 @@
 
 use glam::{Vec3, Vec4};
 
-use super::{bin, share, Run};
+use super::bin::{add, bin, share, Run};
 use crate::raster::{ClipVertex, Cull, DrawStats, RasterSettings, TILE_ROWS};
 use crate::stages::Reference;
 use crate::varyings::Varyings;
@@ -70,7 +70,7 @@ fn binned(tris: &[[ClipVertex; 3]], runs: usize) -> (Vec<Run>, DrawStats) {
     for (r, run) in out.iter_mut().enumerate() {
         let share = share(tris.len(), r, runs);
         let stats = bin(&Reference, &settings, SIZE, run, share.start, tris[share].iter().copied());
-        super::add(&mut all, stats);
+        add(&mut all, stats);
     }
     (out, all)
 }
