@@ -217,6 +217,30 @@ fn triangles_prepared_on_every_thread_make_the_frame_of_one_thread() {
     }
 }
 
+#[test]
+fn a_panic_while_preparing_on_any_thread_reaches_the_caller_instead_of_hanging() {
+    let tris = clipped_triangles(2000);
+    for (threads, bad) in [(2, 1999), (3, 0), (7, 1000)] {
+        let drawn = std::panic::catch_unwind(|| {
+            let mut fb = Framebuffer::new(64, 64);
+            let triangle = |i: usize| if i == bad { panic!("triangle {i} cannot be read") } else { tris[i] };
+            let tris = ByIndex { count: tris.len(), triangle };
+            clear_and_draw_threads(
+                &Reference,
+                &mut fb,
+                &mut DrawScratch::default(),
+                tris,
+                &RasterSettings::default(),
+                threads,
+                |_| Vec3::ONE,
+            )
+        });
+        let message = drawn.expect_err("the panic reaches the caller");
+        let message = message.downcast_ref::<String>().map(String::as_str).unwrap_or("");
+        assert_eq!(message, format!("triangle {bad} cannot be read"), "{threads} threads");
+    }
+}
+
 fn raster_bits(r: &Rasterized) -> impl PartialEq + std::fmt::Debug {
     let v4 = |v: &Vec<Vec4>| v.iter().map(|a| a.to_array().map(f32::to_bits)).collect::<Vec<_>>();
     let depth: Vec<u32> = r.depth.iter().map(|z| z.to_bits()).collect();

@@ -1,10 +1,11 @@
 //! The draw in tiles, on several threads: the same two passes as [`draw_with`], with the frame
 //! cut into tiles of [`TILE_ROWS`] rows. The triangles are prepared in runs of consecutive
 //! triangles, and each piece is listed in the tiles its bounding box meets (binning): one run
-//! for triangles that come one by one ([`draw_threads`]), one run per thread, prepared side by
-//! side, for triangles fetched by index ([`clear_and_draw_threads`]). Then each tile, on
-//! whichever thread takes it next, runs pass 1 (coverage and the depth test) over its pieces of
-//! every run, the runs in triangle order, and pass 2 (shading) over its own pixels.
+//! for triangles that come one by one ([`draw_threads`]); for triangles fetched by index
+//! ([`clear_and_draw_threads`]) a few runs per thread, each binned by whichever thread takes it
+//! next. When all are binned, each tile, on whichever thread takes it next, runs pass 1
+//! (coverage and the depth test) over its pieces of every run, the runs in triangle order, and
+//! pass 2 (shading) over its own pixels.
 //!
 //! A pixel belongs to one tile, and there it meets the same fragments in the same order as in
 //! [`draw_with`], with the same bits: so the depth test, its ties, the ids, the counts and the
@@ -12,7 +13,7 @@
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Barrier, Mutex, OnceLock};
+use std::sync::{Condvar, Mutex, OnceLock};
 
 use glam::Vec3;
 
@@ -29,13 +30,13 @@ use crate::varyings::Interpolation;
 mod bin;
 
 pub use bin::ByIndex;
-use bin::{add, bin, share, Run};
+use bin::{add, bin, run_count, share, Run};
 
 /// The rows of one tile: a tile is a band the width of the frame, so that its pixels are one
 /// contiguous run of every buffer.
 pub const TILE_ROWS: u32 = 16;
 
-/// What the tiled draw keeps between frames: a [`Run`] per thread that bins.
+/// What the tiled draw keeps between frames: the memory of each [`Run`].
 #[derive(Default)]
 pub(crate) struct TileScratch {
     runs: Vec<Run>,
@@ -128,8 +129,8 @@ where
 }
 
 /// Clears `fb` ([`Framebuffer::clear`]) and draws `triangles` on `threads` threads as
-/// [`draw_threads`] does, with the same bits; the threads also prepare the triangles, each a
-/// run of consecutive ones, and clear the frame, each tile just before drawing it.
+/// [`draw_threads`] does, with the same bits; the threads also prepare the triangles, a run of
+/// consecutive ones at a time, and clear the frame, each tile just before drawing it.
 pub fn clear_and_draw_threads<S, F, C>(
     stages: &S,
     fb: &mut Framebuffer<C>,
@@ -176,7 +177,7 @@ enum Start {
 enum Binning<F> {
     /// The first run, already binned, with the counts of its triangles.
     Done(DrawStats),
-    /// A run per thread, each of its share of these triangles, binned on that thread.
+    /// Runs of these triangles, each binned by the thread that takes it.
     Parallel(ByIndex<F>),
 }
 
@@ -200,7 +201,7 @@ where
     let size = (fb.width, fb.height);
     let (count, mut stats) = match &binning {
         Binning::Done(stats) => (1, *stats),
-        Binning::Parallel(_) => (threads, DrawStats::default()),
+        Binning::Parallel(triangles) => (run_count(triangles.count, threads), DrawStats::default()),
     };
     if tiles.runs.len() < count {
         tiles.runs.resize_with(count, Run::default);
@@ -216,61 +217,80 @@ where
         .enumerate()
         .map(|(index, (((depth, id), color), kept))| Mutex::new(Tile { index, depth, id, color, kept }))
         .collect();
-    let next = AtomicUsize::new(0);
-    // Each run, once binned; every thread waits at the barrier until all are.
+    let next_tile = AtomicUsize::new(0);
+    // Each run once binned; before that, its memory, for the thread that takes it to bin.
     let binned: Vec<OnceLock<&Run>> = (0..count).map(|_| OnceLock::new()).collect();
-    let barrier = Barrier::new(threads);
-    let shared = Shared {
-        stages,
-        paths: Paths::new(stages),
-        mode: settings.interpolation,
-        runs: &binned,
-        width: fb.width,
-        start,
-        shade,
+    let mut memory = tiles.runs[..count].iter_mut();
+    let free: Vec<Mutex<Option<&mut Run>>> = match &binning {
+        Binning::Done(_) => {
+            let run = memory.next().expect("the first run");
+            binned[0].set(run).unwrap_or_else(|_| unreachable!("a new lock"));
+            Vec::new()
+        }
+        Binning::Parallel(_) => memory.map(|run| Mutex::new(Some(run))).collect(),
     };
-    let work = for_runs(|own| {
+    let next_run = AtomicUsize::new(0);
+    let progress = Progress::new(count, count - free.len());
+    // The runs in order and the number of pieces before each, once all are binned.
+    let lists: OnceLock<(Vec<&Run>, Vec<u32>)> = OnceLock::new();
+    let work = || {
         let mut counts = Counts::default();
-        if let Some((r, run)) = own {
-            if let Binning::Parallel(triangles) = &binning {
+        if let Binning::Parallel(triangles) = &binning {
+            // The runs in turn, whichever thread is free: one that starts late bins fewer.
+            loop {
+                let r = next_run.fetch_add(1, Ordering::Relaxed);
+                let Some(slot) = free.get(r) else { break };
+                let run = slot.lock().expect("a run's lock").take().expect("a run is taken once");
                 let share = share(triangles.count, r, count);
                 let each = share.clone().map(&triangles.triangle);
-                // A panic waits for the others at the barrier, so that none waits forever.
                 let prepared =
                     catch_unwind(AssertUnwindSafe(|| bin(stages, settings, size, run, share.start, each)));
                 match prepared {
-                    Ok(run_stats) => counts.stats = run_stats,
+                    Ok(run_stats) => add(&mut counts.stats, run_stats),
                     Err(panic) => {
-                        barrier.wait();
+                        // The others stop waiting for this run.
+                        progress.fail();
                         resume_unwind(panic)
                     }
                 }
+                binned[r].set(run).unwrap_or_else(|_| unreachable!("run {r} is binned once"));
+                progress.binned();
             }
-            binned[r].set(run).unwrap_or_else(|_| unreachable!("run {r} is binned once"));
         }
-        barrier.wait();
-        if binned.iter().any(|r| r.get().is_none()) {
+        if !progress.wait() {
             // A thread's binning panicked: it hands the panic on.
             return counts;
         }
-        while let Some(job) = jobs.get(next.fetch_add(1, Ordering::Relaxed)) {
+        let (runs, firsts) = lists.get_or_init(|| {
+            let runs: Vec<&Run> = binned.iter().map(|r| *r.get().expect("every run is binned")).collect();
+            let mut firsts = vec![0u32];
+            firsts.extend(runs.iter().scan(0, |n, run| {
+                *n += run.pieces.len() as u32;
+                Some(*n)
+            }));
+            (runs, firsts)
+        });
+        let shared = Shared {
+            stages,
+            paths: Paths::new(stages),
+            mode: settings.interpolation,
+            runs,
+            firsts,
+            width: size.0,
+            start,
+            shade,
+        };
+        while let Some(job) = jobs.get(next_tile.fetch_add(1, Ordering::Relaxed)) {
             let (fragments, shaded) = shared.tile(&mut job.lock().expect("a tile's lock"));
             counts.fragments += fragments;
             counts.shaded += shaded;
         }
         counts
-    });
-    let mut own = tiles.runs[..count].iter_mut().enumerate();
+    };
     let counts = std::thread::scope(|s| {
         let work = &work;
-        let mine = own.next();
-        let helpers: Vec<_> = (1..threads)
-            .map(|_| {
-                let theirs = own.next();
-                s.spawn(move || work(theirs))
-            })
-            .collect();
-        let mut counts = work(mine);
+        let helpers: Vec<_> = (1..threads).map(|_| s.spawn(work)).collect();
+        let mut counts = work();
         for helper in helpers {
             counts.add(helper.join().unwrap_or_else(|panic| resume_unwind(panic)));
         }
@@ -282,10 +302,41 @@ where
     stats
 }
 
-/// `work` as the work of a thread given the run it bins, if any, for as long as the runs are
-/// borrowed (the signature a closure alone would take for any borrow).
-fn for_runs<'r, W: Fn(Option<(usize, &'r mut Run)>) -> Counts + Sync>(work: W) -> W {
-    work
+/// How many of a draw's runs are binned, and whether a binning panicked: the threads wait for
+/// all before they draw a tile.
+struct Progress {
+    count: usize,
+    state: Mutex<(usize, bool)>,
+    changed: Condvar,
+}
+
+impl Progress {
+    /// `done` of `count` runs binned.
+    fn new(count: usize, done: usize) -> Progress {
+        Progress { count, state: Mutex::new((done, false)), changed: Condvar::new() }
+    }
+
+    fn binned(&self) {
+        let mut state = self.state.lock().expect("the runs' progress");
+        state.0 += 1;
+        if state.0 == self.count {
+            self.changed.notify_all();
+        }
+    }
+
+    fn fail(&self) {
+        self.state.lock().expect("the runs' progress").1 = true;
+        self.changed.notify_all();
+    }
+
+    /// Waits until every run is binned: false if a binning panicked.
+    fn wait(&self) -> bool {
+        let mut state = self.state.lock().expect("the runs' progress");
+        while state.0 < self.count && !state.1 {
+            state = self.changed.wait(state).expect("the runs' progress");
+        }
+        !state.1
+    }
 }
 
 /// What one thread counted: its run's triangles, its tiles' fragments and shaded pixels.
@@ -319,7 +370,10 @@ struct Shared<'a, S: ?Sized, G> {
     stages: &'a S,
     paths: Paths,
     mode: Interpolation,
-    runs: &'a [OnceLock<&'a Run>],
+    /// The runs in triangle order.
+    runs: &'a [&'a Run],
+    /// The pieces before each run, over all runs in order, and after the last.
+    firsts: &'a [u32],
     width: u32,
     start: Start,
     shade: &'a G,
@@ -330,21 +384,12 @@ where
     S: Stages + ?Sized,
     G: Fn(&Fragment) -> (Vec3, T),
 {
-    /// The runs in triangle order (all binned when the tiles are drawn).
-    fn runs(&self) -> impl Iterator<Item = &'a Run> + 'a {
-        self.runs.iter().filter_map(|r| r.get().copied())
-    }
-
-    /// The run of piece `k` counted over all runs in order, and its index there.
+    /// The run of piece `k` counted over all runs in order.
     #[inline]
-    fn locate(&self, mut k: usize) -> Option<(&'a Run, usize)> {
-        for run in self.runs() {
-            if k < run.pieces.len() {
-                return Some((run, k));
-            }
-            k -= run.pieces.len();
-        }
-        None
+    fn run_of(&self, k: usize) -> Option<usize> {
+        // The last run that starts at or before k: an empty run starts where the next does.
+        let r = self.firsts.partition_point(|&first| first as usize <= k).checked_sub(1)?;
+        (r < self.runs.len()).then_some(r)
     }
 
     /// Both passes over one tile: its fragments and its shaded pixels.
@@ -363,8 +408,7 @@ where
         let mut fragments = 0;
         let mut touched: Option<PixelRect> = None;
         // Pass 1: visibility, the tile's pieces in draw order: run by run, each in its order.
-        let mut first = 0;
-        for run in self.runs() {
+        for (run, &first) in self.runs.iter().zip(self.firsts) {
             for &k in &run.bins[tile.index] {
                 let (piece, b) = (&run.pieces[k as usize], &run.boxes[k as usize]);
                 let rect = PixelRect { y0: b.rect.y0.max(y0), y1: b.rect.y1.min(y1), ..b.rect };
@@ -383,11 +427,12 @@ where
                     }
                 });
             }
-            first += run.pieces.len() as u32;
         }
         // Pass 2: shading, once per covered pixel of the tile.
         let Some(rect) = touched else { return (fragments, 0) };
         let mut shaded = 0;
+        // The pieces of the run of the last piece shaded: its neighbours' are mostly there too.
+        let (mut seen, mut seen_run) = (0..0, self.runs[0]);
         for y in rect.y0..rect.y1 + 1 {
             // The centre's x stepped by 1, exact as in the scan: no conversion per pixel.
             let mut centre = pixel_centre(rect.x0, y);
@@ -396,7 +441,11 @@ where
                 centre.x += 1.0;
                 let i = index(x, y);
                 let Some(k) = winning_piece(tile.id[i]) else { continue };
-                let Some((run, k)) = self.locate(k) else { continue };
+                if !seen.contains(&k) {
+                    let Some(r) = self.run_of(k) else { continue };
+                    (seen, seen_run) = (self.firsts[r] as usize..self.firsts[r + 1] as usize, self.runs[r]);
+                }
+                let (run, k) = (seen_run, k - seen.start);
                 let piece = &run.pieces[k];
                 tile.id[i] = piece.triangle as i32;
                 let own = self.paths.keep_stages.then(|| &run.piece_stages[k]);

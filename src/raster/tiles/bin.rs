@@ -57,6 +57,18 @@ pub(super) struct PieceBox {
     pub(super) z: Vec3A,
 }
 
+/// Runs per thread, at most, when the threads bin: one that starts late or is held up leaves
+/// its share of the runs to the others.
+const RUNS_PER_THREAD: usize = 4;
+
+/// Triangles per run, at least, when there are enough.
+const RUN_TRIANGLES: usize = 256;
+
+/// The runs `count` triangles are binned in on `threads` threads.
+pub(super) fn run_count(count: usize, threads: usize) -> usize {
+    count.div_ceil(RUN_TRIANGLES).clamp(1, RUNS_PER_THREAD * threads.max(1))
+}
+
 /// Triangles `r·count/runs .. (r+1)·count/runs`: run `r`'s share of `count`.
 pub(super) fn share(count: usize, r: usize, runs: usize) -> Range<usize> {
     r * count / runs..(r + 1) * count / runs

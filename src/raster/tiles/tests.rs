@@ -3,7 +3,7 @@
 
 use glam::{Vec3, Vec4};
 
-use super::bin::{add, bin, share, Run};
+use super::bin::{add, bin, run_count, share, Run};
 use crate::raster::{ClipVertex, Cull, DrawStats, RasterSettings, TILE_ROWS};
 use crate::stages::Reference;
 use crate::varyings::Varyings;
@@ -113,4 +113,16 @@ fn the_shares_of_the_triangles_are_consecutive_and_cover_them_all() {
         let (min, max) = (shares.iter().map(|s| s.len()).min(), shares.iter().map(|s| s.len()).max());
         assert!(max.unwrap() - min.unwrap() <= 1, "{count} in {runs}: even shares {shares:?}");
     }
+}
+
+#[test]
+fn a_few_runs_per_thread_of_at_least_256_triangles_each() {
+    // Spot on two threads: 8 runs of 732 triangles.
+    assert_eq!(run_count(5856, 2), 8);
+    assert_eq!(share(5856, 7, 8), 5124..5856);
+    assert_eq!(run_count(1_000_000, 7), 28);
+    // Fewer triangles than threads, and none: one run.
+    assert_eq!(run_count(3, 7), 1);
+    assert_eq!(run_count(0, 2), 1);
+    assert_eq!(run_count(900, 7), 4);
 }
