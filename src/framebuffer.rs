@@ -148,6 +148,18 @@ impl<C: Colour> Framebuffer<C> {
         self.id.fill(-1);
     }
 
+    /// [`Framebuffer::clear`] of the pixels of `rect` only.
+    pub fn clear_rect(&mut self, rect: crate::raster::PixelRect) {
+        let width = self.width as usize;
+        for y in rect.y0..=rect.y1 {
+            let row = y as usize * width;
+            let span = row + rect.x0 as usize..row + rect.x1 as usize + 1;
+            self.color[span.clone()].fill(C::CLEAR);
+            self.depth[span.clone()].fill(f32::INFINITY);
+            self.id[span].fill(-1);
+        }
+    }
+
     /// Index into the buffers of screen pixel (x, y), y counted from the bottom.
     #[inline]
     pub fn index(&self, x: u32, y: u32) -> usize {

@@ -9,7 +9,7 @@ use glam::{Mat3, Mat4, Vec2, Vec3};
 use crate::error::{Result, TutorError};
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::mesh::Mesh;
-use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage_into, Camera, Matrices};
 use crate::raster::{
     draw_threads, draw_with, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings,
 };
@@ -280,7 +280,8 @@ pub struct Inputs<'a> {
 /// A finished render and what happened on the way; its colours are stored as `C` (linear
 /// floats by default, 8-bit RGB for [`render_image_threads`]).
 pub struct Rendered<C = Vec3> {
-    /// The frame.
+    /// The frame. [`render_into`] clears only the pixels the frame before drew: a pixel written
+    /// here by hand may stay in the next frame (call [`Framebuffer::clear`] after writing).
     pub framebuffer: Framebuffer<C>,
     /// Triangle and fragment counts.
     pub stats: DrawStats,
@@ -288,6 +289,8 @@ pub struct Rendered<C = Vec3> {
     pub bad_normals: usize,
     /// The draw's memory, kept for [`render_into`] to reuse.
     scratch: DrawScratch,
+    /// The vertex stage's output, kept likewise.
+    vertices: Vec<ClipVertex>,
 }
 
 impl<C: Colour> Rendered<C> {
@@ -298,12 +301,14 @@ impl<C: Colour> Rendered<C> {
             stats: DrawStats::default(),
             bad_normals: 0,
             scratch: DrawScratch::default(),
+            vertices: Vec::new(),
         }
     }
 
-    /// The bytes the frame's buffers and the draw's scratch hold (their capacity).
+    /// The bytes the frame's buffers, the draw's scratch and the vertices hold (their capacity).
     pub fn heap_bytes(&self) -> usize {
-        self.framebuffer.heap_bytes() + self.scratch.heap_bytes()
+        let vertices = self.vertices.capacity() * std::mem::size_of::<ClipVertex>();
+        self.framebuffer.heap_bytes() + self.scratch.heap_bytes() + vertices
     }
 }
 
@@ -351,6 +356,17 @@ pub fn setup<'a, S: Stages + ?Sized>(
     inputs: Inputs<'a>,
     frame: &Frame,
 ) -> Result<Setup<'a>> {
+    setup_reusing(stages, shader, inputs, frame, Vec::new())
+}
+
+/// [`setup`] writing the vertex stage's output into `vertices`' memory.
+fn setup_reusing<'a, S: Stages + ?Sized>(
+    stages: &S,
+    shader: Shader,
+    inputs: Inputs<'a>,
+    frame: &Frame,
+    vertices: Vec<ClipVertex>,
+) -> Result<Setup<'a>> {
     if shader.needs_uvs() {
         inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
     }
@@ -364,7 +380,7 @@ pub fn setup<'a, S: Stages + ?Sized>(
         }
         _ => None,
     };
-    let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame);
+    let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame, vertices);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     Ok(Setup {
         shading: Shading { shader, texture, height_map, scene: frame.scene },
@@ -483,7 +499,7 @@ pub fn render_into_with<S: Stages + ?Sized, C: Colour>(
     frame: &Frame,
     target: &mut Rendered<C>,
 ) -> Result<()> {
-    let setup = setup(stages, shader, inputs, frame)?;
+    let setup = setup_reusing(stages, shader, inputs, frame, std::mem::take(&mut target.vertices))?;
     clear_target(frame, target, 1);
     let mut bad_normals = 0;
     let (fb, scratch) = (&mut target.framebuffer, &mut target.scratch);
@@ -498,6 +514,7 @@ pub fn render_into_with<S: Stages + ?Sized, C: Colour>(
     };
     target.stats = stats;
     target.bad_normals = bad_normals;
+    target.vertices = setup.vertices;
     Ok(())
 }
 
@@ -607,7 +624,7 @@ pub fn render_shaded_with<S: Stages + ?Sized>(
     mut shade: impl FnMut(&Fragment, Vec3) -> Vec3,
 ) -> Rendered {
     let mut target = Rendered::empty();
-    let (_, vertices) = frame_vertices(stages, mesh, frame);
+    let (_, vertices) = frame_vertices(stages, mesh, frame, Vec::new());
     clear_target(frame, &mut target, 1);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
@@ -645,9 +662,14 @@ pub fn render_capture_with<S: Stages + ?Sized, T>(
 
 /// The vertex stage of `mesh` with the course's matrices (by the projection of `stages`) and
 /// vertex colour.
-fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) -> (Matrices, Vec<ClipVertex>) {
+fn frame_vertices<S: Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut vertices: Vec<ClipVertex>,
+) -> (Matrices, Vec<ClipVertex>) {
     let m = matrices_with(stages, frame);
-    let mut vertices = vertex_stage(mesh, &m);
+    vertex_stage_into(mesh, &m, &mut vertices);
     for v in &mut vertices {
         v.varyings.color = frame.scene.material.kd;
     }
@@ -659,7 +681,8 @@ fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) ->
 fn clear_target<C: Colour>(frame: &Frame, target: &mut Rendered<C>, threads: usize) {
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
-        fb.clear();
+        // Only what the last frame drew: the rest is still clear.
+        target.scratch.clear_drawn(fb);
     } else {
         // The old buffers go first: a new size never holds two frames at once.
         *fb = Framebuffer::blank(0, 0);

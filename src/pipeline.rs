@@ -106,24 +106,30 @@ pub fn fit_to_radius(mesh: &Mesh, radius: f32) -> Mat4 {
 /// (1.1) The vertex stage: `p_clip = clip_from_view · view_from_world · world_from_model · p`,
 /// with the view-space position, the normal through the inverse transpose, and the uv.
 pub fn vertex_stage(mesh: &Mesh, m: &Matrices) -> Vec<ClipVertex> {
+    let mut out = Vec::new();
+    vertex_stage_into(mesh, m, &mut out);
+    out
+}
+
+/// [`vertex_stage`] into `out`, reusing its memory: frame after frame takes no fresh pages.
+pub fn vertex_stage_into(mesh: &Mesh, m: &Matrices, out: &mut Vec<ClipVertex>) {
     let view_from_model = m.view_from_model();
     let clip_from_model = m.clip_from_view * view_from_model;
     let n_view_from_model = normal_matrix(view_from_model);
-    (0..mesh.positions.len())
-        .map(|i| {
-            let p = mesh.positions[i];
-            ClipVertex {
-                p_clip: clip_from_model * p.extend(1.0),
-                varyings: Varyings {
-                    p_view: view_from_model.transform_point3(p),
-                    normal: (n_view_from_model * mesh.normals[i]).normalize_or_zero(),
-                    uv: mesh.uvs.as_ref().map_or(glam::Vec2::ZERO, |uv| uv[i]),
-                    color: Vec3::ONE,
-                    attr: glam::Vec4::ZERO,
-                },
-            }
-        })
-        .collect()
+    out.clear();
+    out.extend((0..mesh.positions.len()).map(|i| {
+        let p = mesh.positions[i];
+        ClipVertex {
+            p_clip: clip_from_model * p.extend(1.0),
+            varyings: Varyings {
+                p_view: view_from_model.transform_point3(p),
+                normal: (n_view_from_model * mesh.normals[i]).normalize_or_zero(),
+                uv: mesh.uvs.as_ref().map_or(glam::Vec2::ZERO, |uv| uv[i]),
+                color: Vec3::ONE,
+                attr: glam::Vec4::ZERO,
+            },
+        }
+    }));
 }
 
 /// The mesh's triangles as clip-space vertex triples, in file order.

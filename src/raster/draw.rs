@@ -5,7 +5,7 @@ use glam::{Vec2, Vec3, Vec3A};
 
 use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
 use super::coverage::{pixel_centre, PixelRect, ScreenTriangle};
-use super::scan::Scan;
+use super::scan::{DepthPass, Scan};
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::{Stage, Stages};
 use crate::varyings::{perspective_weights, Interpolation, Varyings};
@@ -291,6 +291,8 @@ pub(crate) struct Paths {
     pub(crate) fast_weights: bool,
     /// Whether pass 2 needs a piece's points and w ([`PieceStages`]).
     pub(crate) keep_stages: bool,
+    /// Pass 1 four pixels at a time ([`DepthPass`]): the scan and the reference's depth test.
+    pub(crate) fast_depth: bool,
 }
 
 impl Paths {
@@ -298,7 +300,8 @@ impl Paths {
     pub(crate) fn new<S: Stages + ?Sized>(stages: &S) -> Paths {
         let fast_scan = Coverage::fast(stages);
         let fast_weights = stages.reference_stages().contains(Stage::PerspectiveWeights);
-        Paths { fast_scan, fast_weights, keep_stages: !(fast_scan && fast_weights) }
+        let fast_depth = fast_scan && stages.reference_stages().contains(Stage::DepthTest);
+        Paths { fast_scan, fast_weights, keep_stages: !(fast_scan && fast_weights), fast_depth }
     }
 
     /// Pass 2 at pixel `(x, y)` of the piece that won it, whose depth is `z_ndc`: the
@@ -442,6 +445,42 @@ pub struct DrawScratch {
     pub(crate) noperspective: Vec<[Varyings; 3]>,
     /// The tiled draw's: each piece's bounding box and NDC depths, and each tile's pieces.
     pub(crate) tiles: super::tiles::TileScratch,
+    /// The pixels the last draw with this scratch may have written: [`Drawn::Unknown`] until a
+    /// draw says, so that a frame drawn into the same framebuffer clears only those.
+    pub(crate) drawn: Drawn,
+}
+
+/// Where the last draw wrote.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum Drawn {
+    /// Not known (no draw yet, or one that does not tell): anywhere.
+    #[default]
+    Unknown,
+    /// Nowhere: every triangle was off screen or skipped.
+    Nothing,
+    /// Only inside this rectangle (the union of the pieces' bounding boxes).
+    Inside(PixelRect),
+}
+
+impl Drawn {
+    /// The pixels `touched`, the union of the bounding boxes of a draw's pieces.
+    pub(crate) fn from(touched: Option<PixelRect>) -> Drawn {
+        touched.map_or(Drawn::Nothing, Drawn::Inside)
+    }
+}
+
+impl DrawScratch {
+    /// Clears what the last draw with this scratch wrote into `fb` — everything when that is
+    /// not known — to what [`Framebuffer::blank`] makes. `fb` must be the framebuffer that draw
+    /// drew into, unchanged since but for the draw: on a frame of Spot, a quarter of the pixels
+    /// are cleared instead of all of them.
+    pub(crate) fn clear_drawn<C: Colour>(&mut self, fb: &mut Framebuffer<C>) {
+        match std::mem::take(&mut self.drawn) {
+            Drawn::Unknown => fb.clear(),
+            Drawn::Nothing => {}
+            Drawn::Inside(rect) => fb.clear_rect(rect),
+        }
+    }
 }
 
 impl DrawScratch {
@@ -515,8 +554,10 @@ where
     let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
     let paths = Paths::new(stages);
-    let (fast_scan, keep_stages) = (paths.fast_scan, paths.keep_stages);
-    let DrawScratch { pieces, piece_stages, noperspective, .. } = scratch;
+    let (fast_scan, keep_stages, fast_depth) = (paths.fast_scan, paths.keep_stages, paths.fast_depth);
+    let DrawScratch { pieces, piece_stages, noperspective, drawn, .. } = scratch;
+    // Until this draw is done, it may have written anywhere.
+    *drawn = Drawn::Unknown;
     let triangles = triangles.into_iter();
     pieces.clear();
     piece_stages.clear();
@@ -539,14 +580,22 @@ where
             // the loop, where fields behind the closure's captures are reloaded after every store.
             let (depth, ids) = (&mut fb.depth[..], &mut fb.id[..]);
             let (width, won) = (width as usize, winning(k));
-            let mut fragments = 0;
-            coverage.for_each_covered(rect, |x, y, bary_screen| {
-                fragments += 1;
-                let i = y as usize * width + x as usize;
-                if depth_step(stages, bary_screen, z, &mut depth[i]).passed {
-                    ids[i] = won;
+            let fragments = match &coverage {
+                Coverage::Scan(scan) if fast_depth => {
+                    DepthPass { depth, ids, row0: 0, width }.run(scan, rect, z, won)
                 }
-            });
+                _ => {
+                    let mut fragments = 0;
+                    coverage.for_each_covered(rect, |x, y, bary_screen| {
+                        fragments += 1;
+                        let i = y as usize * width + x as usize;
+                        if depth_step(stages, bary_screen, z, &mut depth[i]).passed {
+                            ids[i] = won;
+                        }
+                    });
+                    fragments
+                }
+            };
             stats.fragments += fragments;
             // A piece that covers no pixel centre is never shaded: pass 2 need not keep it
             // (most of the triangles of a dense mesh are smaller than a pixel).
@@ -564,6 +613,7 @@ where
             Err(skip) => stats.count(skip),
         }
     }
+    *drawn = Drawn::from(touched);
     // Pass 2: shading, once per covered pixel, in the same order as a scan of the whole image.
     let Some(rect) = touched else { return stats };
     let pass = ShadePass {

@@ -4,7 +4,7 @@
 //! barycentrics, bit for bit up to the sign of a zero, as [`ScreenTriangle::covers`] and
 //! [`ScreenTriangle::barycentric`]; the tests below check it.
 
-use glam::{BVec3A, Vec2, Vec3, Vec3A};
+use glam::{BVec3A, BVec4A, Vec2, Vec3, Vec3A, Vec4};
 
 use super::coverage::{Edge, PixelRect, ScreenTriangle};
 
@@ -132,6 +132,101 @@ impl Scan {
     }
 }
 
+/// Pass 1 of the reference's draw, four pixels of a row at a time: the coverage (2.3) of every
+/// pixel centre of `rect` and the depth test (2.7) of each covered one. A lane holds a pixel,
+/// not an edge as in [`Scan::for_each_covered`], and computes with the same IEEE operations in
+/// the same order, so the pixels, depths and outcomes are that scan's with the scalar depth
+/// step, to the bit; `tests/rasterizer.rs` and the tests below compare them.
+pub(crate) struct DepthPass<'b> {
+    /// NDC z of the buffers' pixels and the id of the piece that is winning each.
+    pub(crate) depth: &'b mut [f32],
+    pub(crate) ids: &'b mut [i32],
+    /// The index in the buffers of pixel (0, `row0`), and the frame's width: pixel (x, y) is
+    /// at `(y − row0) · width + x`.
+    pub(crate) row0: u32,
+    pub(crate) width: usize,
+}
+
+impl DepthPass<'_> {
+    /// Tests the covered pixels of `rect` against the stored depths: where a pixel's NDC depth
+    /// (3.4) `α·z0 + β·z1 + γ·z2` (clamped to [−1, 1]) is smaller, it is stored with id `won`.
+    /// The number of covered pixels (fragments).
+    #[inline]
+    pub(crate) fn run(&mut self, scan: &Scan, rect: PixelRect, z: Vec3, won: i32) -> usize {
+        let lanes = Vec4::new(0.5, 1.5, 2.5, 3.5);
+        let edge = |v: Vec3A| v.to_array().map(Vec4::splat);
+        let (k, o) = (edge(scan.slope_x), edge(scan.origin_x));
+        let own = scan.own.bitmask();
+        let own = [0, 1, 2].map(|e| BVec4A::splat(own & (1 << e) != 0));
+        let (inv_area, z) = (Vec4::splat(scan.inv_area), [z.x, z.y, z.z].map(Vec4::splat));
+        let last = Vec4::splat(rect.x1 as f32 + 0.5);
+        let skip_ahead = rect.x1 - rect.x0 >= SKIP_AHEAD_WIDTH;
+        let mut fragments = 0;
+        for y in rect.y0..rect.y1 + 1 {
+            let row = scan.row(y);
+            let start = if skip_ahead { scan.first_column(row, rect.x0, rect.x1) } else { rect.x0 };
+            let r = edge(row);
+            let base = (y - self.row0) as usize * self.width;
+            let mut entered = false;
+            let mut x = start;
+            while x <= rect.x1 {
+                // x + 0.5 … x + 3.5, exact in f32: the bits of the scan's stepped centres.
+                let px = Vec4::splat(x as f32) + lanes;
+                // (2.1) per edge, four pixels: `row − d.y · (p.x − a.x)`, as the scan.
+                let e = [0, 1, 2].map(|i| r[i] - k[i] * (px - o[i]));
+                // (2.3) inside every edge, or exactly on a top or left one.
+                let inside = |i: usize| e[i].cmpgt(Vec4::ZERO) | (own[i] & e[i].cmpge(Vec4::ZERO));
+                let covered = inside(0) & inside(1) & inside(2) & px.cmple(last);
+                let bits = covered.bitmask();
+                if bits == 0 {
+                    if entered {
+                        // A triangle is convex: its pixels in a row are contiguous.
+                        break;
+                    }
+                    x += 4;
+                    continue;
+                }
+                entered = true;
+                fragments += bits.count_ones() as usize;
+                // (2.2) the barycentrics, then (3.4) z = α·z0 + β·z1 + γ·z2 as `Vec3::dot`.
+                let b = e.map(|e| e * inv_area);
+                let z_ndc = (b[0] * z[0] + b[1] * z[1]) + b[2] * z[2];
+                // `f32::clamp`'s two comparisons, lane by lane.
+                let z_ndc = Vec4::select(z_ndc.cmplt(Vec4::NEG_ONE), Vec4::NEG_ONE, z_ndc);
+                let z_ndc = Vec4::select(z_ndc.cmpgt(Vec4::ONE), Vec4::ONE, z_ndc);
+                let i = base + x as usize;
+                self.test(i, covered, bits, z_ndc, won);
+                x += 4;
+            }
+        }
+        fragments
+    }
+
+    /// (2.7) The depth test of four pixels from index `i`, the lanes in `covered` (`bits`).
+    #[inline(always)]
+    fn test(&mut self, i: usize, covered: BVec4A, bits: u32, z_ndc: Vec4, won: i32) {
+        if let (Some(depth), Some(ids)) = (self.depth.get_mut(i..i + 4), self.ids.get_mut(i..i + 4)) {
+            let stored = Vec4::from_slice(depth);
+            // z < z_buf: nearer than what is stored; a tie keeps the stored fragment.
+            let passed = z_ndc.cmplt(stored) & covered;
+            Vec4::select(passed, z_ndc, stored).write_to_slice(depth);
+            let won_bits = passed.bitmask();
+            for (lane, id) in ids.iter_mut().enumerate() {
+                *id = if won_bits & (1 << lane) != 0 { won } else { *id };
+            }
+        } else {
+            // The last pixels of the buffers: lane by lane.
+            let z_ndc = z_ndc.to_array();
+            for lane in (0..4).filter(|lane| bits & (1 << lane) != 0) {
+                if z_ndc[lane] < self.depth[i + lane] {
+                    self.depth[i + lane] = z_ndc[lane];
+                    self.ids[i + lane] = won;
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -197,6 +292,47 @@ mod tests {
             assert_eq!(scanned, readable, "triangle {:?}", t.points());
         }
         assert!(compared > 10_000, "only {compared} covered pixels compared");
+    }
+
+    #[test]
+    fn the_four_wide_depth_pass_stores_the_depths_and_ids_of_the_scan_and_the_scalar_test() {
+        let (w, h) = (48u32, 40u32);
+        let n = (w * h) as usize;
+        let mut rng = Lcg(11);
+        // Stored depths with ties: a coarse grid of values the triangles' depths also take.
+        let stored: Vec<f32> = (0..n).map(|_| (rng.next() * 8.0).floor() / 4.0 - 1.0).collect();
+        let (mut passed, mut lost, mut tails) = (0, 0, 0);
+        for (k, t) in triangles().into_iter().enumerate() {
+            let Some(rect) = t.bounding_box(w, h) else { continue };
+            let scan = Scan::new(&t);
+            // Corner depths on the same grid, some beyond [−1, 1] (clamped).
+            let z = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.5 - Vec3::splat(1.25);
+            let z = (z * 4.0).round() / 4.0;
+            let won = -2 - k as i32;
+            let (mut depth, mut ids) = (stored.clone(), vec![-1; n]);
+            let mut fragments = 0;
+            scan.for_each_covered(rect, |x, y, b| {
+                fragments += 1;
+                let i = (y * w + x) as usize;
+                let z_ndc = b.dot(z).clamp(-1.0, 1.0);
+                if z_ndc < depth[i] {
+                    depth[i] = z_ndc;
+                    ids[i] = won;
+                }
+            });
+            let (mut depth4, mut ids4) = (stored.clone(), vec![-1; n]);
+            let mut pass = DepthPass { depth: &mut depth4, ids: &mut ids4, row0: 0, width: w as usize };
+            assert_eq!(pass.run(&scan, rect, z, won), fragments, "triangle {k}: fragments");
+            let depth_bits = |d: &[f32]| d.iter().map(|z| z.to_bits()).collect::<Vec<_>>();
+            assert_eq!(depth_bits(&depth4), depth_bits(&depth), "triangle {k}: depths");
+            assert_eq!(ids4, ids, "triangle {k}: ids");
+            passed += ids.iter().filter(|&&i| i == won).count();
+            lost += fragments - ids.iter().filter(|&&i| i == won).count();
+            tails += (rect.y1 == h - 1 && rect.x1 + 4 > w) as usize;
+        }
+        // Both outcomes of the test, and the lane-by-lane end of the buffers, were exercised.
+        assert!(passed > 2000 && lost > 2000, "passed {passed}, lost {lost}");
+        assert!(tails > 3, "only {tails} triangles reach the buffers' last pixels");
     }
 
     #[test]

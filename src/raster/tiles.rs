@@ -123,8 +123,10 @@ where
             colour
         });
     }
+    // The tiles do not say where they drew: a frame after this one clears everything.
+    scratch.drawn = super::draw::Drawn::Unknown;
     let mut stats = bin(stages, fb, scratch, triangles, settings);
-    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, tiles, .. } = scratch;
     let shared = Shared {
         stages,
         paths: Paths::new(stages),
@@ -190,7 +192,7 @@ where
     let (width, height) = (fb.width, fb.height);
     let map = ScreenMapping::new(stages, width, height);
     let Paths { fast_scan, keep_stages, .. } = Paths::new(stages);
-    let DrawScratch { pieces, piece_stages, noperspective, tiles } = scratch;
+    let DrawScratch { pieces, piece_stages, noperspective, tiles, .. } = scratch;
     let TileScratch { boxes, bins } = tiles;
     pieces.clear();
     piece_stages.clear();
