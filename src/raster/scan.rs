@@ -160,43 +160,54 @@ impl DepthPass<'_> {
         let own = [0, 1, 2].map(|e| BVec4A::splat(own & (1 << e) != 0));
         let (inv_area, z) = (Vec4::splat(scan.inv_area), [z.x, z.y, z.z].map(Vec4::splat));
         let last = Vec4::splat(rect.x1 as f32 + 0.5);
-        let skip_ahead = rect.x1 - rect.x0 >= SKIP_AHEAD_WIDTH;
+        let (row0, width) = (self.row0, self.width);
+        // Four pixels from column x of a row whose edge values at x = 0 are `r`: the covered
+        // lanes tested and stored; their number.
+        let mut four = |r: &[Vec4; 3], base: usize, x: u32| {
+            // x + 0.5 … x + 3.5, exact in f32: the bits of the scan's stepped centres.
+            let px = Vec4::splat(x as f32) + lanes;
+            // (2.1) per edge, four pixels: `row − d.y · (p.x − a.x)`, as the scan.
+            let e = [0, 1, 2].map(|i| r[i] - k[i] * (px - o[i]));
+            // (2.3) inside every edge, or exactly on a top or left one.
+            let inside = |i: usize| e[i].cmpgt(Vec4::ZERO) | (own[i] & e[i].cmpge(Vec4::ZERO));
+            let covered = inside(0) & inside(1) & inside(2) & px.cmple(last);
+            let bits = covered.bitmask();
+            // (2.2) the barycentrics, then (3.4) z = α·z0 + β·z1 + γ·z2 as `Vec3::dot`.
+            let b = e.map(|e| e * inv_area);
+            let z_ndc = (b[0] * z[0] + b[1] * z[1]) + b[2] * z[2];
+            // `f32::clamp`'s two comparisons, lane by lane.
+            let z_ndc = Vec4::select(z_ndc.cmplt(Vec4::NEG_ONE), Vec4::NEG_ONE, z_ndc);
+            let z_ndc = Vec4::select(z_ndc.cmpgt(Vec4::ONE), Vec4::ONE, z_ndc);
+            self.test(base + x as usize, covered, bits, z_ndc, won);
+            bits
+        };
         let mut fragments = 0;
+        if rect.x1 - rect.x0 < SKIP_AHEAD_WIDTH {
+            // A narrow box (most of a mesh's): every group of four of every row, with no
+            // branch on what they cover, which a predictor could not guess.
+            for y in rect.y0..rect.y1 + 1 {
+                let r = edge(scan.row(y));
+                let base = (y - row0) as usize * width;
+                for x in (rect.x0..rect.x1 + 1).step_by(4) {
+                    fragments += four(&r, base, x).count_ones() as usize;
+                }
+            }
+            return fragments;
+        }
         for y in rect.y0..rect.y1 + 1 {
             let row = scan.row(y);
-            let start = if skip_ahead { scan.first_column(row, rect.x0, rect.x1) } else { rect.x0 };
             let r = edge(row);
-            let base = (y - self.row0) as usize * self.width;
+            let base = (y - row0) as usize * width;
             let mut entered = false;
-            let mut x = start;
-            while x <= rect.x1 {
-                // x + 0.5 … x + 3.5, exact in f32: the bits of the scan's stepped centres.
-                let px = Vec4::splat(x as f32) + lanes;
-                // (2.1) per edge, four pixels: `row − d.y · (p.x − a.x)`, as the scan.
-                let e = [0, 1, 2].map(|i| r[i] - k[i] * (px - o[i]));
-                // (2.3) inside every edge, or exactly on a top or left one.
-                let inside = |i: usize| e[i].cmpgt(Vec4::ZERO) | (own[i] & e[i].cmpge(Vec4::ZERO));
-                let covered = inside(0) & inside(1) & inside(2) & px.cmple(last);
-                let bits = covered.bitmask();
-                if bits == 0 {
-                    if entered {
-                        // A triangle is convex: its pixels in a row are contiguous.
-                        break;
-                    }
-                    x += 4;
-                    continue;
+            for x in (scan.first_column(row, rect.x0, rect.x1)..rect.x1 + 1).step_by(4) {
+                let bits = four(&r, base, x);
+                if bits != 0 {
+                    entered = true;
+                    fragments += bits.count_ones() as usize;
+                } else if entered {
+                    // A triangle is convex: its pixels in a row are contiguous.
+                    break;
                 }
-                entered = true;
-                fragments += bits.count_ones() as usize;
-                // (2.2) the barycentrics, then (3.4) z = α·z0 + β·z1 + γ·z2 as `Vec3::dot`.
-                let b = e.map(|e| e * inv_area);
-                let z_ndc = (b[0] * z[0] + b[1] * z[1]) + b[2] * z[2];
-                // `f32::clamp`'s two comparisons, lane by lane.
-                let z_ndc = Vec4::select(z_ndc.cmplt(Vec4::NEG_ONE), Vec4::NEG_ONE, z_ndc);
-                let z_ndc = Vec4::select(z_ndc.cmpgt(Vec4::ONE), Vec4::ONE, z_ndc);
-                let i = base + x as usize;
-                self.test(i, covered, bits, z_ndc, won);
-                x += 4;
             }
         }
         fragments
@@ -210,10 +221,12 @@ impl DepthPass<'_> {
             // z < z_buf: nearer than what is stored; a tie keeps the stored fragment.
             let passed = z_ndc.cmplt(stored) & covered;
             Vec4::select(passed, z_ndc, stored).write_to_slice(depth);
-            let won_bits = passed.bitmask();
-            for (lane, id) in ids.iter_mut().enumerate() {
-                *id = if won_bits & (1 << lane) != 0 { won } else { *id };
-            }
+            // The ids selected the same way, as the bits of floats: a select is a bitwise
+            // and/or, and no branch per lane (whose outcome a predictor cannot guess).
+            let as_floats =
+                |ids: &[i32]| Vec4::from_array([0, 1, 2, 3].map(|l| f32::from_bits(ids[l] as u32)));
+            let ids_now = Vec4::select(passed, Vec4::splat(f32::from_bits(won as u32)), as_floats(ids));
+            ids.copy_from_slice(&ids_now.to_array().map(|f| f.to_bits() as i32));
         } else {
             // The last pixels of the buffers: lane by lane.
             let z_ndc = z_ndc.to_array();
