@@ -385,7 +385,9 @@ pub(crate) fn prepare_each(
     cull: Cull,
     mut emit: impl FnMut(&Prepared),
 ) -> Result<bool, Skip> {
-    if !tri.iter().all(|v| v.p_clip.is_finite()) {
+    // x − x is 0 for a finite x and NaN for ±∞ and NaN: four lanes in one test, inline
+    // (`Vec4::is_finite` is a call per vertex).
+    if !tri.iter().all(|v| (v.p_clip - v.p_clip).cmpeq(glam::Vec4::ZERO).all()) {
         return Err(Skip::NonFinite);
     }
     let guard = map.guard;

@@ -40,6 +40,21 @@ impl Edge {
     }
 }
 
+/// ⌊x⌋ of a finite x as an integer (saturated beyond ±2⁶³): `f32::floor` is a call into the C
+/// library on x86-64 without SSE4.1, four times a triangle. A float at or beyond 2²³ is an
+/// integer already, and converts exactly.
+#[inline]
+fn floor(x: f32) -> i64 {
+    let t = x as i64;
+    t - (x < t as f32) as i64
+}
+
+/// ⌈x⌉ of a finite x as an integer, as [`floor`].
+#[inline]
+fn ceil(x: f32) -> i64 {
+    -floor(-x)
+}
+
 /// An inclusive rectangle of pixels, x right and y up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PixelRect {
@@ -161,8 +176,8 @@ impl ScreenTriangle {
         let min = self.v[0].min(self.v[1]).min(self.v[2]);
         let max = self.v[0].max(self.v[1]).max(self.v[2]);
         // (2.5) Centre i + 0.5 lies in [min, max] for i in [ceil(min − 0.5), floor(max − 0.5)].
-        let lo = |m: f32| (m - 0.5).ceil().max(0.0);
-        let hi = |m: f32, size: u32| (m - 0.5).floor().min(size as f32 - 1.0);
+        let lo = |m: f32| ceil(m - 0.5).max(0);
+        let hi = |m: f32, size: u32| floor(m - 0.5).min(size as i64 - 1);
         let (x0, x1) = (lo(min.x), hi(max.x, width));
         let (y0, y1) = (lo(min.y), hi(max.y, height));
         if x0 > x1 || y0 > y1 {
@@ -176,5 +191,28 @@ impl ScreenTriangle {
     pub fn for_each_covered(&self, width: u32, height: u32, f: impl FnMut(u32, u32, Vec3)) {
         let Some(rect) = self.bounding_box(width, height) else { return };
         super::scan::Scan::new(self).for_each_covered(rect, f);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ceil, floor};
+
+    #[test]
+    fn integer_floor_and_ceil_are_the_float_ones() {
+        let mut values = vec![0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1e-30, -1e-30, 8388607.5, -8388607.5];
+        values.extend([8388608.0, 16777217.0, 1e18, -1e18, 0.999_999_94, -0.999_999_94]);
+        // A dense sweep around the pixel-centre offsets of a 7680-wide frame and its guard band.
+        let mut x = -20000.0f32;
+        while x < 20000.0 {
+            values.extend([x, x + 0.5, x.next_up(), x.next_down()]);
+            x += 0.37;
+        }
+        for x in values {
+            assert_eq!(floor(x), x.floor() as i64, "floor({x:e})");
+            assert_eq!(ceil(x), x.ceil() as i64, "ceil({x:e})");
+        }
+        // Beyond i64 the integers saturate, as the clamp to the image needs.
+        assert_eq!((floor(1e30), ceil(-1e30)), (i64::MAX, i64::MIN + 1));
     }
 }
