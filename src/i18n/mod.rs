@@ -38,12 +38,12 @@ impl Lang {
 
     /// Every language the catalogue has, in folder order.
     pub fn all() -> Vec<Lang> {
-        catalogue().iter().map(|l| Lang(l.code)).collect()
+        codes().map(Lang).collect()
     }
 
     /// The language whose code is `code` exactly.
     pub fn from_code(code: &str) -> Option<Lang> {
-        catalogue().iter().find(|l| l.code == code).map(|l| Lang(l.code))
+        codes().find(|&c| c == code).map(Lang)
     }
 
     /// The language's BCP 47 tag for `<html lang>`: its message `lang-tag` (`zh-CN`).
@@ -54,32 +54,40 @@ impl Lang {
 
 /// One language's messages.
 struct Language {
-    code: &'static str,
     bundle: FluentBundle<FluentResource>,
-    /// The parsed files, kept for the catalogue's tests.
-    resources: Vec<(&'static str, FluentResource)>,
 }
 
-fn catalogue() -> &'static [Language] {
-    static CATALOGUE: OnceLock<Vec<Language>> = OnceLock::new();
-    CATALOGUE.get_or_init(|| {
-        let mut langs: Vec<Language> = Vec::new();
-        for &(code, file, text) in FILES {
-            if !langs.iter().any(|l| l.code == code) {
-                let id = code.parse().unwrap_or_default();
-                let mut bundle = FluentBundle::new_concurrent(vec![id]);
-                // Keep the text as written: no Unicode isolation marks around placeables.
-                bundle.set_use_isolating(false);
-                langs.push(Language { code, bundle, resources: Vec::new() });
-            }
-            let lang = langs.iter_mut().find(|l| l.code == code).expect("pushed above");
-            // A file with a syntax error still gives its good messages; tests/i18n.rs fails on it.
-            let resource = FluentResource::try_new(text.to_string()).unwrap_or_else(|(r, _)| r);
-            lang.resources.push((file, FluentResource::try_new(text.to_string()).unwrap_or_else(|(r, _)| r)));
-            let _ = lang.bundle.add_resource(resource);
+/// The codes of the catalogue's languages, in folder order, each once.
+fn codes() -> impl Iterator<Item = &'static str> {
+    FILES.iter().enumerate().filter(|&(k, f)| FILES[..k].iter().all(|g| g.0 != f.0)).map(|(_, f)| f.0)
+}
+
+/// The messages of the language `code`, parsed the first time they are asked for: a command
+/// parses its own language (and English, where that lacks a message), not every language.
+fn language(code: &str) -> Option<&'static Language> {
+    /// One slot per language, in the order of [`codes`]; the catalogue has two.
+    static LANGUAGES: [OnceLock<Language>; 8] = [const { OnceLock::new() }; 8];
+    let k = codes().position(|c| c == code)?;
+    let slot = LANGUAGES.get(k).expect("at most 8 languages: raise the slots in i18n/mod.rs");
+    Some(slot.get_or_init(|| {
+        let id = code.parse().unwrap_or_default();
+        let mut bundle = FluentBundle::new_concurrent(vec![id]);
+        // Keep the text as written: no Unicode isolation marks around placeables.
+        bundle.set_use_isolating(false);
+        for (_, resource) in resources(code) {
+            let _ = bundle.add_resource(resource);
         }
-        langs
-    })
+        Language { bundle }
+    }))
+}
+
+/// The files of the language `code`, parsed. A file with a syntax error still gives its good
+/// messages; tests/i18n.rs fails on it.
+fn resources(code: &str) -> impl Iterator<Item = (&'static str, FluentResource)> + '_ {
+    FILES
+        .iter()
+        .filter(move |f| f.0 == code)
+        .map(|&(_, file, text)| (file, FluentResource::try_new(text.to_string()).unwrap_or_else(|(r, _)| r)))
 }
 
 /// The environment variable that chooses the language when `--lang` is not given.
@@ -106,7 +114,7 @@ pub fn text_in(lang: Lang, key: &str, args: &[(&str, String)]) -> String {
         fluent_args.set(*name, value.clone());
     }
     for code in [lang.0, Lang::ENGLISH.0] {
-        let Some(l) = catalogue().iter().find(|l| l.code == code) else { continue };
+        let Some(l) = language(code) else { continue };
         if let Some(pattern) = l.bundle.get_message(key).and_then(|m| m.value()) {
             let mut errors = Vec::new();
             return l.bundle.format_pattern(pattern, Some(&fluent_args), &mut errors).into_owned();
@@ -122,7 +130,7 @@ pub fn text(key: &str, args: &[(&str, String)]) -> String {
 
 /// Whether English, the fallback, has the message `key`.
 pub fn has(key: &str) -> bool {
-    catalogue().iter().any(|l| l.code == Lang::ENGLISH.0 && l.bundle.has_message(key))
+    language(Lang::ENGLISH.0).is_some_and(|l| l.bundle.has_message(key))
 }
 
 /// `text` when it is a message id of the catalogue (`lesson3-check-…-about`), else `text` itself:
@@ -170,9 +178,8 @@ pub struct Entry {
 
 /// Every message of `lang` (terms, `-name`, included with their dash).
 pub fn entries(lang: Lang) -> Vec<Entry> {
-    let Some(l) = catalogue().iter().find(|l| l.code == lang.0) else { return Vec::new() };
     let mut out = Vec::new();
-    for (file, resource) in &l.resources {
+    for (file, resource) in resources(lang.0) {
         for entry in resource.entries() {
             let (id, pattern) = match entry {
                 ast::Entry::Message(m) => (m.id.name.to_string(), m.value.as_ref()),
