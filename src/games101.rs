@@ -189,11 +189,16 @@ impl Scene {
         rec: &mut R,
     ) -> (Vec3, f32) {
         let scales = (self.kh, self.kn);
-        let (d_u, d_v) = height_differences_seen(stages, map, uv, scales, |read, h| rec.texel(read, Some(h)));
+        // The first of the three reads is h(u, v) itself, which displacement moves the point by.
+        let mut h = None;
+        let (d_u, d_v) = height_differences_seen(stages, map, uv, scales, |read, height| {
+            h.get_or_insert(height);
+            rec.texel(read, Some(height))
+        });
         let tbn = stages.tbn(n);
         let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
         rec.bump(tbn, d_u, d_v, n_bumped);
-        (n_bumped, height_with(stages, map, uv))
+        (n_bumped, h.unwrap_or_else(|| height_with(stages, map, uv)))
     }
 }
 

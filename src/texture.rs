@@ -6,6 +6,7 @@ use std::path::Path;
 use glam::{Vec2, Vec4};
 
 use crate::error::{Result, TutorError};
+use crate::raster::coverage::floor;
 use crate::stages::{Reference, Stages};
 
 /// An RGBA texture of linear floats in [0, 1], rows top-down as the image stores them.
@@ -31,8 +32,9 @@ pub fn texel_index(uv: Vec2, width: u32, height: u32) -> (u32, u32) {
     let u = uv.x.clamp(0.0, 1.0);
     let v = uv.y.clamp(0.0, 1.0);
     // (5.2) v runs bottom to top, image rows top to bottom.
-    let col = (u * width as f32).floor() as i64;
-    let row = ((1.0 - v) * height as f32).floor() as i64;
+    // (`floor` gives `f32::floor`'s integer without a call into the C library.)
+    let col = floor(u * width as f32);
+    let row = floor((1.0 - v) * height as f32);
     (col.min(width as i64 - 1).max(0) as u32, row.min(height as i64 - 1).max(0) as u32)
 }
 

@@ -40,19 +40,20 @@ impl Edge {
     }
 }
 
-/// ⌊x⌋ of a finite x as an integer (saturated beyond ±2⁶³): `f32::floor` is a call into the C
-/// library on x86-64 without SSE4.1, four times a triangle. A float at or beyond 2²³ is an
-/// integer already, and converts exactly.
+/// `x.floor() as i64`, to the same integer for every x (saturated beyond ±2⁶³, NaN → 0):
+/// `f32::floor` is a call into the C library on x86-64 without SSE4.1, four times a triangle
+/// and twice a texel read. A float at or beyond 2²³ is an integer already, and converts exactly.
 #[inline]
-fn floor(x: f32) -> i64 {
+pub(crate) fn floor(x: f32) -> i64 {
     let t = x as i64;
-    t - (x < t as f32) as i64
+    t.saturating_sub((x < t as f32) as i64)
 }
 
-/// ⌈x⌉ of a finite x as an integer, as [`floor`].
+/// `x.ceil() as i64`, as [`floor`].
 #[inline]
-fn ceil(x: f32) -> i64 {
-    -floor(-x)
+pub(crate) fn ceil(x: f32) -> i64 {
+    let t = x as i64;
+    t.saturating_add((x > t as f32) as i64)
 }
 
 /// An inclusive rectangle of pixels, x right and y up.
@@ -212,7 +213,10 @@ mod tests {
             assert_eq!(floor(x), x.floor() as i64, "floor({x:e})");
             assert_eq!(ceil(x), x.ceil() as i64, "ceil({x:e})");
         }
-        // Beyond i64 the integers saturate, as the clamp to the image needs.
-        assert_eq!((floor(1e30), ceil(-1e30)), (i64::MAX, i64::MIN + 1));
+        // Beyond i64 the integers saturate, as `as i64` does; NaN is 0.
+        for x in [1e30, -1e30, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MAX, f32::MIN] {
+            assert_eq!(floor(x), x.floor() as i64, "floor({x:e})");
+            assert_eq!(ceil(x), x.ceil() as i64, "ceil({x:e})");
+        }
     }
 }

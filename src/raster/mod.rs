@@ -11,7 +11,7 @@
 
 mod capture;
 mod clip;
-mod coverage;
+pub(crate) mod coverage;
 mod draw;
 mod probe;
 mod scan;
