@@ -9,7 +9,7 @@ use glam::{Mat3, Mat4, Vec2, Vec3};
 use crate::error::{Result, TutorError};
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::mesh::Mesh;
-use crate::pipeline::{fit_to_radius, triangles, vertex_stage, Camera, Matrices};
+use crate::pipeline::{fit_to_radius, triangles, vertex_stage_into, Camera, Matrices};
 use crate::raster::{
     clear_and_draw_threads, draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap,
     RasterSettings,
@@ -190,11 +190,16 @@ impl Scene {
         rec: &mut R,
     ) -> (Vec3, f32) {
         let scales = (self.kh, self.kn);
-        let (d_u, d_v) = height_differences_seen(stages, map, uv, scales, |read, h| rec.texel(read, Some(h)));
+        // The first of the three reads is h(u, v) itself, which displacement moves the point by.
+        let mut h = None;
+        let (d_u, d_v) = height_differences_seen(stages, map, uv, scales, |read, height| {
+            h.get_or_insert(height);
+            rec.texel(read, Some(height))
+        });
         let tbn = stages.tbn(n);
         let n_bumped = stages.perturbed_normal(tbn, d_u, d_v);
         rec.bump(tbn, d_u, d_v, n_bumped);
-        (n_bumped, height_with(stages, map, uv))
+        (n_bumped, h.unwrap_or_else(|| height_with(stages, map, uv)))
     }
 }
 
@@ -281,7 +286,8 @@ pub struct Inputs<'a> {
 /// A finished render and what happened on the way; its colours are stored as `C` (linear
 /// floats by default, 8-bit RGB for [`render_image_threads`]).
 pub struct Rendered<C = Vec3> {
-    /// The frame.
+    /// The frame. [`render_into`] clears only the pixels the frame before drew: a pixel written
+    /// here by hand may stay in the next frame (call [`Framebuffer::clear`] after writing).
     pub framebuffer: Framebuffer<C>,
     /// Triangle and fragment counts.
     pub stats: DrawStats,
@@ -289,6 +295,8 @@ pub struct Rendered<C = Vec3> {
     pub bad_normals: usize,
     /// The draw's memory, kept for [`render_into`] to reuse.
     scratch: DrawScratch,
+    /// The vertex stage's output, kept likewise.
+    vertices: Vec<ClipVertex>,
 }
 
 impl<C: Colour> Rendered<C> {
@@ -299,12 +307,14 @@ impl<C: Colour> Rendered<C> {
             stats: DrawStats::default(),
             bad_normals: 0,
             scratch: DrawScratch::default(),
+            vertices: Vec::new(),
         }
     }
 
-    /// The bytes the frame's buffers and the draw's scratch hold (their capacity).
+    /// The bytes the frame's buffers, the draw's scratch and the vertices hold (their capacity).
     pub fn heap_bytes(&self) -> usize {
-        self.framebuffer.heap_bytes() + self.scratch.heap_bytes()
+        let vertices = self.vertices.capacity() * std::mem::size_of::<ClipVertex>();
+        self.framebuffer.heap_bytes() + self.scratch.heap_bytes() + vertices
     }
 }
 
@@ -352,6 +362,17 @@ pub fn setup<'a, S: Stages + ?Sized>(
     inputs: Inputs<'a>,
     frame: &Frame,
 ) -> Result<Setup<'a>> {
+    setup_reusing(stages, shader, inputs, frame, Vec::new())
+}
+
+/// [`setup`] writing the vertex stage's output into `vertices`' memory.
+fn setup_reusing<'a, S: Stages + ?Sized>(
+    stages: &S,
+    shader: Shader,
+    inputs: Inputs<'a>,
+    frame: &Frame,
+    vertices: Vec<ClipVertex>,
+) -> Result<Setup<'a>> {
     if shader.needs_uvs() {
         inputs.mesh.require_uvs(&format!("the {} shader", shader.name()))?;
     }
@@ -365,7 +386,7 @@ pub fn setup<'a, S: Stages + ?Sized>(
         }
         _ => None,
     };
-    let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame);
+    let (matrices, vertices) = frame_vertices(stages, inputs.mesh, frame, vertices);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     Ok(Setup {
         shading: Shading { shader, texture, height_map, scene: frame.scene },
@@ -484,7 +505,7 @@ pub fn render_into_with<S: Stages + ?Sized, C: Colour>(
     frame: &Frame,
     target: &mut Rendered<C>,
 ) -> Result<()> {
-    let setup = setup(stages, shader, inputs, frame)?;
+    let setup = setup_reusing(stages, shader, inputs, frame, std::mem::take(&mut target.vertices))?;
     clear_target(frame, target, 1);
     let mut bad_normals = 0;
     let (fb, scratch) = (&mut target.framebuffer, &mut target.scratch);
@@ -499,6 +520,7 @@ pub fn render_into_with<S: Stages + ?Sized, C: Colour>(
     };
     target.stats = stats;
     target.bad_normals = bad_normals;
+    target.vertices = setup.vertices;
     Ok(())
 }
 
@@ -558,7 +580,7 @@ pub fn render_into_threads<C: Colour>(
         // into the draw loop (a closure the tiles also call is left out of line).
         return render_into_with(&Reference, shader, inputs, frame, target);
     }
-    let setup = setup(&Reference, shader, inputs, frame)?;
+    let setup = setup_reusing(&Reference, shader, inputs, frame, std::mem::take(&mut target.vertices))?;
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) != (frame.width, frame.height) {
         clear_target(frame, target, threads);
@@ -576,6 +598,7 @@ pub fn render_into_threads<C: Colour>(
     };
     target.stats = stats;
     target.bad_normals = bad_normals.into_inner();
+    target.vertices = setup.vertices;
     Ok(())
 }
 
@@ -648,7 +671,7 @@ pub fn render_shaded_with<S: Stages + ?Sized>(
     mut shade: impl FnMut(&Fragment, Vec3) -> Vec3,
 ) -> Rendered {
     let mut target = Rendered::empty();
-    let (_, vertices) = frame_vertices(stages, mesh, frame);
+    let (_, vertices) = frame_vertices(stages, mesh, frame, Vec::new());
     clear_target(frame, &mut target, 1);
     let settings = RasterSettings { interpolation: frame.interpolation, ..Default::default() };
     let mut bad_normals = 0;
@@ -686,9 +709,14 @@ pub fn render_capture_with<S: Stages + ?Sized, T>(
 
 /// The vertex stage of `mesh` with the course's matrices (by the projection of `stages`) and
 /// vertex colour.
-fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) -> (Matrices, Vec<ClipVertex>) {
+fn frame_vertices<S: Stages + ?Sized>(
+    stages: &S,
+    mesh: &Mesh,
+    frame: &Frame,
+    mut vertices: Vec<ClipVertex>,
+) -> (Matrices, Vec<ClipVertex>) {
     let m = matrices_with(stages, frame);
-    let mut vertices = vertex_stage(mesh, &m);
+    vertex_stage_into(mesh, &m, &mut vertices);
     for v in &mut vertices {
         v.varyings.color = frame.scene.material.kd;
     }
@@ -700,7 +728,8 @@ fn frame_vertices<S: Stages + ?Sized>(stages: &S, mesh: &Mesh, frame: &Frame) ->
 fn clear_target<C: Colour>(frame: &Frame, target: &mut Rendered<C>, threads: usize) {
     let fb = &mut target.framebuffer;
     if (fb.width, fb.height) == (frame.width, frame.height) {
-        fb.clear();
+        // Only what the last frame drew: the rest is still clear.
+        target.scratch.clear_drawn(fb);
     } else {
         // The old buffers go first: a new size never holds two frames at once.
         *fb = Framebuffer::blank(0, 0);

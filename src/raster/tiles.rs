@@ -20,9 +20,10 @@ use glam::Vec3;
 use super::clip::ClipVertex;
 use super::coverage::{pixel_centre, PixelRect};
 use super::draw::{
-    depth_step, draw_with, winning, winning_piece, At, Coverage, DrawScratch, DrawStats, Fragment, Paths,
-    RasterSettings,
+    depth_step, draw_with, winning, winning_piece, At, Coverage, DrawScratch, DrawStats, Drawn, Fragment,
+    Paths, RasterSettings,
 };
+use super::scan::DepthPass;
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::Stages;
 use crate::varyings::Interpolation;
@@ -118,6 +119,8 @@ where
             colour
         });
     }
+    // The tiles do not say where they drew: a frame after this one clears everything.
+    scratch.drawn = Drawn::Unknown;
     let runs = &mut scratch.tiles.runs;
     if runs.is_empty() {
         runs.push(Run::default());
@@ -151,6 +154,7 @@ where
         let each = (0..triangles.count).map(&triangles.triangle);
         return draw_with(stages, fb, scratch, each, settings, shade);
     }
+    scratch.drawn = Drawn::Unknown;
     let draw = Draw { stages, settings, threads, start: Start::Cleared };
     let mut nothing = vec![(); fb.depth.len()];
     tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &|f| (shade(f), ()))
@@ -419,6 +423,17 @@ where
                     Coverage::Stages(stages, run.piece_stages[k as usize].points)
                 };
                 let (z, won) = (Vec3::from(b.z), winning(first + k));
+                if self.paths.fast_depth {
+                    // Four pixels at a time, as the one-thread draw's pass 1: the same bits.
+                    let mut pass = DepthPass {
+                        depth: &mut *tile.depth,
+                        ids: &mut *tile.id,
+                        row0: y0,
+                        width: width as usize,
+                    };
+                    fragments += pass.run(&piece.scan, rect, z, won);
+                    continue;
+                }
                 coverage.for_each_covered(rect, |x, y, bary_screen| {
                     fragments += 1;
                     let i = index(x, y);
