@@ -151,6 +151,15 @@ impl<C: Colour> Framebuffer<C> {
     /// [`Framebuffer::clear`] of the pixels of `rect` only.
     pub fn clear_rect(&mut self, rect: crate::raster::PixelRect) {
         let width = self.width as usize;
+        // Only the part inside the frame.
+        if rect.x0 >= self.width || rect.y0 >= self.height {
+            return;
+        }
+        let rect = crate::raster::PixelRect {
+            x1: rect.x1.min(self.width - 1),
+            y1: rect.y1.min(self.height - 1),
+            ..rect
+        };
         for y in rect.y0..=rect.y1 {
             let row = y as usize * width;
             let span = row + rect.x0 as usize..row + rect.x1 as usize + 1;

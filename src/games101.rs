@@ -11,8 +11,7 @@ use crate::framebuffer::{Colour, Framebuffer};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage_into, Camera, Matrices};
 use crate::raster::{
-    clear_and_draw_threads, draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap,
-    RasterSettings,
+    draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings,
 };
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
@@ -628,11 +627,11 @@ fn draw_shader_threads<const SHADER: usize, C: Colour>(
     };
     // COURSE as a constant when it is the frame's scene, as in `draw_shader`.
     if shading.scene == COURSE {
-        clear_and_draw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
+        crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
             shade_in(stages, &COURSE, shading, Shader::ALL[SHADER], frag, &mut NoRecord).unwrap_or_else(black)
         })
     } else {
-        clear_and_draw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
+        crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
             shade_in(stages, &shading.scene, shading, Shader::ALL[SHADER], frag, &mut NoRecord)
                 .unwrap_or_else(black)
         })
@@ -734,6 +733,7 @@ fn clear_target<C: Colour>(frame: &Frame, target: &mut Rendered<C>, threads: usi
         // The old buffers go first: a new size never holds two frames at once.
         *fb = Framebuffer::blank(0, 0);
         *fb = Framebuffer::blank_threads(frame.width, frame.height, threads);
+        target.scratch.frame_is_blank();
     }
 }
 

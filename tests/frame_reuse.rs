@@ -1,12 +1,12 @@
 //! A frame drawn into the memory of the one before ([`render_into`]: the previous frame's
 //! pixels cleared, its vertex buffer and pieces reused) is the frame a fresh [`render`] draws,
 //! to the bit — whatever came before: another angle, another shader, a model moved aside or out
-//! of view, another size.
+//! of view, another size; on one thread and on tiles.
 
 use std::path::Path;
 
 use glam::{Mat4, Vec3};
-use tutor::games101::{render, render_into, Frame, Inputs, Rendered, Shader};
+use tutor::games101::{render, render_into, render_into_threads, Frame, Inputs, Rendered, Shader};
 use tutor::{Framebuffer, Mesh, Texture};
 
 fn asset(name: &str) -> std::path::PathBuf {
@@ -40,6 +40,13 @@ fn frames() -> Vec<(Shader, Frame)> {
 
 #[test]
 fn a_frame_drawn_into_the_one_before_is_the_frame_drawn_afresh() {
+    // One thread (`render_into`), and tiles on two and three threads, which clear by tile.
+    for threads in [1, 2, 3] {
+        frames_into_one_target(threads);
+    }
+}
+
+fn frames_into_one_target(threads: usize) {
     let mesh = Mesh::load(&asset("sphere.obj")).unwrap();
     let texture = Texture::load(&asset("bricks.png")).unwrap();
     let height_map = Texture::load(&asset("bricks_height.png")).unwrap();
@@ -47,10 +54,14 @@ fn a_frame_drawn_into_the_one_before_is_the_frame_drawn_afresh() {
     let mut target = Rendered::empty();
     let mut drawn_nothing = 0;
     for (k, (shader, frame)) in frames().into_iter().enumerate() {
-        render_into(shader, inputs, &frame, &mut target).unwrap();
+        if threads == 1 {
+            render_into(shader, inputs, &frame, &mut target).unwrap();
+        } else {
+            render_into_threads(shader, inputs, &frame, threads, &mut target).unwrap();
+        }
         let fresh = render(shader, inputs, &frame).unwrap();
-        let what =
-            format!("frame {k} ({} at {}°, {}x{})", shader.name(), frame.angle, frame.width, frame.height);
+        let (w, h) = (frame.width, frame.height);
+        let what = format!("{threads} threads, frame {k} ({} at {}°, {w}x{h})", shader.name(), frame.angle);
         assert_eq!(target.stats, fresh.stats, "{what}: stats");
         let (a, b) = (bits(&target.framebuffer), bits(&fresh.framebuffer));
         assert_eq!(a.1.len(), b.1.len(), "{what}: size");

@@ -470,6 +470,11 @@ impl Drawn {
 }
 
 impl DrawScratch {
+    /// Says that the framebuffer this scratch draws into next is blank (new): nothing to clear.
+    pub(crate) fn frame_is_blank(&mut self) {
+        self.drawn = Drawn::Nothing;
+    }
+
     /// Clears what the last draw with this scratch wrote into `fb` — everything when that is
     /// not known — to what [`Framebuffer::blank`] makes. `fb` must be the framebuffer that draw
     /// drew into, unchanged since but for the draw: on a frame of Spot, a quarter of the pixels

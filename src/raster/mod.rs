@@ -25,6 +25,7 @@ pub use clip::{
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
 pub use probe::{probe, Candidate, PixelProbe};
+pub(crate) use tiles::redraw_threads;
 pub use tiles::{
     clear_and_draw_threads, default_threads, draw_threads, draw_threads_keeping, ByIndex, TILE_ROWS,
 };

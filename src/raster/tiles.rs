@@ -128,7 +128,7 @@ where
     let stats = bin(stages, settings, (fb.width, fb.height), &mut runs[0], 0, triangles);
     let draw = Draw { stages, settings, threads, start: Start::AsItIs };
     let binned: Binning<fn(usize) -> [ClipVertex; 3]> = Binning::Done(stats);
-    tiled(draw, fb, &mut scratch.tiles, binned, kept, &shade)
+    tiled(draw, fb, &mut scratch.tiles, binned, kept, &shade).0
 }
 
 /// Clears `fb` ([`Framebuffer::clear`]) and draws `triangles` on `threads` threads as
@@ -148,16 +148,41 @@ where
     F: Fn(usize) -> [ClipVertex; 3] + Sync,
     C: Colour,
 {
+    // Whatever `fb` holds, all of it is cleared.
+    scratch.drawn = Drawn::Unknown;
+    redraw_threads(stages, fb, scratch, triangles, settings, threads, shade)
+}
+
+/// [`clear_and_draw_threads`] into the framebuffer the last draw with `scratch` drew into, blank
+/// before that draw: only what that draw wrote ([`DrawScratch::drawn`]) is cleared.
+pub(crate) fn redraw_threads<S, F, C>(
+    stages: &S,
+    fb: &mut Framebuffer<C>,
+    scratch: &mut DrawScratch,
+    triangles: ByIndex<F>,
+    settings: &RasterSettings,
+    threads: usize,
+    shade: impl Fn(&Fragment) -> Vec3 + Sync,
+) -> DrawStats
+where
+    S: Stages + Sync + ?Sized,
+    F: Fn(usize) -> [ClipVertex; 3] + Sync,
+    C: Colour,
+{
     let threads = if cfg!(target_arch = "wasm32") { 1 } else { threads.max(1) };
     if threads == 1 || fb.height <= TILE_ROWS {
-        fb.clear();
+        scratch.clear_drawn(fb);
         let each = (0..triangles.count).map(&triangles.triangle);
         return draw_with(stages, fb, scratch, each, settings, shade);
     }
-    scratch.drawn = Drawn::Unknown;
-    let draw = Draw { stages, settings, threads, start: Start::Cleared };
+    // Where the frame before drew, to clear; until this draw is done, it may write anywhere.
+    let before = std::mem::take(&mut scratch.drawn);
+    let draw = Draw { stages, settings, threads, start: Start::Clear(before) };
     let mut nothing = vec![(); fb.depth.len()];
-    tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &|f| (shade(f), ()))
+    let (stats, touched) =
+        tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &|f| (shade(f), ()));
+    scratch.drawn = Drawn::from(touched);
+    stats
 }
 
 /// What a tiled draw is asked: the stages, the settings, the threads and the tiles' start.
@@ -173,8 +198,9 @@ struct Draw<'a, S: ?Sized> {
 enum Start {
     /// The framebuffer as it is.
     AsItIs,
-    /// Its rows cleared, as [`Framebuffer::clear`] clears them.
-    Cleared,
+    /// Its rows cleared, as [`Framebuffer::clear`] clears them, where the last draw into the
+    /// framebuffer (otherwise blank) drew: [`DrawScratch::clear_drawn`], a tile at a time.
+    Clear(Drawn),
 }
 
 /// Where the tiled draw's pieces come from.
@@ -185,7 +211,8 @@ enum Binning<F> {
     Parallel(ByIndex<F>),
 }
 
-/// The tiles of `fb` drawn on `draw.threads` threads (at least 2) from the pieces of `binning`.
+/// The tiles of `fb` drawn on `draw.threads` threads (at least 2) from the pieces of `binning`,
+/// and the pixels the pieces' bounding boxes cover.
 fn tiled<S, F, T, C, G>(
     draw: Draw<S>,
     fb: &mut Framebuffer<C>,
@@ -193,7 +220,7 @@ fn tiled<S, F, T, C, G>(
     binning: Binning<F>,
     kept: &mut [T],
     shade: &G,
-) -> DrawStats
+) -> (DrawStats, Option<PixelRect>)
 where
     S: Stages + Sync + ?Sized,
     F: Fn(usize) -> [ClipVertex; 3] + Sync,
@@ -285,9 +312,10 @@ where
             shade,
         };
         while let Some(job) = jobs.get(next_tile.fetch_add(1, Ordering::Relaxed)) {
-            let (fragments, shaded) = shared.tile(&mut job.lock().expect("a tile's lock"));
+            let (fragments, shaded, touched) = shared.tile(&mut job.lock().expect("a tile's lock"));
             counts.fragments += fragments;
             counts.shaded += shaded;
+            counts.touched = union(counts.touched, touched);
         }
         counts
     };
@@ -303,7 +331,7 @@ where
     add(&mut stats, counts.stats);
     stats.fragments = counts.fragments;
     stats.shaded = counts.shaded;
-    stats
+    (stats, counts.touched)
 }
 
 /// How many of a draw's runs are binned, and whether a binning panicked: the threads wait for
@@ -343,12 +371,14 @@ impl Progress {
     }
 }
 
-/// What one thread counted: its run's triangles, its tiles' fragments and shaded pixels.
+/// What one thread counted: its run's triangles, its tiles' fragments and shaded pixels, and
+/// the pixels its tiles' pieces cover.
 #[derive(Default)]
 struct Counts {
     stats: DrawStats,
     fragments: usize,
     shaded: usize,
+    touched: Option<PixelRect>,
 }
 
 impl Counts {
@@ -356,6 +386,15 @@ impl Counts {
         add(&mut self.stats, other.stats);
         self.fragments += other.fragments;
         self.shaded += other.shaded;
+        self.touched = union(self.touched, other.touched);
+    }
+}
+
+/// The smallest rectangle holding both (either may be none).
+fn union(a: Option<PixelRect>, b: Option<PixelRect>) -> Option<PixelRect> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(a.union(&b)),
+        _ => a.or(b),
     }
 }
 
@@ -396,18 +435,29 @@ where
         (r < self.runs.len()).then_some(r)
     }
 
-    /// Both passes over one tile: its fragments and its shaded pixels.
-    fn tile<C: Colour>(&self, tile: &mut Tile<T, C>) -> (usize, usize) {
+    /// Both passes over one tile: its fragments, its shaded pixels and the pixels its pieces'
+    /// bounding boxes cover (all it may have written but for the clear).
+    fn tile<C: Colour>(&self, tile: &mut Tile<T, C>) -> (usize, usize, Option<PixelRect>) {
         let (stages, width) = (self.stages, self.width);
-        if self.start == Start::Cleared {
-            tile.color.fill(C::CLEAR);
-            // (2.6) the depth buffer starts at +∞.
-            tile.depth.fill(f32::INFINITY);
-            tile.id.fill(-1);
-        }
         let rows = (tile.depth.len() / width as usize) as u32;
         let y0 = tile.index as u32 * TILE_ROWS;
         let y1 = y0 + rows - 1;
+        let cleared =
+            match self.start {
+                Start::AsItIs | Start::Clear(Drawn::Nothing) => None,
+                Start::Clear(Drawn::Unknown) => Some(PixelRect { x0: 0, y0, x1: width - 1, y1 }),
+                Start::Clear(Drawn::Inside(r)) => (r.y0 <= y1 && r.y1 >= y0 && r.x0 < width)
+                    .then(|| PixelRect { y0: r.y0.max(y0), y1: r.y1.min(y1), x1: r.x1.min(width - 1), ..r }),
+            };
+        if let Some(r) = cleared {
+            for y in r.y0..=r.y1 {
+                let span = ((y - y0) * width + r.x0) as usize..((y - y0) * width + r.x1 + 1) as usize;
+                tile.color[span.clone()].fill(C::CLEAR);
+                // (2.6) the depth buffer starts at +∞.
+                tile.depth[span.clone()].fill(f32::INFINITY);
+                tile.id[span].fill(-1);
+            }
+        }
         let index = |x: u32, y: u32| ((y - y0) * width + x) as usize;
         let mut fragments = 0;
         let mut touched: Option<PixelRect> = None;
@@ -444,7 +494,7 @@ where
             }
         }
         // Pass 2: shading, once per covered pixel of the tile.
-        let Some(rect) = touched else { return (fragments, 0) };
+        let Some(rect) = touched else { return (fragments, 0, None) };
         let mut shaded = 0;
         // The pieces of the run of the last piece shaded: its neighbours' are mostly there too.
         let (mut seen, mut seen_run) = (0..0, self.runs[0]);
@@ -472,7 +522,7 @@ where
                 shaded += 1;
             }
         }
-        (fragments, shaded)
+        (fragments, shaded, touched)
     }
 }
 
