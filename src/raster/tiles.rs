@@ -263,7 +263,10 @@ where
     let next_run = AtomicUsize::new(0);
     let progress = Progress::new(count, count - free.len());
     // The runs in order and the number of pieces before each, once all are binned.
-    let lists: OnceLock<(Vec<&Run>, Vec<u32>)> = OnceLock::new();
+    // And the tiles in the order they are taken: the most pieces first, so that the last ones
+    // taken are short and the threads finish together (each tile's pixels are its own: any
+    // order gives the same bits).
+    let lists: OnceLock<(Vec<&Run>, Vec<u32>, Vec<usize>)> = OnceLock::new();
     let work = || {
         let mut counts = Counts::default();
         if let Binning::Parallel(triangles) = &binning {
@@ -292,14 +295,17 @@ where
             // A thread's binning panicked: it hands the panic on.
             return counts;
         }
-        let (runs, firsts) = lists.get_or_init(|| {
+        let (runs, firsts, order) = lists.get_or_init(|| {
             let runs: Vec<&Run> = binned.iter().map(|r| *r.get().expect("every run is binned")).collect();
             let mut firsts = vec![0u32];
             firsts.extend(runs.iter().scan(0, |n, run| {
                 *n += run.pieces.len() as u32;
                 Some(*n)
             }));
-            (runs, firsts)
+            let pieces = |t: usize| runs.iter().map(|run| run.bins.get(t).map_or(0, Vec::len)).sum::<usize>();
+            let mut order: Vec<usize> = (0..jobs.len()).collect();
+            order.sort_by_key(|&t| std::cmp::Reverse(pieces(t)));
+            (runs, firsts, order)
         });
         let shared = Shared {
             stages,
@@ -311,7 +317,8 @@ where
             start,
             shade,
         };
-        while let Some(job) = jobs.get(next_tile.fetch_add(1, Ordering::Relaxed)) {
+        while let Some(&t) = order.get(next_tile.fetch_add(1, Ordering::Relaxed)) {
+            let job = &jobs[t];
             let (fragments, shaded, touched) = shared.tile(&mut job.lock().expect("a tile's lock"));
             counts.fragments += fragments;
             counts.shaded += shaded;
