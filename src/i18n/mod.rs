@@ -65,11 +65,11 @@ fn codes() -> impl Iterator<Item = &'static str> {
 /// The messages of the language `code`, parsed the first time they are asked for: a command
 /// parses its own language (and English, where that lacks a message), not every language.
 fn language(code: &str) -> Option<&'static Language> {
-    /// One slot per language, in the order of [`codes`]; the catalogue has two.
-    static LANGUAGES: [OnceLock<Language>; 8] = [const { OnceLock::new() }; 8];
+    /// One slot per language, in the order of [`codes`].
+    static LANGUAGES: OnceLock<Vec<OnceLock<Language>>> = OnceLock::new();
     let k = codes().position(|c| c == code)?;
-    let slot = LANGUAGES.get(k).expect("at most 8 languages: raise the slots in i18n/mod.rs");
-    Some(slot.get_or_init(|| {
+    let slots = LANGUAGES.get_or_init(|| codes().map(|_| OnceLock::new()).collect());
+    Some(slots[k].get_or_init(|| {
         let id = code.parse().unwrap_or_default();
         let mut bundle = FluentBundle::new_concurrent(vec![id]);
         // Keep the text as written: no Unicode isolation marks around placeables.
