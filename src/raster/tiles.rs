@@ -326,15 +326,7 @@ where
         }
         counts
     };
-    let counts = std::thread::scope(|s| {
-        let work = &work;
-        let helpers: Vec<_> = (1..threads).map(|_| s.spawn(work)).collect();
-        let mut counts = work();
-        for helper in helpers {
-            counts.add(helper.join().unwrap_or_else(|panic| resume_unwind(panic)));
-        }
-        counts
-    });
+    let counts = on_helpers(threads - 1, &work, |a, b| a.add(b));
     add(&mut stats, counts.stats);
     stats.fragments = counts.fragments;
     stats.shaded = counts.shaded;
@@ -370,11 +362,90 @@ impl Progress {
 
     /// Waits until every run is binned: false if a binning panicked.
     fn wait(&self) -> bool {
+        // The other threads are mostly a run's binning away: spinning a little spares the
+        // wake-up of a thread put to sleep (tens of µs on a virtual machine).
+        spin_until(|| {
+            let state = self.state.lock().expect("the runs' progress");
+            state.0 == self.count || state.1
+        });
         let mut state = self.state.lock().expect("the runs' progress");
         while state.0 < self.count && !state.1 {
             state = self.changed.wait(state).expect("the runs' progress");
         }
         !state.1
+    }
+}
+
+/// Runs `work` on the calling thread and on `helpers` threads at once and merges what each
+/// returns with `merge`. The helpers are kept from one draw to the next (a pool per number of
+/// helpers): starting a thread for every frame cost some 80 µs of a 2 ms Spot frame, its stack
+/// faulted in page by page and handed back to the system when it ended. `work` must finish when
+/// the calling thread alone runs it: a helper may start late, after another caller's work.
+#[cfg(not(target_arch = "wasm32"))]
+fn on_helpers<R: Send>(helpers: usize, work: &(impl Fn() -> R + Sync), merge: impl Fn(&mut R, R)) -> R {
+    use std::sync::Arc;
+    static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
+    let pool = {
+        let mut pools = POOLS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        match pools.iter().find(|(n, _)| *n == helpers) {
+            Some((_, pool)) => Some(Arc::clone(pool)),
+            None => {
+                let built = rayon::ThreadPoolBuilder::new()
+                    .num_threads(helpers)
+                    .thread_name(|i| format!("tutor-draw-{i}"))
+                    .build();
+                // Without threads to start, the calling thread does all the work.
+                built.ok().map(|pool| {
+                    let pool = Arc::new(pool);
+                    pools.push((helpers, Arc::clone(&pool)));
+                    pool
+                })
+            }
+        }
+    };
+    let Some(pool) = pool else { return work() };
+    let (results, finished) = (Mutex::new(Vec::with_capacity(helpers)), AtomicUsize::new(0));
+    let mine = pool.in_place_scope(|s| {
+        for _ in 0..helpers {
+            s.spawn(|_| {
+                let result = work();
+                results.lock().expect("the helpers' results").push(result);
+                finished.fetch_add(1, Ordering::Release);
+            });
+        }
+        let mine = work();
+        // The helpers end about when this thread does: waiting for them by spinning spares
+        // this thread's wake-up. (A panic in a helper reaches the caller from the scope.)
+        spin_until(|| finished.load(Ordering::Acquire) == helpers);
+        mine
+    });
+    let mut all = mine;
+    for result in results.into_inner().expect("the helpers' results") {
+        merge(&mut all, result);
+    }
+    all
+}
+
+/// The browser build has no threads: the calling thread does all the work.
+#[cfg(target_arch = "wasm32")]
+fn on_helpers<R>(_helpers: usize, work: &impl Fn() -> R, _merge: impl Fn(&mut R, R)) -> R {
+    work()
+}
+
+/// Spins until `done`, for at most about 200 µs.
+fn spin_until(done: impl Fn() -> bool) {
+    // (No clock in the browser build, which draws on one thread.)
+    if cfg!(target_arch = "wasm32") {
+        return;
+    }
+    let start = std::time::Instant::now();
+    while start.elapsed() < std::time::Duration::from_micros(200) {
+        for _ in 0..64 {
+            if done() {
+                return;
+            }
+            std::hint::spin_loop();
+        }
     }
 }
 
