@@ -404,6 +404,8 @@ fn on_helpers<R: Send>(helpers: usize, work: &(impl Fn() -> R + Sync), merge: im
         }
     };
     let Some(pool) = pool else { return work() };
+    // The helpers still lingering after the last draw stop spinning and take this one's work.
+    let draw = DRAWS.fetch_add(1, Ordering::Relaxed).wrapping_add(1);
     let (results, finished) = (Mutex::new(Vec::with_capacity(helpers)), AtomicUsize::new(0));
     let mine = pool.in_place_scope(|s| {
         for _ in 0..helpers {
@@ -419,12 +421,22 @@ fn on_helpers<R: Send>(helpers: usize, work: &(impl Fn() -> R + Sync), merge: im
         spin_until(|| finished.load(Ordering::Acquire) == helpers);
         mine
     });
+    // A thread that waits for work sleeps within some 30 µs, and waking it costs this thread
+    // and it tens of µs each: the helpers spin instead until the next draw starts (a frame
+    // drawn after this one), for at most 200 µs.
+    for _ in 0..helpers {
+        pool.spawn(move || spin_until(|| DRAWS.load(Ordering::Relaxed) != draw));
+    }
     let mut all = mine;
     for result in results.into_inner().expect("the helpers' results") {
         merge(&mut all, result);
     }
     all
 }
+
+/// The number of draws that have called on helpers, for the helpers lingering after one.
+#[cfg(not(target_arch = "wasm32"))]
+static DRAWS: AtomicUsize = AtomicUsize::new(0);
 
 /// The browser build has no threads: the calling thread does all the work.
 #[cfg(target_arch = "wasm32")]
