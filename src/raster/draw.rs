@@ -5,6 +5,7 @@ use glam::{Vec2, Vec3, Vec3A};
 
 use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
 use super::coverage::{pixel_centre, PixelRect, ScreenTriangle};
+use super::cpu::with_avx2;
 use super::scan::{DepthPass, Scan};
 use crate::framebuffer::{Colour, Framebuffer};
 use crate::stages::{Stage, Stages};
@@ -543,6 +544,27 @@ where
 
 /// [`draw`], reusing `scratch`'s memory for the pieces.
 pub fn draw_with<S, I, C>(
+    stages: &S,
+    fb: &mut Framebuffer<C>,
+    scratch: &mut DrawScratch,
+    triangles: I,
+    settings: &RasterSettings,
+    shade: impl FnMut(&Fragment) -> Vec3,
+) -> DrawStats
+where
+    S: Stages + ?Sized,
+    I: IntoIterator<Item = [ClipVertex; 3]>,
+    C: Colour,
+{
+    with_avx2(
+        #[inline(always)]
+        move || draw_body(stages, fb, scratch, triangles, settings, shade),
+    )
+}
+
+/// [`draw_with`]'s two passes.
+#[inline(always)]
+fn draw_body<S, I, C>(
     stages: &S,
     fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,

@@ -12,6 +12,7 @@
 mod capture;
 mod clip;
 pub(crate) mod coverage;
+mod cpu;
 mod draw;
 mod probe;
 mod scan;
