@@ -30,7 +30,13 @@ pub struct ByIndex<F> {
 
 /// The pieces of a run of consecutive triangles, as [`crate::raster::DrawScratch`] keeps a
 /// draw's, with each piece's box, and per tile the run's pieces whose box meets it, in order.
+///
+/// Each run starts a cache line pair of its own: two threads binning neighbouring runs write
+/// their vectors' lengths with every piece, and runs sharing a line made the line move from core
+/// to core with each write (a Spot frame's binning took 1.27 ms of the two threads' time with
+/// the runs side by side, 0.87 ms apart).
 #[derive(Default)]
+#[repr(align(128))]
 pub(super) struct Run {
     pub(super) pieces: Vec<Piece>,
     pub(super) piece_stages: Vec<PieceStages>,
