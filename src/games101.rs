@@ -8,10 +8,12 @@ use glam::{Mat3, Mat4, Vec2, Vec3};
 
 use crate::error::{Result, TutorError};
 use crate::framebuffer::{Colour, Framebuffer};
+use crate::lanes::{Vec2x4, Vec3x4};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage_into, Camera, Matrices};
 use crate::raster::{
-    draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, PixelMap, RasterSettings,
+    draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, FragmentShader, PixelMap,
+    RasterSettings,
 };
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
 use crate::stages::{Reference, Stages};
@@ -625,16 +627,59 @@ fn draw_shader_threads<const SHADER: usize, C: Colour>(
         bad_normals.fetch_add(1, Ordering::Relaxed);
         BAD_NORMAL
     };
+    if Shader::ALL[SHADER] == Shader::Bump {
+        let bump = BumpFour { shading, bad_normals };
+        return crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, bump);
+    }
     // COURSE as a constant when it is the frame's scene, as in `draw_shader`.
     if shading.scene == COURSE {
         crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
-            shade_in(stages, &COURSE, shading, Shader::ALL[SHADER], frag, &mut NoRecord).unwrap_or_else(black)
+            let colour = shade_in(stages, &COURSE, shading, Shader::ALL[SHADER], frag, &mut NoRecord);
+            (colour.unwrap_or_else(black), ())
         })
     } else {
         crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, |frag: &Fragment| {
-            shade_in(stages, &shading.scene, shading, Shader::ALL[SHADER], frag, &mut NoRecord)
-                .unwrap_or_else(black)
+            let colour = shade_in(stages, &shading.scene, shading, Shader::ALL[SHADER], frag, &mut NoRecord);
+            (colour.unwrap_or_else(black), ())
         })
+    }
+}
+
+/// The bump shader of the tiles with the reference stages, four fragments at a time
+/// ([`crate::lanes::bumped`]): the bits of [`shade_in`], which shades any four with a
+/// normal or uv that is not finite, one at a time.
+struct BumpFour<'a> {
+    shading: &'a Shading<'a>,
+    bad_normals: &'a AtomicUsize,
+}
+
+impl FragmentShader for BumpFour<'_> {
+    type Kept = ();
+    const FOUR_AT_ONCE: bool = true;
+
+    fn shade(&self, frag: &Fragment) -> (Vec3, ()) {
+        let colour =
+            shade_in(&Reference, &self.shading.scene, self.shading, Shader::Bump, frag, &mut NoRecord);
+        (
+            colour.unwrap_or_else(|| {
+                self.bad_normals.fetch_add(1, Ordering::Relaxed);
+                BAD_NORMAL
+            }),
+            (),
+        )
+    }
+
+    fn shade4(&self, frags: &[Fragment; 4]) -> [(Vec3, ()); 4] {
+        let scene = &self.shading.scene;
+        let four = self.shading.height_map.and_then(|map| {
+            let n = Vec3x4::from_vecs(frags.each_ref().map(|f| f.varyings.normal)).normalize();
+            let uv = Vec2x4::from_vecs(frags.each_ref().map(|f| f.varyings.uv));
+            crate::lanes::bumped(map, n, uv, scene.kh, scene.kn)
+        });
+        match four {
+            Some(n_bumped) => n_bumped.to_vecs().map(|colour| (colour, ())),
+            None => frags.each_ref().map(|f| self.shade(f)),
+        }
     }
 }
 

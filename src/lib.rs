@@ -28,6 +28,7 @@ pub mod framebuffer;
 pub mod fuzz_checks;
 pub mod games101;
 pub mod i18n;
+pub mod lanes;
 #[cfg(feature = "native")]
 pub mod learn_cmd;
 #[cfg(feature = "native")]

@@ -28,5 +28,6 @@ pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Frag
 pub use probe::{probe, Candidate, PixelProbe};
 pub(crate) use tiles::redraw_threads;
 pub use tiles::{
-    clear_and_draw_threads, default_threads, draw_threads, draw_threads_keeping, ByIndex, TILE_ROWS,
+    clear_and_draw_threads, default_threads, draw_threads, draw_threads_keeping, ByIndex, FragmentShader,
+    TILE_ROWS,
 };

@@ -15,6 +15,7 @@ use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex, OnceLock};
 
+use arrayvec::ArrayVec;
 use glam::Vec3;
 
 use super::clip::ClipVertex;
@@ -36,6 +37,31 @@ use bin::{add, bin, run_count, share, Run};
 /// The rows of one tile: a tile is a band the width of the frame, so that its pixels are one
 /// contiguous run of every buffer.
 pub const TILE_ROWS: u32 = 16;
+
+/// A shader the tiles call once per shaded pixel, or four pixels at once when it says it can
+/// shade four fragments in the time of fewer than four. Any `Fn(&Fragment) -> (Vec3, T)` is one,
+/// a pixel at a time.
+pub trait FragmentShader: Sync {
+    /// What the shader keeps at its pixel besides the colour.
+    type Kept: Send;
+    /// Whether the tiles hand [`FragmentShader::shade4`] four fragments at a time.
+    const FOUR_AT_ONCE: bool = false;
+    /// The colour of `fragment` and the value kept at its pixel.
+    fn shade(&self, fragment: &Fragment) -> (Vec3, Self::Kept);
+    /// [`FragmentShader::shade`] of four fragments, to the bit, in any way.
+    #[inline]
+    fn shade4(&self, fragments: &[Fragment; 4]) -> [(Vec3, Self::Kept); 4] {
+        fragments.each_ref().map(|f| self.shade(f))
+    }
+}
+
+impl<T: Send, F: Fn(&Fragment) -> (Vec3, T) + Sync> FragmentShader for F {
+    type Kept = T;
+    #[inline(always)]
+    fn shade(&self, fragment: &Fragment) -> (Vec3, T) {
+        self(fragment)
+    }
+}
 
 /// What the tiled draw keeps between frames: the memory of each [`Run`].
 #[derive(Default)]
@@ -150,37 +176,38 @@ where
 {
     // Whatever `fb` holds, all of it is cleared.
     scratch.drawn = Drawn::Unknown;
-    redraw_threads(stages, fb, scratch, triangles, settings, threads, shade)
+    redraw_threads(stages, fb, scratch, triangles, settings, threads, move |f: &Fragment| (shade(f), ()))
 }
 
 /// [`clear_and_draw_threads`] into the framebuffer the last draw with `scratch` drew into, blank
 /// before that draw: only what that draw wrote ([`DrawScratch::drawn`]) is cleared.
-pub(crate) fn redraw_threads<S, F, C>(
+pub(crate) fn redraw_threads<S, F, C, G>(
     stages: &S,
     fb: &mut Framebuffer<C>,
     scratch: &mut DrawScratch,
     triangles: ByIndex<F>,
     settings: &RasterSettings,
     threads: usize,
-    shade: impl Fn(&Fragment) -> Vec3 + Sync,
+    shade: G,
 ) -> DrawStats
 where
     S: Stages + Sync + ?Sized,
     F: Fn(usize) -> [ClipVertex; 3] + Sync,
     C: Colour,
+    G: FragmentShader<Kept = ()>,
 {
     let threads = if cfg!(target_arch = "wasm32") { 1 } else { threads.max(1) };
     if threads == 1 || fb.height <= TILE_ROWS {
         scratch.clear_drawn(fb);
         let each = (0..triangles.count).map(&triangles.triangle);
-        return draw_with(stages, fb, scratch, each, settings, shade);
+        return draw_with(stages, fb, scratch, each, settings, |f| shade.shade(f).0);
     }
     // Where the frame before drew, to clear; until this draw is done, it may write anywhere.
     let before = std::mem::take(&mut scratch.drawn);
     let draw = Draw { stages, settings, threads, start: Start::Clear(before) };
     let mut nothing = vec![(); fb.depth.len()];
     let (stats, touched) =
-        tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &|f| (shade(f), ()));
+        tiled(draw, fb, &mut scratch.tiles, Binning::Parallel(triangles), &mut nothing, &shade);
     scratch.drawn = Drawn::from(touched);
     stats
 }
@@ -226,7 +253,7 @@ where
     F: Fn(usize) -> [ClipVertex; 3] + Sync,
     T: Send,
     C: Colour,
-    G: Fn(&Fragment) -> (Vec3, T) + Sync,
+    G: FragmentShader<Kept = T>,
 {
     let Draw { stages, settings, threads, start } = draw;
     let size = (fb.width, fb.height);
@@ -515,7 +542,7 @@ struct Shared<'a, S: ?Sized, G> {
 impl<'a, S, G, T> Shared<'a, S, G>
 where
     S: Stages + ?Sized,
-    G: Fn(&Fragment) -> (Vec3, T),
+    G: FragmentShader<Kept = T>,
 {
     /// The run of piece `k` counted over all runs in order.
     #[inline]
@@ -586,6 +613,9 @@ where
         // Pass 2: shading, once per covered pixel of the tile.
         let Some(rect) = touched else { return (fragments, 0, None) };
         let mut shaded = 0;
+        // Fragments waiting to be shaded four at a time, and their pixels.
+        let mut four = ArrayVec::<Fragment, 4>::new();
+        let mut four_at = [0; 4];
         // The pieces of the run of the last piece shaded: its neighbours' are mostly there too.
         let (mut seen, mut seen_run) = (0..0, self.runs[0]);
         for y in rect.y0..rect.y1 + 1 {
@@ -606,11 +636,30 @@ where
                 let own = self.paths.keep_stages.then(|| &run.piece_stages[k]);
                 let fragment =
                     self.paths.fragment(stages, self.mode, piece, &run.noperspective, own, at, tile.depth[i]);
-                let (colour, value) = (self.shade)(&fragment);
+                shaded += 1;
+                if G::FOUR_AT_ONCE {
+                    four_at[four.len()] = i;
+                    four.push(fragment);
+                    if four.is_full() {
+                        let fragments =
+                            four.take().into_inner().unwrap_or_else(|_| unreachable!("four fragments"));
+                        for (i, (colour, value)) in four_at.into_iter().zip(self.shade.shade4(&fragments)) {
+                            tile.color[i] = C::store(colour);
+                            tile.kept[i] = value;
+                        }
+                    }
+                    continue;
+                }
+                let (colour, value) = self.shade.shade(&fragment);
                 tile.color[i] = C::store(colour);
                 tile.kept[i] = value;
-                shaded += 1;
             }
+        }
+        // The last one to three, one at a time.
+        for (&i, fragment) in four_at.iter().zip(&four) {
+            let (colour, value) = self.shade.shade(fragment);
+            tile.color[i] = C::store(colour);
+            tile.kept[i] = value;
         }
         (fragments, shaded, touched)
     }
