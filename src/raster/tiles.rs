@@ -655,11 +655,14 @@ where
                 tile.kept[i] = value;
             }
         }
-        // The last one to three, one at a time.
-        for (&i, fragment) in four_at.iter().zip(&four) {
-            let (colour, value) = self.shade.shade(fragment);
-            tile.color[i] = C::store(colour);
-            tile.kept[i] = value;
+        // The last one to three, one at a time. (Behind the constant, so that a shader of one
+        // pixel at a time is called from one place in this function, where it is inlined.)
+        if G::FOUR_AT_ONCE {
+            for (&i, fragment) in four_at.iter().zip(&four) {
+                let (colour, value) = self.shade.shade(fragment);
+                tile.color[i] = C::store(colour);
+                tile.kept[i] = value;
+            }
         }
         (fragments, shaded, touched)
     }
