@@ -12,11 +12,11 @@ use crate::lanes::{Vec2x4, Vec3x4};
 use crate::mesh::Mesh;
 use crate::pipeline::{fit_to_radius, triangles, vertex_stage_into, Camera, Matrices};
 use crate::raster::{
-    draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, FragmentShader, PixelMap,
+    draw_with, ByIndex, ClipVertex, DrawScratch, DrawStats, Fragment, FragmentShader, PassShader, PixelMap,
     RasterSettings,
 };
 use crate::shading::{blinn_phong_seen, Light, Material, Terms};
-use crate::stages::{Reference, Stages};
+use crate::stages::{Reference, Stage, Stages};
 use crate::tangent::{height_differences_seen, height_with};
 use crate::texture::{TexelRead, Texture};
 use crate::transform::{rotate_y, scale, translate};
@@ -536,6 +536,13 @@ fn draw_shader<const SHADER: usize, S: Stages + ?Sized, C: Colour>(
 ) -> DrawStats {
     let shading = &setup.shading;
     let tris = setup.triangles();
+    if Shader::ALL[SHADER] == Shader::Bump {
+        let counted = AtomicUsize::new(0);
+        let bump = BumpFour { stages, shading, bad_normals: &counted };
+        let stats = crate::raster::draw_with_shader(stages, fb, scratch, tris, &setup.settings, bump);
+        *bad_normals += counted.into_inner();
+        return stats;
+    }
     // The shader written out in each closure (with the shader a constant, not a captured
     // value), which the draw calls at one place: so the compiler inlines the stages into the draw loop and, for the course's scene, folds COURSE's
     // constants into them (a third of a phong frame's time). Moved sliders take the same
@@ -628,7 +635,7 @@ fn draw_shader_threads<const SHADER: usize, C: Colour>(
         BAD_NORMAL
     };
     if Shader::ALL[SHADER] == Shader::Bump {
-        let bump = BumpFour { shading, bad_normals };
+        let bump = BumpFour { stages, shading, bad_normals };
         return crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, bump);
     }
     // COURSE as a constant when it is the frame's scene, as in `draw_shader`.
@@ -645,41 +652,67 @@ fn draw_shader_threads<const SHADER: usize, C: Colour>(
     }
 }
 
-/// The bump shader of the tiles with the reference stages, four fragments at a time
-/// ([`crate::lanes::bumped`]): the bits of [`shade_in`], which shades any four with a
-/// normal or uv that is not finite, one at a time.
-struct BumpFour<'a> {
+/// The bump shader, four fragments at a time where the stages it calls are the reference's
+/// ([`crate::lanes::bumped`]), one at a time elsewhere: the bits of [`shade_in`] either way. Four
+/// with a normal or uv that is not finite are shaded one at a time.
+struct BumpFour<'a, S: ?Sized> {
+    stages: &'a S,
     shading: &'a Shading<'a>,
     bad_normals: &'a AtomicUsize,
 }
 
-impl FragmentShader for BumpFour<'_> {
-    type Kept = ();
-    const FOUR_AT_ONCE: bool = true;
-
-    fn shade(&self, frag: &Fragment) -> (Vec3, ()) {
+impl<S: Stages + ?Sized> BumpFour<'_, S> {
+    fn one(&self, frag: &Fragment) -> Vec3 {
         let colour =
-            shade_in(&Reference, &self.shading.scene, self.shading, Shader::Bump, frag, &mut NoRecord);
-        (
-            colour.unwrap_or_else(|| {
-                self.bad_normals.fetch_add(1, Ordering::Relaxed);
-                BAD_NORMAL
-            }),
-            (),
-        )
+            shade_in(self.stages, &self.shading.scene, self.shading, Shader::Bump, frag, &mut NoRecord);
+        colour.unwrap_or_else(|| {
+            self.bad_normals.fetch_add(1, Ordering::Relaxed);
+            BAD_NORMAL
+        })
     }
 
-    fn shade4(&self, frags: &[Fragment; 4]) -> [(Vec3, ()); 4] {
+    #[inline(always)]
+    fn four(&self, frags: &[Fragment; 4]) -> [Vec3; 4] {
+        let reference = self.stages.reference_stages();
+        let lanes =
+            [Stage::TexelIndex, Stage::Tbn, Stage::PerturbedNormal].iter().all(|&s| reference.contains(s));
         let scene = &self.shading.scene;
-        let four = self.shading.height_map.and_then(|map| {
+        let four = self.shading.height_map.filter(|_| lanes).and_then(|map| {
             let n = Vec3x4::from_vecs(frags.each_ref().map(|f| f.varyings.normal)).normalize();
             let uv = Vec2x4::from_vecs(frags.each_ref().map(|f| f.varyings.uv));
             crate::lanes::bumped(map, n, uv, scene.kh, scene.kn)
         });
         match four {
-            Some(n_bumped) => n_bumped.to_vecs().map(|colour| (colour, ())),
-            None => frags.each_ref().map(|f| self.shade(f)),
+            Some(n_bumped) => n_bumped.to_vecs(),
+            None => frags.each_ref().map(|f| self.one(f)),
         }
+    }
+}
+
+/// On the tiles.
+impl<S: Stages + Sync + ?Sized> FragmentShader for BumpFour<'_, S> {
+    type Kept = ();
+    const FOUR_AT_ONCE: bool = true;
+
+    fn shade(&self, frag: &Fragment) -> (Vec3, ()) {
+        (self.one(frag), ())
+    }
+
+    fn shade4(&self, frags: &[Fragment; 4]) -> [(Vec3, ()); 4] {
+        self.four(frags).map(|colour| (colour, ()))
+    }
+}
+
+/// On one thread.
+impl<S: Stages + ?Sized> PassShader for BumpFour<'_, S> {
+    const FOUR_AT_ONCE: bool = true;
+
+    fn shade(&mut self, frag: &Fragment) -> Vec3 {
+        self.one(frag)
+    }
+
+    fn shade4(&mut self, frags: &[Fragment; 4]) -> [Vec3; 4] {
+        self.four(frags)
     }
 }
 

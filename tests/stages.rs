@@ -25,6 +25,16 @@ impl Stages for ReadableCoverage {
     }
 }
 
+/// The reference's stages, but the course's tangent frame through its readable body: the bump
+/// shader then shades one fragment at a time.
+struct OneAtATimeBump;
+
+impl Stages for OneAtATimeBump {
+    fn reference_stages(&self) -> StageSet {
+        StageSet::ALL.and([Stage::Tbn].into_iter().collect::<StageSet>().complement())
+    }
+}
+
 /// A depth test that keeps the farther fragment.
 struct Reversed;
 
@@ -61,6 +71,20 @@ fn readable_coverage_and_weights_draw_the_reference_frame_exactly() {
             assert!(fast.covered_count() > 1500, "only {} pixels covered", fast.covered_count());
             assert_same(&fast, &readable, &format!("{shader:?} {mode:?}"));
         }
+    }
+}
+
+#[test]
+fn bump_four_fragments_at_a_time_is_the_one_at_a_time_frame_to_the_bit() {
+    for mode in [Interpolation::Naive, Interpolation::PerspectiveCorrect] {
+        let four = frames(&Reference, Shader::Bump, mode);
+        let one = frames(&OneAtATimeBump, Shader::Bump, mode);
+        assert!(four.covered_count() > 1500, "only {} pixels covered", four.covered_count());
+        assert_same(&four, &one, &format!("bump {mode:?}"));
+        let bits = |fb: &tutor::Framebuffer| {
+            fb.color.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>()
+        };
+        assert!(bits(&four) == bits(&one), "bump {mode:?}: the colours' bits differ (a sign of zero?)");
     }
 }
 

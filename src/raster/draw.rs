@@ -1,6 +1,7 @@
 //! The draw: every triangle through `prepare`, coverage and the depth test, then the shader
 //! once per covered pixel — with the stages of any [`Stages`].
 
+use arrayvec::ArrayVec;
 use glam::{Vec2, Vec3, Vec3A};
 
 use super::clip::{prepare_each, ClipVertex, Cull, ScreenMapping, Skip};
@@ -197,6 +198,75 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
 }
 
 /// What pass 2 of [`draw_with`] reads: the stages, their paths and the kept pieces.
+/// What pass 2 of the one-thread draw calls at a pixel: any `FnMut(&Fragment) -> Vec3`, one
+/// fragment at a time, or a shader that shades four fragments at once
+/// ([`PassShader::FOUR_AT_ONCE`]).
+pub(crate) trait PassShader {
+    /// Whether pass 2 hands [`PassShader::shade4`] four fragments at a time.
+    const FOUR_AT_ONCE: bool;
+    /// The colour of `fragment`.
+    fn shade(&mut self, fragment: &Fragment) -> Vec3;
+    /// [`PassShader::shade`] of four fragments, to the bit.
+    fn shade4(&mut self, fragments: &[Fragment; 4]) -> [Vec3; 4];
+}
+
+impl<F: FnMut(&Fragment) -> Vec3> PassShader for F {
+    const FOUR_AT_ONCE: bool = false;
+    #[inline(always)]
+    fn shade(&mut self, fragment: &Fragment) -> Vec3 {
+        self(fragment)
+    }
+    #[inline(always)]
+    fn shade4(&mut self, fragments: &[Fragment; 4]) -> [Vec3; 4] {
+        [self(&fragments[0]), self(&fragments[1]), self(&fragments[2]), self(&fragments[3])]
+    }
+}
+
+/// Fragments waiting to be shaded four at a time, and the index of each one's pixel.
+pub(crate) struct Waiting<'p> {
+    fragments: ArrayVec<Fragment<'p>, 4>,
+    at: [usize; 4],
+}
+
+impl<'p> Waiting<'p> {
+    #[inline(always)]
+    pub(crate) fn new() -> Waiting<'p> {
+        Waiting { fragments: ArrayVec::new(), at: [0; 4] }
+    }
+
+    /// Adds `fragment`, at pixel `i`; with four waiting, shades them with `shade4` and hands
+    /// each result to `store` with its pixel.
+    #[inline(always)]
+    pub(crate) fn push<K>(
+        &mut self,
+        i: usize,
+        fragment: Fragment<'p>,
+        shade4: impl FnOnce(&[Fragment<'p>; 4]) -> [K; 4],
+        mut store: impl FnMut(usize, K),
+    ) {
+        self.at[self.fragments.len()] = i;
+        self.fragments.push(fragment);
+        if self.fragments.is_full() {
+            let four = self.fragments.take().into_inner().unwrap_or_else(|_| unreachable!("four fragments"));
+            for (i, result) in self.at.into_iter().zip(shade4(&four)) {
+                store(i, result);
+            }
+        }
+    }
+
+    /// The last one to three, each shaded with `shade` and handed to `store`.
+    #[inline(always)]
+    pub(crate) fn finish<K>(
+        self,
+        mut shade: impl FnMut(&Fragment<'p>) -> K,
+        mut store: impl FnMut(usize, K),
+    ) {
+        for (&i, fragment) in self.at.iter().zip(&self.fragments) {
+            store(i, shade(fragment));
+        }
+    }
+}
+
 struct ShadePass<'p, S: ?Sized> {
     stages: &'p S,
     paths: Paths,
@@ -218,15 +288,16 @@ impl<S: Stages + ?Sized> ShadePass<'_, S> {
     /// Shades each pixel of `rect` that a piece won, once, in the order of a scan of the whole
     /// image, giving its id the piece's triangle: the number shaded.
     #[inline(always)]
-    fn run<C: Colour>(
+    fn run<C: Colour, P: PassShader>(
         &self,
         mode: Interpolation,
         rect: PixelRect,
         pixels: Pixels<C>,
-        shade: &mut impl FnMut(&Fragment) -> Vec3,
+        shade: &mut P,
     ) -> usize {
         let Pixels { color, depth, id, width } = pixels;
         let mut shaded = 0;
+        let mut waiting = Waiting::new();
         // Half-open ranges: an inclusive one carries an end flag through every step.
         for y in rect.y0..rect.y1 + 1 {
             let row = y as usize * width as usize;
@@ -242,9 +313,23 @@ impl<S: Stages + ?Sized> ShadePass<'_, S> {
                 let own = if self.paths.keep_stages { Some(&self.piece_stages[k]) } else { None };
                 let fragment =
                     self.paths.fragment(self.stages, mode, piece, self.noperspective, own, at, depth[i]);
-                color[i] = C::store(shade(&fragment));
                 shaded += 1;
+                if P::FOUR_AT_ONCE {
+                    waiting.push(
+                        i,
+                        fragment,
+                        |four| shade.shade4(four),
+                        |i, colour| color[i] = C::store(colour),
+                    );
+                    continue;
+                }
+                color[i] = C::store(shade.shade(&fragment));
             }
+        }
+        // (Behind the constant, so that a shader of one fragment is called from one place,
+        // where it is inlined.)
+        if P::FOUR_AT_ONCE {
+            waiting.finish(|fragment| shade.shade(fragment), |i, colour| color[i] = C::store(colour));
         }
         shaded
     }
@@ -562,6 +647,26 @@ where
     )
 }
 
+/// [`draw_with`] with a shader that may shade four fragments at once.
+pub(crate) fn draw_with_shader<S, I, C>(
+    stages: &S,
+    fb: &mut Framebuffer<C>,
+    scratch: &mut DrawScratch,
+    triangles: I,
+    settings: &RasterSettings,
+    shade: impl PassShader,
+) -> DrawStats
+where
+    S: Stages + ?Sized,
+    I: IntoIterator<Item = [ClipVertex; 3]>,
+    C: Colour,
+{
+    with_avx2(
+        #[inline(always)]
+        move || draw_body(stages, fb, scratch, triangles, settings, shade),
+    )
+}
+
 /// [`draw_with`]'s two passes.
 #[inline(always)]
 fn draw_body<S, I, C>(
@@ -570,7 +675,7 @@ fn draw_body<S, I, C>(
     scratch: &mut DrawScratch,
     triangles: I,
     settings: &RasterSettings,
-    mut shade: impl FnMut(&Fragment) -> Vec3,
+    mut shade: impl PassShader,
 ) -> DrawStats
 where
     S: Stages + ?Sized,

@@ -25,6 +25,7 @@ pub use clip::{
 };
 pub use coverage::{pixel_centre, PixelRect, ScreenTriangle};
 pub use draw::{draw, draw_with, weights, DepthStep, DrawScratch, DrawStats, Fragment, RasterSettings};
+pub(crate) use draw::{draw_with_shader, PassShader};
 pub use probe::{probe, Candidate, PixelProbe};
 pub(crate) use tiles::redraw_threads;
 pub use tiles::{

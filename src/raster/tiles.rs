@@ -5,7 +5,8 @@
 //! ([`clear_and_draw_threads`]) a few runs per thread, each binned by whichever thread takes it
 //! next. When all are binned, each tile, on whichever thread takes it next, runs pass 1
 //! (coverage and the depth test) over its pieces of every run, the runs in triangle order, and
-//! pass 2 (shading) over its own pixels.
+//! pass 2 (shading) over its own pixels, four fragments at a time for a shader that shades four
+//! at once ([`FragmentShader::FOUR_AT_ONCE`]).
 //!
 //! A pixel belongs to one tile, and there it meets the same fragments in the same order as in
 //! [`draw_with`], with the same bits: so the depth test, its ties, the ids, the counts and the
@@ -15,14 +16,13 @@ use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex, OnceLock};
 
-use arrayvec::ArrayVec;
 use glam::Vec3;
 
 use super::clip::ClipVertex;
 use super::coverage::{pixel_centre, PixelRect};
 use super::draw::{
     depth_step, draw_with, winning, winning_piece, At, Coverage, DrawScratch, DrawStats, Drawn, Fragment,
-    Paths, RasterSettings,
+    Paths, RasterSettings, Waiting,
 };
 use super::scan::DepthPass;
 use crate::framebuffer::{Colour, Framebuffer};
@@ -613,9 +613,7 @@ where
         // Pass 2: shading, once per covered pixel of the tile.
         let Some(rect) = touched else { return (fragments, 0, None) };
         let mut shaded = 0;
-        // Fragments waiting to be shaded four at a time, and their pixels.
-        let mut four = ArrayVec::<Fragment, 4>::new();
-        let mut four_at = [0; 4];
+        let mut waiting = Waiting::new();
         // The pieces of the run of the last piece shaded: its neighbours' are mostly there too.
         let (mut seen, mut seen_run) = (0..0, self.runs[0]);
         for y in rect.y0..rect.y1 + 1 {
@@ -638,16 +636,11 @@ where
                     self.paths.fragment(stages, self.mode, piece, &run.noperspective, own, at, tile.depth[i]);
                 shaded += 1;
                 if G::FOUR_AT_ONCE {
-                    four_at[four.len()] = i;
-                    four.push(fragment);
-                    if four.is_full() {
-                        let fragments =
-                            four.take().into_inner().unwrap_or_else(|_| unreachable!("four fragments"));
-                        for (i, (colour, value)) in four_at.into_iter().zip(self.shade.shade4(&fragments)) {
-                            tile.color[i] = C::store(colour);
-                            tile.kept[i] = value;
-                        }
-                    }
+                    let store = |i: usize, (colour, value): (Vec3, T)| {
+                        tile.color[i] = C::store(colour);
+                        tile.kept[i] = value;
+                    };
+                    waiting.push(i, fragment, |four| self.shade.shade4(four), store);
                     continue;
                 }
                 let (colour, value) = self.shade.shade(&fragment);
@@ -658,11 +651,11 @@ where
         // The last one to three, one at a time. (Behind the constant, so that a shader of one
         // pixel at a time is called from one place in this function, where it is inlined.)
         if G::FOUR_AT_ONCE {
-            for (&i, fragment) in four_at.iter().zip(&four) {
-                let (colour, value) = self.shade.shade(fragment);
+            let store = |i: usize, (colour, value): (Vec3, T)| {
                 tile.color[i] = C::store(colour);
                 tile.kept[i] = value;
-            }
+            };
+            waiting.finish(|fragment| self.shade.shade(fragment), store);
         }
         (fragments, shaded, touched)
     }
