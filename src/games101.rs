@@ -671,6 +671,8 @@ impl<S: Stages + ?Sized> BumpFour<'_, S> {
         })
     }
 
+    // Inlined into both draws' loops: called from two trait impls, it was not, and the tiles'
+    // bump frame took 5% longer.
     #[inline(always)]
     fn four(&self, frags: &[Fragment; 4]) -> [Vec3; 4] {
         let reference = self.stages.reference_stages();
