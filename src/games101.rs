@@ -538,7 +538,7 @@ fn draw_shader<const SHADER: usize, S: Stages + ?Sized, C: Colour>(
     let tris = setup.triangles();
     if Shader::ALL[SHADER] == Shader::Bump {
         let counted = AtomicUsize::new(0);
-        let bump = BumpFour { stages, shading, bad_normals: &counted };
+        let bump = BumpFour::new(stages, shading, &counted);
         let stats = crate::raster::draw_with_shader(stages, fb, scratch, tris, &setup.settings, bump);
         *bad_normals += counted.into_inner();
         return stats;
@@ -635,7 +635,7 @@ fn draw_shader_threads<const SHADER: usize, C: Colour>(
         BAD_NORMAL
     };
     if Shader::ALL[SHADER] == Shader::Bump {
-        let bump = BumpFour { stages, shading, bad_normals };
+        let bump = BumpFour::new(stages, shading, bad_normals);
         return crate::raster::redraw_threads(stages, fb, scratch, tris, settings, threads, bump);
     }
     // COURSE as a constant when it is the frame's scene, as in `draw_shader`.
@@ -659,9 +659,18 @@ struct BumpFour<'a, S: ?Sized> {
     stages: &'a S,
     shading: &'a Shading<'a>,
     bad_normals: &'a AtomicUsize,
+    /// Whether the stages bump calls are all the reference's, which the lanes compute.
+    lanes: bool,
 }
 
-impl<S: Stages + ?Sized> BumpFour<'_, S> {
+impl<'a, S: Stages + ?Sized> BumpFour<'a, S> {
+    fn new(stages: &'a S, shading: &'a Shading<'a>, bad_normals: &'a AtomicUsize) -> Self {
+        let reference = stages.reference_stages();
+        let lanes =
+            [Stage::TexelIndex, Stage::Tbn, Stage::PerturbedNormal].iter().all(|&s| reference.contains(s));
+        BumpFour { stages, shading, bad_normals, lanes }
+    }
+
     fn one(&self, frag: &Fragment) -> Vec3 {
         let colour =
             shade_in(self.stages, &self.shading.scene, self.shading, Shader::Bump, frag, &mut NoRecord);
@@ -675,11 +684,8 @@ impl<S: Stages + ?Sized> BumpFour<'_, S> {
     // bump frame took 5% longer.
     #[inline(always)]
     fn four(&self, frags: &[Fragment; 4]) -> [Vec3; 4] {
-        let reference = self.stages.reference_stages();
-        let lanes =
-            [Stage::TexelIndex, Stage::Tbn, Stage::PerturbedNormal].iter().all(|&s| reference.contains(s));
         let scene = &self.shading.scene;
-        let four = self.shading.height_map.filter(|_| lanes).and_then(|map| {
+        let four = self.shading.height_map.filter(|_| self.lanes).and_then(|map| {
             let n = Vec3x4::from_vecs(frags.each_ref().map(|f| f.varyings.normal)).normalize();
             let uv = Vec2x4::from_vecs(frags.each_ref().map(|f| f.varyings.uv));
             crate::lanes::bumped(map, n, uv, scene.kh, scene.kn)

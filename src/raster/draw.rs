@@ -197,7 +197,6 @@ pub(crate) fn stage_weights<S: Stages + ?Sized>(
     (bary, view_depth)
 }
 
-/// What pass 2 of [`draw_with`] reads: the stages, their paths and the kept pieces.
 /// What pass 2 of the one-thread draw calls at a pixel: any `FnMut(&Fragment) -> Vec3`, one
 /// fragment at a time, or a shader that shades four fragments at once
 /// ([`PassShader::FOUR_AT_ONCE`]).
@@ -267,6 +266,7 @@ impl<'p> Waiting<'p> {
     }
 }
 
+/// What pass 2 of [`draw_with`] reads: the stages, their paths and the kept pieces.
 struct ShadePass<'p, S: ?Sized> {
     stages: &'p S,
     paths: Paths,
@@ -298,6 +298,7 @@ impl<S: Stages + ?Sized> ShadePass<'_, S> {
         let Pixels { color, depth, id, width } = pixels;
         let mut shaded = 0;
         let mut waiting = Waiting::new();
+        let mut store = |i: usize, colour: Vec3| color[i] = C::store(colour);
         // Half-open ranges: an inclusive one carries an end flag through every step.
         for y in rect.y0..rect.y1 + 1 {
             let row = y as usize * width as usize;
@@ -315,21 +316,16 @@ impl<S: Stages + ?Sized> ShadePass<'_, S> {
                     self.paths.fragment(self.stages, mode, piece, self.noperspective, own, at, depth[i]);
                 shaded += 1;
                 if P::FOUR_AT_ONCE {
-                    waiting.push(
-                        i,
-                        fragment,
-                        |four| shade.shade4(four),
-                        |i, colour| color[i] = C::store(colour),
-                    );
+                    waiting.push(i, fragment, |four| shade.shade4(four), &mut store);
                     continue;
                 }
-                color[i] = C::store(shade.shade(&fragment));
+                store(i, shade.shade(&fragment));
             }
         }
         // (Behind the constant, so that a shader of one fragment is called from one place,
         // where it is inlined.)
         if P::FOUR_AT_ONCE {
-            waiting.finish(|fragment| shade.shade(fragment), |i, colour| color[i] = C::store(colour));
+            waiting.finish(|fragment| shade.shade(fragment), &mut store);
         }
         shaded
     }
@@ -641,10 +637,7 @@ where
     I: IntoIterator<Item = [ClipVertex; 3]>,
     C: Colour,
 {
-    with_avx2(
-        #[inline(always)]
-        move || draw_body(stages, fb, scratch, triangles, settings, shade),
-    )
+    draw_with_shader(stages, fb, scratch, triangles, settings, shade)
 }
 
 /// [`draw_with`] with a shader that may shade four fragments at once.

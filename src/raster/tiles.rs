@@ -614,6 +614,10 @@ where
         let Some(rect) = touched else { return (fragments, 0, None) };
         let mut shaded = 0;
         let mut waiting = Waiting::new();
+        let mut store = |i: usize, (colour, value): (Vec3, T)| {
+            tile.color[i] = C::store(colour);
+            tile.kept[i] = value;
+        };
         // The pieces of the run of the last piece shaded: its neighbours' are mostly there too.
         let (mut seen, mut seen_run) = (0..0, self.runs[0]);
         for y in rect.y0..rect.y1 + 1 {
@@ -636,26 +640,16 @@ where
                     self.paths.fragment(stages, self.mode, piece, &run.noperspective, own, at, tile.depth[i]);
                 shaded += 1;
                 if G::FOUR_AT_ONCE {
-                    let store = |i: usize, (colour, value): (Vec3, T)| {
-                        tile.color[i] = C::store(colour);
-                        tile.kept[i] = value;
-                    };
-                    waiting.push(i, fragment, |four| self.shade.shade4(four), store);
+                    waiting.push(i, fragment, |four| self.shade.shade4(four), &mut store);
                     continue;
                 }
-                let (colour, value) = self.shade.shade(&fragment);
-                tile.color[i] = C::store(colour);
-                tile.kept[i] = value;
+                store(i, self.shade.shade(&fragment));
             }
         }
         // The last one to three, one at a time. (Behind the constant, so that a shader of one
         // pixel at a time is called from one place in this function, where it is inlined.)
         if G::FOUR_AT_ONCE {
-            let store = |i: usize, (colour, value): (Vec3, T)| {
-                tile.color[i] = C::store(colour);
-                tile.kept[i] = value;
-            };
-            waiting.finish(|fragment| self.shade.shade(fragment), store);
+            waiting.finish(|fragment| self.shade.shade(fragment), &mut store);
         }
         (fragments, shaded, touched)
     }
